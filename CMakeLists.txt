@@ -38,6 +38,7 @@ endif()
 set(KG_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 
 add_subdirectory(graph)
+add_subdirectory(fitting)
 add_subdirectory(body)
 
 add_subdirectory(devices)

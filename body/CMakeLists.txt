@@ -8,9 +8,8 @@ add_library(kg_body STATIC
   body_value.h
   swivel.h swivel.cpp
   two_bone_ik.h two_bone_ik.cpp
-  least_squares.h least_squares.cpp
   regression.h regression.cpp
   fit_set.h fit_set.cpp
   swing_phase.h swing_phase.cpp
 )
-target_link_libraries(kg_body PUBLIC kg_graph PRIVATE kg_warnings)
+target_link_libraries(kg_body PUBLIC kg_graph kg_fitting PRIVATE kg_warnings)

@@ -1,6 +1,6 @@
 #include "fit_set.h"
 
-#include "least_squares.h"
+#include "fitting/least_squares.h"
 
 #include <cmath>
 
@@ -39,21 +39,21 @@ RegressionSet fitRegressionSet(const std::vector<FitFrame>& frames, const std::v
                 res.error[size_t(side)] = QStringLiteral("%1 usable frames (need %2)").arg(xs.size()).arg(std::max(minFrames, c.degree + 2));
                 continue;
             }
-            const LinearFit fit = fitPolynomial(Eigen::Map<const Eigen::VectorXd>(xs.data(), Eigen::Index(xs.size())),
+            const fit::LinearFit poly = fit::fitPolynomial(Eigen::Map<const Eigen::VectorXd>(xs.data(), Eigen::Index(xs.size())),
                                                 Eigen::Map<const Eigen::VectorXd>(ys.data(), Eigen::Index(ys.size())),
                                                 c.degree);
-            if (!fit.ok) {
-                res.error[size_t(side)] = fit.error;
+            if (!poly.ok) {
+                res.error[size_t(side)] = poly.error;
                 continue;
             }
             Formula f;
             f.kind = Formula::Kind::Polynomial;
             f.inputs = {c.variable};
-            f.coefficients.assign(fit.coefficients.data(), fit.coefficients.data() + fit.coefficients.size());
-            f.r2 = fit.r2;
+            f.coefficients.assign(poly.coefficients.data(), poly.coefficients.data() + poly.coefficients.size());
+            f.r2 = poly.r2;
             rc.limb[size_t(side)] = f;
-            res.r2[size_t(side)] = fit.r2;
-            res.residualSd[size_t(side)] = fit.residualSd;
+            res.r2[size_t(side)] = poly.r2;
+            res.residualSd[size_t(side)] = poly.residualSd;
         }
         if (rc.limb[0] || rc.limb[1])
             set.cases.push_back(rc);

@@ -1,6 +1,6 @@
 // Fitting a RegressionSet from training frames: one polynomial per (group, state,
 // travel) case and limb, on the variable the case names, by least squares
-// (least_squares.h). The full statistical workflow (correlations, stepwise, degree
+// (fitting/least_squares.h). The full statistical workflow (correlations, stepwise, degree
 // selection, reports) builds on this; here the variable and degree are given.
 // Thread: any; allocates (not for the frame path).
 #pragma once

@@ -1,7 +1,7 @@
-// body/regression and body/least_squares: the paper's Table 3 preset evaluated at
+// body/regression and fitting/least_squares: the paper's Table 3 preset evaluated at
 // sample points, regression-set files, mirrored lookup, and polynomial fitting.
 #include "body/euler.h"
-#include "body/least_squares.h"
+#include "fitting/least_squares.h"
 #include "body/regression.h"
 
 #include <QFile>
@@ -13,6 +13,7 @@
 
 using namespace kg;
 using namespace kg::body;
+using namespace kg::fit;
 
 namespace {
 ChannelValues withValue(Tracker t, Channel c, double x)
