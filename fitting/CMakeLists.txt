@@ -6,6 +6,13 @@
 add_library(kg_fitting STATIC
   least_squares.h least_squares.cpp
   strd_file.h strd_file.cpp
+  correlation.h correlation.cpp
+  stepwise.h stepwise.cpp
+  degree_selection.h degree_selection.cpp
+  diagnostics.h diagnostics.cpp
+  delimited_table.h delimited_table.cpp
+  svg_plot.h svg_plot.cpp
+  report.h report.cpp
 )
 target_include_directories(kg_fitting PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(kg_fitting PUBLIC Qt6::Core Eigen3::Eigen PRIVATE kg_warnings)

@@ -1,0 +1,143 @@
+#include "stepwise.h"
+
+#include <algorithm>
+#include <limits>
+#include <set>
+
+namespace kg::fit {
+
+namespace {
+
+LinearFit fitColumns(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const std::vector<int>& cols, bool intercept)
+{
+    Eigen::MatrixXd A(X.rows(), Eigen::Index(cols.size()));
+    for (size_t k = 0; k < cols.size(); ++k)
+        A.col(Eigen::Index(k)) = X.col(cols[k]);
+    return fitLinear(A, y, intercept);
+}
+
+double rssOfEmpty(const Eigen::VectorXd& y, bool intercept)
+{
+    return intercept ? (y.array() - y.mean()).matrix().squaredNorm() : y.squaredNorm();
+}
+
+} // namespace
+
+StepwiseResult stepwise(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const StepwiseOptions& o)
+{
+    StepwiseResult res;
+    if (X.rows() != y.size()) {
+        res.error = QStringLiteral("%1 responses for %2 rows of candidates").arg(y.size()).arg(X.rows());
+        return res;
+    }
+    if (!X.allFinite() || !y.allFinite()) {
+        res.error = QStringLiteral("the data hold NaN or infinite values");
+        return res;
+    }
+    if (y.size() < 3) {
+        res.error = QStringLiteral("%1 rows are too few for stepwise regression").arg(y.size());
+        return res;
+    }
+    if (o.fRemove > o.fEnter) {
+        res.error = QStringLiteral("F-to-remove %1 exceeds F-to-enter %2 (the selection could cycle)").arg(o.fRemove).arg(o.fEnter);
+        return res;
+    }
+    res.correlations = correlate(X, y, o.collinearR);
+    res.eligible = eligibleColumns(res.correlations);
+    const int n = int(y.size());
+    const int maxSteps = o.maxSteps > 0 ? o.maxSteps : 2 * int(X.cols()) + 2;
+    const int base = o.intercept ? 1 : 0;
+
+    std::vector<int> model;
+    double rss = rssOfEmpty(y, o.intercept);
+    std::set<std::vector<int>> seen{model};
+    LinearFit current;
+    auto accept = [&](std::vector<int> next, const LinearFit& fit, bool entered, int variable, double f) {
+        std::sort(next.begin(), next.end());
+        if (!seen.insert(next).second) {
+            res.stoppedByGuard = true;
+            return false;
+        }
+        model = next;
+        rss = fit.rss;
+        current = fit;
+        res.steps.push_back({entered, variable, f, fit.r2, fit.adjR2});
+        return true;
+    };
+
+    bool changed = true;
+    while (changed && int(res.steps.size()) < maxSteps) {
+        changed = false;
+        // Removal first: the weakest variable of the current model.
+        if (model.size() > 1) {
+            int worst = -1;
+            double worstF = 0;
+            LinearFit worstFit;
+            const double s2 = rss / double(n - base - int(model.size()));
+            for (size_t k = 0; k < model.size(); ++k) {
+                std::vector<int> without = model;
+                without.erase(without.begin() + std::ptrdiff_t(k));
+                const LinearFit f = fitColumns(X, y, without, o.intercept);
+                if (!f.ok)
+                    continue;
+                const double F = (f.rss - rss) / s2;
+                if (worst < 0 || F < worstF) {
+                    worst = model[k];
+                    worstF = F;
+                    worstFit = f;
+                }
+            }
+            if (worst >= 0 && worstF < o.fRemove) {
+                std::vector<int> next = model;
+                next.erase(std::find(next.begin(), next.end(), worst));
+                if (!accept(next, worstFit, false, worst, worstF))
+                    break;
+                changed = true;
+                continue;
+            }
+        }
+        // Entry: the strongest eligible candidate.
+        int best = -1;
+        double bestF = 0;
+        LinearFit bestFit;
+        for (int j = 0; j < int(X.cols()); ++j) {
+            if (!res.eligible[size_t(j)] || std::find(model.begin(), model.end(), j) != model.end())
+                continue;
+            std::vector<int> with = model;
+            with.push_back(j);
+            if (n - base - int(with.size()) < 1)
+                continue;
+            const LinearFit f = fitColumns(X, y, with, o.intercept);
+            if (!f.ok || !(f.rss > 0 || rss > 0))
+                continue;
+            const double F = f.rss > 0 ? (rss - f.rss) / (f.rss / double(n - base - int(with.size())))
+                                       : std::numeric_limits<double>::infinity();
+            if (best < 0 || F > bestF) {
+                best = j;
+                bestF = F;
+                bestFit = f;
+            }
+        }
+        if (best >= 0 && bestF >= o.fEnter) {
+            std::vector<int> next = model;
+            next.push_back(best);
+            if (!accept(next, bestFit, true, best, bestF))
+                break;
+            changed = true;
+        }
+    }
+    if (changed && int(res.steps.size()) >= maxSteps)
+        res.stoppedByGuard = true;
+
+    res.chosen = model;
+    // Nothing entered: the intercept-only model (no model at all without an intercept).
+    res.fit = fitColumns(X, y, model, o.intercept);
+    if (!res.fit.ok && !(model.empty() && !o.intercept)) {
+        res.error = res.fit.error;
+        return res;
+    }
+    res.ok = true;
+    return res;
+}
+
+} // namespace kg::fit
