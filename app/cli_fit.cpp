@@ -1,205 +1,180 @@
-// kinegraph-cli fit: fits a sport's regression set from a training take (a take
-// with elbow and knee trackers: a 7-tracker session, virtual trackers on mocap, or
-// the synthetic performer). It runs the training pipeline as a graph -- segments,
-// the sport's state machines, and body.swivel_measure on the measured elbows and
-// knees (the same swivel function the IK uses) -- and fits each case's polynomial
-// (body/fit_set.h) on the frames of that case.
+// kinegraph-cli fit. With --csv: a regression on columns of any table
+// (cli_fit_csv.cpp). Otherwise the sport mode: fits a sport's regression set from
+// training data with elbow and knee trackers -- takes (a 7-tracker session, or
+// `convert` output) and/or mocap files (virtual trackers, as `convert` makes them;
+// the two-handed frames only unless --frames all) -- through the training pipeline
+// (fit_training.h), each case's polynomial by body/fit_set.h, and with --report the
+// analysis of METHOD.md section 5 (fit_report.h).
 #include "cli_commands.h"
 #include "cli_common.h"
-
-#include "body/fit_set.h"
-#include "graph/compiler.h"
-#include "graph/graph_document.h"
-#include "graph/scheduler.h"
+#include "cli_fit.h"
+#include "cli_mocap.h"
+#include "fit_report.h"
+#include "fit_training.h"
 
 #include <QCommandLineParser>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <QTemporaryDir>
 
-#include <cmath>
 #include <cstdio>
 
 namespace kg::cli {
+
 namespace {
 
-NodeId add(GraphDocument& doc, const QString& type, const QString& name, const QVariantMap& params = {})
+// "\r<what> <done>/<total>" on stderr, only when it is a terminal.
+class Progress {
+public:
+    Progress() : on_(stderrIsTerminal()) {}
+    ~Progress() { finish(); }
+    void show(const QString& what, long long done, long long total)
+    {
+        if (!on_)
+            return;
+        std::fprintf(stderr, "\r%s %lld/%lld   ", qPrintable(what), done, total);
+        std::fflush(stderr);
+        shown_ = true;
+    }
+    void finish()
+    {
+        if (shown_)
+            std::fputs("\n", stderr);
+        shown_ = false;
+    }
+
+private:
+    bool on_;
+    bool shown_ = false;
+};
+
+// The virtual take and body of a mocap file, written where the training graph can
+// read them; the two-handed mask unless allFrames.
+TrainingTake mocapTake(const QString& path, const QCommandLineParser& p, bool allFrames, const QTemporaryDir& tmp, int index)
 {
+    const virt::VirtualOptions options = virtualOptionsFrom(p, "fit");
+    const MocapInput in = loadMocap(path, p);
+    for (const QString& note : in.notes)
+        std::printf("note: %s\n", qPrintable(note));
+    virt::VirtualCapture c;
     QString why;
-    const NodeId id = doc.addNode(type, name, &why);
-    if (id == kInvalidNode)
-        throw CliError{QStringLiteral("fit: internal graph: %1").arg(why)};
-    for (auto it = params.begin(); it != params.end(); ++it)
-        if (!doc.setParam(id, it.key(), it.value(), &why))
-            throw CliError{QStringLiteral("fit: %1").arg(why)};
-    return id;
+    if (!virt::makeVirtualCapture(in.clip, in.binding, options, &c, &why))
+        throw CliError{why};
+    TrainingTake t;
+    t.label = path;
+    t.rate = c.take.rate;
+    t.takePath = tmp.filePath(QStringLiteral("mocap%1.csv").arg(index));
+    t.bodyPath = tmp.filePath(QStringLiteral("mocap%1.body.json").arg(index));
+    c.take.source = QStringLiteral("kinegraph-cli fit: %1").arg(c.take.source);
+    if (!take::saveTake(t.takePath, c.take, &why))
+        throw CliError{why};
+    QSaveFile f(t.bodyPath);
+    const QByteArray text = QJsonDocument(c.dims.toJson()).toJson();
+    if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size() || !f.commit())
+        throw CliError{QStringLiteral("%1: cannot write: %2").arg(t.bodyPath, f.errorString())};
+    if (!allFrames) {
+        if (c.twoHandedCount == 0)
+            throw CliError{QStringLiteral("fit: %1: no two-handed frame (wrists closer than %2 m; use --frames all or a "
+                                          "larger --two-handed-threshold)").arg(path).arg(options.twoHandedThreshold)};
+        t.usable = c.twoHanded;
+    }
+    std::printf("mocap: %s: %d frames, %d two-handed, rig %s\n", qPrintable(path), c.frameCount(), c.twoHandedCount, qPrintable(c.rig));
+    return t;
 }
 
-void wire(GraphDocument& doc, NodeId a, const char* ap, NodeId b, const char* bp)
+int positiveInt(const QCommandLineParser& p, const char* name)
 {
-    const ConnectCheck c = doc.connectPorts({a, ap, b, bp});
-    if (!c.ok())
-        throw CliError{QStringLiteral("fit: internal graph: %1").arg(c.message)};
+    bool ok = false;
+    const int v = p.value(name).toInt(&ok);
+    if (!ok || v < 1)
+        throw CliError{QStringLiteral("fit: --%1 '%2': expected a positive whole number").arg(name, p.value(name)), 2};
+    return v;
 }
 
 } // namespace
 
 int fitCommand(const QStringList& args)
 {
+    for (const QString& a : args)
+        if (a == QLatin1String("--csv") || a.startsWith(QLatin1String("--csv=")))
+            return fitCsvCommand(args);
+    return fitSportCommand(args);
+}
+
+int fitSportCommand(const QStringList& args)
+{
     QCommandLineParser p;
-    p.setApplicationDescription("Fit a sport's swivel regression set from a training take with elbow and knee trackers.");
+    p.setApplicationDescription("Fit a sport's swivel regression set from training data with elbow and knee trackers: "
+                                "takes and/or mocap files. (fit --csv FILE ... fits any table: see fit --csv FILE --help.)");
     p.addHelpOption();
-    p.addOption({"take", "Training take (CSV) with left/right_elbow and left/right_knee trackers.", "TAKE.csv"});
-    p.addOption({"body", "Body dimensions JSON of the performer (from convert, or measured).", "BODY.json"});
+    p.addOption({"take", "Training take (CSV) with left/right_elbow and left/right_knee trackers; repeat for several "
+                         "(each calibrates on its own first frame).", "TAKE.csv"});
+    p.addOption({"body", "Body dimensions JSON of the performer of the --take files (from convert, or measured).", "BODY.json"});
+    p.addOption({"mocap", "Training mocap (.bvh, or CMU .amc): virtual trackers as convert makes them, the body from its "
+                          "skeleton; repeat for several.", "FILE"});
+    addMocapOptions(p);
+    p.addOption({"frames", "Mocap frames fitted: two-handed (default) or all.", "F", "two-handed"});
+    p.addOption({"rate", "Rate the --take files are run at (Hz, default 120).", "HZ", "120"});
     p.addOption({"sport", "sword, bat or golf: which cases, variables and state machine.", "NAME"});
     p.addOption({"out", "Regression set to write (JSON).", "FILE.json"});
     p.addOption({"min-frames", "Fewest frames a formula is fitted on (default 20).", "N", "20"});
+    p.addOption({"report", "Write the regression analysis (report.md, SVG figures) into this folder.", "DIR"});
+    p.addOption({"max-degree", "Highest degree the report's CV degree selection tries (default 5).", "N", "5"});
+    p.addOption({"folds", "Folds of the report's CV degree selection (default 5).", "K", "5"});
     if (!p.parse(args))
         throw CliError{QStringLiteral("fit: %1").arg(p.errorText()), 2};
     if (p.isSet("help")) {
         std::fputs(p.helpText().toLocal8Bit().constData(), stdout);
         return 0;
     }
-    for (const char* required : {"take", "sport", "out"})
+    if (!p.isSet("take") && !p.isSet("mocap"))
+        throw CliError{QStringLiteral("fit: --take or --mocap is required (try fit --help)"), 2};
+    for (const char* required : {"sport", "out"})
         if (!p.isSet(required))
             throw CliError{QStringLiteral("fit: --%1 is required (try fit --help)").arg(required), 2};
     const QString sport = p.value("sport");
     std::vector<body::CaseSpec> cases;
     if (!body::sportCases(sport, &cases))
         throw CliError{QStringLiteral("fit: unknown sport '%1' (sword, bat, golf)").arg(sport), 2};
-    const bool golf = sport == "golf";
+    const QString framesMode = p.value("frames");
+    if (framesMode != QLatin1String("two-handed") && framesMode != QLatin1String("all"))
+        throw CliError{QStringLiteral("fit: --frames '%1': expected two-handed or all").arg(framesMode), 2};
+    bool rateOk = false;
+    const double rate = p.value("rate").toDouble(&rateOk);
+    if (!rateOk || !(rate > 0))
+        throw CliError{QStringLiteral("fit: --rate '%1' is not a positive number").arg(p.value("rate")), 2};
+    const int minFrames = positiveInt(p, "min-frames");
 
-    NodeRegistry registry;
-    setUpRegistry(registry, {});
-    GraphDocument doc(registry);
-    const NodeId take = add(doc, "source.take", "take", {{"file", QFileInfo(p.value("take")).absoluteFilePath()}});
-    QVariantMap bodyParams;
-    if (p.isSet("body"))
-        bodyParams["file"] = QFileInfo(p.value("body")).absoluteFilePath();
-    const NodeId perf = add(doc, "body.performer", "performer", bodyParams);
-    NodeId seg[3];
-    const char* segNames[] = {"shoulder", "waist", "tool"};
-    for (int i = 0; i < 3; ++i) {
-        seg[i] = add(doc, "body.segment", segNames[i], {{"segment", segNames[i]}});
-        wire(doc, take, segNames[i], seg[i], "tracker");
-        wire(doc, perf, "body", seg[i], "body");
-    }
-    NodeId upper, lower;
-    if (golf) {
-        upper = lower = add(doc, "body.swing_phase", "phase");
-        wire(doc, seg[2], "segment", upper, "tool");
-        wire(doc, perf, "body", upper, "body");
-    } else {
-        upper = add(doc, "body.yaw_state", "upper_state");
-        lower = add(doc, "body.yaw_state", "lower_state");
-        wire(doc, seg[0], "segment", upper, "segment");
-        wire(doc, seg[1], "segment", lower, "segment");
-    }
-    const NodeId grip = add(doc, "body.tool_grip", "grip");
-    wire(doc, seg[2], "segment", grip, "tool");
-    wire(doc, perf, "body", grip, "body");
-    const NodeId feet = add(doc, "body.foot_lock", "feet");
-    wire(doc, seg[1], "segment", feet, "waist");
-    wire(doc, perf, "body", feet, "body");
-    const char* limbs[] = {"left_arm", "right_arm", "left_leg", "right_leg"};
-    const char* mids[] = {"left_elbow", "right_elbow", "left_knee", "right_knee"};
-    NodeId measure[4];
-    for (int l = 0; l < 4; ++l) {
-        measure[l] = add(doc, "body.swivel_measure", QStringLiteral("ua_%1").arg(limbs[l]), {{"limb", limbs[l]}});
-        const NodeId mid = add(doc, "tracker.split", QStringLiteral("mid_%1").arg(limbs[l]));
-        wire(doc, take, mids[l], mid, "sample");
-        wire(doc, l < 2 ? seg[0] : seg[1], "segment", measure[l], "segment");
-        wire(doc, mid, "position", measure[l], "mid");
-        // The effector is the grip point / planted foot, as the pipeline's IK targets
-        // are: the fitted UA is the one the pipeline must reproduce.
-        if (l == 0)
-            wire(doc, grip, "left_hand", measure[l], "end");
-        else if (l == 1)
-            wire(doc, grip, "right_hand", measure[l], "end");
-        else
-            wire(doc, feet, l == 2 ? "left_foot" : "right_foot", measure[l], "end");
-        wire(doc, perf, "body", measure[l], "body");
-    }
+    std::vector<TrainingTake> takes;
+    for (const QString& path : p.values("take"))
+        takes.push_back({path, p.value("body"), path, rate, {}});
+    QTemporaryDir tmp;
+    if (p.isSet("mocap") && !tmp.isValid())
+        throw CliError{QStringLiteral("fit: cannot make a temporary folder: %1").arg(tmp.errorString())};
+    int index = 0;
+    for (const QString& path : p.values("mocap"))
+        takes.push_back(mocapTake(path, p, framesMode == QLatin1String("all"), tmp, index++));
 
-    // Probes on everything the fit needs.
-    ProbeSet probes;
-    constexpr std::size_t kCap = 1 << 22;
-    auto tap = [&](NodeId n, const char* port, TypeId t) { return probes.add(n, port, t, kCap); };
-    std::shared_ptr<ProbeRing> segRing[3], uaRing[4], midValid[4];
-    for (int i = 0; i < 3; ++i)
-        segRing[i] = tap(seg[i], "segment", typeId<Transform>());
-    for (int l = 0; l < 4; ++l) {
-        uaRing[l] = tap(measure[l], "ua", typeId<Scalar>());
-        midValid[l] = tap(doc.findNode(QStringLiteral("mid_%1").arg(limbs[l])), "valid", typeId<Scalar>());
+    Progress progress;
+    std::vector<body::FitFrame> fitFrames;
+    QStringList names;
+    for (size_t k = 0; k < takes.size(); ++k) {
+        const QString what = QStringLiteral("fit: take %1/%2 frame").arg(k + 1).arg(takes.size());
+        TrainingFrames run = runTraining(takes[k], sport, [&](std::int64_t f, std::int64_t n) { progress.show(what, f, n); });
+        progress.finish();
+        std::printf("training: %s: %zu frames, %d with measured elbows and knees\n", qPrintable(takes[k].label),
+                    run.frames.size(), run.usable);
+        fitFrames.insert(fitFrames.end(), run.frames.begin(), run.frames.end());
+        names << QFileInfo(takes[k].label).fileName();
     }
-    auto upperState = tap(upper, "state", typeId<State>());
-    auto upperTravel = tap(upper, "travel", typeId<Scalar>());
-    auto lowerState = tap(lower, "state", typeId<State>());
-    auto lowerTravel = tap(lower, "travel", typeId<Scalar>());
-
-    Compiler compiler;
-    CompileResult compiled = compiler.compile(doc, &probes, PrepareContext{120.0});
-    if (!compiled.ok())
-        throw CliError{QStringLiteral("fit: %1").arg(compiled.errors.first().message)};
-    const int takeOp = compiled.plan->opIndexOf(take);
-    const double duration = compiled.plan->node(std::size_t(takeOp)).sourceDuration();
-    Scheduler scheduler;
-    scheduler.submit(std::move(compiled.plan));
-    const double rate = 120.0;
-    const auto frames = static_cast<std::int64_t>(std::floor(duration * rate + 1e-6));
-    if (frames >= std::int64_t(kCap))
-        throw CliError{QStringLiteral("fit: the take is too long to fit in one pass (%1 frames)").arg(frames)};
-    scheduler.runOffline(frames, rate);
-
-    auto scalars = [](ProbeRing& r) {
-        std::vector<double> v;
-        r.drain([&](std::int64_t, double, const void* x) { v.push_back(*static_cast<const double*>(x)); });
-        return v;
-    };
-    auto transforms = [](ProbeRing& r) {
-        std::vector<Transform> v;
-        r.drain([&](std::int64_t, double, const void* x) { v.push_back(*static_cast<const Transform*>(x)); });
-        return v;
-    };
-    auto states = [](ProbeRing& r) {
-        std::vector<QString> v;
-        r.drain([&](std::int64_t, double, const void* x) { v.push_back(QString::fromUtf8(static_cast<const State*>(x)->label.data())); });
-        return v;
-    };
-    std::vector<Transform> segs[3];
-    for (int i = 0; i < 3; ++i)
-        segs[i] = transforms(*segRing[i]);
-    std::vector<double> ua[4], valid[4];
-    for (int l = 0; l < 4; ++l) {
-        ua[l] = scalars(*uaRing[l]);
-        valid[l] = scalars(*midValid[l]);
-    }
-    const std::vector<QString> us = states(*upperState), ls = states(*lowerState);
-    const std::vector<double> ut = scalars(*upperTravel), lt = scalars(*lowerTravel);
-    if (segs[0].empty())
-        throw CliError{QStringLiteral("fit: %1: no frames").arg(p.value("take"))};
-
-    const std::array<Transform, 3> calibration{segs[0][0], segs[1][0], segs[2][0]};
-    std::vector<body::FitFrame> fitFrames(segs[0].size());
-    auto travel = [](double t) { return t > 1.5 ? body::Travel::TowardFront : t > 0.5 ? body::Travel::TowardSide : body::Travel::Any; };
-    int usable = 0;
-    for (std::size_t f = 0; f < fitFrames.size(); ++f) {
-        body::FitFrame& ff = fitFrames[f];
-        ff.x = body::channelsOf({segs[0][f], segs[1][f], segs[2][f]}, &calibration);
-        ff.state = {us[f], ls[f]};
-        ff.travel = {travel(ut[f]), travel(lt[f])};
-        for (int l = 0; l < 4; ++l)
-            ff.ua[size_t(l)] = valid[l][f] > 0.5 ? ua[l][f] : std::nan("");
-        usable += valid[0][f] > 0.5 ? 1 : 0;
-    }
-    if (usable == 0)
-        throw CliError{QStringLiteral("fit: %1 has no elbow/knee trackers (left_elbow, ...): nothing to fit against")
-                           .arg(p.value("take"))};
 
     std::vector<body::FitCaseResult> results;
-    body::RegressionSet set = body::fitRegressionSet(fitFrames, cases, sport, "calibration", &results,
-                                                     p.value("min-frames").toInt());
-    set.note = QStringLiteral("Fitted by kinegraph-cli fit from %1 (%2 frames at %3 Hz); variables relative to the first "
+    body::RegressionSet set = body::fitRegressionSet(fitFrames, cases, sport, "calibration", &results, minFrames);
+    set.note = QStringLiteral("Fitted by kinegraph-cli fit from %1 (%2 frames%3); variables relative to each take's first "
                               "frame (the calibration pose); polynomial degrees after METHOD.md section 4.")
-                   .arg(QFileInfo(p.value("take")).fileName()).arg(fitFrames.size()).arg(rate);
+                   .arg(names.join(QLatin1String(", "))).arg(fitFrames.size())
+                   .arg(p.isSet("mocap") && framesMode != QLatin1String("all") ? QStringLiteral(", mocap: two-handed frames") : QString());
     QString why;
     if (!set.save(p.value("out"), &why))
         throw CliError{QStringLiteral("fit: %1").arg(why)};
@@ -212,6 +187,19 @@ int fitCommand(const QStringList& args)
                     r.frames[1], r2(r.r2[1]).toLocal8Bit().constData());
     }
     std::printf("wrote %s (%d cases)\n", p.value("out").toLocal8Bit().constData(), int(set.cases.size()));
+
+    if (p.isSet("report")) {
+        SportReportSetup setup;
+        setup.dir = p.value("report");
+        setup.sport = sport;
+        setup.sources = names;
+        setup.minFrames = minFrames;
+        setup.maxDegree = positiveInt(p, "max-degree");
+        setup.folds = positiveInt(p, "folds");
+        writeSportReport(fitFrames, cases, setup, [&](int done, int total) { progress.show("fit: report case/limb", done, total); });
+        progress.finish();
+        std::printf("wrote %s/report.md\n", qPrintable(setup.dir));
+    }
     return 0;
 }
 

@@ -6,6 +6,22 @@
 
 namespace kg::body {
 
+std::vector<int> caseFrameIndices(const std::vector<FitFrame>& frames, const CaseSpec& c, int side)
+{
+    const int g = c.group == Group::Upper ? 0 : 1;
+    const int limb = g * 2 + side;   // LeftArm, RightArm, LeftLeg, RightLeg
+    std::vector<int> out;
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const FitFrame& f = frames[i];
+        if (f.state[size_t(g)] != c.state || !std::isfinite(f.ua[size_t(limb)]))
+            continue;
+        if (c.travel != Travel::Any && f.travel[size_t(g)] != c.travel)
+            continue;
+        out.push_back(int(i));
+    }
+    return out;
+}
+
 RegressionSet fitRegressionSet(const std::vector<FitFrame>& frames, const std::vector<CaseSpec>& cases,
                                const QString& sport, const QString& origin, std::vector<FitCaseResult>* results,
                                int minFrames)
@@ -26,13 +42,9 @@ RegressionSet fitRegressionSet(const std::vector<FitFrame>& frames, const std::v
         for (int side = 0; side < 2; ++side) {
             const int limb = g * 2 + side;   // LeftArm, RightArm, LeftLeg, RightLeg
             std::vector<double> xs, ys;
-            for (const FitFrame& f : frames) {
-                if (f.state[size_t(g)] != c.state || !std::isfinite(f.ua[size_t(limb)]))
-                    continue;
-                if (c.travel != Travel::Any && f.travel[size_t(g)] != c.travel)
-                    continue;
-                xs.push_back(f.x.get(c.variable));
-                ys.push_back(f.ua[size_t(limb)]);
+            for (int i : caseFrameIndices(frames, c, side)) {
+                xs.push_back(frames[size_t(i)].x.get(c.variable));
+                ys.push_back(frames[size_t(i)].ua[size_t(limb)]);
             }
             res.frames[size_t(side)] = int(xs.size());
             if (int(xs.size()) < std::max(minFrames, c.degree + 2)) {

@@ -37,6 +37,10 @@ struct FitCaseResult {
     std::array<QString, 2> error;       // why a limb was not fitted (too few frames...)
 };
 
+// The frames a case's formula for one limb of its group (side 0: left, 1: right) is
+// fitted on: the case's state (and travel unless Any) and a finite UA for that limb.
+std::vector<int> caseFrameIndices(const std::vector<FitFrame>& frames, const CaseSpec& spec, int side);
+
 // Fits every case for both limbs of its group (mirror = false: each side its own
 // formula). A case/limb with fewer than minFrames usable frames is left out and
 // reported. The set's origin must match how FitFrame::x was computed.

@@ -13,6 +13,7 @@ add_library(kg_fitting STATIC
   delimited_table.h delimited_table.cpp
   svg_plot.h svg_plot.cpp
   report.h report.cpp
+  fit_figures.h fit_figures.cpp
 )
 target_include_directories(kg_fitting PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(kg_fitting PUBLIC Qt6::Core Eigen3::Eigen PRIVATE kg_warnings)

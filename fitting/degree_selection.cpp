@@ -46,11 +46,7 @@ DegreeScore score(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int degree
         if (!train.ok)
             return s;
         const Eigen::VectorXd xt = pick(x, fold, f, true), yt = pick(y, fold, f, true);
-        Eigen::VectorXd c = train.coefficients;
-        if (!o.intercept) {   // coefficients start at c1
-            c.resize(train.coefficients.size() + 1);
-            c << 0.0, train.coefficients;
-        }
+        const Eigen::VectorXd c = fullPolynomial(train);
         double foldSse = 0.0;
         for (Eigen::Index i = 0; i < xt.size(); ++i) {
             const double e = yt(i) - evaluatePolynomial(c, xt(i));

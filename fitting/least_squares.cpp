@@ -125,4 +125,13 @@ double evaluatePolynomial(const Eigen::VectorXd& coefficients, double x)
     return v;
 }
 
+Eigen::VectorXd fullPolynomial(const LinearFit& fit)
+{
+    if (fit.intercept)
+        return fit.coefficients;
+    Eigen::VectorXd c(fit.coefficients.size() + 1);
+    c << 0.0, fit.coefficients;
+    return c;
+}
+
 } // namespace kg::fit

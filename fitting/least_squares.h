@@ -47,4 +47,8 @@ LinearFit fitPolynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int 
 // an intercept).
 double evaluatePolynomial(const Eigen::VectorXd& coefficients, double x);
 
+// A polynomial fit's coefficients ascending from c0, for evaluatePolynomial (a zero
+// c0 prepended when it was fitted without an intercept).
+Eigen::VectorXd fullPolynomial(const LinearFit& fit);
+
 } // namespace kg::fit

@@ -1,0 +1,203 @@
+// kinegraph-cli fit, run as a separate process: the --csv mode on NIST StRD data
+// written out as CSV (JSON against the certified values), its one-line errors (a
+// bad cell, a missing column), skipped NaN rows, and the sport mode's --report on a
+// shared CMU take (skipped when the mocap files are absent).
+#include "body/regression.h"
+#include "fitting/strd_file.h"
+#include "support/mocap_data.h"
+
+#include <QDir>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QXmlStreamReader>
+
+#include <cmath>
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QString out, err;
+};
+
+Run cli(const QStringList& args, int timeoutMs = 120000)
+{
+    QProcess proc;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("KINEGRAPH_PLUGIN_PATH", QString());
+    proc.setProcessEnvironment(env);
+    proc.start(QStringLiteral(KG_CLI_PATH), QStringList{"fit"} + args);
+    Run r;
+    if (proc.waitForFinished(timeoutMs) && proc.exitStatus() == QProcess::NormalExit) {
+        r.code = proc.exitCode();
+        r.out = QString::fromUtf8(proc.readAllStandardOutput());
+        r.err = QString::fromUtf8(proc.readAllStandardError());
+    } else {
+        proc.kill();
+        proc.waitForFinished(5000);
+    }
+    return r;
+}
+
+bool writeFile(const QString& path, const QByteArray& text)
+{
+    QFile f(path);
+    return f.open(QIODevice::WriteOnly) && f.write(text) == text.size();
+}
+
+QJsonObject readJson(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object() : QJsonObject();
+}
+
+// A StRD dataset as CSV with `sep` and a quoted header.
+QByteArray strdCsv(const kg::fit::StrdDataset& d, char sep)
+{
+    QByteArray text;
+    for (int j = 0; j < d.columns.size(); ++j)
+        text += (j ? QByteArray(1, sep) : QByteArray()) + '"' + d.columns[j].toUtf8() + '"';
+    text += '\n';
+    for (Eigen::Index i = 0; i < d.y.size(); ++i) {
+        text += QByteArray::number(d.y(i), 'g', 17);
+        for (Eigen::Index j = 0; j < d.x.cols(); ++j)
+            text += sep + QByteArray::number(d.x(i, j), 'g', 17);
+        text += '\n';
+    }
+    return text;
+}
+
+bool close(double got, double certified, double digits)
+{
+    return std::abs(got - certified) <= std::pow(10.0, -digits) * std::abs(certified);
+}
+
+} // namespace
+
+class TestCliFit : public QObject {
+    Q_OBJECT
+private slots:
+    void csvMatchesCertified_data();
+    void csvMatchesCertified();
+    void csvErrors();
+    void sportReportOnMocap();
+};
+
+void TestCliFit::csvMatchesCertified_data()
+{
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<char>("sep");
+    QTest::addColumn<QString>("model");
+    QTest::newRow("Norris linear") << "Norris" << ',' << "--linear";
+    QTest::newRow("Norris poly 1") << "Norris" << '\t' << "--poly=1";
+    QTest::newRow("Longley linear") << "Longley" << ';' << "--linear";
+}
+
+void TestCliFit::csvMatchesCertified()
+{
+    QFETCH(QString, name);
+    QFETCH(char, sep);
+    QFETCH(QString, model);
+    kg::fit::StrdDataset d;
+    QString why;
+    QVERIFY2(kg::fit::readStrdFile(QStringLiteral(KG_SOURCE_DIR "/../shared/data/nist-strd/%1.dat").arg(name), &d, &why),
+             qPrintable(why));
+    QTemporaryDir tmp;
+    const QString csv = tmp.filePath(name + ".csv"), json = tmp.filePath("fit.json");
+    QVERIFY(writeFile(csv, strdCsv(d, sep)));
+    const Run r = cli({"--csv", csv, "--y", "y", "--x", d.columns.mid(1).join(','), model, "--json", json});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.out.contains("residual SD"));
+    const QJsonObject o = readJson(json);
+    const QJsonArray b = o["coefficients"].toArray(), se = o["std_errors"].toArray();
+    QCOMPARE(int(b.size()), int(d.estimates.size()));
+    QCOMPARE(int(se.size()), int(d.estimates.size()));
+    QCOMPARE(o["n"].toInt(), d.observations);
+    QCOMPARE(o["terms"].toArray().first().toString(), QStringLiteral("intercept"));
+    for (int k = 0; k < b.size(); ++k) {
+        QVERIFY2(close(b[k].toDouble(), d.estimates[size_t(k)], 9), qPrintable(QStringLiteral("B%1").arg(k)));
+        QVERIFY2(close(se[k].toDouble(), d.standardDeviations[size_t(k)], 9), qPrintable(QStringLiteral("sd B%1").arg(k)));
+    }
+    QVERIFY(close(o["residual_sd"].toDouble(), d.residualSd, 9));
+    QVERIFY(close(o["r2"].toDouble(), d.r2, 9));
+    QVERIFY(o["adj_r2"].toDouble() < o["r2"].toDouble());
+}
+
+void TestCliFit::csvErrors()
+{
+    QTemporaryDir tmp;
+    const QString bad = tmp.filePath("bad.csv");
+    QVERIFY(writeFile(bad, "y,x\n1,2\n2,abc\n3,4\n"));
+    Run r = cli({"--csv", bad, "--y", "y", "--x", "x", "--linear"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(bad + ":3:3: column 'x' (2): 'abc' is not a number"), qPrintable(r.err));
+    QCOMPARE(r.err.count('\n'), 1);
+
+    r = cli({"--csv", bad, "--y", "y", "--x", "speed", "--linear"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains(bad + ":1: no column 'speed'; the columns are: y, x"), qPrintable(r.err));
+
+    const QString gaps = tmp.filePath("gaps.csv");
+    QVERIFY(writeFile(gaps, "y,x\n1,1\nnan,2\n3.1,3\n,4\n5,5\n6.2,6\n"));
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x", "--poly", "1"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("skipped 2 of 6 rows") && r.out.contains(gaps + ":3"), qPrintable(r.out));
+
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x"});
+    QCOMPARE(r.code, 2);
+    QVERIFY(r.err.contains("exactly one of"));
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x,y", "--poly", "2"});
+    QCOMPARE(r.code, 2);
+}
+
+void TestCliFit::sportReportOnMocap()
+{
+    REQUIRE_MOCAP_DATA(dir);
+    QTemporaryDir tmp;
+    const QString out = tmp.filePath("sword.json"), report = tmp.filePath("report");
+    const Run r = cli({"--mocap", QDir(dir).filePath("02_07_iclone.bvh"), "--sport", "sword", "--out", out, "--report", report});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY(r.err.isEmpty());   // no progress indicator: stderr is not a terminal
+
+    kg::body::RegressionSet set;
+    QString why;
+    QVERIFY2(kg::body::RegressionSet::load(out, &set, &why), qPrintable(why));
+    QVERIFY(!set.cases.empty());
+
+    QFile md(QDir(report).filePath("report.md"));
+    QVERIFY(md.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(md.readAll());
+    for (const char* needle : {"## Summary", "| case | limb | n | x | degree |", "## Case 1:", "| tracker | Tx | Ty | Tz | Rx | Ry | Rz |",
+                               "Stepwise regression (F-in 2.0, F-out 2.0)", "adjusted R²", "case's degree (in the set)",
+                               "CV-selected degree", "residual SD (deg)", "_fit.svg", "_residuals.svg"})
+        QVERIFY2(text.contains(QString::fromUtf8(needle)), needle);
+
+    const QStringList svgs = QDir(report).entryList({"*.svg"}, QDir::Files);
+    int formulas = 0;
+    for (const kg::body::RegressionCase& c : set.cases)
+        formulas += int(bool(c.limb[0])) + int(bool(c.limb[1]));
+    QCOMPARE(int(svgs.size()), 2 * formulas);
+    for (const QString& name : svgs) {
+        QFile f(QDir(report).filePath(name));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QXmlStreamReader x(&f);
+        int circles = 0, polylines = 0;
+        while (!x.atEnd())
+            if (x.readNext() == QXmlStreamReader::StartElement) {
+                circles += x.name() == QLatin1String("circle") ? 1 : 0;
+                polylines += x.name() == QLatin1String("polyline") ? 1 : 0;
+            }
+        QVERIFY2(!x.hasError(), qPrintable(name + ": " + x.errorString()));
+        QVERIFY2(circles > 0, qPrintable(name));
+        QCOMPARE(polylines, name.endsWith("_fit.svg") ? 1 : 0);
+        QVERIFY2(text.contains(name), qPrintable(name));
+    }
+}
+
+QTEST_GUILESS_MAIN(TestCliFit)
+#include "tst_cli_fit.moc"
