@@ -44,6 +44,7 @@ add_library(kg_virtual STATIC
   virtual/segment_frames.h virtual/segment_frames.cpp
   virtual/virtual_capture.h virtual/virtual_capture.cpp
   virtual/pose_clip.h virtual/pose_clip.cpp
+  virtual/pose_bvh_recorder.h virtual/pose_bvh_recorder.cpp
   virtual/eval_metrics.h virtual/eval_metrics.cpp
 )
 target_link_libraries(kg_virtual PUBLIC kg_mocap kg_body kg_take PRIVATE kg_warnings)

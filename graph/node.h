@@ -31,6 +31,9 @@ struct FrameContext {
     double time = 0.0;
     double dt = 0.0;       // seconds since the previous frame (1/rate offline)
     double rate = 0.0;     // nominal frames per second
+    // True when a clock paces the run (Scheduler::start); false in offline runs,
+    // where a recording sink may wait for its consumer instead of dropping frames.
+    bool realTime = false;
 };
 
 // Typed access to a node's value slots, in declaration order. Slot pointers are

@@ -88,6 +88,7 @@ void Scheduler::threadMain(FrameClock* clock)
 {
     beginRun();
     FrameContext ctx;
+    ctx.realTime = true;
     for (std::int64_t f = 0;; ++f) {
         ctx.frame = f;
         if (!clock->waitForFrame(ctx, stop_))

@@ -1,6 +1,7 @@
-// A bounded single-producer single-consumer lock-free queue of trivially copyable
-// items (pointers, indices). Capacity is fixed at compile time; nothing allocates.
-// push() only from the producer thread, pop() only from the consumer thread.
+// A bounded single-producer single-consumer lock-free queue of copyable items
+// (pointers, indices, or large values filled in place). Capacity is fixed at
+// compile time; nothing allocates. push(), producerSlot() and commit() only from
+// the producer thread; pop(), consumerPeek() and release() only from the consumer.
 #pragma once
 
 #include <array>
@@ -33,6 +34,18 @@ public:
         tail_.store(tail + 1, std::memory_order_release);
         return item;
     }
+    // In-place use for large items. producerSlot() is valid only while !full(); the
+    // item becomes visible to the consumer at commit().
+    T& producerSlot() noexcept { return items_[head_.load(std::memory_order_relaxed) & (Capacity - 1)]; }
+    void commit() noexcept { head_.store(head_.load(std::memory_order_relaxed) + 1, std::memory_order_release); }
+    // The oldest item, or nullptr when empty; it stays valid until release().
+    const T* consumerPeek() const noexcept
+    {
+        const std::size_t tail = tail_.load(std::memory_order_relaxed);
+        return tail == head_.load(std::memory_order_acquire) ? nullptr : &items_[tail & (Capacity - 1)];
+    }
+    void release() noexcept { tail_.store(tail_.load(std::memory_order_relaxed) + 1, std::memory_order_release); }
+
     bool full() const noexcept
     {
         return head_.load(std::memory_order_relaxed) - tail_.load(std::memory_order_acquire) >= Capacity;

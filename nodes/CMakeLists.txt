@@ -23,8 +23,9 @@ add_library(kg_nodes STATIC
   body/pose_channel.h body/pose_channel.cpp
   body/pose_assembler_node.cpp
   body/skeleton_render_node.cpp
+  body/bvh_writer_node.cpp
   body/swing_phase_node.cpp
   sources/take_source_node.cpp
   sources/tracker_split_node.cpp
 )
-target_link_libraries(kg_nodes PUBLIC kg_body kg_take PRIVATE kg_warnings)
+target_link_libraries(kg_nodes PUBLIC kg_body kg_take kg_virtual PRIVATE kg_warnings)

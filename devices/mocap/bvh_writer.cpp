@@ -22,15 +22,15 @@ void appendNumber(QByteArray& out, double v)
         out.append('0');
 }
 
-struct WrittenJoint {
-    bool positions = false;           // writes X/Y/Z position first
-    std::array<int, 3> order{2, 1, 0};  // rotation axes as written
-    bool copy = false;                // source channels equal the written ones
+struct WrittenJointPlan {
+    bool positions = false;
+    std::array<int, 3> order{2, 1, 0};
+    bool copy = false;
 };
 
-WrittenJoint plan(const MotionClip& clip, const Joint& j)
+WrittenJointPlan plan(const MotionClip& clip, const Joint& j)
 {
-    WrittenJoint w;
+    WrittenJointPlan w;
     std::vector<int> rotationAxes;
     for (Channel c : j.channels) {
         if (isPosition(c))
@@ -72,49 +72,68 @@ bool writableName(const QString& name)
 
 } // namespace
 
-std::optional<QByteArray> bvhText(const MotionClip& clip, QString* error, const BvhWriteOptions& options)
+bool BvhEncoder::begin(const MotionClip& clip, QString* error, const BvhWriteOptions& options)
 {
-    auto refuse = [&](const QString& why) -> std::optional<QByteArray> {
+    auto refuse = [&](const QString& why) {
         if (error)
             *error = QStringLiteral("cannot write %1 as BVH: %2").arg(clip.sourceFile, why);
-        return std::nullopt;
+        return false;
     };
     const QString inconsistent = clip.checkConsistency();
     if (!inconsistent.isEmpty())
         return refuse(inconsistent);
     if (clip.joints.empty())
         return refuse(QStringLiteral("no joints"));
-    const double scale = options.metresPerUnit > 0.0 ? clip.metresPerUnit / options.metresPerUnit : 1.0;
+    scale_ = options.metresPerUnit > 0.0 ? clip.metresPerUnit / options.metresPerUnit : 1.0;
 
     const std::size_t n = clip.joints.size();
-    std::vector<WrittenJoint> written(n);
-    std::vector<std::vector<int>> children(n);
+    joints_ = clip.joints;
+    written_.assign(n, Written{});
+    children_.assign(n, {});
     for (std::size_t i = 0; i < n; ++i) {
         const Joint& j = clip.joints[i];
         if (!j.endSite && !writableName(j.name))
             return refuse(QStringLiteral("joint name '%1' would not read back").arg(j.name));
-        if (!j.endSite)
-            written[i] = plan(clip, j);
+        if (!j.endSite) {
+            const WrittenJointPlan w = plan(clip, j);
+            written_[i] = {w.positions, w.order, w.copy};
+        }
         if (j.parent >= 0)
-            children[std::size_t(j.parent)].push_back(int(i));
+            children_[std::size_t(j.parent)].push_back(int(i));
     }
+    // File order of the joints with channels: depth-first from each root.
+    writeOrder_.clear();
+    std::vector<int> stack;
+    for (std::size_t root = n; root-- > 0;)
+        if (clip.joints[root].parent < 0)
+            stack.push_back(int(root));
+    while (!stack.empty()) {
+        const int ji = stack.back();
+        stack.pop_back();
+        if (!clip.joints[std::size_t(ji)].endSite)
+            writeOrder_.push_back(ji);
+        const std::vector<int>& kids = children_[std::size_t(ji)];
+        for (auto it = kids.rbegin(); it != kids.rend(); ++it)
+            stack.push_back(*it);
+    }
+    previous_.assign(n, {0.0, 0.0, 0.0});
+    return true;
+}
 
-    QByteArray out;
-    out.reserve(qsizetype(64 * n + std::size_t(clip.frameCount()) * std::size_t(clip.channelCount + 6 * int(n)) * 10));
+void BvhEncoder::appendHierarchy(QByteArray& out) const
+{
     out.append("HIERARCHY\n");
-
     // Depth-first, iteratively: (joint, children written so far).
     std::vector<std::pair<int, std::size_t>> stack;
-    std::vector<int> writeOrder;   // joints with channels, in file order
     auto tabs = [&](std::size_t depth) { out.append(QByteArray(qsizetype(depth), '\t')); };
-    for (std::size_t root = 0; root < n; ++root) {
-        if (clip.joints[root].parent >= 0)
+    for (std::size_t root = 0; root < joints_.size(); ++root) {
+        if (joints_[root].parent >= 0)
             continue;
         stack.push_back({int(root), 0});
         bool opened = false;
         while (!stack.empty()) {
             auto& [ji, next] = stack.back();
-            const Joint& j = clip.joints[std::size_t(ji)];
+            const Joint& j = joints_[std::size_t(ji)];
             const std::size_t depth = stack.size() - 1;
             if (!opened) {
                 tabs(depth);
@@ -128,11 +147,11 @@ std::optional<QByteArray> bvhText(const MotionClip& clip, QString* error, const 
                 out.append("OFFSET");
                 for (int a = 0; a < 3; ++a) {
                     out.append(' ');
-                    appendNumber(out, j.offset[a] * scale);
+                    appendNumber(out, j.offset[a] * scale_);
                 }
                 out.append('\n');
                 if (!j.endSite) {
-                    const WrittenJoint& w = written[std::size_t(ji)];
+                    const Written& w = written_[std::size_t(ji)];
                     tabs(depth + 1);
                     out.append("CHANNELS ").append(w.positions ? "6" : "3");
                     if (w.positions)
@@ -140,11 +159,10 @@ std::optional<QByteArray> bvhText(const MotionClip& clip, QString* error, const 
                     for (int a : w.order)
                         out.append(' ').append(bvhChannelName(rotationChannel(a)));
                     out.append('\n');
-                    writeOrder.push_back(ji);
                 }
                 opened = true;
             }
-            const std::vector<int>& kids = children[std::size_t(ji)];
+            const std::vector<int>& kids = children_[std::size_t(ji)];
             if (next < kids.size()) {
                 const int child = kids[next++];
                 stack.push_back({child, 0});
@@ -156,42 +174,57 @@ std::optional<QByteArray> bvhText(const MotionClip& clip, QString* error, const 
             }
         }
     }
+}
 
-    const int frames = clip.frameCount();
-    out.append("MOTION\nFrames: ").append(QByteArray::number(frames)).append("\nFrame Time: ");
-    appendNumber(out, clip.frameTime);
-    out.append('\n');
-    std::vector<std::array<double, 3>> previous(n, {0.0, 0.0, 0.0});
-    for (int f = 0; f < frames; ++f) {
+void BvhEncoder::appendFrames(const MotionClip& clip, int first, int last, QByteArray& out)
+{
+    for (int f = first; f < last; ++f) {
         const std::span<const double> values = clip.frame(f);
-        bool first = true;
+        bool firstValue = true;
         auto put = [&](double v) {
-            if (!first)
+            if (!firstValue)
                 out.append(' ');
-            first = false;
+            firstValue = false;
             appendNumber(out, v);
         };
-        for (int ji : writeOrder) {
-            const Joint& j = clip.joints[std::size_t(ji)];
-            const WrittenJoint& w = written[std::size_t(ji)];
+        for (int ji : writeOrder_) {
+            const Joint& j = joints_[std::size_t(ji)];
+            const Written& w = written_[std::size_t(ji)];
             if (w.copy) {
                 for (std::size_t c = 0; c < j.channels.size(); ++c) {
                     const double v = values[std::size_t(j.firstChannel) + c];
-                    put(isPosition(j.channels[c]) ? v * scale : v);
+                    put(isPosition(j.channels[c]) ? v * scale_ : v);
                 }
                 continue;
             }
             const Transform local = clip.localTransform(ji, values);
             if (w.positions)
                 for (int a = 0; a < 3; ++a)
-                    put((local.position[a] - j.offset[a]) * scale);
-            const std::array<double, 3> angles = decomposeIntrinsic(local.rotation, w.order, previous[std::size_t(ji)]);
-            previous[std::size_t(ji)] = angles;
+                    put((local.position[a] - j.offset[a]) * scale_);
+            const std::array<double, 3> angles = decomposeIntrinsic(local.rotation, w.order, previous_[std::size_t(ji)]);
+            previous_[std::size_t(ji)] = angles;
             for (double a : angles)
                 put(a);
         }
         out.append('\n');
     }
+}
+
+void appendBvhNumber(QByteArray& out, double value) { appendNumber(out, value); }
+
+std::optional<QByteArray> bvhText(const MotionClip& clip, QString* error, const BvhWriteOptions& options)
+{
+    BvhEncoder encoder;
+    if (!encoder.begin(clip, error, options))
+        return std::nullopt;
+    QByteArray out;
+    out.reserve(qsizetype(64 * clip.joints.size()
+                          + std::size_t(clip.frameCount()) * std::size_t(clip.channelCount + 6 * int(clip.joints.size())) * 10));
+    encoder.appendHierarchy(out);
+    out.append("MOTION\nFrames: ").append(QByteArray::number(clip.frameCount())).append("\nFrame Time: ");
+    appendNumber(out, clip.frameTime);
+    out.append('\n');
+    encoder.appendFrames(clip, 0, clip.frameCount(), out);
     return out;
 }
 

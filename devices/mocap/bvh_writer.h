@@ -42,13 +42,47 @@
 #include <QByteArray>
 #include <QString>
 
+#include <array>
 #include <optional>
+#include <vector>
 
 namespace kg::mocap {
 
 struct BvhWriteOptions {
     double metresPerUnit = 0.0;   // > 0: write in this unit; 0: the clip's file units
 };
+
+// The same text in pieces, for writers that stream frames (a recorder that does not
+// hold the whole take): begin() checks and plans the clip's hierarchy (its values
+// are not read), appendHierarchy() writes "HIERARCHY" to the hierarchy's last "}",
+// appendFrames() one motion line per frame of a clip with the joints begin() saw,
+// keeping each joint's Euler continuity from call to call. The caller writes
+// "MOTION", "Frames:" and "Frame Time:" between the two. Not thread-safe: one
+// encoder per stream.
+class BvhEncoder {
+public:
+    bool begin(const MotionClip& clip, QString* error, const BvhWriteOptions& options = {});
+    void appendHierarchy(QByteArray& out) const;
+    // Frames [first, last) of `clip`; its joints must be those begin() saw.
+    void appendFrames(const MotionClip& clip, int first, int last, QByteArray& out);
+
+private:
+    struct Written {
+        bool positions = false;             // writes X/Y/Z position first
+        std::array<int, 3> order{2, 1, 0};  // rotation axes as written
+        bool copy = false;                  // source channels equal the written ones
+    };
+    std::vector<Joint> joints_;
+    std::vector<Written> written_;
+    std::vector<std::vector<int>> children_;
+    std::vector<int> writeOrder_;           // joints with channels, in file order
+    std::vector<std::array<double, 3>> previous_;
+    double scale_ = 1.0;
+};
+
+// A number as the writer prints it: the shortest fixed-point text that reads back
+// to the same double.
+void appendBvhNumber(QByteArray& out, double value);
 
 // The file's bytes; nullopt with *error if the clip cannot be written (inconsistent
 // clip, unwritable name, no joints).

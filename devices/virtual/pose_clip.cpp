@@ -32,7 +32,8 @@ bool finite(const Transform& t) { return t.position.allFinite() && t.rotation.co
 } // namespace
 
 std::optional<mocap::MotionClip> poseClip(std::span<const Pose> poses, double frameTime,
-                                          const body::BodyDimensions& dims, QString* error)
+                                          const body::BodyDimensions& dims, QString* error,
+                                          PoseClipContinuity* continuity)
 {
     auto fail = [&](const QString& why) -> std::optional<mocap::MotionClip> {
         if (error)
@@ -80,7 +81,8 @@ std::optional<mocap::MotionClip> poseClip(std::span<const Pose> poses, double fr
     clip.channelCount = channel;
 
     clip.values.reserve(poses.size() * std::size_t(channel));
-    std::array<std::array<double, 3>, body::kJointCount> previous{};
+    PoseClipContinuity ownContinuity;
+    auto& previous = (continuity ? continuity : &ownContinuity)->previous;
     const std::array<int, 3> zyx{2, 1, 0};
     for (std::size_t f = 0; f < poses.size(); ++f) {
         const Pose& pose = poses[f];

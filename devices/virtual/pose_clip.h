@@ -28,14 +28,22 @@
 
 #include <QString>
 
+#include <array>
 #include <optional>
 #include <span>
 
 namespace kg::virt {
 
+// Euler continuity between consecutive calls over one stream of poses (a recorder
+// that converts a take in chunks): each joint's angles of the last frame converted.
+struct PoseClipContinuity {
+    std::array<std::array<double, 3>, body::kJointCount> previous{};
+};
+
 // nullopt with *error when there are no poses, a pose's jointCount is not
 // body::kJointCount, a transform is not finite or frameTime is not positive.
 std::optional<mocap::MotionClip> poseClip(std::span<const Pose> poses, double frameTime,
-                                          const body::BodyDimensions& dims, QString* error);
+                                          const body::BodyDimensions& dims, QString* error,
+                                          PoseClipContinuity* continuity = nullptr);
 
 } // namespace kg::virt

@@ -16,6 +16,7 @@ NodeTypeInfo yawStateNodeType();         // body.yaw_state
 NodeTypeInfo regressionSwivelNodeType(); // body.regression_swivel
 NodeTypeInfo poseAssemblerNodeType();    // body.pose
 NodeTypeInfo skeletonRenderNodeType();   // body.skeleton_render
+NodeTypeInfo bvhWriterNodeType();        // body.bvh_writer
 NodeTypeInfo takeSourceNodeType();       // source.take (nodes/sources/)
 NodeTypeInfo trackerSplitNodeType();     // tracker.split (nodes/sources/)
 NodeTypeInfo poleSwivelNodeType();       // body.pole_swivel
