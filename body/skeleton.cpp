@@ -177,7 +177,8 @@ QJsonObject BodyDimensions::toJson() const
                        {"grip", pair(grip)},
                        {"tool_length", toolLength},
                        {"calibration_swivel", QJsonArray{calibrationSwivel[0], calibrationSwivel[1],
-                                                         calibrationSwivel[2], calibrationSwivel[3]}}};
+                                                         calibrationSwivel[2], calibrationSwivel[3]}},
+                       {"stance_offset", QJsonArray{vec(stanceOffset[0]), vec(stanceOffset[1])}}};
 }
 
 bool BodyDimensions::fromJson(const QJsonObject& o, BodyDimensions* out, QString* error)
@@ -206,6 +207,20 @@ bool BodyDimensions::fromJson(const QJsonObject& o, BodyDimensions* out, QString
                 return false;
             }
             d.calibrationSwivel[size_t(i)] = a[i].toDouble();
+        }
+    }
+    if (o.contains("stance_offset")) {
+        const QJsonArray a = o.value("stance_offset").toArray();
+        if (a.size() != 2) {
+            e = QStringLiteral("$.stance_offset: expected [left, right] offsets [x, y, z] in metres");
+            return false;
+        }
+        for (int i = 0; i < 2; ++i) {
+            QString why;
+            if (!ValueTraits<Vec3>::fromJson(a[i], d.stanceOffset[size_t(i)], &why)) {
+                e = QStringLiteral("$.stance_offset[%1]: %2").arg(i).arg(why);
+                return false;
+            }
         }
     }
     *out = d;

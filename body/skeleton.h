@@ -85,6 +85,12 @@ struct BodyDimensions {
     // Each limb's absolute swivel phi in the calibration pose (degrees, body::Limb
     // order): UA = phi - calibrationSwivel. Measured when a take is calibrated.
     std::array<double, 4> calibrationSwivel{20.0, 20.0, 0.0, 0.0};
+    // The calibration stance: each ankle's offset [left, right] from the point
+    // straight below its hip at ankle height, in the waist's heading frame (the
+    // waist's yaw only; x left, z forward), metres. Zero = feet below the hips.
+    // body.foot_lock plants the feet here on calibration and keeps the offset when
+    // a foot re-plants. Measured from the calibration frame of a mocap take.
+    std::array<Vec3, 2> stanceOffset{Vec3::Zero(), Vec3::Zero()};
 
     double upperLength(Limb limb) const;
     double lowerLength(Limb limb) const;

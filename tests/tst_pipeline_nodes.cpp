@@ -235,6 +235,28 @@ private slots:
         QCOMPARE(h.out<Scalar>(2), 1.0);
     }
 
+    void footLockPlantsTheCalibrationStanceAndKeepsItWhenStepping()
+    {
+        Harness h(r_, "body.foot_lock", {{"step_time", 0.1}});
+        body::BodyDimensions b;
+        b.stanceOffset = {Vec3(0.05, 0.0, 0.20), Vec3(-0.02, 0.01, -0.15)};   // left foot forward
+        h.in<body::BodyDimensions>(1) = b;
+        // Waist turned 90 degrees left: its heading's +z (forward) is world +x.
+        const Quat turn(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
+        h.in<Transform>(0) = Transform{Vec3(0, 0.95, 0), turn};
+        h.run(0, 100.0);
+        const Vec3 hipL = turn * b.leftHip_ws + Vec3(0, 0.95, 0);
+        const Vec3 expectL = Vec3(hipL.x(), b.ankleHeight, hipL.z()) + turn * b.stanceOffset[0];
+        QVERIFY2(h.out<Vec3>(0).isApprox(expectL, 1e-12), "left ankle at the turned stance");
+        QVERIFY(std::abs(h.out<Vec3>(0).x() - 0.20) < 1e-12);   // 0.20 m forward = world +x
+        // Walk 1 m along the heading: the foot re-plants with the same stance offset.
+        h.in<Transform>(0) = Transform{Vec3(1.0, 0.95, 0), turn};
+        for (int f = 1; f < 40; ++f)
+            h.run(f, 100.0);
+        QVERIFY(h.out<Vec3>(0).isApprox(expectL + Vec3(1.0, 0, 0), 1e-9));
+        QCOMPARE(h.out<Scalar>(2), 1.0);
+    }
+
     void ikNodeUsesCalibrationSwivelAndFlagsReach()
     {
         Harness h(r_, "body.two_bone_ik", {{"limb", "left_arm"}});

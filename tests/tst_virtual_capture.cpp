@@ -4,6 +4,7 @@
 // and knees on every take; the metrics on cases with a known error; Pose clips
 // written as BVH read back exactly.
 #include "support/mocap_data.h"
+#include "support/node_harness.h"
 #include "app/eval_run.h"
 
 #include "body/swivel.h"
@@ -262,6 +263,29 @@ private slots:
                 QVERIFY(std::abs((joint(t, Joint::RightAnkle).position - joint(t, Joint::RightKnee).position).norm()
                                  - d.shank[1]) < 1e-3);
             }
+        }
+    }
+
+    void footLockPlantsTheTrueAnklesAtTheCalibrationFrame()
+    {
+        // The measured stance, through the real body.foot_lock node fed with the
+        // take's waist tracker: the planted ankles are the mocap's at calibration.
+        REQUIRE_MOCAP_DATA(dir);
+        for (const char* file : {"124_08.amc", "02_07_iclone.bvh"}) {
+            const auto in = load(dir, file);
+            QVERIFY(in);
+            const auto c = capture(*in);
+            QVERIFY(c);
+            test::Harness h(registry_, "body.foot_lock");
+            const int f = c->calibrationFrame;
+            const Transform waist = c->take.samples[1][size_t(f)].pose * c->dims.waistTrackerToWaist;
+            h.in<Transform>(0) = waist;
+            h.in<body::BodyDimensions>(1) = c->dims;
+            h.run(0, c->take.rate);
+            QVERIFY2(near(h.out<Vec3>(0), joint(c->truth[size_t(f)], Joint::LeftAnkle).position, 1e-9), file);
+            QVERIFY2(near(h.out<Vec3>(1), joint(c->truth[size_t(f)], Joint::RightAnkle).position, 1e-9), file);
+            // The stance is staggered on these takes (not below the hips).
+            QVERIFY2(c->dims.stanceOffset[0].norm() + c->dims.stanceOffset[1].norm() > 0.05, file);
         }
     }
 

@@ -1,5 +1,7 @@
 #include "virtual_capture.h"
 
+#include "body/euler.h"
+
 #include "segment_frames.h"
 
 #include "body/swivel.h"
@@ -271,6 +273,19 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
     }
     for (int l = 0; l < body::kLimbCount; ++l)
         d.calibrationSwivel[size_t(l)] = body::swivelAngle(c.truth[size_t(c.calibrationFrame)], body::Limb(l)) * kDeg;
+    {
+        // The stance, as body.foot_lock reconstructs it: offset of each true ankle
+        // from the point below the model's hip, in the waist's heading frame.
+        const mocap::BodyPose& b = body[size_t(c.calibrationFrame)];
+        const Transform& waist = waistSeg[size_t(c.calibrationFrame)];
+        const Quat heading(Eigen::AngleAxisd(eulerYXZFromQuat(waist.rotation).ry, Vec3::UnitY()));
+        for (int s = 0; s < 2; ++s) {
+            const Vec3 hip = waist.apply(d.limbRoot_local(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
+            const Vec3 below(hip.x(), d.ankleHeight, hip.z());
+            const Vec3 ankle = b.position(s == 0 ? BodyJoint::LeftAnkle : BodyJoint::RightAnkle);
+            d.stanceOffset[size_t(s)] = heading.conjugate() * (ankle - below);
+        }
+    }
 
     *out = std::move(c);
     return true;

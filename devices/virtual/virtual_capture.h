@@ -50,6 +50,9 @@
 //          default); the lowest toe of the take is reported as lowestToeY
 //   shoulder/waist tracker offsets: the defaults
 //   calibrationSwivel[limb] = body::swivelAngle(truth[calibrationFrame], limb), degrees
+//   stanceOffset[side] = the true ankle at the calibration frame minus the point at
+//          ankleHeight below the model's hip (waist.apply(limbRoot_local)), in the
+//          waist's heading frame (its YXZ yaw): where body.foot_lock plants it
 //
 // Two-handed: |left_wrist - right_wrist| < options.twoHandedThreshold (0.25 m).
 // Calibration frame: options.calibrationFrame (a clip frame inside the range), or

@@ -1,8 +1,11 @@
 // body.foot_lock: fixed floor contacts for the feet (METHOD.md: the feet are fixed).
 //
-// Calibration: mode "calibrate" plants each ankle, on the first frame of a run,
-// straight below its hip at floor_y + the body's ankle height; mode "fixed" uses the
-// left_foot / right_foot parameters. Re-planting (real takes step): when a hip gets
+// Calibration: mode "calibrate" plants each ankle, on the first frame of a run, at
+// the body's calibration stance: the point below its hip at floor_y + the body's
+// ankle height, plus the body's stanceOffset turned with the waist's heading (a
+// zero offset -- the default body -- puts the feet straight below the hips; a
+// body measured from mocap carries the take's staggered stance); mode "fixed" uses
+// the left_foot / right_foot parameters. Re-planting (real takes step): when a hip gets
 // farther from its planted ankle than reach * (thigh + shank), the foot steps: it
 // moves over step_time seconds (smoothstep) to the point below the hip plus its
 // calibrated offset from the hip, turned with the waist's yaw. While stepping the
@@ -52,7 +55,7 @@ public:
             const Vec3 hip = waist.apply(b.limbRoot_local(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
             const Vec3 below(hip.x(), floorY_ + b.ankleHeight, hip.z());
             if (!initialised_) {
-                planted_[size_t(s)] = calibrate_ ? below : fixed_[size_t(s)];
+                planted_[size_t(s)] = calibrate_ ? below + yawOnly * b.stanceOffset[size_t(s)] : fixed_[size_t(s)];
                 offset_[size_t(s)] = yawOnly.conjugate() * (planted_[size_t(s)] - below);
                 stepLeft_[size_t(s)] = 0;
             }
@@ -92,8 +95,8 @@ NodeTypeInfo footLockNodeType()
     t.typeName = "body.foot_lock";
     t.displayName = "Foot Lock";
     t.category = "Body";
-    t.description = "Planted ankle targets: calibrated below the hips on the first frame (or fixed), re-planted with a "
-                    "short step when a hip moves beyond reach * leg length.";
+    t.description = "Planted ankle targets: the body's calibration stance on the first frame (or fixed), re-planted "
+                    "with a short step when a hip moves beyond reach * leg length.";
     t.inputs = {port("waist", typeId<Transform>(), "Waist segment."), port("body", typeId<body::BodyDimensions>())};
     t.outputs = {port("left_foot", typeId<Vec3>(), "Left ankle target, world metres."), port("right_foot", typeId<Vec3>()),
                  port("left_planted", typeId<Scalar>(), "1 planted, 0 stepping."), port("right_planted", typeId<Scalar>())};
