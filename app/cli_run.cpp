@@ -105,8 +105,8 @@ int runCommand(const QStringList& args)
     p.addOption({"frames", "Number of frames to run (default 600).", "N", "600"});
     p.addOption({"rate", "Frame rate in Hz (default 60).", "HZ", "60"});
     p.addOption({"set", "Override a parameter (repeatable).", "NODE.PARAM=VALUE"});
-    p.addOption({"probe", "Tap an output port (repeatable).", "NODE.PORT"});
-    p.addOption({"probe-out", "Write the probed signals to a CSV file.", "FILE.csv"});
+    p.addOption({"probe", "Tap an output port (repeatable), besides the probes the graph saves.", "NODE.PORT"});
+    p.addOption({"probe-out", "Write the probed signals (the graph's saved probes and --probe) to a CSV file.", "FILE.csv"});
     p.addOption({"plugins", "Also load node plugins from this folder (repeatable).", "DIR"});
     p.addOption({"bvh-out", "Write the Pose of the graph's body.pose node as BVH (metres).", "OUT.bvh"});
     p.addOption({"pose", "The body.pose node for --bvh-out (when the graph has several).", "NODE"});
@@ -127,8 +127,6 @@ int runCommand(const QStringList& args)
     const double rate = p.value("rate").toDouble(&ok);
     if (!ok || !(rate > 0) || rate > 1e6)
         throw CliError{QStringLiteral("run: --rate '%1' is not a rate in Hz (0 < rate <= 1e6)").arg(p.value("rate")), 2};
-    if (p.isSet("probe-out") && p.values("probe").isEmpty())
-        throw CliError{QStringLiteral("run: --probe-out needs at least one --probe NODE.PORT"), 2};
 
     NodeRegistry registry;
     setUpRegistry(registry, p.values("plugins"));
@@ -149,7 +147,16 @@ int runCommand(const QStringList& args)
     // Ring capacity covers a full drain interval with room to spare.
     constexpr std::int64_t kDrainEvery = 256;
     ProbeSet probes;
-    std::vector<ProbeRequest> requests = makeProbes(doc, probes, p.values("probe"), 4 * kDrainEvery);
+    // The graph's saved probes (its layout) first, then --probe.
+    QStringList probeSpecs;
+    for (const LayoutProbe& lp : layout.probes())
+        probeSpecs << QStringLiteral("%1.%2").arg(doc.node(lp.node)->name, lp.port);
+    for (const QString& s : p.values("probe"))
+        if (!probeSpecs.contains(s))
+            probeSpecs << s;
+    if (p.isSet("probe-out") && probeSpecs.isEmpty())
+        throw CliError{QStringLiteral("run: --probe-out needs a probe: the graph saves none; add --probe NODE.PORT"), 2};
+    std::vector<ProbeRequest> requests = makeProbes(doc, probes, probeSpecs, 4 * kDrainEvery);
     // --bvh-out: the Pose, and the body dimensions it was made with (their offsets
     // are the BVH's rest offsets; the defaults when body.pose's body is unconnected).
     const bool writeBvh = p.isSet("bvh-out");

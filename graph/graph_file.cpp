@@ -284,6 +284,31 @@ private:
             }
             layout_.setPosition(id, QPointF(xy[0].toDouble(), xy[1].toDouble()));
         }
+        if (lo.contains("probes") && !lo.value("probes").isArray()) {
+            error("$.layout.probes", QStringLiteral("expected an array of probes"));
+            return;
+        }
+        const QJsonArray probes = lo.value("probes").toArray();
+        for (int i = 0; i < probes.size(); ++i) {
+            const QString path = QStringLiteral("$.layout.probes[%1]").arg(i);
+            const QJsonObject o = probes[i].toObject();
+            if (!o.value("node").isDouble() || !o.value("port").isString()) {
+                error(path, QStringLiteral("expected {\"node\": id, \"port\": \"name\"}"));
+                continue;
+            }
+            const NodeId id = o.value("node").toInt();
+            const QString port = o.value("port").toString();
+            if (!doc_.node(id)) {
+                warning(path, QStringLiteral("probe on node %1, which does not exist; ignored").arg(id));
+                continue;
+            }
+            // A port the type does not have (yet: a plugin not loaded) is kept, as
+            // unknown node types are; runners report it when they tap it.
+            const NodeTypeInfo* t = doc_.typeOf(id);
+            if (t && t->outputIndex(port) < 0)
+                warning(path, QStringLiteral("node %1 (%2) has no output '%3'").arg(id).arg(doc_.node(id)->name, port));
+            layout_.addProbe({id, port});
+        }
         const QJsonArray comments = lo.value("comments").toArray();
         for (int i = 0; i < comments.size(); ++i) {
             const QString path = QStringLiteral("$.layout.comments[%1]").arg(i);
@@ -359,11 +384,18 @@ QByteArray graphToJson(const GraphDocument& doc, const EditorLayout& layout)
     for (const LayoutComment& c : layout.comments())
         comments.append(QJsonObject{{"text", c.text},
                                     {"rect", QJsonArray{c.rect.x(), c.rect.y(), c.rect.width(), c.rect.height()}}});
+    QJsonArray probes;
+    for (const LayoutProbe& pr : layout.probes())
+        if (doc.node(pr.node))
+            probes.append(QJsonObject{{"node", pr.node}, {"port", pr.port}});
+    QJsonObject layoutJson{{"nodes", positions}, {"comments", comments}};
+    if (!probes.isEmpty())
+        layoutJson["probes"] = probes;
     const QJsonObject root{{"format", "kinegraph-graph"},
                            {"version", kGraphFormatVersion},
                            {"nodes", nodes},
                            {"links", links},
-                           {"layout", QJsonObject{{"nodes", positions}, {"comments", comments}}}};
+                           {"layout", layoutJson}};
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 

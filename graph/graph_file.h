@@ -3,8 +3,11 @@
 //   { "format": "kinegraph-graph", "version": 1,
 //     "nodes":  [ {"id": 1, "type": "math.muladd", "name": "muladd1", "params": {"b": 2}} ],
 //     "links":  [ {"from": {"node": 1, "port": "out"}, "to": {"node": 2, "port": "a"}} ],
-//     "layout": { "nodes": {"1": [x, y]}, "comments": [ {"text": "...", "rect": [x, y, w, h]} ] } }
+//     "layout": { "nodes": {"1": [x, y]}, "comments": [ {"text": "...", "rect": [x, y, w, h]} ],
+//                 "probes": [ {"node": 1, "port": "out"} ] } }
 //
+// "probes" (optional; version 1 files without it load as before) are the output
+// ports the user keeps probed; a probe on a missing node is dropped with a warning.
 // Loading validates everything and reports each problem with the file and the JSON
 // path ($.nodes[2].params.freq). A file from a newer format version is refused. A
 // node of an unknown type (a plugin not loaded) is kept with its parameters and links

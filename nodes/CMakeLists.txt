@@ -24,6 +24,7 @@ add_library(kg_nodes STATIC
   body/pose_assembler_node.cpp
   body/skeleton_render_node.cpp
   body/bvh_writer_node.cpp
+  body/regression_inputs_node.cpp
   body/swing_phase_node.cpp
   sources/take_source_node.cpp
   sources/tracker_split_node.cpp

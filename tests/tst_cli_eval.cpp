@@ -97,6 +97,28 @@ private slots:
         QVERIFY(d.upperArm[0] > 0.2 && d.upperArm[0] < 0.4);
     }
 
+    // A training graph's saved probes (targets, fit, variables, states) are what
+    // run --probe-out writes, with no --probe given.
+    void trainingGraphWritesItsSavedProbes()
+    {
+        QTemporaryDir tmp;
+        const QString csv = tmp.filePath("probes.csv");
+        const CliResult r = runCli({"run", graph("fit-sword.kgraph"), "--frames", "120", "--quiet", "--probe-out", csv});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile f(csv);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QList<QByteArray> lines = f.readAll().split('\n');
+        const QList<QByteArray> header = lines[0].split(',');
+        for (const char* col : {"target_left_arm.ua", "swivel.left_arm", "target_right_leg.ua", "swivel.right_leg",
+                                "inputs.tool_ty", "inputs.shoulder_ry", "inputs.waist_ty", "inputs.waist_ry",
+                                "upper_state.state", "lower_state.travel"})
+            QVERIFY2(header.contains(col), col);
+        QCOMPARE(lines.size(), 1 + 120 + 1);   // header, frames, final newline
+        const QList<QByteArray> first = lines[1].split(',');
+        QCOMPARE(first[header.indexOf("inputs.tool_ty")].toDouble(), 0.0);   // relative to the calibration frame
+        QVERIFY(std::abs(first[header.indexOf("target_left_arm.ua")].toDouble()) < 1e-3);
+    }
+
     // The BVH that run --bvh-out writes reads back to the Poses of the same graph run
     // in-process, to 1e-6 m.
     void runBvhOutRoundTrip()

@@ -59,6 +59,7 @@ private slots:
     void loadErrors_data();
     void loadErrors();
     void generatedNamesAvoidNamesClaimedLater();
+    void probesOnMissingNodesOrPortsAreWarnings();
     void failedLoadClearsPreviousContents();
     void unknownNodeTypeIsKept();
     void unknownParameterIsAWarning();
@@ -91,6 +92,9 @@ void TestGraphFile::roundTripKeepsEverything()
     layout.setPosition(waist, QPointF(240.5, -40));
     layout.setPosition(diff, QPointF(720, 40.25));
     layout.comments().append({QStringLiteral("Yaw check: \"quoted\", ünïcode"), QRectF(-20, -60, 800, 40.5)});
+    layout.addProbe({diff, "out"});
+    layout.addProbe({osc, "value"});
+    layout.addProbe({diff, "out"});   // kept once
 
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
@@ -120,6 +124,7 @@ void TestGraphFile::roundTripKeepsEverything()
     QCOMPARE(loadedLayout.comments().size(), 1);
     QCOMPARE(loadedLayout.comments()[0].text, layout.comments()[0].text);
     QCOMPARE(loadedLayout.comments()[0].rect, layout.comments()[0].rect);
+    QCOMPARE(loadedLayout.probes(), (QList<LayoutProbe>{{diff, "out"}, {osc, "value"}}));
     QCOMPARE(loaded.nextId(), doc.nextId());   // new nodes never reuse a loaded id
 
     // Saving what was loaded gives the same bytes: the format is canonical.
@@ -246,6 +251,10 @@ void TestGraphFile::loadErrors_data()
         << "$.layout.comments[0]" << "rect";
     QTest::newRow("positions not an object") << graphJson(kTwoMulAdds, "[]", R"({"nodes": [[0, 0]]})")
                                              << "$.layout.nodes" << "expected an object";
+    QTest::newRow("probes not an array") << graphJson(kTwoMulAdds, "[]", R"({"probes": {"node": 1}})")
+                                         << "$.layout.probes" << "expected an array";
+    QTest::newRow("probe without a port") << graphJson(kTwoMulAdds, "[]", R"({"probes": [{"node": 1}]})")
+                                          << "$.layout.probes[0]" << "expected {\"node\": id, \"port\"";
     QTest::newRow("comments not an array") << graphJson(kTwoMulAdds, "[]", R"({"comments": {"text": "hi"}})")
                                            << "$.layout.comments" << "expected an array";
     QTest::newRow("name not text") << graphJson(R"([{"id": 1, "type": "math.muladd", "name": 5}])")
@@ -259,6 +268,24 @@ void TestGraphFile::loadErrors_data()
 
 // A node without a name gets a generated one that never takes a name a later node
 // of the file claims.
+void TestGraphFile::probesOnMissingNodesOrPortsAreWarnings()
+{
+    GraphDocument doc(registry_);
+    EditorLayout layout;
+    const GraphLoadResult r = loadGraphFromJson(
+        graphJson(kTwoMulAdds, "[]", R"({"probes": [{"node": 7, "port": "out"}, {"node": 2, "port": "nope"}, {"node": 1, "port": "out"}]})"),
+        "p.kgraph", doc, layout);
+    QVERIFY2(r.ok, qPrintable(r.errorText()));
+    QCOMPARE(r.warnings.size(), 2);
+    QCOMPARE(r.warnings[0].jsonPath, QStringLiteral("$.layout.probes[0]"));
+    QVERIFY(r.warnings[1].message.contains("no output 'nope'"));
+    // The unknown port is kept (a plugin may add it); the missing node's probe is not.
+    QCOMPARE(layout.probes(), (QList<LayoutProbe>{{2, "nope"}, {1, "out"}}));
+    // Removing a node removes its probes.
+    layout.removeNode(1);
+    QCOMPARE(layout.probes(), (QList<LayoutProbe>{{2, "nope"}}));
+}
+
 void TestGraphFile::generatedNamesAvoidNamesClaimedLater()
 {
     GraphDocument doc(registry_);

@@ -208,6 +208,39 @@ private slots:
         QVERIFY(h.out<Vec3>(2).isApprox(Vec3(0, 1, 1.3), 1e-12));
     }
 
+    void regressionInputsAreTheRegressionNodesChannels()
+    {
+        Harness h(r_, "body.regression_inputs");
+        QVERIFY(h.configured());
+        const std::array<Transform, 3> calib{Transform{Vec3(0, 1.4, 0), Quat::Identity()},
+                                             Transform{Vec3(0, 1.0, 0), Quat::Identity()},
+                                             Transform{Vec3(0.1, 1.1, 0.3), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitX()))}};
+        for (int i = 0; i < 3; ++i)
+            h.in<Transform>(i) = calib[size_t(i)];
+        h.run(0);
+        for (int o = 0; o < 18; ++o)
+            QCOMPARE(h.out<Scalar>(o) + 1.0, 1.0);   // relative to the first frame: all zero
+        const std::array<Transform, 3> now{Transform{Vec3(0.05, 1.3, 0.1), Quat(Eigen::AngleAxisd(0.5, Vec3::UnitY()))},
+                                           Transform{Vec3(0, 0.9, 0), Quat(Eigen::AngleAxisd(-0.3, Vec3::UnitY()))},
+                                           Transform{Vec3(0.2, 1.5, 0.4), Quat(Eigen::AngleAxisd(1.2, Vec3::UnitX()))}};
+        for (int i = 0; i < 3; ++i)
+            h.in<Transform>(i) = now[size_t(i)];
+        h.run(1);
+        const body::ChannelValues expect = body::channelsOf(now, &calib);
+        for (int t = 0; t < 3; ++t)
+            for (int c = 0; c < 6; ++c)
+                QCOMPARE(h.out<Scalar>(t * 6 + c), expect.v[size_t(t)][size_t(c)]);
+        QVERIFY(std::abs(h.out<Scalar>(1 * 6 + 1) - (-0.1)) < 1e-12);   // waist_ty: 0.1 m lower
+        QVERIFY(std::abs(h.out<Scalar>(1 * 6 + 4) - (-0.3 * 180 / M_PI)) < 1e-9);   // waist_ry, degrees
+        // Output names are the variables' names with '_' for '.'.
+        const NodeTypeInfo* info = r_.find("body.regression_inputs");
+        QCOMPARE(info->outputs[7].name, QStringLiteral("waist_ty"));
+        body::Variable v;
+        QVERIFY(body::Variable::parse(QString(info->outputs[7].name).replace('_', '.'), &v));
+        QCOMPARE(int(v.tracker), int(body::Tracker::Waist));
+        QCOMPARE(int(v.channel), int(body::Channel::Ty));
+    }
+
     void footLockCalibratesAndReplants()
     {
         Harness h(r_, "body.foot_lock", {{"step_time", 0.25}});

@@ -2,7 +2,12 @@
 """Writes a complete paper pipeline graph (.kgraph) for a take.
 
 Usage: tools/make_pipeline_graph.py OUT.kgraph --take REL.csv [--body REL.json]
-       [--regressions REL.json | --paper] [--golf] [--comment TEXT]
+       [--regressions REL.json | --paper] [--golf] [--training] [--comment TEXT]
+--training adds what a fitting session watches (a take with elbow and knee
+trackers): the measured UA of each limb (body.swivel_measure on the elbow/knee
+trackers, against the grip point / planted foot as kinegraph-cli fit does: the
+targets), the regression variables (body.regression_inputs), and saved probes on
+the targets, the set's prediction (the fit), the variables and the states.
 Paths are relative to the graph's folder (Kinegraph resolves file parameters so).
 The example graphs in examples/graphs/ were written with it; edit them in the
 editor or by hand as you like afterwards.
@@ -15,6 +20,7 @@ ap.add_argument("--take", required=True)
 ap.add_argument("--body", default="")
 ap.add_argument("--regressions", default="")
 ap.add_argument("--golf", action="store_true", help="swing-phase (acceleration) classifier for the arms")
+ap.add_argument("--training", action="store_true", help="add fitting targets, variables and probes")
 ap.add_argument("--comment", default="")
 a = ap.parse_args()
 
@@ -68,9 +74,30 @@ for limb, (m, e) in {"left_arm": ("left_elbow", "left_wrist"), "right_arm": ("ri
 link(body, "body", pose, "body")
 render = node("render", "body.skeleton_render", 1440, 120); link(pose, "pose", render, "pose")
 
+probes = []
+if a.training:
+    inputs = node("inputs", "body.regression_inputs", 720, -300)
+    for s_ in ["shoulder", "waist", "tool"]:
+        link(seg[s_], "segment", inputs, s_)
+    mids = {"left_arm": "left_elbow", "right_arm": "right_elbow", "left_leg": "left_knee", "right_leg": "right_knee"}
+    ends = {"left_arm": (grip, "left_hand"), "right_arm": (grip, "right_hand"),
+            "left_leg": (feet, "left_foot"), "right_leg": (feet, "right_foot")}
+    for i, (limb, mid) in enumerate(mids.items()):
+        sp = node("mid_" + limb, "tracker.split", 960, 520 + i * 110)
+        link(take, mid, sp, "sample")
+        m = node("target_" + limb, "body.swivel_measure", 1200, 520 + i * 110, limb=limb)
+        link(seg["shoulder" if "arm" in limb else "waist"], "segment", m, "segment")
+        link(sp, "position", m, "mid"); link(ends[limb][0], ends[limb][1], m, "end"); link(body, "body", m, "body")
+        probes += [{"node": m, "port": "ua"}, {"node": sw, "port": limb}]
+    for v in (["tool_ty", "waist_ry"] if a.golf else ["tool_ty", "shoulder_ry", "waist_ty", "waist_ry"]):
+        probes.append({"node": inputs, "port": v})
+    probes += [{"node": upper, "port": "state"}, {"node": upper, "port": "travel"}]
+    if lower != upper:
+        probes += [{"node": lower, "port": "state"}, {"node": lower, "port": "travel"}]
+
 comments = [{"text": a.comment, "rect": [-20, -220, 1500, 60]}] if a.comment else []
 doc = {"format": "kinegraph-graph", "version": 1, "nodes": nodes, "links": links,
-       "layout": {"nodes": pos, "comments": comments}}
+       "layout": {"nodes": pos, "comments": comments, **({"probes": probes} if probes else {})}}
 with open(a.out, "w") as f:
     json.dump(doc, f, indent=2)
     f.write("\n")

@@ -17,6 +17,7 @@ NodeTypeInfo regressionSwivelNodeType(); // body.regression_swivel
 NodeTypeInfo poseAssemblerNodeType();    // body.pose
 NodeTypeInfo skeletonRenderNodeType();   // body.skeleton_render
 NodeTypeInfo bvhWriterNodeType();        // body.bvh_writer
+NodeTypeInfo regressionInputsNodeType(); // body.regression_inputs
 NodeTypeInfo takeSourceNodeType();       // source.take (nodes/sources/)
 NodeTypeInfo trackerSplitNodeType();     // tracker.split (nodes/sources/)
 NodeTypeInfo poleSwivelNodeType();       // body.pole_swivel
