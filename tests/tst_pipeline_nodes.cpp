@@ -208,6 +208,39 @@ private slots:
         QVERIFY(h.out<Vec3>(2).isApprox(Vec3(0, 1, 1.3), 1e-12));
     }
 
+    void regressionInputsAreTheRegressionNodesChannels()
+    {
+        Harness h(r_, "body.regression_inputs");
+        QVERIFY(h.configured());
+        const std::array<Transform, 3> calib{Transform{Vec3(0, 1.4, 0), Quat::Identity()},
+                                             Transform{Vec3(0, 1.0, 0), Quat::Identity()},
+                                             Transform{Vec3(0.1, 1.1, 0.3), Quat(Eigen::AngleAxisd(0.4, Vec3::UnitX()))}};
+        for (int i = 0; i < 3; ++i)
+            h.in<Transform>(i) = calib[size_t(i)];
+        h.run(0);
+        for (int o = 0; o < 18; ++o)
+            QCOMPARE(h.out<Scalar>(o) + 1.0, 1.0);   // relative to the first frame: all zero
+        const std::array<Transform, 3> now{Transform{Vec3(0.05, 1.3, 0.1), Quat(Eigen::AngleAxisd(0.5, Vec3::UnitY()))},
+                                           Transform{Vec3(0, 0.9, 0), Quat(Eigen::AngleAxisd(-0.3, Vec3::UnitY()))},
+                                           Transform{Vec3(0.2, 1.5, 0.4), Quat(Eigen::AngleAxisd(1.2, Vec3::UnitX()))}};
+        for (int i = 0; i < 3; ++i)
+            h.in<Transform>(i) = now[size_t(i)];
+        h.run(1);
+        const body::ChannelValues expect = body::channelsOf(now, &calib);
+        for (int t = 0; t < 3; ++t)
+            for (int c = 0; c < 6; ++c)
+                QCOMPARE(h.out<Scalar>(t * 6 + c), expect.v[size_t(t)][size_t(c)]);
+        QVERIFY(std::abs(h.out<Scalar>(1 * 6 + 1) - (-0.1)) < 1e-12);   // waist_ty: 0.1 m lower
+        QVERIFY(std::abs(h.out<Scalar>(1 * 6 + 4) - (-0.3 * 180 / M_PI)) < 1e-9);   // waist_ry, degrees
+        // Output names are the variables' names with '_' for '.'.
+        const NodeTypeInfo* info = r_.find("body.regression_inputs");
+        QCOMPARE(info->outputs[7].name, QStringLiteral("waist_ty"));
+        body::Variable v;
+        QVERIFY(body::Variable::parse(QString(info->outputs[7].name).replace('_', '.'), &v));
+        QCOMPARE(int(v.tracker), int(body::Tracker::Waist));
+        QCOMPARE(int(v.channel), int(body::Channel::Ty));
+    }
+
     void footLockCalibratesAndReplants()
     {
         Harness h(r_, "body.foot_lock", {{"step_time", 0.25}});
@@ -232,6 +265,28 @@ private slots:
         }
         QVERIFY(frames >= 24 && frames <= 26);
         QVERIFY(h.out<Vec3>(0).isApprox(Vec3(b.leftHip_ws.x(), b.ankleHeight, 1.0), 1e-9));
+        QCOMPARE(h.out<Scalar>(2), 1.0);
+    }
+
+    void footLockPlantsTheCalibrationStanceAndKeepsItWhenStepping()
+    {
+        Harness h(r_, "body.foot_lock", {{"step_time", 0.1}});
+        body::BodyDimensions b;
+        b.stanceOffset = {Vec3(0.05, 0.0, 0.20), Vec3(-0.02, 0.01, -0.15)};   // left foot forward
+        h.in<body::BodyDimensions>(1) = b;
+        // Waist turned 90 degrees left: its heading's +z (forward) is world +x.
+        const Quat turn(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
+        h.in<Transform>(0) = Transform{Vec3(0, 0.95, 0), turn};
+        h.run(0, 100.0);
+        const Vec3 hipL = turn * b.leftHip_ws + Vec3(0, 0.95, 0);
+        const Vec3 expectL = Vec3(hipL.x(), b.ankleHeight, hipL.z()) + turn * b.stanceOffset[0];
+        QVERIFY2(h.out<Vec3>(0).isApprox(expectL, 1e-12), "left ankle at the turned stance");
+        QVERIFY(std::abs(h.out<Vec3>(0).x() - 0.20) < 1e-12);   // 0.20 m forward = world +x
+        // Walk 1 m along the heading: the foot re-plants with the same stance offset.
+        h.in<Transform>(0) = Transform{Vec3(1.0, 0.95, 0), turn};
+        for (int f = 1; f < 40; ++f)
+            h.run(f, 100.0);
+        QVERIFY(h.out<Vec3>(0).isApprox(expectL + Vec3(1.0, 0, 0), 1e-9));
         QCOMPARE(h.out<Scalar>(2), 1.0);
     }
 
