@@ -119,6 +119,9 @@ int fitSportCommand(const QStringList& args)
     p.addOption({"sport", "sword, bat or golf: which cases, variables and state machine.", "NAME"});
     p.addOption({"out", "Regression set to write (JSON).", "FILE.json"});
     p.addOption({"min-frames", "Fewest frames a formula is fitted on (default 20).", "N", "20"});
+    p.addOption({"group", "Fit only this body group's cases: upper (arms), lower (legs) or both (default).", "G", "both"});
+    p.addOption({"base", "Regression set whose cases of the groups not fitted (see --group) are kept in --out: e.g. "
+                         "the legs from a squat session, the arms from a sword session.", "SET.json"});
     p.addOption({"report", "Write the regression analysis (report.md, SVG figures) into this folder.", "DIR"});
     p.addOption({"max-degree", "Highest degree the report's CV degree selection tries (default 5).", "N", "5"});
     p.addOption({"folds", "Folds of the report's CV degree selection (default 5).", "K", "5"});
@@ -137,6 +140,25 @@ int fitSportCommand(const QStringList& args)
     std::vector<body::CaseSpec> cases;
     if (!body::sportCases(sport, &cases))
         throw CliError{QStringLiteral("fit: unknown sport '%1' (sword, bat, golf)").arg(sport), 2};
+    const QString group = p.value("group");
+    if (group != QLatin1String("both") && group != QLatin1String("upper") && group != QLatin1String("lower"))
+        throw CliError{QStringLiteral("fit: --group '%1': expected upper, lower or both").arg(group), 2};
+    auto fitted = [&](body::Group g) {
+        return group == QLatin1String("both") || (g == body::Group::Upper) == (group == QLatin1String("upper"));
+    };
+    std::erase_if(cases, [&](const body::CaseSpec& c) { return !fitted(c.group); });
+    body::RegressionSet base;
+    if (p.isSet("base")) {
+        if (group == QLatin1String("both"))
+            throw CliError{QStringLiteral("fit: --base needs --group upper or lower (the base gives the other group)"), 2};
+        QString why;
+        if (!body::RegressionSet::load(p.value("base"), &base, &why))
+            throw CliError{QStringLiteral("fit: --base %1").arg(why)};
+        if (base.origin != QLatin1String("calibration") || base.sport != sport || base.mirror)
+            throw CliError{QStringLiteral("fit: --base %1: a %2 set with origin %3; expected a %4 set with origin "
+                                          "calibration and no mirroring (what fit makes)")
+                               .arg(p.value("base"), base.sport, base.origin, sport)};
+    }
     const QString framesMode = p.value("frames");
     if (framesMode != QLatin1String("two-handed") && framesMode != QLatin1String("all"))
         throw CliError{QStringLiteral("fit: --frames '%1': expected two-handed or all").arg(framesMode), 2};
@@ -175,6 +197,19 @@ int fitSportCommand(const QStringList& args)
                               "frame (the calibration pose); polynomial degrees after METHOD.md section 4.")
                    .arg(names.join(QLatin1String(", "))).arg(fitFrames.size())
                    .arg(p.isSet("mocap") && framesMode != QLatin1String("all") ? QStringLiteral(", mocap: two-handed frames") : QString());
+    if (group != QLatin1String("both"))
+        set.note += QStringLiteral(" Fitted group: %1.").arg(group);
+    if (p.isSet("base")) {
+        int kept = 0;
+        for (const body::RegressionCase& c : base.cases)
+            if (!fitted(c.group)) {
+                set.cases.push_back(c);
+                ++kept;
+            }
+        set.note += QStringLiteral(" The %1 %2 cases come from %3: %4")
+                        .arg(kept).arg(group == QLatin1String("upper") ? "lower" : "upper",
+                                       QFileInfo(p.value("base")).fileName(), base.note);
+    }
     QString why;
     if (!set.save(p.value("out"), &why))
         throw CliError{QStringLiteral("fit: %1").arg(why)};

@@ -86,6 +86,7 @@ private slots:
     void csvMatchesCertified();
     void csvErrors();
     void sportReportOnMocap();
+    void groupsFromDifferentSessions();
 };
 
 void TestCliFit::csvMatchesCertified_data()
@@ -197,6 +198,44 @@ void TestCliFit::sportReportOnMocap()
         QCOMPARE(polylines, name.endsWith("_fit.svg") ? 1 : 0);
         QVERIFY2(text.contains(name), qPrintable(name));
     }
+}
+
+// The legs from one session, the arms from another: --group lower, then --group
+// upper --base: the lower cases of the result are the first set's, unchanged.
+void TestCliFit::groupsFromDifferentSessions()
+{
+    REQUIRE_MOCAP_DATA(dir);
+    QTemporaryDir tmp;
+    const QString lower = tmp.filePath("lower.json"), both = tmp.filePath("both.json");
+    Run r = cli({"--mocap", QDir(dir).filePath("02_06_iclone.bvh"), "--frames", "all", "--frames-to", "400", "--sport",
+                 "sword", "--group", "lower", "--out", lower});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    kg::body::RegressionSet legs, set;
+    QString why;
+    QVERIFY2(kg::body::RegressionSet::load(lower, &legs, &why), qPrintable(why));
+    QVERIFY(!legs.cases.empty());
+    for (const kg::body::RegressionCase& c : legs.cases)
+        QCOMPARE(int(c.group), int(kg::body::Group::Lower));
+    r = cli({"--mocap", QDir(dir).filePath("02_07_iclone.bvh"), "--frames-to", "400", "--sport", "sword", "--group",
+             "upper", "--base", lower, "--out", both});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(kg::body::RegressionSet::load(both, &set, &why), qPrintable(why));
+    int upper = 0;
+    for (const kg::body::RegressionCase& c : set.cases)
+        upper += c.group == kg::body::Group::Upper ? 1 : 0;
+    QVERIFY(upper > 0);
+    QCOMPARE(int(set.cases.size()) - upper, int(legs.cases.size()));
+    const QJsonArray a = set.toJson().value("cases").toArray(), b = legs.toJson().value("cases").toArray();
+    for (int i = 0; i < b.size(); ++i)
+        QCOMPARE(a[upper + i].toObject(), b[i].toObject());
+    QVERIFY(set.note.contains("lower.json"));
+    // Misuse: --base without --group, a bad group.
+    r = cli({"--mocap", QDir(dir).filePath("02_07_iclone.bvh"), "--sport", "sword", "--base", lower, "--out", both});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("--base needs --group"), qPrintable(r.err));
+    r = cli({"--mocap", QDir(dir).filePath("02_07_iclone.bvh"), "--sport", "sword", "--group", "arms", "--out", both});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("--group 'arms'"), qPrintable(r.err));
 }
 
 QTEST_GUILESS_MAIN(TestCliFit)
