@@ -215,7 +215,7 @@ int fitSportCommand(const QStringList& args)
         throw CliError{QStringLiteral("fit: %1").arg(why)};
     std::printf("%-7s %-10s %-13s %-12s %6s %8s %6s %8s\n", "group", "state", "travel", "x", "n(L)", "R2(L)", "n(R)", "R2(R)");
     for (const body::FitCaseResult& r : results) {
-        auto r2 = [](double v) { return v < 0 ? QStringLiteral("-") : QString::number(v, 'f', 3); };
+        auto r2 = [](double v) { return v < 0 ? QStringLiteral("const") : QString::number(v, 'f', 3); };
         std::printf("%-7s %-10s %-13s %-12s %6d %8s %6d %8s\n", r.spec.group == body::Group::Upper ? "upper" : "lower",
                     r.spec.state.toLocal8Bit().constData(), body::travelName(r.spec.travel),
                     r.spec.variable.name().toLocal8Bit().constData(), r.frames[0], r2(r.r2[0]).toLocal8Bit().constData(),

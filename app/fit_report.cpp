@@ -104,7 +104,9 @@ void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vect
             const int n = int(rows.size());
             QStringList row{QString::number(k + 1), limb, QString::number(n), c.variable.name(), QString::number(c.degree)};
             if (n < std::max(setup.minFrames, c.degree + 2)) {
-                sections += QStringLiteral("Not fitted: %1 usable frames (need %2).\n\n").arg(n).arg(std::max(setup.minFrames, c.degree + 2));
+                sections += QStringLiteral("Not fitted: %1 usable frames (need %2); the set holds a constant there "
+                                           "(their mean UA, or the calibration swivel when there are none).\n\n")
+                                .arg(n).arg(std::max(setup.minFrames, c.degree + 2));
                 summary.addRow(row << "-" << "-" << "-" << "-" << "-" << "-" << "-");
                 if (progress)
                     progress(++done, total);

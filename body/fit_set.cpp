@@ -48,7 +48,21 @@ RegressionSet fitRegressionSet(const std::vector<FitFrame>& frames, const std::v
             }
             res.frames[size_t(side)] = int(xs.size());
             if (int(xs.size()) < std::max(minFrames, c.degree + 2)) {
-                res.error[size_t(side)] = QStringLiteral("%1 usable frames (need %2)").arg(xs.size()).arg(std::max(minFrames, c.degree + 2));
+                // Too few frames for the polynomial: a constant (their mean UA; 0,
+                // the calibration swivel, when there are none), said in the case.
+                double mean = 0.0;
+                for (double y : ys)
+                    mean += y / double(ys.size());
+                res.error[size_t(side)] = QStringLiteral("%1 usable frames (need %2): constant %3 deg")
+                                              .arg(xs.size()).arg(std::max(minFrames, c.degree + 2)).arg(mean, 0, 'g', 4);
+                Formula f;
+                f.kind = Formula::Kind::Polynomial;
+                f.inputs = {c.variable};
+                f.coefficients = {mean};
+                f.r2 = 0.0;
+                rc.limb[size_t(side)] = f;
+                rc.motion += QStringLiteral(" [%1: %2 training frames, held at their mean UA]")
+                                 .arg(side == 0 ? "left" : "right").arg(xs.size());
                 continue;
             }
             const fit::LinearFit poly = fit::fitPolynomial(Eigen::Map<const Eigen::VectorXd>(xs.data(), Eigen::Index(xs.size())),

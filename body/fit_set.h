@@ -42,8 +42,11 @@ struct FitCaseResult {
 std::vector<int> caseFrameIndices(const std::vector<FitFrame>& frames, const CaseSpec& spec, int side);
 
 // Fits every case for both limbs of its group (mirror = false: each side its own
-// formula). A case/limb with fewer than minFrames usable frames is left out and
-// reported. The set's origin must match how FitFrame::x was computed.
+// formula). A case/limb with fewer than minFrames usable frames (or fewer than
+// degree + 2) gets a constant instead: the mean UA of its frames, 0 (the
+// calibration swivel) when it has none; FitCaseResult::error and the case's
+// motion text say so, so a set covers every state its state machine produces. The
+// set's origin must match how FitFrame::x was computed.
 RegressionSet fitRegressionSet(const std::vector<FitFrame>& frames, const std::vector<CaseSpec>& cases,
                                const QString& sport, const QString& origin, std::vector<FitCaseResult>* results,
                                int minFrames = 20);

@@ -2,6 +2,7 @@
 // sample points, regression-set files, mirrored lookup, and polynomial fitting.
 #include "body/euler.h"
 #include "fitting/least_squares.h"
+#include "body/fit_set.h"
 #include "body/regression.h"
 
 #include <QFile>
@@ -160,6 +161,51 @@ private slots:
         QVERIFY(bad.error.contains("collinear"));
         const LinearFit few = fitPolynomial(x.head(3), y.head(3), 3);
         QVERIFY(!few.ok);
+    }
+
+    // fitRegressionSet: a case with enough frames gets its polynomial; a sparse or
+    // empty one a constant (mean UA / 0) that the case's motion text admits to.
+    void fitSetFallsBackToAConstantForSparseCases()
+    {
+        std::vector<body::FitFrame> frames;
+        for (int i = 0; i < 100; ++i) {
+            body::FitFrame f;
+            f.state = {"front", "front"};
+            f.x.v[size_t(body::Tracker::Tool)][size_t(body::Channel::Ty)] = -0.5 + i / 99.0;
+            f.ua = {10.0 + 20.0 * (-0.5 + i / 99.0), std::nan(""), 0.0, 0.0};   // right arm: no measurement
+            frames.push_back(f);
+        }
+        for (int i = 0; i < 5; ++i) {
+            body::FitFrame f;
+            f.state = {"left", "front"};
+            f.travel = {body::Travel::TowardSide, body::Travel::Any};
+            f.ua = {7.0 + (i - 2), 3.0, 0.0, 0.0};
+            frames.push_back(f);
+        }
+        const body::Variable toolTy{body::Tracker::Tool, body::Channel::Ty};
+        const std::vector<body::CaseSpec> cases{{body::Group::Upper, "front", body::Travel::Any, toolTy, 1, "raise"},
+                                                {body::Group::Upper, "left", body::Travel::TowardSide, toolTy, 2, "turn"}};
+        std::vector<body::FitCaseResult> results;
+        const body::RegressionSet set = body::fitRegressionSet(frames, cases, "sword", "calibration", &results, 20);
+        QCOMPARE(int(set.cases.size()), 2);
+        QVERIFY(set.cases[0].limb[0]);
+        QCOMPARE(int(set.cases[0].limb[0]->coefficients.size()), 2);
+        QVERIFY(std::abs(set.cases[0].limb[0]->coefficients[0] - 10.0) < 1e-9);
+        QVERIFY(std::abs(set.cases[0].limb[0]->coefficients[1] - 20.0) < 1e-9);
+        QVERIFY(set.cases[0].limb[1]);                                      // right arm: no frames at all
+        QCOMPARE(set.cases[0].limb[1]->coefficients, std::vector<double>{0.0});
+        QCOMPARE(set.cases[1].limb[0]->coefficients, std::vector<double>{7.0});   // the mean of its 5 frames
+        QCOMPARE(set.cases[1].limb[1]->coefficients, std::vector<double>{3.0});
+        QVERIFY2(set.cases[1].motion.contains("left: 5 training frames, held at their mean UA"),
+                 qPrintable(set.cases[1].motion));
+        QVERIFY(set.cases[0].motion.contains("right: 0 training frames"));
+        QCOMPARE(results[1].frames[0], 5);
+        QVERIFY2(results[1].error[0].contains("5 usable frames (need 20): constant 7"), qPrintable(results[1].error[0]));
+        QVERIFY(results[0].error[0].isEmpty());
+        // The constant evaluates as such for any input.
+        body::ChannelValues x;
+        x.v[size_t(body::Tracker::Tool)][size_t(body::Channel::Ty)] = 0.3;
+        QCOMPARE(set.cases[1].limb[0]->evaluate(x), 7.0);
     }
 
     // NIST StRD Norris, read from ../shared/data (certified values from its header).
