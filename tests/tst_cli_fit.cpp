@@ -5,6 +5,7 @@
 #include "body/regression.h"
 #include "fitting/strd_file.h"
 #include "support/mocap_data.h"
+#include "support/nist_data.h"
 
 #include <QDir>
 #include <QFile>
@@ -101,12 +102,13 @@ void TestCliFit::csvMatchesCertified_data()
 
 void TestCliFit::csvMatchesCertified()
 {
+    REQUIRE_NIST_DATA();
     QFETCH(QString, name);
     QFETCH(char, sep);
     QFETCH(QString, model);
     kg::fit::StrdDataset d;
     QString why;
-    QVERIFY2(kg::fit::readStrdFile(QStringLiteral(KG_SOURCE_DIR "/../shared/data/nist-strd/%1.dat").arg(name), &d, &why),
+    QVERIFY2(kg::fit::readStrdFile(QStringLiteral(KG_NIST_DIR "/%1.dat").arg(name), &d, &why),
              qPrintable(why));
     QTemporaryDir tmp;
     const QString csv = tmp.filePath(name + ".csv"), json = tmp.filePath("fit.json");

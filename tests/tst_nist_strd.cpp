@@ -7,6 +7,7 @@
 // value is 0 (Wampler1/2 standard deviations and residual SD) the error is taken
 // relative to a scale instead: the estimate's magnitude for a standard deviation,
 // the RMS of y for the residual SD.
+#include "support/nist_data.h"
 #include "fitting/least_squares.h"
 #include "fitting/strd_file.h"
 
@@ -22,7 +23,7 @@ namespace {
 
 QString strdPath(const QString& name)
 {
-    return QStringLiteral(KG_SOURCE_DIR "/../shared/data/nist-strd/%1.dat").arg(name);
+    return QStringLiteral(KG_NIST_DIR "/%1.dat").arg(name);
 }
 
 double digits(double got, double certified, double scale)
@@ -50,6 +51,7 @@ void TestNistStrd::readerErrors()
     QVERIFY(why.startsWith("/nonexistent/x.dat: cannot read"));
 
     // A bad data cell is named by file and line.
+    REQUIRE_NIST_DATA();
     QFile src(strdPath("Norris"));
     QVERIFY2(src.open(QIODevice::ReadOnly), qPrintable(strdPath("Norris") + " is required"));
     QList<QByteArray> lines = src.readAll().split('\n');
@@ -75,6 +77,7 @@ void TestNistStrd::certified_data()
 
 void TestNistStrd::certified()
 {
+    REQUIRE_NIST_DATA();
     QFETCH(QString, name);
     QFETCH(double, required);
     StrdDataset d;
