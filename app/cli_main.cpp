@@ -16,7 +16,8 @@ const char* kUsage =
     "  nodes         list the node types (built-in and plugins)\n"
     "  convert MOCAP make a virtual take and body dimensions from a .bvh or CMU .amc\n"
     "  eval GRAPH    run a pipeline graph on virtual trackers and compare with the mocap\n"
-    "  fit           fit a sport's swivel regression set from a training take\n"
+    "  fit           fit a sport's swivel regression set from takes or mocap (with a report),\n"
+    "                or any CSV column against others (fit --csv)\n"
     "\n"
     "Run 'kinegraph-cli <command> --help' for a command's options.\n";
 
