@@ -138,9 +138,10 @@ private slots:
         QVERIFY(w[1].rotation.isApprox(rootRot * spine, 1e-12));
         const Vec3 tip = w[1].position + rootRot * (spine * Vec3(0, 0.03, 0));
         QVERIFY(w[2].position.isApprox(tip, 1e-12));
-        // Slider: translation (1 + 0.25, 0, 0) in the root frame, then its own
-        // Yrotation 90 turns its End Site offset (2,0,0) to (0,0,-2).
-        const Vec3 slider = w[0].apply(Vec3(0.0125, 0, 0));
+        // Slider: its position channels replace its offset (motion_clip.h, as
+        // Blender reads them): translation (0.25, 0, 0) in the root frame, then its
+        // own Yrotation 90 turns its End Site offset (2,0,0) to (0,0,-2).
+        const Vec3 slider = w[0].apply(Vec3(0.0025, 0, 0));
         QVERIFY(w[3].position.isApprox(slider, 1e-12));
         QVERIFY(w[4].position.isApprox(slider + rootRot * Vec3(0, 0, -0.02), 1e-12));
         // Order matters: the same angles as Z Y X would give another rotation.
@@ -396,7 +397,7 @@ private slots:
         QCOMPARE(lines[0], QByteArray("HIERARCHY"));
         QCOMPARE(lines[1], QByteArray("ROOT Hips"));
         QCOMPARE(lines[2], QByteArray("{"));
-        QCOMPARE(lines[3], QByteArray("\tOFFSET 0 10 0"));
+        QCOMPARE(lines[3], QByteArray("\tOFFSET 0 0 0"));   // the root's translation is all in its channels
         QCOMPARE(lines[4], QByteArray("\tCHANNELS 6 Xposition Yposition Zposition Zrotation Yrotation Xrotation"));
         QCOMPARE(lines[5], QByteArray("\tJOINT Spine"));
         QCOMPARE(lines[6], QByteArray("\t{"));
@@ -424,6 +425,7 @@ private slots:
         QCOMPARE(lines[motion + 1], QByteArray("Frames: 2"));
         QCOMPARE(lines[motion + 2], QByteArray("Frame Time: 0.04"));
         QCOMPARE(lines[motion + 3].split(' ').size(), 6 + 3 + 6);
+        QVERIFY2(lines[motion + 3].startsWith("1 12 3 "), lines[motion + 3].constData());   // offset + channels
         verifyRoundTrip(clip, *readBvhText(*text, "again.bvh", &err, {0.01}), 1e-12);
     }
 
@@ -432,7 +434,7 @@ private slots:
         QString err;
         const MotionClip clip = *readBvhText(kSmall, "small.bvh", &err, {0.01});
         const QByteArray metres = *bvhText(clip, &err, {1.0});
-        QVERIFY(metres.contains("\tOFFSET 0 0.1 0\n"));
+        QVERIFY(metres.contains("\t\tOFFSET 0 0.02 0\n"));   // Spine's 2 cm
         verifyRoundTrip(clip, *readBvhText(metres, "m.bvh", &err, {1.0}), 1e-12);
     }
 

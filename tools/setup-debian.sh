@@ -14,6 +14,8 @@ PKGS=(
   libusb-1.0-0-dev
   # GL tests without a display
   libgl1-mesa-dri xvfb xauth
+  # the BVH acceptance test: Blender's own importer reads what we write (tst_blender_import)
+  blender
 )
 
 SUDO=""

@@ -145,9 +145,12 @@ void BvhEncoder::appendHierarchy(QByteArray& out) const
                 out.append("{\n");
                 tabs(depth + 1);
                 out.append("OFFSET");
+                // A root with positions carries its whole translation in them (its
+                // OFFSET is 0, so readers that add and readers that ignore it agree).
+                const bool zeroOffset = j.parent < 0 && !j.endSite && written_[std::size_t(ji)].positions;
                 for (int a = 0; a < 3; ++a) {
                     out.append(' ');
-                    appendNumber(out, j.offset[a] * scale_);
+                    appendNumber(out, zeroOffset ? 0.0 : j.offset[a] * scale_);
                 }
                 out.append('\n');
                 if (!j.endSite) {
@@ -190,17 +193,18 @@ void BvhEncoder::appendFrames(const MotionClip& clip, int first, int last, QByte
         for (int ji : writeOrder_) {
             const Joint& j = joints_[std::size_t(ji)];
             const Written& w = written_[std::size_t(ji)];
-            if (w.copy) {
-                for (std::size_t c = 0; c < j.channels.size(); ++c) {
-                    const double v = values[std::size_t(j.firstChannel) + c];
-                    put(isPosition(j.channels[c]) ? v * scale_ : v);
-                }
-                continue;
-            }
             const Transform local = clip.localTransform(ji, values);
+            // Positions: the joint's whole local translation (motion_clip.h: a
+            // non-root joint's replace its offset; the root's OFFSET is written 0).
             if (w.positions)
                 for (int a = 0; a < 3; ++a)
-                    put((local.position[a] - j.offset[a]) * scale_);
+                    put(local.position[a] * scale_);
+            if (w.copy) {
+                for (std::size_t c = 0; c < j.channels.size(); ++c)
+                    if (!isPosition(j.channels[c]))
+                        put(values[std::size_t(j.firstChannel) + c]);
+                continue;
+            }
             const std::array<double, 3> angles = decomposeIntrinsic(local.rotation, w.order, previous_[std::size_t(ji)]);
             previous_[std::size_t(ji)] = angles;
             for (double a : angles)

@@ -16,7 +16,11 @@
 //   Frame Time: T
 //   one line per frame, values separated by single spaces
 //
-// Every brace on its own line, OFFSET before CHANNELS, LF line ends. Channels: a
+// Every brace on its own line, OFFSET before CHANNELS, LF line ends. Position
+// channels hold the joint's whole local translation, the convention Blender's
+// importer reads (motion_clip.h): a root with positions is written with OFFSET 0 0 0
+// and its full position in the channels; a non-root joint keeps its OFFSET (the rest
+// pose) and its channels replace it. Channels: a
 // root gets 6 (X/Y/Z position, then three rotations), every other joint three
 // rotations, plus the three positions if it had any position channel (dropping
 // them would lose motion). Rotation order: the joint's own when it had three

@@ -1,5 +1,7 @@
 #include "motion_clip.h"
 
+#include <algorithm>
+
 #include <array>
 
 namespace kg::mocap {
@@ -70,7 +72,10 @@ QString MotionClip::checkConsistency() const
 Transform MotionClip::localTransform(int joint, std::span<const double> frameValues) const
 {
     const Joint& j = joints[std::size_t(joint)];
-    Vec3 translation = j.offset;
+    // A non-root joint's position channels replace its offset; the root's add to it
+    // (see the header).
+    const bool replaces = j.parent >= 0 && std::any_of(j.channels.begin(), j.channels.end(), isPosition);
+    Vec3 translation = replaces ? Vec3::Zero() : j.offset;
     std::array<int, 6> axes{};
     std::array<double, 6> angles{};
     std::size_t rotations = 0;

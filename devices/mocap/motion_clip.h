@@ -12,7 +12,15 @@
 // clip's `eulerConvention` (rotation_channels.h).
 //
 // Local transform of joint j on a frame, in the parent's frame (file units):
-//     translation = offset + (Xposition, Yposition, Zposition)   (missing ones are 0)
+//     root:                          translation = offset + (Xposition, Yposition, Zposition)
+//     other joints with positions:   translation = (Xposition, Yposition, Zposition)
+//     other joints without:          translation = offset
+// (missing position channels are 0). Non-root position channels REPLACE the offset,
+// as Blender's importer and MotionBuilder's exports read them (the offset is then
+// only the rest pose). The root's are ADDED to its offset, as the iClone/Character
+// Creator exports need (their hips OFFSET holds the standing height, the channels
+// the motion); Blender ignores a root OFFSET under position channels, so the
+// writer writes the root's OFFSET as 0 and the two readings agree.
 //     rotation    = preRotation * axis * E * axis^-1
 // where E composes the rotation channels. BVH: axis = preRotation = identity, so the
 // rotation is E. ASF: axis is the bone's `axis` (C), giving C * M * C^-1, and the

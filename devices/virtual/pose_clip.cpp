@@ -100,7 +100,10 @@ std::optional<mocap::MotionClip> poseClip(std::span<const Pose> poses, double fr
                 local = Transform{inv * (w.position - parent.position), (inv * w.rotation).normalized()};
             }
             if (sixChannels(j)) {
-                const Vec3 p = local.position - clip.joints[std::size_t(i)].offset;
+                // The root's channels add to its offset, a non-root joint's replace
+                // it (mocap/motion_clip.h).
+                const Vec3 p = body::parentOf(j) == Joint::Count ? local.position - clip.joints[std::size_t(i)].offset
+                                                                 : local.position;
                 clip.values.insert(clip.values.end(), {p.x(), p.y(), p.z()});
             }
             const std::array<double, 3> a = mocap::decomposeIntrinsic(local.rotation, zyx, previous[std::size_t(i)]);

@@ -12,7 +12,8 @@
 //
 // Per frame, joint j's local rotation is R_parent^-1 R_j (the Pose's world
 // rotations); a 6-channel joint's position channels are R_parent^-1 (p_j - p_parent)
-// minus its offset. Angles are decomposed nearest the previous frame's (no jumps).
+// (its whole local translation, which replaces the offset: mocap/motion_clip.h; the
+// root's: its world position minus its offset, which is 0). Angles are decomposed nearest the previous frame's (no jumps).
 //
 // Exactness: the clip's forward kinematics reproduces every rotation and the
 // positions of the 6-channel joints; a 3-channel joint lands at its parent's
