@@ -8,6 +8,8 @@
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "cli_fit.h"
+
+#include "devices/take/take.h"
 #include "cli_mocap.h"
 #include "fit_report.h"
 #include "fit_training.h"
@@ -115,7 +117,7 @@ int fitSportCommand(const QStringList& args)
                           "skeleton; repeat for several.", "FILE"});
     addMocapOptions(p);
     p.addOption({"frames", "Mocap frames fitted: two-handed (default) or all.", "F", "two-handed"});
-    p.addOption({"rate", "Rate the --take files are run at (Hz, default 120).", "HZ", "120"});
+    p.addOption({"rate", "Rate the --take files are run at (Hz; default: each take's own rate).", "HZ"});
     p.addOption({"sport", "sword, bat or golf: which cases, variables and state machine.", "NAME"});
     p.addOption({"out", "Regression set to write (JSON).", "FILE.json"});
     p.addOption({"min-frames", "Fewest frames a formula is fitted on (default 20).", "N", "20"});
@@ -162,15 +164,24 @@ int fitSportCommand(const QStringList& args)
     const QString framesMode = p.value("frames");
     if (framesMode != QLatin1String("two-handed") && framesMode != QLatin1String("all"))
         throw CliError{QStringLiteral("fit: --frames '%1': expected two-handed or all").arg(framesMode), 2};
-    bool rateOk = false;
-    const double rate = p.value("rate").toDouble(&rateOk);
-    if (!rateOk || !(rate > 0))
+    bool rateOk = true;
+    const double rate = p.isSet("rate") ? p.value("rate").toDouble(&rateOk) : 0.0;   // 0: each take's own
+    if (p.isSet("rate") && (!rateOk || !(rate > 0)))
         throw CliError{QStringLiteral("fit: --rate '%1' is not a positive number").arg(p.value("rate")), 2};
     const int minFrames = positiveInt(p, "min-frames");
 
     std::vector<TrainingTake> takes;
-    for (const QString& path : p.values("take"))
-        takes.push_back({path, p.value("body"), path, rate, {}});
+    for (const QString& path : p.values("take")) {
+        double takeRate = rate;
+        if (takeRate <= 0) {   // the take's own rate, so every recorded frame is fitted once
+            take::Take t;
+            QString why;
+            if (!take::loadTake(path, &t, &why))
+                throw CliError{QStringLiteral("fit: --take %1").arg(why)};
+            takeRate = t.rate;
+        }
+        takes.push_back({path, p.value("body"), path, takeRate, {}});
+    }
     QTemporaryDir tmp;
     if (p.isSet("mocap") && !tmp.isValid())
         throw CliError{QStringLiteral("fit: cannot make a temporary folder: %1").arg(tmp.errorString())};
