@@ -90,6 +90,8 @@ int fitCsvCommand(const QStringList& args)
     p.addOption({"poly", "A polynomial in the one --x of degree N, or 'auto': the degree chosen by cross-validation.", "N|auto"});
     p.addOption({"linear", "A multiple linear regression on every --x."});
     p.addOption({"stepwise", "Stepwise selection among the --x (F-to-enter / F-to-remove)."});
+    p.addOption({"where", "Fit only the rows where COLUMN equals VALUE (a number: a probed state's index, a valid "
+                          "flag); repeat for several conditions, all must hold.", "COLUMN=VALUE"});
     p.addOption({"no-intercept", "Fit without the constant term (R^2 is then the uncentred one)."});
     p.addOption({"max-degree", "Highest degree --poly auto tries (default 5).", "N", "5"});
     p.addOption({"folds", "Cross-validation folds, contiguous blocks of rows (default 5).", "K", "5"});
@@ -125,18 +127,47 @@ int fitCsvCommand(const QStringList& args)
             degree = intOption(p, "poly", 1, 20);
     }
 
+    QStringList whereNames;
+    std::vector<double> whereValues;
+    for (const QString& w : p.values("where")) {
+        const qsizetype eq = w.indexOf(QLatin1Char('='));
+        bool ok = false;
+        const double v = eq > 0 ? w.mid(eq + 1).toDouble(&ok) : 0.0;
+        if (eq <= 0 || !ok)
+            throw CliError{QStringLiteral("fit: --where '%1': expected COLUMN=NUMBER").arg(w), 2};
+        whereNames << w.left(eq);
+        whereValues.push_back(v);
+    }
+
     fit::NumericColumns table;
     QString why;
-    if (!fit::readNumericColumns(csv, QStringList{yName} + xNames, &table, &why))
+    if (!fit::readNumericColumns(csv, QStringList{yName} + xNames + whereNames, &table, &why))
         throw CliError{QStringLiteral("fit: %1").arg(why)};
-    const Eigen::VectorXd y = table.values.col(0);
-    const Eigen::MatrixXd X = table.values.rightCols(xNames.size());
     if (table.skippedRows > 0)
         std::printf("note: skipped %d of %d rows with a missing value (NaN or empty; first at %s:%d)\n", table.skippedRows,
                     table.rowsRead, qPrintable(csv), table.firstSkippedLine);
+    // --where: keep the rows whose condition columns hold the values.
+    std::vector<Eigen::Index> kept;
+    for (Eigen::Index r = 0; r < table.values.rows(); ++r) {
+        bool all = true;
+        for (std::size_t k = 0; k < whereValues.size(); ++k)
+            all = all && std::abs(table.values(r, 1 + xNames.size() + Eigen::Index(k)) - whereValues[k]) <= 1e-9;
+        if (all)
+            kept.push_back(r);
+    }
+    if (!whereNames.isEmpty())
+        std::printf("where %s: %zu of %lld rows\n", qPrintable(p.values("where").join(QLatin1String(", "))), kept.size(),
+                    static_cast<long long>(table.values.rows()));
+    Eigen::MatrixXd rows(Eigen::Index(kept.size()), table.values.cols());
+    for (std::size_t i = 0; i < kept.size(); ++i)
+        rows.row(Eigen::Index(i)) = table.values.row(kept[i]);
+    const Eigen::VectorXd y = rows.col(0);
+    const Eigen::MatrixXd X = rows.middleCols(1, xNames.size());
 
     QJsonObject json{{"csv", csv}, {"y", yName}, {"x", QJsonArray::fromStringList(xNames)}, {"intercept", intercept},
                      {"skipped_rows", table.skippedRows}};
+    if (!whereNames.isEmpty())
+        json["where"] = QJsonArray::fromStringList(p.values("where"));
     QString reportBody;
     fit::LinearFit lf;
     QStringList terms;

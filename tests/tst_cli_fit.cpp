@@ -88,6 +88,8 @@ private slots:
     void csvErrors();
     void sportReportOnMocap();
     void groupsFromDifferentSessions();
+    void whereSelectsRows();
+    void trainingGraphProbesReproduceTheSportFit();
 };
 
 void TestCliFit::csvMatchesCertified_data()
@@ -238,6 +240,67 @@ void TestCliFit::groupsFromDifferentSessions()
     r = cli({"--mocap", QDir(dir).filePath("02_07_iclone.bvh"), "--sport", "sword", "--group", "arms", "--out", both});
     QCOMPARE(r.code, 2);
     QVERIFY2(r.err.contains("--group 'arms'"), qPrintable(r.err));
+}
+
+// --where keeps the rows whose columns hold the values: two exact lines in one
+// table, told apart by a state column.
+void TestCliFit::whereSelectsRows()
+{
+    QTemporaryDir tmp;
+    const QString csv = tmp.filePath("two.csv"), json = tmp.filePath("w.json");
+    QByteArray text = "state,x,y\n";
+    for (int i = 0; i < 20; ++i) {
+        const double x = i * 0.1;
+        text += QByteArray("0,") + QByteArray::number(x) + ',' + QByteArray::number(1.0 + 2.0 * x) + '\n';
+        text += QByteArray("2,") + QByteArray::number(x) + ',' + QByteArray::number(-3.0 + 0.5 * x) + '\n';
+    }
+    QVERIFY(writeFile(csv, text));
+    Run r = cli({"--csv", csv, "--y", "y", "--x", "x", "--linear", "--where", "state=2", "--json", json});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("where state=2: 20 of 40 rows"), qPrintable(r.out));
+    const QJsonObject o = readJson(json);
+    QCOMPARE(o.value("n").toInt(), 20);
+    QVERIFY(std::abs(o.value("coefficients").toArray()[0].toDouble() + 3.0) < 1e-12);
+    QVERIFY(std::abs(o.value("coefficients").toArray()[1].toDouble() - 0.5) < 1e-12);
+    QCOMPARE(o.value("where").toArray()[0].toString(), QStringLiteral("state=2"));
+    r = cli({"--csv", csv, "--y", "y", "--x", "x", "--linear", "--where", "state"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("--where 'state': expected COLUMN=NUMBER"), qPrintable(r.err));
+    r = cli({"--csv", csv, "--y", "y", "--x", "x", "--linear", "--where", "phase=1"});
+    QCOMPARE(r.code, 1);
+    QVERIFY2(r.err.contains("no column 'phase'"), qPrintable(r.err));
+}
+
+// The training graph's saved probes, fitted with the general mode on the front
+// state's rows, give the shipped sword set's front formula for the left arm (same
+// variable, degree and frames; the set was fitted from the same mocap).
+void TestCliFit::trainingGraphProbesReproduceTheSportFit()
+{
+    QTemporaryDir tmp;
+    const QString csv = tmp.filePath("probes.csv"), json = tmp.filePath("front.json");
+    QProcess run;
+    run.start(QStringLiteral(KG_CLI_PATH), {"run", KG_SOURCE_DIR "/examples/graphs/fit-sword.kgraph", "--frames", "1126",
+                                            "--quiet", "--probe-out", csv});
+    QVERIFY(run.waitForFinished(120000) && run.exitCode() == 0);
+    const Run r = cli({"--csv", csv, "--y", "target_left_arm.ua", "--x", "inputs.tool_ty", "--poly", "3", "--where",
+                       "upper_state.state=0", "--json", json});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    kg::body::RegressionSet set;
+    QString why;
+    QVERIFY2(kg::body::RegressionSet::load(KG_SOURCE_DIR "/examples/regressions/sword.json", &set, &why), qPrintable(why));
+    const kg::body::Formula* front = nullptr;
+    for (const kg::body::RegressionCase& c : set.cases)
+        if (c.group == kg::body::Group::Upper && c.state == QLatin1String("front") && c.limb[0])
+            front = &*c.limb[0];
+    QVERIFY(front);
+    const QJsonObject o = readJson(json);
+    QVERIFY2(std::abs(o.value("r2").toDouble() - front->r2) < 0.01,
+             qPrintable(QStringLiteral("probe fit R2 %1, set %2").arg(o.value("r2").toDouble()).arg(front->r2)));
+    const QJsonArray c = o.value("coefficients").toArray();
+    QCOMPARE(c.size(), qsizetype(front->coefficients.size()));
+    for (qsizetype i = 0; i < c.size(); ++i)
+        QVERIFY2(std::abs(c[i].toDouble() - front->coefficients[size_t(i)]) <= 0.02 * std::abs(front->coefficients[size_t(i)]) + 0.5,
+                 qPrintable(QStringLiteral("coefficient %1: %2 vs %3").arg(i).arg(c[i].toDouble()).arg(front->coefficients[size_t(i)])));
 }
 
 QTEST_GUILESS_MAIN(TestCliFit)
