@@ -208,6 +208,35 @@ private slots:
         QVERIFY(h.out<Vec3>(2).isApprox(Vec3(0, 1, 1.3), 1e-12));
     }
 
+    // A rear foot planted farther than reach * leg in the stance does not step at
+    // once; it steps when the hip gets `margin` farther than in the stance.
+    void stretchedStanceStepsOnlyBeyondItsMargin()
+    {
+        Harness h(r_, "body.foot_lock", {{"step_time", 0.1}, {"margin", 0.03}});
+        body::BodyDimensions b;
+        const double leg = b.thigh[1] + b.shank[1];
+        b.stanceOffset = {Vec3::Zero(), Vec3(0, 0, -0.30)};   // right foot 30 cm behind
+        h.in<body::BodyDimensions>(1) = b;
+        const Vec3 waist0(0, b.ankleHeight + 0.98 * leg - b.leftHip_ws.y(), 0);
+        h.in<Transform>(0) = Transform{waist0, Quat::Identity()};
+        h.run(0, 100.0);
+        const Vec3 hip = waist0 + Vec3(-b.leftHip_ws.x(), b.leftHip_ws.y(), 0);
+        const double d0 = (hip - h.out<Vec3>(1)).norm();
+        QVERIFY2(d0 > 0.97 * leg, "the stance stretches the rear leg beyond reach");
+        QCOMPARE(h.out<Scalar>(3), 1.0);
+        const Vec3 planted = h.out<Vec3>(1);
+        // Forward 2 cm: farther from the rear foot, but within the margin: it stays.
+        h.in<Transform>(0) = Transform{waist0 + Vec3(0, 0, 0.02), Quat::Identity()};
+        for (int f = 1; f < 5; ++f)
+            h.run(f, 100.0);
+        QCOMPARE(h.out<Vec3>(1), planted);
+        QCOMPARE(h.out<Scalar>(3), 1.0);
+        // Forward 10 cm: beyond the margin: it steps.
+        h.in<Transform>(0) = Transform{waist0 + Vec3(0, 0, 0.10), Quat::Identity()};
+        h.run(5, 100.0);
+        QCOMPARE(h.out<Scalar>(3), 0.0);
+    }
+
     void regressionInputsAreTheRegressionNodesChannels()
     {
         Harness h(r_, "body.regression_inputs");

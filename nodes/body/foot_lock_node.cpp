@@ -6,7 +6,9 @@
 // zero offset -- the default body -- puts the feet straight below the hips; a
 // body measured from mocap carries the take's staggered stance); mode "fixed" uses
 // the left_foot / right_foot parameters. Re-planting (real takes step): when a hip gets
-// farther from its planted ankle than reach * (thigh + shank), the foot steps: it
+// farther from its planted ankle than reach * (thigh + shank) -- or, for a foot
+// whose calibrated stance is already that far (a staggered rear foot), than its
+// calibrated distance + margin -- the foot steps: it
 // moves over step_time seconds (smoothstep) to the point below the hip plus its
 // calibrated offset from the hip, turned with the waist's yaw. While stepping the
 // foot is reported not planted. State (planted points, step progress) is carried
@@ -32,6 +34,7 @@ public:
         reach_ = p.scalar("reach");
         stepTime_ = p.scalar("step_time");
         replant_ = p.boolean("replant");
+        margin_ = p.scalar("margin");
         return true;
     }
     void reset() override { initialised_ = false; }
@@ -44,6 +47,7 @@ public:
         from_ = o.from_;
         to_ = o.to_;
         stepLeft_ = o.stepLeft_;
+        limit_ = o.limit_;
     }
     void process(const FrameContext& f, const PortIO& io) override
     {
@@ -54,13 +58,17 @@ public:
         for (int s = 0; s < 2; ++s) {
             const Vec3 hip = waist.apply(b.limbRoot_local(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
             const Vec3 below(hip.x(), floorY_ + b.ankleHeight, hip.z());
+            const double leg = b.thigh[size_t(s)] + b.shank[size_t(s)];
             if (!initialised_) {
                 planted_[size_t(s)] = calibrate_ ? below + yawOnly * b.stanceOffset[size_t(s)] : fixed_[size_t(s)];
                 offset_[size_t(s)] = yawOnly.conjugate() * (planted_[size_t(s)] - below);
                 stepLeft_[size_t(s)] = 0;
+                // A stance that already stretches the leg (a staggered rear foot)
+                // must not step at once: the foot steps only when the hip gets
+                // `margin` farther than it was in the stance.
+                limit_[size_t(s)] = std::max(reach_ * leg, (hip - planted_[size_t(s)]).norm() + margin_);
             }
-            const double leg = b.thigh[size_t(s)] + b.shank[size_t(s)];
-            if (stepLeft_[size_t(s)] <= 0 && replant_ && (hip - planted_[size_t(s)]).norm() > reach_ * leg) {
+            if (stepLeft_[size_t(s)] <= 0 && replant_ && (hip - planted_[size_t(s)]).norm() > limit_[size_t(s)]) {
                 from_[size_t(s)] = planted_[size_t(s)];
                 to_[size_t(s)] = below + yawOnly * offset_[size_t(s)];
                 stepLeft_[size_t(s)] = std::max(stepTime_, 1e-6);
@@ -82,8 +90,8 @@ public:
 private:
     bool calibrate_ = true, replant_ = true, initialised_ = false;
     std::array<Vec3, 2> fixed_{}, planted_{}, offset_{}, from_{}, to_{};
-    std::array<double, 2> stepLeft_{0, 0};
-    double floorY_ = 0, reach_ = 0.97, stepTime_ = 0.3;
+    std::array<double, 2> stepLeft_{0, 0}, limit_{0, 0};
+    double floorY_ = 0, reach_ = 0.97, stepTime_ = 0.3, margin_ = 0.03;
 };
 
 } // namespace
@@ -110,6 +118,8 @@ NodeTypeInfo footLockNodeType()
                 vec3Param("right_foot", Vec3(-0.09, 0.08, 0), "m", "Right ankle in fixed mode."),
                 unboundedScalarParam("floor_y", 0.0, "m", "Floor height in calibrate mode."),
                 scalarParam("reach", 0.97, 0.5, 1.0, {}, "Fraction of leg length beyond which a foot steps."),
+                scalarParam("margin", 0.03, 0.0, 0.5, "m",
+                            "A foot whose stance already exceeds reach steps when the hip gets this much farther."),
                 scalarParam("step_time", 0.3, 0.0, 2.0, "s", "Duration of a step."),
                 replant};
     t.create = factory<FootLockNode>();
