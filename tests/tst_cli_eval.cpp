@@ -97,6 +97,28 @@ private slots:
         QVERIFY(d.upperArm[0] > 0.2 && d.upperArm[0] < 0.4);
     }
 
+    // golf.kgraph's disabled body.bvh_writer, enabled with --set, writes the same
+    // file as run --bvh-out (apart from the padded "Frames:" field).
+    void exampleBvhWriterNodeMatchesBvhOut()
+    {
+        QTemporaryDir tmp;
+        const QString node = tmp.filePath("node.bvh"), batch = tmp.filePath("batch.bvh");
+        CliResult r = runCli({"run", graph("golf.kgraph"), "--frames", "300", "--rate", "120", "--quiet", "--set",
+                              "bvh.enabled=true", "--set", "bvh.file=" + node, "--bvh-out", batch});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile a(node), b(batch);
+        QVERIFY(a.open(QIODevice::ReadOnly) && b.open(QIODevice::ReadOnly));
+        QByteArray streamed = a.readAll();
+        QVERIFY(streamed.contains("Frames: 300 "));
+        streamed.replace(QByteArray("Frames: 300") + QByteArray(17, ' '), "Frames: 300");
+        QCOMPARE(streamed, b.readAll());
+        // Disabled (the example as shipped): no file.
+        const QString off = tmp.filePath("off.bvh");
+        r = runCli({"run", graph("golf.kgraph"), "--frames", "30", "--quiet", "--set", "bvh.file=" + off});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY(!QFile::exists(off));
+    }
+
     // A training graph's saved probes (targets, fit, variables, states) are what
     // run --probe-out writes, with no --probe given.
     void trainingGraphWritesItsSavedProbes()

@@ -2,7 +2,9 @@
 """Writes a complete paper pipeline graph (.kgraph) for a take.
 
 Usage: tools/make_pipeline_graph.py OUT.kgraph --take REL.csv [--body REL.json]
-       [--regressions REL.json | --paper] [--golf] [--training] [--comment TEXT]
+       [--regressions REL.json | --paper] [--golf] [--training] [--bvh REL.bvh] [--comment TEXT]
+--bvh adds a body.bvh_writer on the pose, disabled: enable it with
+--set bvh.enabled=true (and --set bvh.file=OUT.bvh) to record the run.
 --training adds what a fitting session watches (a take with elbow and knee
 trackers): the measured UA of each limb (body.swivel_measure on the elbow/knee
 trackers, against the grip point / planted foot as kinegraph-cli fit does: the
@@ -21,6 +23,7 @@ ap.add_argument("--body", default="")
 ap.add_argument("--regressions", default="")
 ap.add_argument("--golf", action="store_true", help="swing-phase (acceleration) classifier for the arms")
 ap.add_argument("--training", action="store_true", help="add fitting targets, variables and probes")
+ap.add_argument("--bvh", default="", help="add a disabled body.bvh_writer writing this file")
 ap.add_argument("--comment", default="")
 a = ap.parse_args()
 
@@ -73,6 +76,9 @@ for limb, (m, e) in {"left_arm": ("left_elbow", "left_wrist"), "right_arm": ("ri
     link(ik[limb], "mid", pose, m); link(ik[limb], "end", pose, e)
 link(body, "body", pose, "body")
 render = node("render", "body.skeleton_render", 1440, 120); link(pose, "pose", render, "pose")
+if a.bvh:
+    bvh = node("bvh", "body.bvh_writer", 1440, 240, file=a.bvh, enabled=False)
+    link(pose, "pose", bvh, "pose"); link(body, "body", bvh, "body")
 
 probes = []
 if a.training:
