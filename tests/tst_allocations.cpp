@@ -5,6 +5,8 @@
 #include "support/test_nodes.h"
 
 #include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
 #include <QTest>
 
 #include <atomic>
@@ -152,6 +154,33 @@ private slots:
         QCOMPARE(c.frees, 0L);
         for (auto& ring : rings)
             QCOMPARE(ring->available(), 10000u);
+    }
+
+    // A recording body.bvh_writer (golf.kgraph's, enabled) costs the frame thread
+    // nothing: offline frames run on this (main) thread and allocate nothing there;
+    // the recorder's own writer thread formats and writes (and may allocate).
+    void recordingBvhWriterAllocatesNothingOnTheFrameThread()
+    {
+        GraphDocument doc(registry_);
+        EditorLayout layout;
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/golf.kgraph", doc, layout).ok);
+        QTemporaryDir tmp;
+        QVERIFY(doc.setParam(doc.findNode("bvh"), "enabled", true));
+        QVERIFY(doc.setParam(doc.findNode("bvh"), "file", tmp.filePath("golf.bvh")));
+        long frameThreadAllocs = 0, frameThreadFrees = 0;
+        {
+            Scheduler s;
+            s.submit(test::compileOrFail(doc, nullptr, 120.0));
+            s.runOffline(16, 120.0);
+            startCounting();
+            s.runOffline(5000, 120.0);
+            const Counts c = stopCounting();
+            frameThreadAllocs = c.allocs - c.otherAllocs;
+            frameThreadFrees = c.frees - c.otherFrees;
+        }
+        QCOMPARE(frameThreadAllocs, 0L);
+        QCOMPARE(frameThreadFrees, 0L);
+        QVERIFY(QFile::exists(tmp.filePath("golf.bvh")));   // it did record
     }
 
     // The real-time thread allocates and frees nothing, plan swaps included; all

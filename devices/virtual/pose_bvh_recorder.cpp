@@ -127,8 +127,10 @@ private:
     std::int64_t takeFrames_ = 0;
 };
 
+void PoseBvhRecorder::WriterDeleter::operator()(Writer* w) const { delete w; }
+
 PoseBvhRecorder::PoseBvhRecorder(const QString& path, double frameTime)
-    : path_(path), frameTime_(frameTime)
+    : path_(path), frameTime_(frameTime), writer_(new Writer(*this))
 {
     thread_ = std::thread([this] { writerMain(); });
 }
@@ -157,7 +159,7 @@ void PoseBvhRecorder::restart() noexcept { nextStartsTake_ = true; }
 
 void PoseBvhRecorder::writerMain()
 {
-    Writer w(*this);
+    Writer& w = *writer_;
     for (;;) {
         const bool stopping = stop_.load(std::memory_order_acquire);
         bool any = false;

@@ -7,7 +7,8 @@
 //    (the caller drops the frame, or waits in an offline run).
 //  - A writer thread, owned by the recorder, drains the queue every few milliseconds,
 //    converts chunks of frames and appends them to PATH.part. It opens the file when
-//    the first frame arrives, so a recorder that never gets a frame writes nothing.
+//    the first frame arrives, so a recorder that never gets a frame writes nothing
+//    (and, its buffers being made by the constructor, allocates nothing).
 //  - Construction, finish(), error() and the destructor on the control thread.
 //
 // File: the hierarchy comes from the first frame's BodyDimensions (rest offsets,
@@ -27,6 +28,7 @@
 #include <QString>
 
 #include <atomic>
+#include <memory>
 #include <cstdint>
 #include <mutex>
 #include <thread>
@@ -63,6 +65,9 @@ private:
     };
     class Writer;
     void writerMain();
+    struct WriterDeleter {
+        void operator()(Writer* w) const;
+    };
 
     const QString path_;
     const double frameTime_;
@@ -75,6 +80,9 @@ private:
     QString error_;
     bool finished_ = false;                    // control thread
     bool haveFile_ = false;                    // set by the writer thread, read after join
+    // Made on the control thread (so an idle recorder's thread allocates nothing),
+    // used by the writer thread only.
+    std::unique_ptr<Writer, WriterDeleter> writer_;
     std::thread thread_;
 };
 

@@ -37,23 +37,27 @@ public:
     }
     void prepare(const PrepareContext& c) override
     {
-        recorder_ = std::make_shared<virt::PoseBvhRecorder>(path_, 1.0 / (c.rate > 0 ? c.rate : 60.0));
+        // A disabled writer has no recorder (no thread, no file).
+        if (enabled_)
+            recorder_ = std::make_shared<virt::PoseBvhRecorder>(path_, 1.0 / (c.rate > 0 ? c.rate : 60.0));
     }
     void reset() override
     {
-        recorder_->restart();
+        if (recorder_)
+            recorder_->restart();
         frames_ = 0;
     }
     void adoptState(Node& previous) override
     {
         auto& o = static_cast<BvhWriterNode&>(previous);
-        if (o.recorder_ && o.recorder_->path() == recorder_->path() && o.recorder_->frameTime() == recorder_->frameTime())
+        if (recorder_ && o.recorder_ && o.recorder_->path() == recorder_->path()
+            && o.recorder_->frameTime() == recorder_->frameTime())
             std::swap(recorder_, o.recorder_);   // ours (never fed) is released with the old plan
         frames_ = o.frames_;
     }
     void process(const FrameContext& f, const PortIO& io) override
     {
-        if (enabled_) {
+        if (recorder_) {
             const Pose& pose = io.input<Pose>(0);
             const auto& dims = io.input<body::BodyDimensions>(1);
             bool queued = recorder_->push(pose, dims);
