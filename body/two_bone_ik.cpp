@@ -77,4 +77,20 @@ Quat boneRotation(const Vec3& dir_ws, const Vec3& hinge_ws, const Vec3& restHing
     return Quat(cur * rest.transpose()).normalized();
 }
 
+void setLimbPose(Pose& pose, Limb limb, const Transform& segment, const Vec3& root, const Vec3& mid, const Vec3& end)
+{
+    const LimbJoints j = limbJoints(limb);
+    const Vec3 restHinge = isArm(limb) ? Vec3(-1, 0, 0) : Vec3(1, 0, 0);
+    const Vec3 upper = mid - root, lower = end - mid;
+    Vec3 hinge = upper.cross(lower);
+    if (hinge.norm() < 1e-9 * std::max(1e-12, upper.norm() * lower.norm()) || hinge.norm() < 1e-12)
+        hinge = segment.rotation * restHinge;
+    hinge.normalize();
+    const Quat qUpper = boneRotation(upper, hinge, restHinge);
+    const Quat qLower = boneRotation(lower, hinge, restHinge);
+    pose.joints[size_t(idx(j.root))] = Transform{root, qUpper};
+    pose.joints[size_t(idx(j.mid))] = Transform{mid, qLower};
+    pose.joints[size_t(idx(j.end))] = Transform{end, qLower};
+}
+
 } // namespace kg::body

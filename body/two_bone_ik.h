@@ -13,6 +13,7 @@
 #pragma once
 
 #include "graph/value_types.h"
+#include "skeleton.h"
 
 namespace kg::body {
 
@@ -42,5 +43,12 @@ struct TwoBoneIkJob {
 // The world rotation of a bone whose rest orientation points along -y with hinge
 // axis restHinge (unit, orthogonal to y): maps rest (restHinge, +y) to (hinge, -dir).
 Quat boneRotation(const Vec3& dir_ws, const Vec3& hinge_ws, const Vec3& restHinge);
+
+// Writes one limb's root, mid and end joints into `pose` (world): positions as
+// given, rotations boneRotation(bone, hinge, rest hinge) with hinge = unit(upper x
+// lower) (rest hinge: -x for arms, +x for legs); a straight limb uses `segment`'s
+// rest hinge; the end joint takes the lower bone's rotation. The one definition of
+// a limb's bone rotations: body.pose and the mocap truth (virtual capture) use it.
+void setLimbPose(Pose& pose, Limb limb, const Transform& segment, const Vec3& root, const Vec3& mid, const Vec3& end);
 
 } // namespace kg::body

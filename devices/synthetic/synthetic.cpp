@@ -91,16 +91,6 @@ private:
     std::unique_ptr<GolfSwing> golf_;
 };
 
-TrackerSample sample(const Transform& pose, double time)
-{
-    TrackerSample s;
-    s.pose = pose;
-    s.timestamp = time;
-    s.quality = 1.0f;
-    s.valid = true;
-    return s;
-}
-
 bool validate(const SyntheticSpec& spec, QString* error)
 {
     auto fail = [&](const QString& why) {
@@ -231,7 +221,7 @@ bool generate(const SyntheticSpec& spec, SyntheticTake* out, QString* error)
         }
 
         r.take.addFrame(t);
-        auto put = [&](int tracker, const Transform& pose) { r.take.samples[size_t(tracker)].back() = sample(pose, t); };
+        auto put = [&](int tracker, const Transform& pose) { r.take.samples[size_t(tracker)].back() = take::validSample(pose, t); };
         put(0, noise.apply(d.chest * shoulderOffset));
         put(1, noise.apply(d.waist * waistOffset));
         put(2, noise.apply(d.tool));

@@ -29,6 +29,10 @@ namespace kg::take {
 
 inline constexpr int kTakeFormatVersion = 1;
 
+// A valid sample of full quality at `time` (seconds): what generated trackers
+// (synthetic performer, virtual trackers on mocap) record.
+inline TrackerSample validSample(const Transform& pose, double time) { return {pose, time, 1.0f, true}; }
+
 struct Take {
     QStringList trackers;                                // names, in column order
     double rate = 120.0;                                 // nominal Hz

@@ -77,23 +77,6 @@ Transform chestFrame(const mocap::BodyPose& b)
     return segmentFrame(origin, ls - rs, b.position(BodyJoint::Head) - origin);
 }
 
-// The limb bone rotations of body.pose (pose_assembler_node.cpp), so the truth and
-// the pipeline's Pose agree on what a rotation means.
-void setLimb(Pose& pose, body::Limb limb, const Transform& seg, const Vec3& root, const Vec3& mid, const Vec3& end)
-{
-    const body::LimbJoints j = body::limbJoints(limb);
-    const Vec3 restHinge = body::isArm(limb) ? Vec3(-1, 0, 0) : Vec3(1, 0, 0);
-    const Vec3 upper = mid - root, lower = end - mid;
-    Vec3 hinge = upper.cross(lower);
-    if (hinge.norm() < 1e-9 * std::max(1e-12, upper.norm() * lower.norm()) || hinge.norm() < 1e-12)
-        hinge = seg.rotation * restHinge;
-    hinge.normalize();
-    const Quat qUpper = body::boneRotation(upper, hinge, restHinge);
-    const Quat qLower = body::boneRotation(lower, hinge, restHinge);
-    pose.joints[size_t(idx(j.root))] = Transform{root, qUpper};
-    pose.joints[size_t(idx(j.mid))] = Transform{mid, qLower};
-    pose.joints[size_t(idx(j.end))] = Transform{end, qLower};
-}
 
 struct LimbMap {
     body::Limb limb;
@@ -117,19 +100,9 @@ Pose truthPose(const mocap::BodyPose& b, const Transform& waist, const Transform
     pose.joints[size_t(idx(Joint::Tool))] = tool;
     pose.joints[size_t(idx(Joint::ToolTip))] = Transform{tool.apply(Vec3(0, toolLength, 0)), tool.rotation};
     for (const LimbMap& l : kLimbs)
-        setLimb(pose, l.limb, body::isArm(l.limb) ? chest : waist, b.position(l.root), b.position(l.mid),
-                b.position(l.end));
+        body::setLimbPose(pose, l.limb, body::isArm(l.limb) ? chest : waist, b.position(l.root), b.position(l.mid),
+                          b.position(l.end));
     return pose;
-}
-
-TrackerSample sample(const Transform& pose, double time)
-{
-    TrackerSample s;
-    s.pose = pose;
-    s.timestamp = time;
-    s.quality = 1.0f;
-    s.valid = true;
-    return s;
 }
 
 } // namespace
@@ -254,13 +227,13 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         const Transform tool = toolFrame(b.position(BodyJoint::LeftWrist), b.position(BodyJoint::RightWrist), d.grip[0],
                                          chest.rotation * Vec3::UnitZ(), chest.rotation * -Vec3::UnitY());
         t.addFrame(time);
-        t.samples[0].back() = sample(chest * shoulderOffsetInv, time);
-        t.samples[1].back() = sample(waist * waistOffsetInv, time);
-        t.samples[2].back() = sample(tool, time);
+        t.samples[0].back() = take::validSample(chest * shoulderOffsetInv, time);
+        t.samples[1].back() = take::validSample(waist * waistOffsetInv, time);
+        t.samples[2].back() = take::validSample(tool, time);
         int col = 3;
         for (const JointTracker& jt : kJointTrackers) {
             const Transform& w = b[jt.joint];
-            t.samples[size_t(col++)].back() = sample(Transform{w.position, w.rotation.normalized()}, time);
+            t.samples[size_t(col++)].back() = take::validSample(Transform{w.position, w.rotation.normalized()}, time);
         }
         c.truth[size_t(i)] = truthPose(b, waist, chest, tool, d.toolLength);
     }

@@ -1,10 +1,10 @@
 // body.pose: trunk segments, limbs and tool -> the Pose of body/skeleton.h.
 //
-// Rotations: waist, chest and head take their segment's; each limb bone gets
-// body::boneRotation(direction, hinge, rest hinge) with hinge = unit(upper x lower)
-// (knees rest hinge +x, elbows -x: the axes about which they fold forward/back in
-// the rest pose); a straight limb uses its segment's rest hinge. Wrists and ankles
-// have no DOF of their own in the paper's model: they take the lower bone's rotation.
+// Rotations: waist, chest and head take their segment's; each limb's bones get
+// body::setLimbPose (two_bone_ik.h: hinge = unit(upper x lower), rest hinge -x for
+// elbows, +x for knees; a straight limb uses its segment's rest hinge). Wrists and
+// ankles have no DOF of their own in the paper's model: they take the lower bone's
+// rotation.
 #include "body_nodes.h"
 
 #include "body/body_value.h"
@@ -35,22 +35,9 @@ public:
         set(Joint::ToolTip, tool.apply(Vec3(0, b.toolLength, 0)), tool.rotation);
         for (int l = 0; l < body::kLimbCount; ++l) {
             const body::Limb limb = body::Limb(l);
-            const body::LimbJoints j = body::limbJoints(limb);
             const Transform& seg = body::isArm(limb) ? chest : waist;
-            const Vec3 root = seg.apply(b.limbRoot_local(limb));
-            const Vec3& mid = io.input<Vec3>(3 + 2 * l);
-            const Vec3& end = io.input<Vec3>(4 + 2 * l);
-            const Vec3 restHinge = body::isArm(limb) ? Vec3(-1, 0, 0) : Vec3(1, 0, 0);
-            const Vec3 upper = mid - root, lower = end - mid;
-            Vec3 hinge = upper.cross(lower);
-            if (hinge.norm() < 1e-9 * std::max(1e-12, upper.norm() * lower.norm()) || hinge.norm() < 1e-12)
-                hinge = seg.rotation * restHinge;
-            hinge.normalize();
-            const Quat qUpper = body::boneRotation(upper, hinge, restHinge);
-            const Quat qLower = body::boneRotation(lower, hinge, restHinge);
-            set(j.root, root, qUpper);
-            set(j.mid, mid, qLower);
-            set(j.end, end, qLower);
+            body::setLimbPose(pose, limb, seg, seg.apply(b.limbRoot_local(limb)), io.input<Vec3>(3 + 2 * l),
+                              io.input<Vec3>(4 + 2 * l));
         }
     }
 };
