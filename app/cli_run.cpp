@@ -149,8 +149,15 @@ int runCommand(const QStringList& args)
     ProbeSet probes;
     // The graph's saved probes (its layout) first, then --probe.
     QStringList probeSpecs;
-    for (const LayoutProbe& lp : layout.probes())
-        probeSpecs << QStringLiteral("%1.%2").arg(doc.node(lp.node)->name, lp.port);
+    for (const LayoutProbe& lp : layout.probes()) {
+        const NodeTypeInfo* t = doc.typeOf(lp.node);
+        const QString spec = QStringLiteral("%1.%2").arg(doc.node(lp.node)->name, lp.port);
+        if (!t || t->outputIndex(lp.port) < 0) {   // the loader warned already: skip it, run the rest
+            printErr(QStringLiteral("kinegraph-cli: warning: saved probe %1 not tapped (no such output)").arg(spec));
+            continue;
+        }
+        probeSpecs << spec;
+    }
     for (const QString& s : p.values("probe"))
         if (!probeSpecs.contains(s))
             probeSpecs << s;

@@ -1,8 +1,12 @@
 // kinegraph-cli, run as a separate process: help texts, probe CSV output of `run`
 // (layout, timing, determinism, overrides) and the one-line errors of every misuse.
+#include "support/cli_process.h"
+
 #include <QDir>
 #include <QFile>
-#include <QProcess>
+#include <QJsonObject>
+#include <QJsonDocument>
+#include <QJsonArray>
 #include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
@@ -12,32 +16,9 @@
 namespace kg {
 namespace {
 
-struct CliResult {
-    int exitCode = -1;
-    QByteArray out;
-    QByteArray err;
-};
+using CliResult = test::CliProcessResult;
 
-// Runs the CLI with no plugins from the environment; fails the test if it does not
-// exit normally within a minute.
-CliResult runCli(const QStringList& args)
-{
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("KINEGRAPH_PLUGIN_PATH", QString());
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(KG_CLI_PATH), args);
-    CliResult r;
-    if (!p.waitForStarted(10000) || !p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit) {
-        p.kill();
-        p.waitForFinished(5000);
-        return r;   // exitCode -1: the callers' checks fail
-    }
-    r.exitCode = p.exitCode();
-    r.out = p.readAllStandardOutput();
-    r.err = p.readAllStandardError();
-    return r;
-}
+CliResult runCli(const QStringList& args) { return test::runCliProcess(args); }
 
 QString example(const char* name) { return QStringLiteral(KG_SOURCE_DIR "/examples/graphs/%1").arg(QLatin1String(name)); }
 
@@ -94,6 +75,7 @@ private slots:
     void runIsDeterministic();
     void rateChangesTimes();
     void setOverridesParameter();
+    void savedProbesAreTappedAndAMissingOneIsSkipped();
     void errors_data();
     void errors();
 
@@ -254,6 +236,29 @@ void TestCli::setOverridesParameter()
     QVERIFY2(maxSet <= 10.0 + 1e-9, qPrintable(QString::number(maxSet)));
     QVERIFY(maxSet > 9.0);   // the triangle starts at -amplitude
     QVERIFY(maxBase > 10.0);
+}
+
+// The graph's saved probes are what --probe-out writes; one on an output the node
+// does not have is skipped with a warning, and the run goes on.
+void TestCli::savedProbesAreTappedAndAMissingOneIsSkipped()
+{
+    QFile src(tracker_);
+    QVERIFY(src.open(QIODevice::ReadOnly));
+    QJsonObject root = QJsonDocument::fromJson(src.readAll()).object();
+    QJsonObject layout = root.value("layout").toObject();
+    layout["probes"] = QJsonArray{QJsonObject{{"node", 4}, {"port", "ry"}}, QJsonObject{{"node", 2}, {"port", "nope"}}};
+    root["layout"] = layout;
+    const QString path = tmp_.filePath("saved-probes.kgraph"), csv = tmp_.filePath("saved.csv");
+    QFile out(path);
+    QVERIFY(out.open(QIODevice::WriteOnly));
+    out.write(QJsonDocument(root).toJson());
+    out.close();
+    const CliResult r = runCli({"run", path, "--frames", "10", "--quiet", "--probe", "turn.value", "--probe-out", csv});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QVERIFY2(r.err.contains("saved probe turn.nope not tapped"), r.err.constData());
+    QFile f(csv);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QCOMPARE(f.readLine().trimmed(), QByteArray("frame,time,channels.ry,turn.value"));
 }
 
 void TestCli::errors_data()

@@ -1,6 +1,7 @@
 // kinegraph-cli convert, run --bvh-out and eval, run as a separate process: what
 // they write, the BVH round trip against the same graph run in-process, the eval
 // JSON's keys, and the one-line errors of misuse.
+#include "support/cli_process.h"
 #include "support/mocap_data.h"
 #include "body/body_value.h"
 #include "devices/mocap/bvh_reader.h"
@@ -18,7 +19,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -35,21 +35,8 @@ struct CliResult {
 
 CliResult runCli(const QStringList& args)
 {
-    QProcess p;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("KINEGRAPH_PLUGIN_PATH", QString());
-    p.setProcessEnvironment(env);
-    p.start(QStringLiteral(KG_CLI_PATH), args);
-    CliResult r;
-    if (!p.waitForStarted(10000) || !p.waitForFinished(60000) || p.exitStatus() != QProcess::NormalExit) {
-        p.kill();
-        p.waitForFinished(5000);
-        return r;
-    }
-    r.exitCode = p.exitCode();
-    r.out = QString::fromUtf8(p.readAllStandardOutput());
-    r.err = QString::fromUtf8(p.readAllStandardError());
-    return r;
+    const test::CliProcessResult r = test::runCliProcess(args);
+    return {r.exitCode, QString::fromUtf8(r.out), QString::fromUtf8(r.err)};
 }
 
 QString graph(const char* name) { return QStringLiteral(KG_SOURCE_DIR "/examples/graphs/%1").arg(QLatin1String(name)); }

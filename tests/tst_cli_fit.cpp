@@ -4,6 +4,7 @@
 // shared CMU take (skipped when the mocap files are absent).
 #include "body/regression.h"
 #include "fitting/strd_file.h"
+#include "support/cli_process.h"
 #include "support/mocap_data.h"
 #include "support/nist_data.h"
 
@@ -12,7 +13,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QProcess>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QXmlStreamReader>
@@ -28,21 +28,8 @@ struct Run {
 
 Run cli(const QStringList& args, int timeoutMs = 120000)
 {
-    QProcess proc;
-    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
-    env.insert("KINEGRAPH_PLUGIN_PATH", QString());
-    proc.setProcessEnvironment(env);
-    proc.start(QStringLiteral(KG_CLI_PATH), QStringList{"fit"} + args);
-    Run r;
-    if (proc.waitForFinished(timeoutMs) && proc.exitStatus() == QProcess::NormalExit) {
-        r.code = proc.exitCode();
-        r.out = QString::fromUtf8(proc.readAllStandardOutput());
-        r.err = QString::fromUtf8(proc.readAllStandardError());
-    } else {
-        proc.kill();
-        proc.waitForFinished(5000);
-    }
-    return r;
+    const kg::test::CliProcessResult r = kg::test::runCliProcess(QStringList{"fit"} + args, timeoutMs);
+    return {r.exitCode, QString::fromUtf8(r.out), QString::fromUtf8(r.err)};
 }
 
 bool writeFile(const QString& path, const QByteArray& text)
@@ -278,10 +265,9 @@ void TestCliFit::trainingGraphProbesReproduceTheSportFit()
 {
     QTemporaryDir tmp;
     const QString csv = tmp.filePath("probes.csv"), json = tmp.filePath("front.json");
-    QProcess run;
-    run.start(QStringLiteral(KG_CLI_PATH), {"run", KG_SOURCE_DIR "/examples/graphs/fit-sword.kgraph", "--frames", "1126",
-                                            "--quiet", "--probe-out", csv});
-    QVERIFY(run.waitForFinished(120000) && run.exitCode() == 0);
+    const kg::test::CliProcessResult run = kg::test::runCliProcess(
+        {"run", KG_SOURCE_DIR "/examples/graphs/fit-sword.kgraph", "--frames", "1126", "--quiet", "--probe-out", csv}, 120000);
+    QVERIFY2(run.exitCode == 0, run.err.constData());
     const Run r = cli({"--csv", csv, "--y", "target_left_arm.ua", "--x", "inputs.tool_ty", "--poly", "3", "--where",
                        "upper_state.state=0", "--json", json});
     QVERIFY2(r.code == 0, qPrintable(r.err));
