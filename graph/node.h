@@ -109,6 +109,13 @@ struct NodeTypeInfo {
     // is not connected (a Scalar or Vec3 parameter for a port of the same type).
     std::vector<ParamSpec> params;
     std::function<std::unique_ptr<Node>()> create;
+    // Version of the type's parameter layout. Graph files record it per node; bump it
+    // when a parameter is renamed, removed or changes meaning, and set `upgrade`.
+    int version = 1;
+    // Control thread, at load time: rewrites the parameters of a node saved with
+    // `fromVersion` (< version) into this version's form, in place. Returns false with
+    // *error (naming the parameter) when it cannot. Unset: old parameters load as they are.
+    std::function<bool(int fromVersion, QVariantMap& params, QString* error)> upgrade;
 
     int inputIndex(const QString& name) const;
     int outputIndex(const QString& name) const;
