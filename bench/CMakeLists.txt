@@ -14,3 +14,8 @@ add_executable(kinegraph-bench-pipeline pipeline_bench.cpp)
 target_link_libraries(kinegraph-bench-pipeline PRIVATE kg_nodes kg_warnings)
 target_compile_definitions(kinegraph-bench-pipeline PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# kinegraph-bench-edit: one edit on a 1000-node graph, from the edit to the new plan running.
+add_executable(kinegraph-bench-edit edit_bench.cpp)
+target_link_libraries(kinegraph-bench-edit PRIVATE kg_nodes kg_warnings)
+target_compile_definitions(kinegraph-bench-edit PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -412,13 +412,18 @@ int main(int argc, char** argv)
         std::vector<double> compileUs, signatureUs, pickupUs, frameUs, adoptUs;
         std::unique_ptr<Plan> previous = compileOrDie(compiler, doc);
         for (int t = 0; t < kTrials; ++t) {
+            // A fresh compiler: every node configured (no instance reuse), the cost
+            // of a first compile or a reload.
+            Compiler fresh;
             auto t0 = Clock::now();
-            std::unique_ptr<Plan> plan = compileOrDie(compiler, doc);
+            std::unique_ptr<Plan> plan = compileOrDie(fresh, doc);
             compileUs.push_back(msSince(t0) * 1e3);
 
             t0 = Clock::now();
-            gSink = double(Compiler::signature(doc, nullptr, PrepareContext{kRate}).size());
-            signatureUs.push_back(msSince(t0) * 1e3);
+            const GraphSnapshot a = GraphSnapshot::of(doc, nullptr, PrepareContext{kRate});
+            const GraphSnapshot b = GraphSnapshot::of(doc, nullptr, PrepareContext{kRate});
+            gSink = a.samePlanAs(b) ? 1.0 : 0.0;
+            signatureUs.push_back(msSince(t0) * 1e3 / 2.0);
 
             // What the scheduler thread does with the new plan at the swap frame.
             t0 = Clock::now();
@@ -439,8 +444,8 @@ int main(int argc, char** argv)
         print("compile_signature_us_n1000", median(signatureUs), "us");
         print("plan_pickup_us_n1000", median(pickupUs) - median(frameUs), "us");
         print("plan_adopt_state_us_n1000", median(adoptUs), "us");
-        std::printf("# plan_swap_us_n1000 is Compiler::compile of a 1000-node chain (it includes one "
-                    "signature computation, also shown alone); plan_pickup_us_n1000 is submit + the swap frame "
+        std::printf("# plan_swap_us_n1000 is Compiler::compile of a 1000-node chain by a fresh compiler (every "
+                    "node configured); compile_signature_us_n1000 is one GraphSnapshot::of plus half a comparison; plan_pickup_us_n1000 is submit + the swap frame "
                     "(adoptStateFrom, resetNodes, freeing the old plan) minus a plain frame; plan_adopt_state_us_n1000 is "
                     "Plan::adoptStateFrom alone, the scheduler-thread part of the swap\n");
     }

@@ -13,7 +13,13 @@ add_library(kg_graph SHARED
   graph_file.h graph_file.cpp
   probe.h probe.cpp
   plan.h plan.cpp
+  graph_snapshot.h graph_snapshot.cpp
+  compile_steps.h compile_steps.cpp
   compiler.h compiler.cpp
+  resource_cache.h resource_cache.cpp
+  compile_worker.h compile_worker.cpp
+  node_status.h node_status.cpp
+  probe_history.h probe_history.cpp
   cycle_clock.h cycle_clock.cpp
   spsc_queue.h
   triple_buffer.h

@@ -4,13 +4,24 @@
 
 namespace kg {
 
-GraphRuntime::GraphRuntime(GraphDocument& doc, double rate, QObject* parent) : QObject(parent), doc_(doc)
+GraphRuntime::GraphRuntime(GraphDocument& doc, double rate, QObject* parent)
+    : QObject(parent), doc_(doc), rate_(rate > 0 ? rate : 60.0), status_(std::make_shared<NodeStatusSnapshot>())
 {
-    prepare_.rate = rate > 0 ? rate : 60.0;
-    connect(&doc_, &GraphDocument::changed, this, &GraphRuntime::scheduleSync);
+    worker_ = std::make_unique<CompileWorker>([this](std::uint64_t generation, CompileResult result) {
+        // Worker thread: hand the result to this object's thread.
+        auto shared = std::make_shared<CompileResult>(std::move(result));
+        QMetaObject::invokeMethod(
+            this, [this, generation, shared] { takeResult(generation, std::move(*shared)); }, Qt::QueuedConnection);
+    });
+    connect(&doc_, &GraphDocument::changed, this, &GraphRuntime::scheduleCompile);
+    connect(&statusTimer_, &QTimer::timeout, this, &GraphRuntime::refreshStatus);
 }
 
-GraphRuntime::~GraphRuntime() { scheduler_.stop(); }
+GraphRuntime::~GraphRuntime()
+{
+    worker_.reset();   // joins the worker: no result is posted after this
+    scheduler_.stop();
+}
 
 std::shared_ptr<ProbeRing> GraphRuntime::addProbe(NodeId node, const QString& port, std::size_t capacity, QString* error)
 {
@@ -22,7 +33,7 @@ std::shared_ptr<ProbeRing> GraphRuntime::addProbe(NodeId node, const QString& po
         return nullptr;
     }
     auto ring = probes_.add(node, port, t->outputs[size_t(index)].type, capacity);
-    scheduleSync();
+    scheduleCompile();
     return ring;
 }
 
@@ -30,37 +41,99 @@ bool GraphRuntime::removeProbe(const std::shared_ptr<ProbeRing>& ring)
 {
     const bool removed = probes_.remove(ring);
     if (removed)
-        scheduleSync();
+        scheduleCompile();
     return removed;
 }
 
-void GraphRuntime::scheduleSync()
+void GraphRuntime::scheduleCompile()
 {
-    if (syncQueued_)
+    if (compileQueued_)
         return;
-    syncQueued_ = true;
-    QMetaObject::invokeMethod(this, [this] { sync(); }, Qt::QueuedConnection);
+    compileQueued_ = true;
+    QMetaObject::invokeMethod(this, [this] { requestCompile(); }, Qt::QueuedConnection);
+}
+
+void GraphRuntime::requestCompile()
+{
+    compileQueued_ = false;
+    scheduler_.collectRetired();
+    GraphSnapshot now = GraphSnapshot::of(doc_, &probes_, PrepareContext{rate_});
+    if (haveSubmitted_ && now.samePlanAs(submitted_)) {
+        ++generation_;     // a compile in flight (of an edit since undone) must not land
+        inFlight_ = false;
+        errors_.clear();   // what runs is what the document says: nothing is wrong
+        return;
+    }
+    if (inFlight_ && now.samePlanAs(requested_))
+        return;            // the compile on its way is of this very graph
+    ++generation_;
+    requested_ = std::move(now);
+    inFlight_ = true;
+    worker_->request(generation_, requested_);
 }
 
 bool GraphRuntime::sync()
 {
-    syncQueued_ = false;
+    compileQueued_ = false;
     scheduler_.collectRetired();
-    CompileResult r = compiler_.compileIfChanged(doc_, &probes_, prepare_);
-    if (r.unchanged) {
-        // Same as the last good compile, which is what runs: nothing is wrong.
+    ++generation_;     // a worker compile in flight is overtaken
+    inFlight_ = false;
+    requested_ = GraphSnapshot::of(doc_, &probes_, PrepareContext{rate_});
+    if (haveSubmitted_ && requested_.samePlanAs(submitted_)) {
         errors_.clear();
         return true;
     }
-    errors_ = r.errors;
-    if (!r.ok()) {
+    takeResult(generation_, worker_->compileNow(requested_));
+    return errors_.isEmpty();
+}
+
+void GraphRuntime::reloadAll()
+{
+    worker_->invalidate();
+    haveSubmitted_ = false;
+    scheduleCompile();
+}
+
+void GraphRuntime::takeResult(std::uint64_t generation, CompileResult result)
+{
+    if (generation != generation_) {
+        ++dropped_;   // a newer edit is on its way; this plan (freed here) never runs
+        return;
+    }
+    inFlight_ = false;
+    errors_ = result.errors;
+    if (!result.ok()) {
         emit compileFailed(errors_);
-        return false;
+        return;
     }
     ++compiles_;
-    scheduler_.submit(std::move(r.plan));
+    lastConfigured_ = result.configured;
+    lastReused_ = result.reused;
+    submitted_ = requested_;
+    haveSubmitted_ = true;
+    scheduler_.submit(std::move(result.plan));
     emit compiled();
-    return true;
+}
+
+void GraphRuntime::refreshStatus()
+{
+    auto s = std::make_shared<NodeStatusSnapshot>();
+    s->planSwaps = scheduler_.planSwaps();
+    s->framesCooked = scheduler_.framesCooked();
+    // currentPlan() stays alive until this thread's next collectRetired().
+    if (const Plan* plan = scheduler_.currentPlan())
+        readPlanStatus(*plan, *s);
+    status_ = std::move(s);
+    emit statusChanged();
+}
+
+void GraphRuntime::setStatusInterval(int ms)
+{
+    if (ms <= 0) {
+        statusTimer_.stop();
+        return;
+    }
+    statusTimer_.start(ms);
 }
 
 } // namespace kg

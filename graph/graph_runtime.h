@@ -1,17 +1,32 @@
 // Keeps a running Scheduler in step with a GraphDocument: every change (and every
 // probe added or removed) is compiled and submitted; the stream never stops.
 //
-// Thread: control thread (the document's). Edits are coalesced: a burst of document
-// changes triggers one compile, queued to the event loop (or run now with sync()).
-// While the document is invalid the last good plan keeps running and lastErrors()
-// says why the new one was refused.
+// Thread: control thread (the document's), except where noted. A burst of document
+// changes is coalesced into one compile request, queued to the event loop; the
+// compile runs on the runtime's worker thread (CompileWorker) and never blocks the
+// GUI. Every request bumps a generation number; a result that comes back after a
+// newer request is dropped, so what runs is always the latest edit's plan. sync()
+// compiles on the calling thread instead (tests, batch runners). Only changes count:
+// the snapshot of a request is compared field by field with the one last submitted,
+// and an equal one (a rename, an undo back to what runs) compiles nothing.
+//
+// While the document does not compile the last good plan keeps running and
+// lastErrors() says why the new one was refused.
+//
+// Node status for the UI: refreshStatus() (or a timer, setStatusInterval) reads the
+// running plan into a NodeStatusSnapshot that readers hold by shared_ptr for as long
+// as they like; no reader ever touches a plan pointer.
 #pragma once
 
-#include "compiler.h"
+#include "compile_worker.h"
+#include "node_status.h"
 #include "probe.h"
 #include "scheduler.h"
 
 #include <QObject>
+#include <QTimer>
+
+#include <memory>
 
 namespace kg {
 
@@ -25,35 +40,63 @@ public:
 
     Scheduler& scheduler() { return scheduler_; }
     const GraphDocument& document() const { return doc_; }
-    double rate() const { return prepare_.rate; }
+    double rate() const { return rate_; }
 
     // Taps node.port; returns the ring to drain, or nullptr (and *error) when there is
-    // no such output. Takes effect at the next sync().
+    // no such output. Takes effect with the next compile (queued, or sync()).
     std::shared_ptr<ProbeRing> addProbe(NodeId node, const QString& port, std::size_t capacity = 4096,
                                         QString* error = nullptr);
     bool removeProbe(const std::shared_ptr<ProbeRing>& ring);
 
-    // Compiles if anything changed and submits the plan. Returns false when the
-    // document does not compile (the previous plan keeps running).
+    // Asks for a compile of the document as it is now and returns at once.
+    void requestCompile();
+    // Compiles on this thread, waiting for a worker compile in progress, and submits.
+    // Returns false when the document does not compile (the previous plan keeps
+    // running).
     bool sync();
+    // The next compile configures every node afresh (files changed on disk).
+    void reloadAll();
+
     const QList<CompileError>& lastErrors() const { return errors_; }
-    int compiles() const { return compiles_; }
+    int compiles() const { return compiles_; }                 // plans submitted
+    std::uint64_t generation() const { return generation_; }   // of the latest request
+    std::uint64_t droppedResults() const { return dropped_; }  // stale worker results
+    // Of the last submitted compile: instances configured / taken over unchanged.
+    std::size_t lastConfigured() const { return lastConfigured_; }
+    std::size_t lastReused() const { return lastReused_; }
+
+    // ---- node status ---------------------------------------------------------------
+    void refreshStatus();
+    std::shared_ptr<const NodeStatusSnapshot> status() const { return status_; }
+    void setStatusInterval(int ms);   // 0 (default): only refreshStatus()
 
 signals:
     void compiled();
     void compileFailed(const QList<kg::CompileError>& errors);
+    void statusChanged();
 
 private:
-    void scheduleSync();
+    void scheduleCompile();
+    void takeResult(std::uint64_t generation, CompileResult result);
 
     GraphDocument& doc_;
-    PrepareContext prepare_;
-    Compiler compiler_;
+    double rate_ = 60.0;
     ProbeSet probes_;
     Scheduler scheduler_;
+    std::unique_ptr<CompileWorker> worker_;
+    GraphSnapshot submitted_;          // what the last submitted plan was built from
+    bool haveSubmitted_ = false;
+    GraphSnapshot requested_;          // the latest request's snapshot
+    bool inFlight_ = false;            // requested_ is being compiled by the worker
+    std::uint64_t generation_ = 0;
+    std::uint64_t dropped_ = 0;
     QList<CompileError> errors_;
-    bool syncQueued_ = false;
+    bool compileQueued_ = false;
     int compiles_ = 0;
+    std::size_t lastConfigured_ = 0;
+    std::size_t lastReused_ = 0;
+    std::shared_ptr<const NodeStatusSnapshot> status_;
+    QTimer statusTimer_;
 };
 
 } // namespace kg

@@ -66,7 +66,8 @@ void Plan::adoptStateFrom(Plan& previous) noexcept
             const std::size_t mine = std::size_t(a->second);
             const std::size_t theirs = std::size_t(b->second);
             if (info_[mine].typeInfo == previous.info_[theirs].typeInfo) {
-                nodes_[mine]->adoptState(*previous.nodes_[theirs]);
+                if (nodes_[mine] != previous.nodes_[theirs])   // a shared instance already has its state
+                    nodes_[mine]->adoptState(*previous.nodes_[theirs]);
                 const OpStats& o = previous.stats_[theirs];
                 stats_[mine].lastNs.store(o.lastNs.load(std::memory_order_relaxed), std::memory_order_relaxed);
                 stats_[mine].meanNs.store(o.meanNs.load(std::memory_order_relaxed), std::memory_order_relaxed);

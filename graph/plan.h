@@ -7,6 +7,11 @@
 // any thread while the plan is alive). It owns its node instances, so removing a
 // node from the document cannot free it under a running frame. It is destroyed on
 // the control thread (the scheduler hands retired plans back).
+//
+// Instances are shared (shared_ptr): a compile reuses the instances of nodes whose
+// id, type and parameter values did not change, so the new plan holds the very
+// objects the running one does, state and all, and only one of the two plans is ever
+// run (the scheduler's current one). adoptStateFrom() skips such shared instances.
 #pragma once
 
 #include "node.h"
@@ -17,6 +22,10 @@
 #include <vector>
 
 namespace kg {
+
+namespace compile {
+class PlanBuilder;
+}
 
 struct OpStats {
     std::atomic<std::uint32_t> lastNs{0};     // last sampled cook time
@@ -59,6 +68,9 @@ public:
     const OpStats& opStats(std::size_t i) const { return stats_[i]; }
     Node& node(std::size_t i) const { return *nodes_[i]; }
     int opIndexOf(NodeId id) const;                  // -1 if absent
+    // Nodes this plan took over from the compile before it (not configured again).
+    std::size_t reusedNodeCount() const { return reusedNodes_; }
+    std::shared_ptr<Node> sharedNode(std::size_t i) const { return nodes_[i]; }
     std::size_t slotCount() const { return slots_.size(); }
     const SlotInfo& slot(std::size_t i) const { return slots_[i]; }
     const void* slotValue(std::size_t i) const { return arena_ + slots_[i].offset; }
@@ -69,7 +81,7 @@ public:
     QString dump() const;
 
 private:
-    friend class Compiler;
+    friend class compile::PlanBuilder;
     Plan() = default;
 
     struct Op {
@@ -81,7 +93,7 @@ private:
         ProbeRing* ring;
     };
 
-    std::vector<std::unique_ptr<Node>> nodes_;        // per op, topological order
+    std::vector<std::shared_ptr<Node>> nodes_;        // per op, topological order
     std::vector<Op> ops_;
     std::vector<OpInfo> info_;
     std::unique_ptr<OpStats[]> stats_;
@@ -95,6 +107,7 @@ private:
     std::vector<std::shared_ptr<ProbeRing>> rings_;   // keep tapped rings alive
     std::vector<std::pair<NodeId, QString>> tapNames_;
     double rate_ = 60.0;
+    std::size_t reusedNodes_ = 0;
 };
 
 } // namespace kg

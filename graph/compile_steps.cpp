@@ -1,0 +1,313 @@
+#include "compile_steps.h"
+
+#include "resource_cache.h"
+
+#include <QDir>
+
+#include <algorithm>
+#include <new>
+#include <queue>
+
+namespace kg::compile {
+
+namespace {
+
+std::size_t alignUp(std::size_t n, std::size_t a) { return (n + a - 1) / a * a; }
+
+int indexOf(const GraphSnapshot& s, NodeId id)
+{
+    const NodeSnapshot* n = s.node(id);
+    return n ? int(n - s.nodes.data()) : -1;
+}
+
+// The value an unconnected input holds: a same-named parameter of the same shape, or
+// the type's default.
+void initConstantInput(const NodeTypeInfo& t, const PortSpec& port, const ParamValues& params, void* slot)
+{
+    const ParamSpec* p = t.param(port.name);
+    if (!p)
+        return;
+    if (port.type == typeId<Scalar>() && (p->type == ParamType::Scalar || p->type == ParamType::Int))
+        *static_cast<Scalar*>(slot) = params.scalar(p->name);
+    else if (port.type == typeId<Vec3>() && p->type == ParamType::Vec3)
+        *static_cast<Vec3*>(slot) = params.vec3(p->name);
+}
+
+} // namespace
+
+void resolveTypes(const GraphSnapshot& s, Errors& errors)
+{
+    for (const NodeSnapshot& n : s.nodes)
+        if (!n.typeInfo)
+            errors.append({n.id, {}, QStringLiteral("%1: unknown node type '%2' (is its plugin loaded?)").arg(n.name, n.type)});
+}
+
+LinkTable checkLinks(const GraphSnapshot& s, Errors& errors)
+{
+    LinkTable t;
+    t.drivers.resize(s.nodes.size());
+    t.downstream.resize(s.nodes.size());
+    for (std::size_t n = 0; n < s.nodes.size(); ++n)
+        if (s.nodes[n].typeInfo)
+            t.drivers[n].assign(s.nodes[n].typeInfo->inputs.size(), {-1, -1});
+    auto error = [&](NodeId node, const QString& port, const QString& message) { errors.append({node, port, message}); };
+    for (const LinkSnapshot& l : s.links) {
+        const int from = indexOf(s, l.fromNode);
+        const int to = indexOf(s, l.toNode);
+        if (from < 0 || to < 0) {
+            error(to >= 0 ? l.toNode : l.fromNode, l.toPort,
+                  QStringLiteral("link %1 -> %2 refers to a missing node")
+                      .arg(s.describePort(l.fromNode, l.fromPort), s.describePort(l.toNode, l.toPort)));
+            continue;
+        }
+        const NodeTypeInfo* ft = s.nodes[size_t(from)].typeInfo;
+        const NodeTypeInfo* tt = s.nodes[size_t(to)].typeInfo;
+        if (!ft || !tt)
+            continue;   // reported by resolveTypes
+        const int o = ft->outputIndex(l.fromPort);
+        const int i = tt->inputIndex(l.toPort);
+        if (o < 0) {
+            error(l.fromNode, l.fromPort, QStringLiteral("%1: no such output").arg(s.describePort(l.fromNode, l.fromPort)));
+            continue;
+        }
+        if (i < 0) {
+            error(l.toNode, l.toPort, QStringLiteral("%1: no such input").arg(s.describePort(l.toNode, l.toPort)));
+            continue;
+        }
+        if (ft->outputs[size_t(o)].type != tt->inputs[size_t(i)].type) {
+            error(l.toNode, l.toPort, QStringLiteral("%1: type mismatch with %2")
+                                          .arg(s.describePort(l.toNode, l.toPort), s.describePort(l.fromNode, l.fromPort)));
+            continue;
+        }
+        std::pair<int, int>& driver = t.drivers[size_t(to)][size_t(i)];
+        if (driver.first >= 0) {
+            const NodeSnapshot& first = s.nodes[size_t(driver.first)];
+            error(l.toNode, l.toPort, QStringLiteral("%1: driven by both %2 and %3")
+                                          .arg(s.describePort(l.toNode, l.toPort),
+                                               s.describePort(first.id, first.typeInfo->outputs[size_t(driver.second)].name),
+                                               s.describePort(l.fromNode, l.fromPort)));
+            continue;
+        }
+        driver = {from, o};
+        t.downstream[size_t(from)].push_back(to);
+    }
+    for (std::vector<int>& d : t.downstream) {
+        std::sort(d.begin(), d.end());
+        d.erase(std::unique(d.begin(), d.end()), d.end());
+    }
+    return t;
+}
+
+std::vector<int> orderNodes(const GraphSnapshot& s, const LinkTable& links, Errors& errors)
+{
+    std::vector<int> indegree(s.nodes.size(), 0);
+    for (const std::vector<int>& tos : links.downstream)
+        for (int to : tos)
+            ++indegree[size_t(to)];
+    std::priority_queue<int, std::vector<int>, std::greater<>> ready;   // ascending index = ascending id
+    for (std::size_t n = 0; n < s.nodes.size(); ++n)
+        if (indegree[n] == 0)
+            ready.push(int(n));
+    std::vector<int> order;
+    order.reserve(s.nodes.size());
+    while (!ready.empty()) {
+        const int n = ready.top();
+        ready.pop();
+        order.push_back(n);
+        for (int to : links.downstream[size_t(n)])
+            if (--indegree[size_t(to)] == 0)
+                ready.push(to);
+    }
+    if (order.size() == s.nodes.size())
+        return order;
+    QStringList inCycle;
+    int first = -1;
+    for (std::size_t n = 0; n < s.nodes.size(); ++n)
+        if (indegree[n] > 0) {
+            inCycle << s.nodes[n].name;
+            if (first < 0)
+                first = int(n);
+        }
+    errors.append({s.nodes[size_t(first)].id, {}, QStringLiteral("cycle through %1").arg(inCycle.join(", "))});
+    return {};
+}
+
+ParamValues resolveParams(const GraphSnapshot& s, const NodeSnapshot& n)
+{
+    QVariantMap values;
+    for (const ParamSpec& p : n.typeInfo->params) {
+        QVariant v = n.params.contains(p.name) ? n.params.value(p.name)
+                                               : checkParamValue(p, p.defaultValue, nullptr).value_or(QVariant());
+        if (p.isFilePath) {
+            const QString path = v.toString();
+            if (!path.isEmpty() && !isMemoryResource(path) && QDir::isRelativePath(path) && !s.baseDirectory.isEmpty())
+                v = QDir(s.baseDirectory).filePath(path);
+        }
+        values[p.name] = v;
+    }
+    return ParamValues(values);
+}
+
+std::vector<Instance> configureNodes(const GraphSnapshot& s, const std::vector<int>& order,
+                                     const PrepareContext& prepare, const InstanceCache& previous, Errors& errors)
+{
+    std::vector<Instance> out;
+    out.reserve(order.size());
+    for (int index : order) {
+        const NodeSnapshot& n = s.nodes[size_t(index)];
+        Instance inst;
+        auto it = std::lower_bound(previous.begin(), previous.end(), n.id,
+                                   [](const InstanceRecord& r, NodeId id) { return r.id < id; });
+        if (it != previous.end() && it->id == n.id && it->type == n.typeInfo && it->rate == prepare.rate
+            && it->params == n.params && it->baseDirectory == s.baseDirectory) {
+            inst.node = it->node.lock();
+            inst.reused = bool(inst.node);
+        }
+        inst.params = resolveParams(s, n);
+        if (!inst.node) {
+            std::unique_ptr<Node> made = n.typeInfo->create();
+            QString why;
+            if (!made || !made->configure(inst.params, &why)) {
+                errors.append({n.id, {}, QStringLiteral("%1: %2").arg(n.name, why.isEmpty() ? QStringLiteral("cannot be configured") : why)});
+                out.push_back({});
+                continue;
+            }
+            made->prepare(prepare);
+            inst.node = std::move(made);
+        }
+        out.push_back(std::move(inst));
+    }
+    return out;
+}
+
+InstanceCache recordInstances(const GraphSnapshot& s, const std::vector<int>& order,
+                              const std::vector<Instance>& instances)
+{
+    InstanceCache cache;
+    cache.reserve(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const NodeSnapshot& n = s.nodes[size_t(order[i])];
+        cache.push_back({n.id, n.typeInfo, n.params, s.rate, s.baseDirectory, instances[i].node});
+    }
+    std::sort(cache.begin(), cache.end(), [](const InstanceRecord& a, const InstanceRecord& b) { return a.id < b.id; });
+    return cache;
+}
+
+PlanBuilder::PlanBuilder(const GraphSnapshot& s, const LinkTable& links, const std::vector<int>& order,
+                         std::vector<Instance> instances)
+    : s_(s), links_(links), order_(order), instances_(std::move(instances)), opOfNode_(s.nodes.size(), -1),
+      plan_(new Plan())
+{
+    plan_->rate_ = s.rate;
+    plan_->info_.reserve(order_.size());
+    plan_->nodes_.reserve(order_.size());
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+        const NodeSnapshot& n = s.nodes[size_t(order_[i])];
+        opOfNode_[size_t(order_[i])] = int(i);
+        Plan::OpInfo info;
+        info.id = n.id;
+        info.name = n.name;
+        info.type = n.type;
+        info.typeInfo = n.typeInfo;
+        plan_->info_.push_back(std::move(info));
+        plan_->nodes_.push_back(instances_[i].node);
+        if (instances_[i].reused)
+            ++plan_->reusedNodes_;
+    }
+}
+
+void PlanBuilder::allocateSlots()
+{
+    Plan& p = *plan_;
+    auto newSlot = [&](TypeId type) {
+        p.slots_.push_back({type, 0});
+        return int(p.slots_.size() - 1);
+    };
+    for (Plan::OpInfo& op : p.info_) {
+        op.outputSlots.reserve(op.typeInfo->outputs.size());
+        for (const PortSpec& port : op.typeInfo->outputs)
+            op.outputSlots.push_back(newSlot(port.type));
+    }
+    for (std::size_t i = 0; i < p.info_.size(); ++i) {
+        Plan::OpInfo& op = p.info_[i];
+        const auto& drivers = links_.drivers[size_t(order_[i])];
+        op.inputSlots.reserve(op.typeInfo->inputs.size());
+        for (std::size_t in = 0; in < op.typeInfo->inputs.size(); ++in) {
+            const auto [fromNode, fromOutput] = drivers[in];
+            if (fromNode >= 0) {
+                op.inputSlots.push_back(p.info_[size_t(opOfNode_[size_t(fromNode)])].outputSlots[size_t(fromOutput)]);
+                op.inputLinked.push_back(true);
+            } else {
+                op.inputSlots.push_back(newSlot(op.typeInfo->inputs[in].type));
+                op.inputLinked.push_back(false);
+            }
+        }
+    }
+    std::size_t offset = 0;
+    for (Plan::SlotInfo& slot : p.slots_) {
+        const TypeInfo* t = TypeTable::instance().find(slot.type);
+        offset = alignUp(offset, std::max<std::size_t>(t->align, 8));
+        slot.offset = offset;
+        offset += t->size;
+    }
+    p.arenaSize_ = std::max<std::size_t>(alignUp(offset, 64), 64);
+    p.arena_ = static_cast<std::byte*>(::operator new(p.arenaSize_, std::align_val_t(64)));
+    for (const Plan::SlotInfo& slot : p.slots_)
+        TypeTable::instance().find(slot.type)->construct(p.arena_ + slot.offset);
+}
+
+void PlanBuilder::bindPorts()
+{
+    Plan& p = *plan_;
+    std::size_t inTotal = 0, outTotal = 0;
+    for (std::size_t i = 0; i < p.info_.size(); ++i) {
+        const Plan::OpInfo& op = p.info_[i];
+        for (std::size_t in = 0; in < op.inputSlots.size(); ++in)
+            if (!op.inputLinked[in])
+                initConstantInput(*op.typeInfo, op.typeInfo->inputs[in], instances_[i].params,
+                                  p.arena_ + p.slots_[size_t(op.inputSlots[in])].offset);
+        inTotal += op.inputSlots.size();
+        outTotal += op.outputSlots.size();
+    }
+    // Reserved up front: the port tables point into these vectors.
+    p.inPtrs_.reserve(inTotal);
+    p.outPtrs_.reserve(outTotal);
+    p.ops_.reserve(p.info_.size());
+    p.byId_.reserve(p.info_.size());
+    for (std::size_t i = 0; i < p.info_.size(); ++i) {
+        const Plan::OpInfo& op = p.info_[i];
+        PortIO io;
+        io.in = p.inPtrs_.data() + p.inPtrs_.size();
+        io.out = p.outPtrs_.data() + p.outPtrs_.size();
+        for (int slot : op.inputSlots)
+            p.inPtrs_.push_back(p.arena_ + p.slots_[size_t(slot)].offset);
+        for (int slot : op.outputSlots)
+            p.outPtrs_.push_back(p.arena_ + p.slots_[size_t(slot)].offset);
+        p.ops_.push_back({p.nodes_[i].get(), io});
+        p.byId_.emplace_back(op.id, int(i));
+    }
+    std::sort(p.byId_.begin(), p.byId_.end());
+    p.stats_.reset(new OpStats[std::max<std::size_t>(p.info_.size(), 1)]);
+}
+
+void PlanBuilder::attachTaps()
+{
+    Plan& p = *plan_;
+    for (const TapSnapshot& tap : s_.taps) {
+        const int n = indexOf(s_, tap.node);
+        if (n < 0 || !tap.ring)
+            continue;
+        const NodeTypeInfo* t = s_.nodes[size_t(n)].typeInfo;
+        const int o = t ? t->outputIndex(tap.port) : -1;
+        if (o < 0)
+            continue;
+        const int slot = p.info_[size_t(opOfNode_[size_t(n)])].outputSlots[size_t(o)];
+        if (p.slots_[size_t(slot)].type != tap.ring->type())
+            continue;
+        p.taps_.push_back({p.arena_ + p.slots_[size_t(slot)].offset, tap.ring.get()});
+        p.rings_.push_back(tap.ring);
+        p.tapNames_.emplace_back(tap.node, tap.port);
+    }
+}
+
+} // namespace kg::compile

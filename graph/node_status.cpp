@@ -1,0 +1,34 @@
+#include "node_status.h"
+
+#include "plan.h"
+
+#include <algorithm>
+
+namespace kg {
+
+const NodeStatus* NodeStatusSnapshot::find(NodeId id) const
+{
+    auto it = std::lower_bound(nodes.begin(), nodes.end(), id, [](const NodeStatus& s, NodeId v) { return s.id < v; });
+    return it != nodes.end() && it->id == id ? &*it : nullptr;
+}
+
+void readPlanStatus(const Plan& plan, NodeStatusSnapshot& out)
+{
+    out.nodes.clear();
+    out.nodes.reserve(plan.opCount());
+    for (std::size_t i = 0; i < plan.opCount(); ++i) {
+        NodeStatus s;
+        s.id = plan.opInfo(i).id;
+        s.inPlan = true;
+        if (const char* p = plan.node(i).problem())
+            s.problem = QString::fromUtf8(p);
+        const OpStats& st = plan.opStats(i);
+        s.lastCookNs = st.lastNs.load(std::memory_order_relaxed);
+        s.meanCookNs = st.meanNs.load(std::memory_order_relaxed);
+        s.cookSamples = st.samples.load(std::memory_order_relaxed);
+        out.nodes.push_back(std::move(s));
+    }
+    std::sort(out.nodes.begin(), out.nodes.end(), [](const NodeStatus& a, const NodeStatus& b) { return a.id < b.id; });
+}
+
+} // namespace kg

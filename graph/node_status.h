@@ -1,0 +1,50 @@
+// What the UI shows on each node of the running graph, as a value it can keep:
+// problem text, sampled cook time, whether the node is in the running plan, and the
+// last value of each probed output port.
+//
+// A NodeStatusSnapshot is made on the control thread from the scheduler's current
+// plan (while that plan is certainly alive: before the same thread's next
+// collectRetired) and from the runtime's probe histories; it holds no pointer into
+// a plan, so a reader may keep it as long as it likes. Immutable once made.
+#pragma once
+
+#include "node.h"
+
+#include <QString>
+
+#include <cstdint>
+#include <vector>
+
+namespace kg {
+
+class Plan;
+
+struct ProbedValue {
+    QString port;
+    std::int64_t frame = -1;            // -1: nothing arrived yet
+    double time = 0.0;
+    std::vector<double> components;     // the value's CSV columns (TypeInfo::columns)
+};
+
+struct NodeStatus {
+    NodeId id = kInvalidNode;
+    bool inPlan = false;                // false: not in the running plan (new, or refused)
+    QString problem;                    // the node's run-time problem; empty when none
+    std::uint32_t lastCookNs = 0;       // sampled (every 64th frame by default)
+    std::uint32_t meanCookNs = 0;
+    std::uint32_t cookSamples = 0;
+    std::vector<ProbedValue> probes;    // the node's probed outputs, in probe order
+};
+
+struct NodeStatusSnapshot {
+    std::uint64_t planSwaps = 0;        // how many plans the scheduler had taken when read
+    std::int64_t framesCooked = 0;
+    std::vector<NodeStatus> nodes;      // ascending id
+
+    const NodeStatus* find(NodeId id) const;
+};
+
+// Control thread, with `plan` alive. Fills one entry per op of the plan.
+void readPlanStatus(const Plan& plan, NodeStatusSnapshot& out);
+
+} // namespace kg

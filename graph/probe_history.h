@@ -1,0 +1,49 @@
+// What a probe has recorded, on the control thread: the samples drained from its
+// ProbeRing, as numbers (the value type's CSV columns), for scopes, CSV export and
+// the node status. Bounded: past `capacity` samples the oldest are discarded and
+// counted (a scope shows the latest; a take of up to `capacity` frames is kept
+// whole). Storage is allocated once, in the constructor.
+// Thread: control thread only (the ring's one consumer).
+#pragma once
+
+#include "probe.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace kg {
+
+class ProbeHistory {
+public:
+    ProbeHistory(TypeId type, std::size_t capacity);
+
+    // Moves everything the ring holds into the history; returns how many samples.
+    std::size_t drainFrom(ProbeRing& ring);
+    void clear();
+
+    TypeId type() const { return type_; }
+    int columns() const { return columns_; }
+    std::size_t capacity() const { return capacity_; }
+    std::size_t size() const { return size_; }
+    // Sample i, 0 = the oldest kept.
+    std::int64_t frame(std::size_t i) const { return std::int64_t(record(i)[0]); }
+    double time(std::size_t i) const { return record(i)[1]; }
+    const double* values(std::size_t i) const { return record(i) + 2; }
+    std::uint64_t discarded() const { return discarded_; }   // oldest samples pushed out by newer ones
+
+private:
+    const double* record(std::size_t i) const { return data_.data() + ((start_ + i) % capacity_) * stride_; }
+    double* slot(std::size_t i) { return data_.data() + ((start_ + i) % capacity_) * stride_; }
+
+    TypeId type_;
+    int columns_ = 0;
+    std::size_t capacity_;
+    std::size_t stride_;
+    std::vector<double> data_;
+    std::size_t start_ = 0;
+    std::size_t size_ = 0;
+    std::uint64_t discarded_ = 0;
+    void (*toColumns_)(const void*, double*) = nullptr;
+};
+
+} // namespace kg
