@@ -3,10 +3,9 @@
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "cli_mocap.h"
+#include "body/body_file.h"
 
 #include <QCommandLineParser>
-#include <QJsonDocument>
-#include <QSaveFile>
 
 #include <cstdio>
 
@@ -72,10 +71,8 @@ int convertCommand(const QStringList& args)
     if (!take::saveTake(p.value("take"), c.take, &why))
         throw CliError{why};
     if (p.isSet("body")) {
-        QSaveFile f(p.value("body"));
-        const QByteArray text = QJsonDocument(c.dims.toJson()).toJson(QJsonDocument::Indented);
-        if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size() || !f.commit())
-            throw CliError{QStringLiteral("%1: cannot write: %2").arg(p.value("body"), f.errorString())};
+        if (!body::saveBodyFile(p.value("body"), c.dims, &why))
+            throw CliError{why};
     }
 
     for (const QString& note : in.notes)

@@ -9,6 +9,7 @@
 #include "cli_common.h"
 #include "cli_fit.h"
 
+#include "body/body_file.h"
 #include "devices/take/take.h"
 #include "cli_mocap.h"
 #include "fit_report.h"
@@ -16,8 +17,6 @@
 
 #include <QCommandLineParser>
 #include <QFileInfo>
-#include <QJsonDocument>
-#include <QSaveFile>
 #include <QTemporaryDir>
 
 #include <cstdio>
@@ -71,10 +70,8 @@ TrainingTake mocapTake(const QString& path, const QCommandLineParser& p, bool al
     c.take.source = QStringLiteral("kinegraph-cli fit: %1").arg(c.take.source);
     if (!take::saveTake(t.takePath, c.take, &why))
         throw CliError{why};
-    QSaveFile f(t.bodyPath);
-    const QByteArray text = QJsonDocument(c.dims.toJson()).toJson();
-    if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size() || !f.commit())
-        throw CliError{QStringLiteral("%1: cannot write: %2").arg(t.bodyPath, f.errorString())};
+    if (!body::saveBodyFile(t.bodyPath, c.dims, &why))
+        throw CliError{why};
     if (!allFrames) {
         if (c.twoHandedCount == 0)
             throw CliError{QStringLiteral("fit: %1: no two-handed frame (wrists closer than %2 m; use --frames all or a "

@@ -3,13 +3,14 @@
 
 #include "cli_common.h"
 
-#include "graph/compiler.h"
+#include "offline_run.h"
+
 #include "graph/graph_document.h"
-#include "graph/scheduler.h"
 
 #include <QFileInfo>
 
 #include <cmath>
+#include <type_traits>
 
 namespace kg::cli {
 
@@ -92,68 +93,65 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
         wire(doc, perf, "body", measure[l], "body");
     }
 
-    // Probes on everything the fit needs.
+    // Probes on everything the fit needs, drained into vectors as the run goes (so
+    // the rings stay small whatever the take's length).
+    constexpr std::int64_t kDrainEvery = 256;
     ProbeSet probes;
-    constexpr std::size_t kCap = 1 << 22;
-    auto tap = [&](NodeId n, const char* port, TypeId t) { return probes.add(n, port, t, kCap); };
-    std::shared_ptr<ProbeRing> segRing[3], uaRing[4], midValid[4];
+    struct Collected {
+        std::vector<Transform> segs[3];
+        std::vector<double> ua[4], valid[4], upperTravel, lowerTravel;
+        std::vector<QString> upperState, lowerState;
+    } c;
+    std::vector<std::function<void()>> drains;
+    auto tap = [&](NodeId n, const char* port, TypeId type) { return probes.add(n, port, type, 4 * kDrainEvery); };
+    auto collect = [&](NodeId n, const char* port, auto& into) {
+        using T = typename std::decay_t<decltype(into)>::value_type;
+        if constexpr (std::is_same_v<T, QString>) {
+            auto ring = tap(n, port, typeId<State>());
+            drains.push_back([ring, &into] {
+                ring->drain([&](std::int64_t, double, const void* x) {
+                    into.push_back(QString::fromUtf8(static_cast<const State*>(x)->label.data()));
+                });
+            });
+        } else {
+            auto ring = tap(n, port, typeId<T>());
+            drains.push_back([ring, &into] {
+                ring->drain([&](std::int64_t, double, const void* x) { into.push_back(*static_cast<const T*>(x)); });
+            });
+        }
+    };
     for (int i = 0; i < 3; ++i)
-        segRing[i] = tap(seg[i], "segment", typeId<Transform>());
+        collect(seg[i], "segment", c.segs[i]);
     for (int l = 0; l < 4; ++l) {
-        uaRing[l] = tap(measure[l], "ua", typeId<Scalar>());
-        midValid[l] = tap(doc.findNode(QStringLiteral("mid_%1").arg(limbs[l])), "valid", typeId<Scalar>());
+        collect(measure[l], "ua", c.ua[l]);
+        collect(doc.findNode(QStringLiteral("mid_%1").arg(limbs[l])), "valid", c.valid[l]);
     }
-    auto upperState = tap(upper, "state", typeId<State>());
-    auto upperTravel = tap(upper, "travel", typeId<Scalar>());
-    auto lowerState = tap(lower, "state", typeId<State>());
-    auto lowerTravel = tap(lower, "travel", typeId<Scalar>());
+    collect(upper, "state", c.upperState);
+    collect(upper, "travel", c.upperTravel);
+    collect(lower, "state", c.lowerState);
+    collect(lower, "travel", c.lowerTravel);
 
-    Compiler compiler;
-    CompileResult compiled = compiler.compile(doc, &probes, PrepareContext{120.0});
-    if (!compiled.ok())
-        throw CliError{QStringLiteral("fit: %1").arg(compiled.errors.first().message)};
-    const int takeOp = compiled.plan->opIndexOf(take);
-    const double duration = compiled.plan->node(std::size_t(takeOp)).sourceDuration();
-    Scheduler scheduler;
-    scheduler.submit(std::move(compiled.plan));
-    const double rate = t.rate;
-    const auto frames = static_cast<std::int64_t>(std::floor(duration * rate + 1e-6));
-    if (frames >= std::int64_t(kCap))
-        throw CliError{QStringLiteral("fit: the take is too long to fit in one pass (%1 frames)").arg(frames)};
-    if (progress)
-        progress(0, frames);
-    scheduler.runOffline(frames, rate, [&](std::int64_t f) {
-        if (progress && (f + 1) % 256 == 0)
-            progress(f + 1, frames);
-    });
-    if (progress)
-        progress(frames, frames);
-
-    auto scalars = [](ProbeRing& r) {
-        std::vector<double> v;
-        r.drain([&](std::int64_t, double, const void* x) { v.push_back(*static_cast<const double*>(x)); });
-        return v;
+    std::unique_ptr<Plan> plan = compileForRun(doc, &probes, 120.0, QStringLiteral("fit"));
+    const double duration = plan->node(std::size_t(plan->opIndexOf(take))).sourceDuration();
+    OfflineRunOptions run;
+    run.rate = t.rate;
+    run.frames = static_cast<std::int64_t>(std::floor(duration * run.rate + 1e-6));
+    run.drainEvery = kDrainEvery;
+    run.drain = [&] {
+        for (const auto& d : drains)
+            d();
     };
-    auto transforms = [](ProbeRing& r) {
-        std::vector<Transform> v;
-        r.drain([&](std::int64_t, double, const void* x) { v.push_back(*static_cast<const Transform*>(x)); });
-        return v;
-    };
-    auto states = [](ProbeRing& r) {
-        std::vector<QString> v;
-        r.drain([&](std::int64_t, double, const void* x) { v.push_back(QString::fromUtf8(static_cast<const State*>(x)->label.data())); });
-        return v;
-    };
-    std::vector<Transform> segs[3];
-    for (int i = 0; i < 3; ++i)
-        segs[i] = transforms(*segRing[i]);
-    std::vector<double> ua[4], valid[4];
-    for (int l = 0; l < 4; ++l) {
-        ua[l] = scalars(*uaRing[l]);
-        valid[l] = scalars(*midValid[l]);
+    if (progress) {
+        progress(0, run.frames);
+        run.progress = progress;
     }
-    const std::vector<QString> us = states(*upperState), ls = states(*lowerState);
-    const std::vector<double> ut = scalars(*upperTravel), lt = scalars(*lowerTravel);
+    runPlanOffline(std::move(plan), run);
+
+    const std::vector<Transform>* segs = c.segs;
+    const std::vector<double>* ua = c.ua;
+    const std::vector<double>* valid = c.valid;
+    const std::vector<QString>&us = c.upperState, &ls = c.lowerState;
+    const std::vector<double>&ut = c.upperTravel, &lt = c.lowerTravel;
     if (segs[0].empty())
         throw CliError{QStringLiteral("fit: %1: no frames").arg(t.label)};
 

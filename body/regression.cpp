@@ -1,6 +1,7 @@
 #include "regression.h"
 
 #include "euler.h"
+#include "graph/json_file.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -290,17 +291,9 @@ bool RegressionSet::fromJson(const QJsonObject& o, RegressionSet* out, QString* 
 
 bool RegressionSet::load(const QString& path, RegressionSet* out, QString* error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
+    QJsonDocument doc;
+    if (!readJsonFile(path, &doc, error))
         return false;
-    }
-    QJsonParseError perr;
-    const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &perr);
-    if (perr.error != QJsonParseError::NoError) {
-        *error = QStringLiteral("%1: not valid JSON at byte %2: %3").arg(path).arg(perr.offset).arg(perr.errorString());
-        return false;
-    }
     QString why;
     if (!fromJson(doc.object(), out, &why)) {
         *error = QStringLiteral("%1: %2").arg(path, why);

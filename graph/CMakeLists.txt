@@ -20,6 +20,7 @@ add_library(kg_graph SHARED
   compile_worker.h compile_worker.cpp
   node_status.h node_status.cpp
   probe_history.h probe_history.cpp
+  json_file.h json_file.cpp
   cycle_clock.h cycle_clock.cpp
   spsc_queue.h
   triple_buffer.h

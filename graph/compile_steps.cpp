@@ -162,9 +162,11 @@ std::vector<Instance> configureNodes(const GraphSnapshot& s, const std::vector<i
             && it->params == n.params && it->baseDirectory == s.baseDirectory) {
             inst.node = it->node.lock();
             inst.reused = bool(inst.node);
+            if (inst.reused)
+                inst.params = it->resolved;
         }
-        inst.params = resolveParams(s, n);
         if (!inst.node) {
+            inst.params = resolveParams(s, n);
             std::unique_ptr<Node> made = n.typeInfo->create();
             QString why;
             if (!made || !made->configure(inst.params, &why)) {
@@ -187,7 +189,7 @@ InstanceCache recordInstances(const GraphSnapshot& s, const std::vector<int>& or
     cache.reserve(order.size());
     for (std::size_t i = 0; i < order.size(); ++i) {
         const NodeSnapshot& n = s.nodes[size_t(order[i])];
-        cache.push_back({n.id, n.typeInfo, n.params, s.rate, s.baseDirectory, instances[i].node});
+        cache.push_back({n.id, n.typeInfo, n.params, s.rate, s.baseDirectory, instances[i].params, instances[i].node});
     }
     std::sort(cache.begin(), cache.end(), [](const InstanceRecord& a, const InstanceRecord& b) { return a.id < b.id; });
     return cache;

@@ -62,6 +62,7 @@ struct InstanceRecord {
     QVariantMap params;
     double rate = 0;
     QString baseDirectory;
+    ParamValues resolved;         // what the instance was configured with
     std::weak_ptr<Node> node;
 };
 using InstanceCache = std::vector<InstanceRecord>;   // ascending id

@@ -1,0 +1,55 @@
+// The one way a batch command (run, eval, fit) runs a graph: compile it, run it
+// offline, drain the caller's probes as it goes, and collect what the nodes report.
+// Control (main) thread; errors throw CliError with one line naming the graph.
+#pragma once
+
+#include "cli_common.h"
+
+#include "graph/plan.h"
+
+#include <QStringList>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace kg {
+class GraphDocument;
+class ProbeSet;
+}
+
+namespace kg::cli {
+
+// Compiles `doc` with `probes` tapped, at `rate`. Throws "LABEL: first error" (and
+// "(and N more errors)").
+std::unique_ptr<Plan> compileForRun(const GraphDocument& doc, const ProbeSet* probes, double rate, const QString& label);
+
+struct OfflineRunOptions {
+    std::int64_t frames = 0;
+    double rate = 120.0;
+    // Called every `drainEvery` frames and once at the end: the caller drains its
+    // probe rings (size them for at least drainEvery samples, or some are dropped).
+    std::int64_t drainEvery = 256;
+    std::function<void()> drain;
+    // Called with (frames done, frames in all) every 16 drains and at the end.
+    std::function<void(std::int64_t, std::int64_t)> progress;
+};
+
+struct NodeRunReport {
+    QString name;
+    QString type;
+    std::uint32_t meanCookNs = 0;   // sampled mean
+    QString problem;                // empty when none
+};
+
+struct OfflineRunResult {
+    std::int64_t frames = 0;
+    double wallSeconds = 0;
+    std::vector<NodeRunReport> nodes;   // in evaluation order
+    QStringList problems;               // "node: problem", nodes with one only
+};
+
+OfflineRunResult runPlanOffline(std::unique_ptr<Plan> plan, const OfflineRunOptions& options);
+
+} // namespace kg::cli

@@ -1,0 +1,50 @@
+#include "json_file.h"
+
+#include <QFile>
+#include <QJsonParseError>
+
+namespace kg {
+
+QString textPosition(const QByteArray& text, int offset)
+{
+    int line = 1, column = 1;
+    for (int i = 0; i < offset && i < text.size(); ++i) {
+        if (text[i] == '\n') {
+            ++line;
+            column = 1;
+        } else {
+            ++column;
+        }
+    }
+    return QStringLiteral("line %1, column %2 (byte %3)").arg(line).arg(column).arg(offset);
+}
+
+bool parseJson(const QByteArray& json, QJsonDocument* out, QString* error)
+{
+    QJsonParseError perr;
+    *out = QJsonDocument::fromJson(json, &perr);
+    if (perr.error == QJsonParseError::NoError)
+        return true;
+    if (error)
+        *error = QStringLiteral("not valid JSON: %1 at %2").arg(perr.errorString(), textPosition(json, perr.offset));
+    return false;
+}
+
+bool readJsonFile(const QString& path, QJsonDocument* out, QString* error)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        if (error)
+            *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
+        return false;
+    }
+    QString why;
+    if (!parseJson(f.readAll(), out, &why)) {
+        if (error)
+            *error = QStringLiteral("%1: %2").arg(path, why);
+        return false;
+    }
+    return true;
+}
+
+} // namespace kg
