@@ -47,10 +47,11 @@ void applySets(GraphDocument& doc, const QStringList& sets)
     }
 }
 
-std::vector<ProbeRequest> makeProbes(const GraphDocument& doc, ProbeSet& probes, const QStringList& specs,
-                                     std::size_t capacity)
+// --probe NODE.PORT: adds each to the document's probe list (not undoable; after the
+// probes the graph saves, a port already probed kept once). Throws on a port that
+// cannot be tapped.
+void addProbeOptions(GraphDocument& doc, const QStringList& specs)
 {
-    std::vector<ProbeRequest> out;
     for (const QString& s : specs) {
         const auto [nodeName, port] = splitDotted(s, "--probe NODE.PORT");
         const NodeId id = doc.findNode(nodeName);
@@ -68,7 +69,24 @@ std::vector<ProbeRequest> makeProbes(const GraphDocument& doc, ProbeSet& probes,
             throw CliError{QStringLiteral("--probe '%1': %2 has no output '%3' (outputs: %4)")
                                .arg(s, nodeName, port, names.join(", "))};
         }
-        out.push_back({s, id, port, probes.add(id, port, t->outputs[size_t(index)].type, capacity)});
+        doc.applyInsertProbe({id, port});
+    }
+}
+
+// Taps exactly the document's probe list, in its order. A saved probe on a port that
+// cannot be tapped (the loader warned already) is skipped with a warning.
+std::vector<ProbeRequest> makeProbes(const GraphDocument& doc, ProbeSet& probes, std::size_t capacity)
+{
+    std::vector<ProbeRequest> out;
+    for (const ProbeRef& pr : doc.probes()) {
+        const NodeTypeInfo* t = doc.typeOf(pr.node);
+        const QString label = doc.describePort(pr.node, pr.port);
+        const int index = t ? t->outputIndex(pr.port) : -1;
+        if (index < 0) {
+            printErr(QStringLiteral("kinegraph-cli: warning: saved probe %1 not tapped (no such output)").arg(label));
+            continue;
+        }
+        out.push_back({label, pr.node, pr.port, probes.add(pr.node, pr.port, t->outputs[size_t(index)].type, capacity)});
     }
     return out;
 }
@@ -131,9 +149,8 @@ int runCommand(const QStringList& args)
     NodeRegistry registry;
     setUpRegistry(registry, p.values("plugins"));
     GraphDocument doc(registry);
-    EditorLayout layout;
     const QString path = p.positionalArguments().first();
-    const GraphLoadResult load = loadGraph(path, doc, layout);
+    const GraphLoadResult load = loadGraph(path, doc);
     for (const GraphFileIssue& w : load.warnings)
         printErr(QStringLiteral("kinegraph-cli: warning: %1").arg(w.text()));
     if (!load.ok) {
@@ -147,23 +164,11 @@ int runCommand(const QStringList& args)
     // Ring capacity covers a full drain interval with room to spare.
     constexpr std::int64_t kDrainEvery = 256;
     ProbeSet probes;
-    // The graph's saved probes (its layout) first, then --probe.
-    QStringList probeSpecs;
-    for (const LayoutProbe& lp : layout.probes()) {
-        const NodeTypeInfo* t = doc.typeOf(lp.node);
-        const QString spec = QStringLiteral("%1.%2").arg(doc.node(lp.node)->name, lp.port);
-        if (!t || t->outputIndex(lp.port) < 0) {   // the loader warned already: skip it, run the rest
-            printErr(QStringLiteral("kinegraph-cli: warning: saved probe %1 not tapped (no such output)").arg(spec));
-            continue;
-        }
-        probeSpecs << spec;
-    }
-    for (const QString& s : p.values("probe"))
-        if (!probeSpecs.contains(s))
-            probeSpecs << s;
-    if (p.isSet("probe-out") && probeSpecs.isEmpty())
+    // One probe list: the graph's saved probes first, then --probe.
+    addProbeOptions(doc, p.values("probe"));
+    std::vector<ProbeRequest> requests = makeProbes(doc, probes, 4 * kDrainEvery);
+    if (p.isSet("probe-out") && requests.empty())
         throw CliError{QStringLiteral("run: --probe-out needs a probe: the graph saves none; add --probe NODE.PORT"), 2};
-    std::vector<ProbeRequest> requests = makeProbes(doc, probes, probeSpecs, 4 * kDrainEvery);
     // --bvh-out: the Pose, and the body dimensions it was made with (their offsets
     // are the BVH's rest offsets; the defaults when body.pose's body is unconnected).
     const bool writeBvh = p.isSet("bvh-out");

@@ -4,7 +4,6 @@
 #include "graph_edit.h"
 
 #include "graph/compiler.h"
-#include "graph/editor_layout.h"
 #include "graph/graph_file.h"
 #include "graph/probe.h"
 #include "graph/scheduler.h"
@@ -186,8 +185,7 @@ EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setu
     writeInputs(capture, takePath, bodyPath);
 
     GraphDocument doc(registry);
-    EditorLayout layout;
-    const GraphLoadResult load = loadGraph(setup.graphPath, doc, layout);
+    const GraphLoadResult load = loadGraph(setup.graphPath, doc);
     if (!load.ok)
         throw CliError{load.errors.first().text()};
     GraphEditor g(doc, setup.graphPath);

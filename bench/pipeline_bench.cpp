@@ -35,9 +35,8 @@ int main(int argc, char** argv)
     NodeRegistry registry;
     registerBuiltinNodes(registry);
     GraphDocument doc(registry);
-    EditorLayout layout;
     const QString path = QStringLiteral(KG_SOURCE_DIR "/examples/graphs/golf.kgraph");
-    const GraphLoadResult r = loadGraph(path, doc, layout);
+    const GraphLoadResult r = loadGraph(path, doc);
     if (!r.ok) {
         std::fprintf(stderr, "%s\n", qPrintable(r.errorText()));
         return 1;

@@ -17,6 +17,11 @@ RemoveNodeCommand::RemoveNodeCommand(GraphDocument& doc, NodeId id) : doc_(doc)
     for (const Link& l : doc.links())
         if (l.fromNode == id || l.toNode == id)
             links_ << l;
+    if (doc.hasPosition(id))
+        position_ = doc.position(id);
+    for (int i = 0; i < doc.probes().size(); ++i)
+        if (doc.probes()[i].node == id)
+            probes_.append({i, doc.probes()[i]});
     setText(QStringLiteral("Remove %1").arg(record_.name));
 }
 
@@ -24,14 +29,21 @@ void RemoveNodeCommand::redo()
 {
     for (const Link& l : links_)
         doc_.applyRemoveLink(l);
-    doc_.applyRemoveNode(record_.id);
+    for (const auto& entry : probes_)
+        doc_.applyRemoveProbe(entry.second);
+    doc_.applyRemoveNode(record_.id);   // drops the position
 }
 
 void RemoveNodeCommand::undo()
 {
     doc_.applyInsertNode(record_);
+    if (position_)
+        doc_.applySetPosition(record_.id, position_);
     for (const Link& l : links_)
         doc_.applyInsertLink(l);
+    // Ascending indices: each lands where it was once the earlier ones are back.
+    for (const auto& [index, probe] : probes_)
+        doc_.applyInsertProbe(probe, index);
 }
 
 ConnectCommand::ConnectCommand(GraphDocument& doc, Link link) : doc_(doc), link_(std::move(link))
@@ -66,6 +78,77 @@ RenameNodeCommand::RenameNodeCommand(GraphDocument& doc, NodeId id, QString name
     : doc_(doc), id_(id), old_(doc.node(id)->name), new_(std::move(name))
 {
     setText(QStringLiteral("Rename %1 to %2").arg(old_, new_));
+}
+
+MoveNodesCommand::MoveNodesCommand(GraphDocument& doc, QHash<NodeId, QPointF> positions)
+    : doc_(doc), new_(std::move(positions))
+{
+    for (auto it = new_.begin(); it != new_.end(); ++it)
+        old_[it.key()] = doc.hasPosition(it.key()) ? std::optional(doc.position(it.key())) : std::nullopt;
+    setText(new_.size() == 1 ? QStringLiteral("Move %1").arg(doc.node(new_.begin().key())->name)
+                             : QStringLiteral("Move %1 nodes").arg(new_.size()));
+}
+
+void MoveNodesCommand::redo()
+{
+    for (auto it = new_.begin(); it != new_.end(); ++it)
+        doc_.applySetPosition(it.key(), it.value());
+}
+
+void MoveNodesCommand::undo()
+{
+    for (auto it = old_.begin(); it != old_.end(); ++it)
+        doc_.applySetPosition(it.key(), it.value());
+}
+
+bool MoveNodesCommand::mergeWith(const QUndoCommand* other)
+{
+    const auto* o = static_cast<const MoveNodesCommand*>(other);
+    if (&o->doc_ != &doc_ || o->new_.size() != new_.size())
+        return false;
+    for (auto it = o->new_.begin(); it != o->new_.end(); ++it)
+        if (!new_.contains(it.key()))
+            return false;
+    new_ = o->new_;
+    return true;
+}
+
+AddCommentCommand::AddCommentCommand(GraphDocument& doc, LayoutComment comment)
+    : doc_(doc), index_(int(doc.comments().size())), comment_(std::move(comment))
+{
+    setText(QStringLiteral("Add comment"));
+}
+
+SetCommentCommand::SetCommentCommand(GraphDocument& doc, int index, LayoutComment comment)
+    : doc_(doc), index_(index), old_(doc.comments().at(index)), new_(std::move(comment))
+{
+    setText(QStringLiteral("Edit comment"));
+}
+
+bool SetCommentCommand::mergeWith(const QUndoCommand* other)
+{
+    const auto* o = static_cast<const SetCommentCommand*>(other);
+    if (&o->doc_ != &doc_ || o->index_ != index_)
+        return false;
+    new_ = o->new_;
+    return true;
+}
+
+RemoveCommentCommand::RemoveCommentCommand(GraphDocument& doc, int index)
+    : doc_(doc), index_(index), comment_(doc.comments().at(index))
+{
+    setText(QStringLiteral("Remove comment"));
+}
+
+AddProbeCommand::AddProbeCommand(GraphDocument& doc, ProbeRef probe) : doc_(doc), probe_(std::move(probe))
+{
+    setText(QStringLiteral("Probe %1").arg(doc.describePort(probe_.node, probe_.port)));
+}
+
+RemoveProbeCommand::RemoveProbeCommand(GraphDocument& doc, ProbeRef probe)
+    : doc_(doc), probe_(std::move(probe)), index_(int(doc.probes().indexOf(probe_)))
+{
+    setText(QStringLiteral("Remove probe %1").arg(doc.describePort(probe_.node, probe_.port)));
 }
 
 } // namespace kg

@@ -1,11 +1,16 @@
 // Undoable commands on a GraphDocument. Thread: control thread.
-// Each command captures what it needs to undo itself exactly (ids, links, values),
-// so undo/redo restores the same ids and the same wires.
+// Each command captures what it needs to undo itself exactly (ids, links, values,
+// list positions), so undo/redo restores the same ids, wires, order of probes and
+// comments. A command refers to its document: the document clears its stack before
+// it goes. Merging commands (id() != -1) merge only with a command on the same
+// document; QUndoStack never merges across its clean (saved) state.
 #pragma once
 
 #include "graph_document.h"
 
 #include <QUndoCommand>
+
+#include <optional>
 
 namespace kg {
 
@@ -20,6 +25,8 @@ private:
     NodeRecord record_;
 };
 
+// Removes a node with its links, its position and its probes, in one step; undo
+// puts all of them back (probes at their places in the list).
 class RemoveNodeCommand : public QUndoCommand {
 public:
     RemoveNodeCommand(GraphDocument& doc, NodeId id);
@@ -30,6 +37,8 @@ private:
     GraphDocument& doc_;
     NodeRecord record_;
     QList<Link> links_;
+    std::optional<QPointF> position_;
+    QList<std::pair<int, ProbeRef>> probes_;   // (index in the list, probe), ascending
 };
 
 class ConnectCommand : public QUndoCommand {
@@ -82,6 +91,85 @@ private:
     NodeId id_;
     QString old_;
     QString new_;
+};
+
+// New positions for a set of nodes. Successive moves of the same set of nodes merge
+// into one undo step (a drag); a move of a different set starts a new one.
+class MoveNodesCommand : public QUndoCommand {
+public:
+    MoveNodesCommand(GraphDocument& doc, QHash<NodeId, QPointF> positions);   // nodes must exist
+    void redo() override;
+    void undo() override;
+    int id() const override { return 1002; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    GraphDocument& doc_;
+    QHash<NodeId, std::optional<QPointF>> old_;   // nullopt: had no position
+    QHash<NodeId, QPointF> new_;
+};
+
+class AddCommentCommand : public QUndoCommand {
+public:
+    AddCommentCommand(GraphDocument& doc, LayoutComment comment);   // appended last
+    void redo() override { doc_.applyInsertComment(index_, comment_); }
+    void undo() override { doc_.applyRemoveComment(index_); }
+
+private:
+    GraphDocument& doc_;
+    int index_;
+    LayoutComment comment_;
+};
+
+// Successive edits of the same comment merge into one undo step (a resize drag).
+class SetCommentCommand : public QUndoCommand {
+public:
+    SetCommentCommand(GraphDocument& doc, int index, LayoutComment comment);   // index must be valid
+    void redo() override { doc_.applySetComment(index_, new_); }
+    void undo() override { doc_.applySetComment(index_, old_); }
+    int id() const override { return 1003; }
+    bool mergeWith(const QUndoCommand* other) override;
+
+private:
+    GraphDocument& doc_;
+    int index_;
+    LayoutComment old_;
+    LayoutComment new_;
+};
+
+class RemoveCommentCommand : public QUndoCommand {
+public:
+    RemoveCommentCommand(GraphDocument& doc, int index);   // index must be valid
+    void redo() override { doc_.applyRemoveComment(index_); }
+    void undo() override { doc_.applyInsertComment(index_, comment_); }
+
+private:
+    GraphDocument& doc_;
+    int index_;
+    LayoutComment comment_;
+};
+
+class AddProbeCommand : public QUndoCommand {
+public:
+    AddProbeCommand(GraphDocument& doc, ProbeRef probe);   // not probed yet; appended last
+    void redo() override { doc_.applyInsertProbe(probe_); }
+    void undo() override { doc_.applyRemoveProbe(probe_); }
+
+private:
+    GraphDocument& doc_;
+    ProbeRef probe_;
+};
+
+class RemoveProbeCommand : public QUndoCommand {
+public:
+    RemoveProbeCommand(GraphDocument& doc, ProbeRef probe);   // must be probed
+    void redo() override { doc_.applyRemoveProbe(probe_); }
+    void undo() override { doc_.applyInsertProbe(probe_, index_); }
+
+private:
+    GraphDocument& doc_;
+    ProbeRef probe_;
+    int index_;
 };
 
 } // namespace kg

@@ -6,6 +6,8 @@
 #include <QRegularExpression>
 #include <QSet>
 
+#include <algorithm>
+
 namespace kg {
 
 QString connectErrorName(ConnectError e)
@@ -45,6 +47,7 @@ NodeId GraphDocument::addNode(const QString& type, const QString& name, QString*
     NodeRecord r;
     r.id = nextId_;
     r.type = type;
+    r.typeVersion = registry_.find(type)->version;
     if (name.isEmpty()) {
         r.name = uniqueName(type.section('.', -1));
     } else if (!isValidNodeName(name)) {
@@ -137,6 +140,78 @@ bool GraphDocument::renameNode(NodeId id, const QString& name, QString* error)
     }
     if (r->name != name)
         undo_.push(new RenameNodeCommand(*this, id, name));
+    return true;
+}
+
+bool GraphDocument::moveNodes(const QHash<NodeId, QPointF>& positions)
+{
+    if (positions.isEmpty())
+        return false;
+    bool moves = false;
+    for (auto it = positions.begin(); it != positions.end(); ++it) {
+        if (!node(it.key()))
+            return false;
+        moves = moves || !hasPosition(it.key()) || position(it.key()) != it.value();
+    }
+    if (moves)
+        undo_.push(new MoveNodesCommand(*this, positions));
+    return true;
+}
+
+int GraphDocument::addComment(const LayoutComment& comment)
+{
+    const int index = int(layout_.comments.size());
+    undo_.push(new AddCommentCommand(*this, comment));
+    return index;
+}
+
+bool GraphDocument::setComment(int index, const LayoutComment& comment)
+{
+    if (index < 0 || index >= layout_.comments.size())
+        return false;
+    if (layout_.comments[index] != comment)
+        undo_.push(new SetCommentCommand(*this, index, comment));
+    return true;
+}
+
+bool GraphDocument::removeComment(int index)
+{
+    if (index < 0 || index >= layout_.comments.size())
+        return false;
+    undo_.push(new RemoveCommentCommand(*this, index));
+    return true;
+}
+
+bool GraphDocument::addProbe(NodeId id, const QString& port, QString* error)
+{
+    const NodeRecord* r = node(id);
+    if (!r) {
+        if (error)
+            *error = QStringLiteral("cannot probe #%1.%2: node %1 does not exist").arg(id).arg(port);
+        return false;
+    }
+    const NodeTypeInfo* t = typeOf(id);
+    if (t && t->outputIndex(port) < 0) {
+        if (error) {
+            QStringList names;
+            for (const PortSpec& p : t->outputs)
+                names << p.name;
+            *error = QStringLiteral("cannot probe %1: %2 (%3) has no output '%4' (outputs: %5)")
+                         .arg(describePort(id, port), r->name, r->type, port,
+                              names.isEmpty() ? QStringLiteral("none") : names.join(", "));
+        }
+        return false;
+    }
+    if (!hasProbe(id, port))
+        undo_.push(new AddProbeCommand(*this, ProbeRef{id, port}));
+    return true;
+}
+
+bool GraphDocument::removeProbe(NodeId id, const QString& port)
+{
+    if (!hasProbe(id, port))
+        return false;
+    undo_.push(new RemoveProbeCommand(*this, ProbeRef{id, port}));
     return true;
 }
 
@@ -280,7 +355,9 @@ void GraphDocument::applyInsertNode(const NodeRecord& record)
 
 void GraphDocument::applyRemoveNode(NodeId id)
 {
+    Q_ASSERT(std::none_of(probes_.begin(), probes_.end(), [id](const ProbeRef& p) { return p.node == id; }));
     nodes_.erase(id);
+    layout_.positions.remove(id);
     emit nodeRemoved(id);
     emit changed();
 }
@@ -321,14 +398,76 @@ void GraphDocument::applyRename(NodeId id, const QString& name)
     emit nodeRenamed(id);
 }
 
+void GraphDocument::applySetPosition(NodeId id, std::optional<QPointF> pos)
+{
+    if (pos) {
+        Q_ASSERT(node(id));
+        layout_.positions[id] = *pos;
+    } else if (!layout_.positions.remove(id)) {
+        return;
+    }
+    emit nodeMoved(id);
+    emit layoutChanged();
+}
+
+void GraphDocument::applyInsertComment(int index, const LayoutComment& comment)
+{
+    Q_ASSERT(index >= 0 && index <= layout_.comments.size());
+    layout_.comments.insert(index, comment);
+    emit commentAdded(index);
+    emit layoutChanged();
+}
+
+void GraphDocument::applySetComment(int index, const LayoutComment& comment)
+{
+    Q_ASSERT(index >= 0 && index < layout_.comments.size());
+    layout_.comments[index] = comment;
+    emit commentChanged(index);
+    emit layoutChanged();
+}
+
+void GraphDocument::applyRemoveComment(int index)
+{
+    Q_ASSERT(index >= 0 && index < layout_.comments.size());
+    layout_.comments.removeAt(index);
+    emit commentRemoved(index);
+    emit layoutChanged();
+}
+
+bool GraphDocument::applyInsertProbe(const ProbeRef& probe, int index)
+{
+    Q_ASSERT(node(probe.node));
+    if (probes_.contains(probe))
+        return false;
+    if (index < 0 || index > probes_.size())
+        index = int(probes_.size());
+    probes_.insert(index, probe);
+    emit probeAdded(probe.node, probe.port);
+    emit changed();
+    return true;
+}
+
+void GraphDocument::applyRemoveProbe(const ProbeRef& which)
+{
+    const ProbeRef probe = which;   // `which` may refer into probes_
+    if (!probes_.removeOne(probe))
+        return;
+    emit probeRemoved(probe.node, probe.port);
+    emit changed();
+}
+
 void GraphDocument::clear()
 {
     undo_.clear();
+    while (!probes_.isEmpty())
+        applyRemoveProbe(probes_.last());
+    while (!layout_.comments.isEmpty())
+        applyRemoveComment(int(layout_.comments.size()) - 1);
     const QList<Link> links = links_;
     for (const Link& l : links)
         applyRemoveLink(l);
     for (NodeId id : nodeIds())
-        applyRemoveNode(id);
+        applyRemoveNode(id);   // drops positions
     nextId_ = 1;
 }
 

@@ -1,12 +1,21 @@
-// The edit model of a graph: nodes (id, type, name, parameter values) and links.
+// The edit model of a graph, the one model an editor edits: nodes (id, type, name,
+// parameter values), links, the editor layout (node positions, comment boxes) and
+// the probes saved with the graph.
 //
-// Thread: control (GUI) thread only. Every user edit is an undoable command on
-// undoStack(); the apply* methods are the raw, non-undoable edits the commands and
-// the file loader are built from. Signals fire after each change; changed() fires
-// for any change that can affect the compiled plan. Editor layout lives beside the
-// document (EditorLayout), never in it.
+// Thread: control (GUI) thread only; not thread-safe. Every user edit is an undoable
+// command on undoStack(); the apply* methods are the raw, non-undoable edits the
+// commands and the file loader are built from (they bypass the undo stack, so they
+// do not mark the document unsaved). Because every user edit is on the stack,
+// undoStack()->isClean() is the document's saved state: loading clears the stack,
+// saving marks it clean (graph_file.h).
+//
+// Signals fire after each change. changed() fires for any change that can affect the
+// compiled plan: nodes, links, parameters, and probes (a probe is a plan tap). It
+// does NOT fire for positions and comments (layoutChanged()), nor for renames: moving
+// a node never recompiles.
 #pragma once
 
+#include "editor_layout.h"
 #include "node.h"
 
 #include <QList>
@@ -15,6 +24,7 @@
 #include <QUndoStack>
 
 #include <map>
+#include <optional>
 
 namespace kg {
 
@@ -25,6 +35,10 @@ struct NodeRecord {
     QString type;
     QString name;          // unique in the document, e.g. "muladd1"
     QVariantMap params;    // values set by the user, canonical form; absent = default
+    // The type version `params` are in. For a registered type it is the registered
+    // version (older files are upgraded on load); for an unknown type (plugin not
+    // loaded) it is the version the file gave, kept so saving round-trips.
+    int typeVersion = 1;
 };
 
 struct Link {
@@ -74,6 +88,23 @@ public:
     bool setParam(NodeId id, const QString& param, const QVariant& value, QString* error = nullptr);
     bool renameNode(NodeId id, const QString& name, QString* error = nullptr);
 
+    // Layout and probes. Each is one undo step; nothing is pushed when the edit
+    // changes nothing or is refused.
+    // New positions for a set of nodes (a drag). Consecutive moves of the same set of
+    // nodes merge into one undo step. False (nothing moved) when `positions` is empty
+    // or names a node the document does not have.
+    bool moveNodes(const QHash<NodeId, QPointF>& positions);
+    int addComment(const LayoutComment& comment);   // its index (appended last)
+    // Consecutive edits of the same comment merge (a resize drag). False for a bad index.
+    bool setComment(int index, const LayoutComment& comment);
+    bool removeComment(int index);                  // later comments move down one
+    // Probes an output port. False with *error ("name.port ...") when the node does
+    // not exist or its type has no such output. A node of unknown type (plugin not
+    // loaded) takes any port name: it is kept for round-trip, and runners skip it.
+    // A port already probed stays where it is (true, nothing pushed).
+    bool addProbe(NodeId node, const QString& port, QString* error = nullptr);
+    bool removeProbe(NodeId node, const QString& port);   // false when not probed
+
     // ---- queries ---------------------------------------------------------------
     ConnectCheck canConnect(const Link& link) const;
     const NodeRecord* node(NodeId id) const;
@@ -94,14 +125,34 @@ public:
     QString baseDirectory() const { return baseDirectory_; }
     void setBaseDirectory(const QString& dir) { baseDirectory_ = dir; }
 
+    const EditorLayout& layout() const { return layout_; }
+    bool hasPosition(NodeId id) const { return layout_.positions.contains(id); }
+    QPointF position(NodeId id) const { return layout_.positions.value(id); }   // (0,0) if none
+    const QList<LayoutComment>& comments() const { return layout_.comments; }
+    // The probed output ports, in the order they were added; each port at most once;
+    // only nodes the document has. What runners tap and what the file saves.
+    const QList<ProbeRef>& probes() const { return probes_; }
+    bool hasProbe(NodeId node, const QString& port) const { return probes_.contains(ProbeRef{node, port}); }
+
     // ---- raw edits (not undoable; for commands and the file loader) -------------
     void applyInsertNode(const NodeRecord& record);     // record.id must be free
-    void applyRemoveNode(NodeId id);                    // links must be gone
+    // Its links and probes must be gone; drops its position (no nodeMoved).
+    void applyRemoveNode(NodeId id);
     void applyInsertLink(const Link& link);
     void applyRemoveLink(const Link& link);
     void applySetParam(NodeId id, const QString& param, const QVariant& valueOrInvalid);
     void applyRename(NodeId id, const QString& name);
-    void clear();                                       // also clears the undo stack
+    // nullopt removes the position. The node must exist when pos is set.
+    void applySetPosition(NodeId id, std::optional<QPointF> pos);
+    void applyInsertComment(int index, const LayoutComment& comment);   // 0 <= index <= size
+    void applySetComment(int index, const LayoutComment& comment);
+    void applyRemoveComment(int index);
+    // index -1 appends. Returns false (no change) when the port is already probed.
+    // The node must exist; the port is not checked (the loader keeps unknown ones).
+    bool applyInsertProbe(const ProbeRef& probe, int index = -1);
+    void applyRemoveProbe(const ProbeRef& probe);
+    // Empties everything (nodes, links, layout, probes) and the undo stack.
+    void clear();
 
 signals:
     void nodeAdded(kg::NodeId id);
@@ -110,7 +161,14 @@ signals:
     void linkAdded(const kg::Link& link);
     void linkRemoved(const kg::Link& link);
     void paramChanged(kg::NodeId id, const QString& param);
-    void changed();
+    void nodeMoved(kg::NodeId id);             // its position was set or removed
+    void commentAdded(int index);
+    void commentChanged(int index);
+    void commentRemoved(int index);
+    void layoutChanged();                      // after any position or comment change
+    void probeAdded(kg::NodeId node, const QString& port);
+    void probeRemoved(kg::NodeId node, const QString& port);
+    void changed();                            // the plan may need recompiling
 
 private:
     bool reaches(NodeId from, NodeId to) const;   // is `to` downstream of `from`?
@@ -120,6 +178,8 @@ private:
     QList<Link> links_;
     NodeId nextId_ = 1;
     QString baseDirectory_;
+    EditorLayout layout_;
+    QList<ProbeRef> probes_;
     QUndoStack undo_;
 };
 

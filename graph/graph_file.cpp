@@ -44,12 +44,11 @@ QString lineColumn(const QByteArray& json, int offset)
 
 class Loader {
 public:
-    Loader(const QString& file, GraphDocument& doc, EditorLayout& layout) : file_(file), doc_(doc), layout_(layout) {}
+    Loader(const QString& file, GraphDocument& doc) : file_(file), doc_(doc) {}
 
     GraphLoadResult run(const QByteArray& json)
     {
         doc_.clear();
-        layout_.clear();
         QJsonParseError perr;
         const QJsonDocument jd = QJsonDocument::fromJson(json, &perr);
         if (perr.error != QJsonParseError::NoError) {
@@ -93,12 +92,11 @@ private:
     GraphLoadResult finish()
     {
         result_.ok = result_.errors.isEmpty();
-        if (!result_.ok) {
+        // Either way the undo stack ends empty and clean: a loaded file is saved state.
+        if (!result_.ok)
             doc_.clear();
-            layout_.clear();
-        } else {
+        else
             doc_.undoStack()->clear();
-        }
         return result_;
     }
 
@@ -167,12 +165,22 @@ private:
                 error(path + ".params", QStringLiteral("expected an object of parameter values"));
                 continue;
             }
-            const QJsonObject po = params.toObject();
-            for (auto it = po.begin(); it != po.end(); ++it) {
+            const QJsonValue typeVersion = n.value("typeVersion");
+            if (!typeVersion.isUndefined()
+                && (!typeVersion.isDouble() || typeVersion.toDouble() != double(typeVersion.toInt())
+                    || typeVersion.toInt() < 1)) {
+                error(path + ".typeVersion", QStringLiteral("expected a positive integer type version"));
+                continue;
+            }
+            r.typeVersion = typeVersion.isUndefined() ? 1 : typeVersion.toInt();
+            QVariantMap values = params.toObject().toVariantMap();
+            if (t && !upgrade(path, r, *t, values))
+                continue;
+            for (auto it = values.begin(); it != values.end(); ++it) {
                 const QString ppath = path + ".params." + it.key();
                 const ParamSpec* spec = t ? t->param(it.key()) : nullptr;
                 if (!t) {
-                    r.params[it.key()] = it.value().toVariant();   // kept as written
+                    r.params[it.key()] = it.value();   // kept as written
                     continue;
                 }
                 if (!spec) {
@@ -180,7 +188,7 @@ private:
                     continue;
                 }
                 QString why;
-                const auto canonical = checkParamValue(*spec, it.value().toVariant(), &why);
+                const auto canonical = checkParamValue(*spec, it.value(), &why);
                 if (!canonical) {
                     error(ppath, why);
                     continue;
@@ -189,6 +197,38 @@ private:
             }
             doc_.applyInsertNode(r);
         }
+    }
+
+    // Brings the parameters of a node saved with an older version of its type to the
+    // registered version, before they are checked against the current ParamSpecs.
+    // A newer version than registered is refused: its parameters may mean something
+    // this build does not know.
+    bool upgrade(const QString& path, NodeRecord& r, const NodeTypeInfo& t, QVariantMap& values)
+    {
+        const int from = r.typeVersion;
+        r.typeVersion = t.version;
+        if (from > t.version) {
+            error(path + ".typeVersion",
+                  QStringLiteral("node %1 (%2) was saved with type version %3, but this build has version %4 of %2: "
+                                 "update Kinegraph (or the plugin that provides %2) to open it")
+                      .arg(r.name, r.type)
+                      .arg(from)
+                      .arg(t.version));
+            return false;
+        }
+        if (from == t.version || !t.upgrade)
+            return true;
+        QString why;
+        if (!t.upgrade(from, values, &why)) {
+            error(path + ".params", QStringLiteral("node %1 (%2): cannot upgrade its parameters from type version %3 "
+                                                   "to %4: %5")
+                                        .arg(r.name, r.type)
+                                        .arg(from)
+                                        .arg(t.version)
+                                        .arg(why.isEmpty() ? QStringLiteral("no reason given") : why));
+            return false;
+        }
+        return true;
     }
 
     bool readEnd(const QJsonValue& v, const QString& path, NodeId* node, QString* port)
@@ -282,7 +322,7 @@ private:
                 error(path, QStringLiteral("expected [x, y]"));
                 continue;
             }
-            layout_.setPosition(id, QPointF(xy[0].toDouble(), xy[1].toDouble()));
+            doc_.applySetPosition(id, QPointF(xy[0].toDouble(), xy[1].toDouble()));
         }
         if (lo.contains("probes") && !lo.value("probes").isArray()) {
             error("$.layout.probes", QStringLiteral("expected an array of probes"));
@@ -307,7 +347,7 @@ private:
             const NodeTypeInfo* t = doc_.typeOf(id);
             if (t && t->outputIndex(port) < 0)
                 warning(path, QStringLiteral("node %1 (%2) has no output '%3'").arg(id).arg(doc_.node(id)->name, port));
-            layout_.addProbe({id, port});
+            doc_.applyInsertProbe({id, port});   // a port listed twice is kept once
         }
         const QJsonArray comments = lo.value("comments").toArray();
         for (int i = 0; i < comments.size(); ++i) {
@@ -319,42 +359,40 @@ private:
                 error(path, QStringLiteral("expected {\"text\": \"...\", \"rect\": [x, y, w, h]}"));
                 continue;
             }
-            layout_.comments().append({c.value("text").toString(),
-                                       QRectF(r[0].toDouble(), r[1].toDouble(), r[2].toDouble(), r[3].toDouble())});
+            doc_.applyInsertComment(int(doc_.comments().size()),
+                                    {c.value("text").toString(),
+                                     QRectF(r[0].toDouble(), r[1].toDouble(), r[2].toDouble(), r[3].toDouble())});
         }
     }
 
     QString file_;
     GraphDocument& doc_;
-    EditorLayout& layout_;
     GraphLoadResult result_;
 };
 
 } // namespace
 
-GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc,
-                                  EditorLayout& layout)
+GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc)
 {
-    return Loader(fileName, doc, layout).run(json);
+    return Loader(fileName, doc).run(json);
 }
 
-GraphLoadResult loadGraph(const QString& path, GraphDocument& doc, EditorLayout& layout)
+GraphLoadResult loadGraph(const QString& path, GraphDocument& doc)
 {
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) {
         doc.clear();
-        layout.clear();
         GraphLoadResult r;
         r.errors.append({path, "$", QStringLiteral("cannot open: %1").arg(f.errorString())});
         return r;
     }
-    GraphLoadResult r = loadGraphFromJson(f.readAll(), path, doc, layout);
+    GraphLoadResult r = loadGraphFromJson(f.readAll(), path, doc);
     if (r.ok)
         doc.setBaseDirectory(QFileInfo(path).absolutePath());
     return r;
 }
 
-QByteArray graphToJson(const GraphDocument& doc, const EditorLayout& layout)
+QByteArray graphToJson(const GraphDocument& doc)
 {
     QJsonArray nodes;
     for (NodeId id : doc.nodeIds()) {
@@ -366,6 +404,10 @@ QByteArray graphToJson(const GraphDocument& doc, const EditorLayout& layout)
             params[it.key()] = spec ? paramToJson(*spec, it.value()) : QJsonValue::fromVariant(it.value());
         }
         QJsonObject n{{"id", id}, {"type", r->type}, {"name", r->name}};
+        // Version 1 is left out, so files of unversioned types read as before.
+        const int typeVersion = t ? t->version : r->typeVersion;
+        if (typeVersion != 1)
+            n["typeVersion"] = typeVersion;
         if (!params.isEmpty())
             n["params"] = params;
         nodes.append(n);
@@ -376,18 +418,17 @@ QByteArray graphToJson(const GraphDocument& doc, const EditorLayout& layout)
                                  {"to", QJsonObject{{"node", l.toNode}, {"port", l.toPort}}}});
     QJsonObject positions;
     for (NodeId id : doc.nodeIds())
-        if (layout.hasPosition(id)) {
-            const QPointF p = layout.position(id);
+        if (doc.hasPosition(id)) {
+            const QPointF p = doc.position(id);
             positions[QString::number(id)] = QJsonArray{p.x(), p.y()};
         }
     QJsonArray comments;
-    for (const LayoutComment& c : layout.comments())
+    for (const LayoutComment& c : doc.comments())
         comments.append(QJsonObject{{"text", c.text},
                                     {"rect", QJsonArray{c.rect.x(), c.rect.y(), c.rect.width(), c.rect.height()}}});
     QJsonArray probes;
-    for (const LayoutProbe& pr : layout.probes())
-        if (doc.node(pr.node))
-            probes.append(QJsonObject{{"node", pr.node}, {"port", pr.port}});
+    for (const ProbeRef& pr : doc.probes())
+        probes.append(QJsonObject{{"node", pr.node}, {"port", pr.port}});
     QJsonObject layoutJson{{"nodes", positions}, {"comments", comments}};
     if (!probes.isEmpty())
         layoutJson["probes"] = probes;
@@ -399,7 +440,7 @@ QByteArray graphToJson(const GraphDocument& doc, const EditorLayout& layout)
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
-bool saveGraph(const QString& path, const GraphDocument& doc, const EditorLayout& layout, QString* error)
+bool saveGraph(const QString& path, GraphDocument& doc, QString* error)
 {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly)) {
@@ -407,13 +448,14 @@ bool saveGraph(const QString& path, const GraphDocument& doc, const EditorLayout
             *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
         return false;
     }
-    f.write(graphToJson(doc, layout));
+    f.write(graphToJson(doc));
     if (!f.commit()) {
         if (error)
             *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
         return false;
     }
-    const_cast<GraphDocument&>(doc).setBaseDirectory(QFileInfo(path).absolutePath());
+    doc.setBaseDirectory(QFileInfo(path).absolutePath());
+    doc.undoStack()->setClean();
     return true;
 }
 

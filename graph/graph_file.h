@@ -1,13 +1,26 @@
 // Graph files (.kgraph): versioned JSON holding nodes, links and the editor layout.
 //
 //   { "format": "kinegraph-graph", "version": 1,
-//     "nodes":  [ {"id": 1, "type": "math.muladd", "name": "muladd1", "params": {"b": 2}} ],
+//     "nodes":  [ {"id": 1, "type": "math.muladd", "name": "muladd1", "params": {"b": 2}},
+//                 {"id": 2, "type": "my.osc", "name": "osc1", "typeVersion": 2, "params": {...}} ],
 //     "links":  [ {"from": {"node": 1, "port": "out"}, "to": {"node": 2, "port": "a"}} ],
 //     "layout": { "nodes": {"1": [x, y]}, "comments": [ {"text": "...", "rect": [x, y, w, h]} ],
 //                 "probes": [ {"node": 1, "port": "out"} ] } }
 //
 // "probes" (optional; version 1 files without it load as before) are the output
-// ports the user keeps probed; a probe on a missing node is dropped with a warning.
+// ports the user keeps probed; a probe on a missing node is dropped with a warning,
+// one on a port the node's type does not have is kept with a warning.
+//
+// "typeVersion" (optional, a positive integer; absent = 1) is the version of the
+// node's type (NodeTypeInfo::version) its params were written for. Saving writes the
+// registered version, and leaves the key out when it is 1, so files of unversioned
+// types stay as they were. Loading an older version runs the type's upgrade hook on
+// the params before they are checked (no hook: they load as written); an upgrade
+// that fails, or a version newer than the registered one, is an error naming the
+// node and both versions. A node of unknown type keeps the version it was saved with.
+//
+// The layout and the probes are the document's own (GraphDocument::layout(),
+// probes()); loading replaces them with the rest, saving writes them.
 // Loading validates everything and reports each problem with the file and the JSON
 // path ($.nodes[2].params.freq). A file from a newer format version is refused. A
 // node of an unknown type (a plugin not loaded) is kept with its parameters and links
@@ -15,7 +28,6 @@
 // refuses to run it. Saving is atomic (QSaveFile). Thread: control thread.
 #pragma once
 
-#include "editor_layout.h"
 #include "graph_document.h"
 
 #include <QByteArray>
@@ -39,13 +51,15 @@ struct GraphLoadResult {
     QString errorText() const;
 };
 
-// Replaces the contents of doc and layout. On failure both are left cleared.
-GraphLoadResult loadGraph(const QString& path, GraphDocument& doc, EditorLayout& layout);
-GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc,
-                                  EditorLayout& layout);
+// Replaces the whole contents of doc (nodes, links, layout, probes). On failure doc is
+// left cleared. Either way its undo stack ends empty and clean (nothing unsaved).
+GraphLoadResult loadGraph(const QString& path, GraphDocument& doc);
+GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc);
 
-QByteArray graphToJson(const GraphDocument& doc, const EditorLayout& layout);
-// Writes atomically; on failure the old file is untouched and *error names the file.
-bool saveGraph(const QString& path, const GraphDocument& doc, const EditorLayout& layout, QString* error);
+QByteArray graphToJson(const GraphDocument& doc);
+// Writes atomically; on failure the old file is untouched, doc is unchanged and *error
+// names the file. On success the file's folder becomes doc's base directory and doc's
+// undo stack is marked clean (saved).
+bool saveGraph(const QString& path, GraphDocument& doc, QString* error);
 
 } // namespace kg

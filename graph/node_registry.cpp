@@ -24,6 +24,8 @@ bool NodeRegistry::add(NodeTypeInfo info, QString* error)
         return fail(QStringLiteral("already registered by '%1'").arg(libraryOf(info.typeName)));
     if (!info.create)
         return fail(QStringLiteral("no factory"));
+    if (info.version < 1)
+        return fail(QStringLiteral("type version %1: versions start at 1").arg(info.version));
     QSet<QString> names;
     for (const auto* ports : {&info.inputs, &info.outputs}) {
         names.clear();

@@ -15,7 +15,8 @@ class NodeLibrary;
 class NodeRegistry {
 public:
     // Refuses (false, *error set) a type with an empty name, a duplicate name, no
-    // factory, a port of an unknown value type, or duplicate port or parameter names.
+    // factory, a type version below 1, a port of an unknown value type, or duplicate
+    // port or parameter names.
     bool add(NodeTypeInfo info, QString* error = nullptr);
     // Registers every type of `library`, exactly as for a loaded plugin. Returns false
     // and lists the refused types in *error if any was refused (the others stay).

@@ -134,8 +134,7 @@ private slots:
     {
         QFETCH(QString, path);
         GraphDocument doc(registry_);
-        EditorLayout layout;
-        const GraphLoadResult r = loadGraph(path, doc, layout);
+        const GraphLoadResult r = loadGraph(path, doc);
         QVERIFY2(r.ok, qPrintable(r.errorText()));
         ProbeSet probes;
         std::vector<std::shared_ptr<ProbeRing>> rings;
@@ -162,8 +161,7 @@ private slots:
     void recordingBvhWriterAllocatesNothingOnTheFrameThread()
     {
         GraphDocument doc(registry_);
-        EditorLayout layout;
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/golf.kgraph", doc, layout).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/golf.kgraph", doc).ok);
         QTemporaryDir tmp;
         QVERIFY(doc.setParam(doc.findNode("bvh"), "enabled", true));
         QVERIFY(doc.setParam(doc.findNode("bvh"), "file", tmp.filePath("golf.bvh")));

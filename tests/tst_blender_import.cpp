@@ -7,7 +7,6 @@
 #include "body/body_value.h"
 #include "body/skeleton.h"
 #include "graph/compiler.h"
-#include "graph/editor_layout.h"
 #include "graph/graph_file.h"
 #include "graph/node_registry.h"
 #include "graph/probe.h"
@@ -40,8 +39,7 @@ private slots:
         QTemporaryDir tmp;
         const QString bvh = tmp.filePath("bat.bvh");
         GraphDocument doc(registry);
-        EditorLayout layout;
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/bat.kgraph", doc, layout).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/bat.kgraph", doc).ok);
         QString why;
         const NodeId writer = doc.addNode("body.bvh_writer", "bvh", &why);
         QVERIFY2(writer != kInvalidNode, qPrintable(why));

@@ -9,7 +9,6 @@
 #include "devices/virtual/pose_bvh_recorder.h"
 #include "devices/virtual/pose_clip.h"
 #include "graph/compiler.h"
-#include "graph/editor_layout.h"
 #include "graph/graph_file.h"
 #include "graph/probe.h"
 #include "graph/scheduler.h"
@@ -194,8 +193,7 @@ private slots:
         QTemporaryDir tmp;
         const QString path = tmp.filePath("bat.bvh");
         GraphDocument doc(registry_);
-        EditorLayout layout;
-        QVERIFY(loadGraph(graph("bat.kgraph"), doc, layout).ok);
+        QVERIFY(loadGraph(graph("bat.kgraph"), doc).ok);
         QString why;
         const NodeId writer = doc.addNode("body.bvh_writer", "bvh", &why);
         QVERIFY2(writer != kInvalidNode, qPrintable(why));

@@ -8,7 +8,6 @@
 #include "devices/mocap/data_dir.h"
 #include "devices/take/take.h"
 #include "graph/compiler.h"
-#include "graph/editor_layout.h"
 #include "graph/graph_file.h"
 #include "graph/node_registry.h"
 #include "graph/probe.h"
@@ -141,8 +140,7 @@ private slots:
         NodeRegistry registry;
         registerBuiltinNodes(registry);
         GraphDocument doc(registry);
-        EditorLayout layout;
-        QVERIFY(loadGraph(graph("bat.kgraph"), doc, layout).ok);
+        QVERIFY(loadGraph(graph("bat.kgraph"), doc).ok);
         ProbeSet probes;
         auto ring = probes.add(doc.findNode("pose"), "pose", typeId<Pose>(), 256);
         Compiler compiler;

@@ -34,8 +34,7 @@ private slots:
     void goldenDump()
     {
         GraphDocument doc(registry_);
-        EditorLayout layout;
-        const GraphLoadResult r = loadGraph(KG_SOURCE_DIR "/examples/graphs/turning-tracker.kgraph", doc, layout);
+        const GraphLoadResult r = loadGraph(KG_SOURCE_DIR "/examples/graphs/turning-tracker.kgraph", doc);
         QVERIFY2(r.ok, qPrintable(r.errorText()));
         ProbeSet probes;
         probes.add(doc.findNode("yaw_error"), "out", typeId<Scalar>());

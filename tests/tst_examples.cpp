@@ -45,13 +45,12 @@ private slots:
     {
         QFETCH(QString, path);
         GraphDocument doc(registry_);
-        EditorLayout layout;
-        const GraphLoadResult r = loadGraph(path, doc, layout);
+        const GraphLoadResult r = loadGraph(path, doc);
         QVERIFY2(r.ok, qPrintable(r.errorText()));
         QVERIFY2(r.warnings.isEmpty(), qPrintable(r.warnings.isEmpty() ? QString() : r.warnings.first().text()));
         QVERIFY(!doc.nodeIds().isEmpty());
         for (NodeId id : doc.nodeIds())
-            QVERIFY2(layout.hasPosition(id), qPrintable(doc.node(id)->name + " has no editor position"));
+            QVERIFY2(doc.hasPosition(id), qPrintable(doc.node(id)->name + " has no editor position"));
         Scheduler s;
         s.submit(test::compileOrFail(doc));
         QCOMPARE(s.runOffline(600, 60.0), 600);
@@ -63,16 +62,14 @@ private slots:
                      qPrintable(plan->opInfo(i).name + ": " + QString::fromLatin1(plan->node(i).problem())));
         // Saving and reloading changes nothing.
         GraphDocument again(registry_);
-        EditorLayout againLayout;
-        QVERIFY(loadGraphFromJson(graphToJson(doc, layout), path, again, againLayout).ok);
-        QCOMPARE(graphToJson(again, againLayout), graphToJson(doc, layout));
+        QVERIFY(loadGraphFromJson(graphToJson(doc), path, again).ok);
+        QCOMPARE(graphToJson(again), graphToJson(doc));
     }
 
     void turningTrackerChannelsRoundTrip()
     {
         GraphDocument doc(registry_);
-        EditorLayout layout;
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/turning-tracker.kgraph", doc, layout).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/turning-tracker.kgraph", doc).ok);
         const auto err = runAndProbe(doc, "yaw_error", "out", 480, 60.0);
         QCOMPARE(err.size(), 480u);
         for (double e : err)
@@ -85,8 +82,7 @@ private slots:
     void muladdChainComputesSine()
     {
         GraphDocument doc(registry_);
-        EditorLayout layout;
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/muladd-chain.kgraph", doc, layout).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/muladd-chain.kgraph", doc).ok);
         const auto y = runAndProbe(doc, "sine", "out", 300, 50.0);
         for (std::size_t i = 0; i < y.size(); ++i)
             QVERIFY(std::abs(y[i] - std::sin(double(i) / 50.0)) < 1e-12);

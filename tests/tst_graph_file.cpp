@@ -41,10 +41,10 @@ QByteArray readAll(const QString& path)
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
 }
 
-bool isEmpty(const GraphDocument& doc, const EditorLayout& layout)
+bool isEmpty(const GraphDocument& doc)
 {
-    return doc.nodeIds().isEmpty() && doc.links().isEmpty() && layout.positions().isEmpty()
-        && layout.comments().isEmpty();
+    return doc.nodeIds().isEmpty() && doc.links().isEmpty() && doc.layout().positions.isEmpty()
+        && doc.comments().isEmpty() && doc.probes().isEmpty();
 }
 
 } // namespace
@@ -87,27 +87,27 @@ void TestGraphFile::roundTripKeepsEverything()
     QVERIFY(doc.setParam(waist, "tz", 0.1));
     QVERIFY(doc.setParam(offset, "value", QVariantList{0.5, -1.25, 3.0}));   // vec3
     QVERIFY(doc.setParam(diff, "op", "subtract"));
-    EditorLayout layout;
-    layout.setPosition(osc, QPointF(0, 120));
-    layout.setPosition(waist, QPointF(240.5, -40));
-    layout.setPosition(diff, QPointF(720, 40.25));
-    layout.comments().append({QStringLiteral("Yaw check: \"quoted\", ünïcode"), QRectF(-20, -60, 800, 40.5)});
-    layout.addProbe({diff, "out"});
-    layout.addProbe({osc, "value"});
-    layout.addProbe({diff, "out"});   // kept once
+    QVERIFY(doc.moveNodes({{osc, QPointF(0, 120)}}));
+    QVERIFY(doc.moveNodes({{waist, QPointF(240.5, -40)}, {diff, QPointF(720, 40.25)}}));
+    QCOMPARE(doc.addComment({QStringLiteral("Yaw check: \"quoted\", ünïcode"), QRectF(-20, -60, 800, 40.5)}), 0);
+    QVERIFY(doc.addProbe(diff, "out"));
+    QVERIFY(doc.addProbe(osc, "value"));
+    QVERIFY(doc.addProbe(diff, "out"));   // kept once
+    QVERIFY(!doc.undoStack()->isClean());
 
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     const QString path = dir.filePath("round.kgraph");
     QString error;
-    QVERIFY2(saveGraph(path, doc, layout, &error), qPrintable(error));
+    QVERIFY2(saveGraph(path, doc, &error), qPrintable(error));
+    QVERIFY(doc.undoStack()->isClean());   // saved
 
     GraphDocument loaded(registry_);
-    EditorLayout loadedLayout;
-    const GraphLoadResult r = loadGraph(path, loaded, loadedLayout);
+    const GraphLoadResult r = loadGraph(path, loaded);
     QVERIFY2(r.ok, qPrintable(r.errorText()));
     QVERIFY(r.warnings.isEmpty());
     QCOMPARE(loaded.undoStack()->count(), 0);   // a loaded file is not an edit
+    QVERIFY(loaded.undoStack()->isClean());
 
     QCOMPARE(loaded.nodeIds(), doc.nodeIds());
     for (NodeId id : doc.nodeIds()) {
@@ -120,20 +120,20 @@ void TestGraphFile::roundTripKeepsEverything()
     QCOMPARE(loaded.paramValue(offset, "value").toList(), (QVariantList{0.5, -1.25, 3.0}));
     QCOMPARE(loaded.links().size(), doc.links().size());
     QVERIFY(loaded.links() == doc.links());
-    QCOMPARE(loadedLayout.positions(), layout.positions());
-    QCOMPARE(loadedLayout.comments().size(), 1);
-    QCOMPARE(loadedLayout.comments()[0].text, layout.comments()[0].text);
-    QCOMPARE(loadedLayout.comments()[0].rect, layout.comments()[0].rect);
-    QCOMPARE(loadedLayout.probes(), (QList<LayoutProbe>{{diff, "out"}, {osc, "value"}}));
+    QCOMPARE(loaded.layout().positions, doc.layout().positions);
+    QCOMPARE(loaded.comments().size(), 1);
+    QCOMPARE(loaded.comments()[0].text, doc.comments()[0].text);
+    QCOMPARE(loaded.comments()[0].rect, doc.comments()[0].rect);
+    QCOMPARE(loaded.probes(), (QList<ProbeRef>{{diff, "out"}, {osc, "value"}}));
     QCOMPARE(loaded.nextId(), doc.nextId());   // new nodes never reuse a loaded id
 
     // Saving what was loaded gives the same bytes: the format is canonical.
     const QString again = dir.filePath("again.kgraph");
-    QVERIFY2(saveGraph(again, loaded, loadedLayout, &error), qPrintable(error));
+    QVERIFY2(saveGraph(again, loaded, &error), qPrintable(error));
     const QByteArray first = readAll(path);
     QVERIFY(!first.isEmpty());
     QCOMPARE(readAll(again), first);
-    QCOMPARE(graphToJson(loaded, loadedLayout), first);
+    QCOMPARE(graphToJson(loaded), first);
 }
 
 void TestGraphFile::loadErrors_data()
@@ -271,28 +271,26 @@ void TestGraphFile::loadErrors_data()
 void TestGraphFile::probesOnMissingNodesOrPortsAreWarnings()
 {
     GraphDocument doc(registry_);
-    EditorLayout layout;
     const GraphLoadResult r = loadGraphFromJson(
         graphJson(kTwoMulAdds, "[]", R"({"probes": [{"node": 7, "port": "out"}, {"node": 2, "port": "nope"}, {"node": 1, "port": "out"}]})"),
-        "p.kgraph", doc, layout);
+        "p.kgraph", doc);
     QVERIFY2(r.ok, qPrintable(r.errorText()));
     QCOMPARE(r.warnings.size(), 2);
     QCOMPARE(r.warnings[0].jsonPath, QStringLiteral("$.layout.probes[0]"));
     QVERIFY(r.warnings[1].message.contains("no output 'nope'"));
     // The unknown port is kept (a plugin may add it); the missing node's probe is not.
-    QCOMPARE(layout.probes(), (QList<LayoutProbe>{{2, "nope"}, {1, "out"}}));
+    QCOMPARE(doc.probes(), (QList<ProbeRef>{{2, "nope"}, {1, "out"}}));
     // Removing a node removes its probes.
-    layout.removeNode(1);
-    QCOMPARE(layout.probes(), (QList<LayoutProbe>{{2, "nope"}}));
+    QVERIFY(doc.removeNode(1));
+    QCOMPARE(doc.probes(), (QList<ProbeRef>{{2, "nope"}}));
 }
 
 void TestGraphFile::generatedNamesAvoidNamesClaimedLater()
 {
     GraphDocument doc(registry_);
-    EditorLayout layout;
     const GraphLoadResult r = loadGraphFromJson(
         graphJson(R"([{"id": 1, "type": "math.muladd"}, {"id": 2, "type": "math.muladd", "name": "muladd1"}])"),
-        "names.kgraph", doc, layout);
+        "names.kgraph", doc);
     QVERIFY2(r.ok, qPrintable(r.errorText()));
     QCOMPARE(doc.node(2)->name, QString("muladd1"));
     QCOMPARE(doc.node(1)->name, QString("muladd2"));
@@ -305,9 +303,8 @@ void TestGraphFile::loadErrors()
     QFETCH(QString, message);
 
     GraphDocument doc(registry_);
-    EditorLayout layout;
     const QString file = QStringLiteral("broken.kgraph");
-    const GraphLoadResult r = loadGraphFromJson(json, file, doc, layout);
+    const GraphLoadResult r = loadGraphFromJson(json, file, doc);
     QVERIFY(!r.ok);
     QVERIFY(!r.errors.isEmpty());
     const GraphFileIssue& e = r.errors.first();
@@ -318,7 +315,7 @@ void TestGraphFile::loadErrors()
     QVERIFY2(r.errorText().startsWith(file + ": "), qPrintable(r.errorText()));
     for (const GraphFileIssue& other : r.errors)
         QVERIFY2(other.text().startsWith(file + ": "), qPrintable(other.text()));
-    QVERIFY(isEmpty(doc, layout));
+    QVERIFY(isEmpty(doc));
 }
 
 void TestGraphFile::failedLoadClearsPreviousContents()
@@ -334,15 +331,14 @@ void TestGraphFile::failedLoadClearsPreviousContents()
     };
     for (const QByteArray& json : bad) {
         GraphDocument doc(registry_);
-        EditorLayout layout;
-        const GraphLoadResult ok = loadGraphFromJson(good, "good.kgraph", doc, layout);
+        const GraphLoadResult ok = loadGraphFromJson(good, "good.kgraph", doc);
         QVERIFY2(ok.ok, qPrintable(ok.errorText()));
         QCOMPARE(doc.nodeIds().size(), 2);
-        QCOMPARE(layout.comments().size(), 1);
+        QCOMPARE(doc.comments().size(), 1);
 
-        const GraphLoadResult r = loadGraphFromJson(json, "bad.kgraph", doc, layout);
+        const GraphLoadResult r = loadGraphFromJson(json, "bad.kgraph", doc);
         QVERIFY(!r.ok);
-        QVERIFY(isEmpty(doc, layout));
+        QVERIFY(isEmpty(doc));
         QCOMPARE(doc.nextId(), 1);
         QCOMPARE(doc.undoStack()->count(), 0);
     }
@@ -359,8 +355,7 @@ void TestGraphFile::unknownNodeTypeIsKept()
         "[" + linkJson(1, "time", 2, "in") + ", " + linkJson(2, "out", 3, "a") + "]",
         R"({"nodes": {"2": [10, 20]}, "comments": []})");
     GraphDocument doc(registry_);
-    EditorLayout layout;
-    const GraphLoadResult r = loadGraphFromJson(json, "plugin.kgraph", doc, layout);
+    const GraphLoadResult r = loadGraphFromJson(json, "plugin.kgraph", doc);
     QVERIFY2(r.ok, qPrintable(r.errorText()));
     QCOMPARE(r.warnings.size(), 1);
     QCOMPARE(r.warnings[0].jsonPath, QStringLiteral("$.nodes[1].type"));
@@ -378,15 +373,14 @@ void TestGraphFile::unknownNodeTypeIsKept()
     QCOMPARE(doc.links().size(), 2);
     QVERIFY(doc.links().contains(Link{1, "time", 2, "in"}));
     QVERIFY(doc.links().contains(Link{2, "out", 3, "a"}));
-    QCOMPARE(layout.position(2), QPointF(10, 20));
+    QCOMPARE(doc.position(2), QPointF(10, 20));
 
     // Nothing lost on saving: the same JSON comes back, and reloading is stable.
-    const QByteArray saved = graphToJson(doc, layout);
+    const QByteArray saved = graphToJson(doc);
     QCOMPARE(QJsonDocument::fromJson(saved), QJsonDocument::fromJson(json));
     GraphDocument again(registry_);
-    EditorLayout againLayout;
-    QVERIFY(loadGraphFromJson(saved, "saved.kgraph", again, againLayout).ok);
-    QCOMPARE(graphToJson(again, againLayout), saved);
+    QVERIFY(loadGraphFromJson(saved, "saved.kgraph", again).ok);
+    QCOMPARE(graphToJson(again), saved);
 
     Compiler compiler;
     const CompileResult c = compiler.compile(doc, nullptr, PrepareContext{60.0});
@@ -400,10 +394,9 @@ void TestGraphFile::unknownNodeTypeIsKept()
 void TestGraphFile::unknownParameterIsAWarning()
 {
     GraphDocument doc(registry_);
-    EditorLayout layout;
     const GraphLoadResult r = loadGraphFromJson(
         graphJson(R"([{"id": 1, "type": "math.muladd", "name": "m", "params": {"b": 2, "bogus": 1}}])"), "p.kgraph",
-        doc, layout);
+        doc);
     QVERIFY2(r.ok, qPrintable(r.errorText()));
     QVERIFY(r.errors.isEmpty());
     QCOMPARE(r.warnings.size(), 1);
@@ -419,16 +412,15 @@ void TestGraphFile::loadMissingFileNamesPath()
     QVERIFY(dir.isValid());
     const QString path = dir.filePath("absent.kgraph");
     GraphDocument doc(registry_);
-    EditorLayout layout;
     QVERIFY(test::buildGraph(doc, "m=math.muladd", {}));
-    layout.setPosition(1, QPointF(1, 1));
-    const GraphLoadResult r = loadGraph(path, doc, layout);
+    QVERIFY(doc.moveNodes({{1, QPointF(1, 1)}}));
+    const GraphLoadResult r = loadGraph(path, doc);
     QVERIFY(!r.ok);
     QCOMPARE(r.errors.size(), 1);
     QCOMPARE(r.errors[0].file, path);
     QVERIFY2(r.errorText().startsWith(path + ": "), qPrintable(r.errorText()));
     QVERIFY2(r.errorText().contains("cannot open"), qPrintable(r.errorText()));
-    QVERIFY(isEmpty(doc, layout));
+    QVERIFY(isEmpty(doc));
 }
 
 void TestGraphFile::saveIntoMissingDirectoryFails()
@@ -436,11 +428,10 @@ void TestGraphFile::saveIntoMissingDirectoryFails()
     QTemporaryDir dir;
     QVERIFY(dir.isValid());
     GraphDocument doc(registry_);
-    EditorLayout layout;
     QVERIFY(test::buildGraph(doc, "m=math.muladd", {}));
     const QString path = dir.filePath("no/such/dir/g.kgraph");
     QString error;
-    QVERIFY(!saveGraph(path, doc, layout, &error));
+    QVERIFY(!saveGraph(path, doc, &error));
     QVERIFY2(error.startsWith(path + ": "), qPrintable(error));
     QVERIFY(!QFile::exists(path));
     QVERIFY(!QDir(dir.filePath("no")).exists());
@@ -454,10 +445,9 @@ void TestGraphFile::failedSaveKeepsOldFile()
     const QString sub = dir.filePath("ro");
     const QString path = sub + "/g.kgraph";
     GraphDocument doc(registry_);
-    EditorLayout layout;
     QVERIFY(test::buildGraph(doc, "m=math.muladd", {}));
     QString error;
-    QVERIFY2(saveGraph(path, doc, layout, &error), qPrintable(error));
+    QVERIFY2(saveGraph(path, doc, &error), qPrintable(error));
     const QByteArray before = readAll(path);
     QVERIFY(!before.isEmpty());
 
@@ -472,7 +462,7 @@ void TestGraphFile::failedSaveKeepsOldFile()
         if (probe.open(QIODevice::WriteOnly))
             QSKIP("a read-only directory is still writable here (running as root?)");
     }
-    QVERIFY(!saveGraph(path, doc, layout, &error));
+    QVERIFY(!saveGraph(path, doc, &error));
     QVERIFY2(error.startsWith(path + ": "), qPrintable(error));
     QCOMPARE(readAll(path), before);
     QCOMPARE(QDir(sub).entryList(QDir::Files | QDir::Hidden), QStringList{"g.kgraph"});   // no temp file left

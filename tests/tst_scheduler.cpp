@@ -66,8 +66,7 @@ private slots:
     {
         auto runOnce = [&] {
             GraphDocument doc(registry_);
-            EditorLayout layout;
-            const GraphLoadResult r = loadGraph(KG_SOURCE_DIR "/examples/graphs/turning-tracker.kgraph", doc, layout);
+            const GraphLoadResult r = loadGraph(KG_SOURCE_DIR "/examples/graphs/turning-tracker.kgraph", doc);
             if (!r.ok)
                 qWarning("%s", qPrintable(r.errorText()));
             ProbeSet probes;

@@ -56,7 +56,62 @@ private:
     int iterations_ = 100;
 };
 
+class GainNode final : public Node {
+public:
+    bool configure(const ParamValues& p, QString*) override
+    {
+        gain_ = p.scalar("gain");
+        bias_ = p.scalar("bias");
+        return true;
+    }
+    void process(const FrameContext&, const PortIO& io) override
+    {
+        io.output<Scalar>(0) = io.input<Scalar>(0) * gain_ + bias_;
+    }
+
+private:
+    double gain_ = 1.0;
+    double bias_ = 0.0;
+};
+
+// test.gain version 1 had "percent" (gain in percent); version 2 has "gain" (a ratio).
+bool upgradeGain(int fromVersion, QVariantMap& params, QString* error)
+{
+    if (fromVersion != 1) {
+        *error = QStringLiteral("no upgrade from version %1").arg(fromVersion);
+        return false;
+    }
+    if (!params.contains("percent"))
+        return true;
+    bool ok = false;
+    const double percent = params.take("percent").toDouble(&ok);
+    if (!ok) {
+        *error = QStringLiteral("percent: expected a number");
+        return false;
+    }
+    params["gain"] = percent / 100.0;
+    return true;
+}
+
 } // namespace
+
+void registerVersionedTestNodes(NodeRegistry& registry)
+{
+    using namespace kg::nodes;
+    NodeTypeInfo gain;
+    gain.typeName = "test.gain";
+    gain.category = "Test";
+    gain.inputs = {port("x", typeId<Scalar>())};
+    gain.outputs = {port("y", typeId<Scalar>())};
+    gain.params = {unboundedScalarParam("gain", 1.0, {}, "y = x * gain + bias."),
+                   unboundedScalarParam("bias", 0.0, {}, "Added after the gain.")};
+    gain.create = factory<GainNode>();
+    gain.version = 2;
+    gain.upgrade = upgradeGain;
+    QString why;
+    if (!registry.add(gain, &why))
+        qWarning("%s", qPrintable(why));
+}
 
 void registerTestNodes(NodeRegistry& registry)
 {

@@ -18,6 +18,12 @@ namespace kg::test {
 //  test.burn      in x, out y: y = x, after `iterations` dependent multiply-adds.
 void registerTestNodes(NodeRegistry& registry);
 
+// Registers (besides whatever is there) a type at version 2, with an upgrade hook:
+//  test.gain      in x, out y = x * gain + bias; params gain, bias (Scalar).
+//                 Version 1 had "percent" (gain * 100) instead of "gain"; the upgrade
+//                 renames and rescales it, and fails when percent is not a number.
+void registerVersionedTestNodes(NodeRegistry& registry);
+
 // Builds a document: `nodes` is "name=type name=type ...", each link "a.out->b.in".
 // Returns false (with a QWARN naming the bad item) on an unknown type or a refused link.
 bool buildGraph(GraphDocument& doc, const QString& nodes, const QStringList& links);
