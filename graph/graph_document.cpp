@@ -7,6 +7,8 @@
 #include <QSet>
 
 #include <algorithm>
+#include <limits>
+#include <vector>
 
 namespace kg {
 
@@ -263,18 +265,26 @@ ConnectCheck GraphDocument::canConnect(const Link& l) const
 
 bool GraphDocument::reaches(NodeId from, NodeId to) const
 {
-    QList<NodeId> stack{from};
+    // Outgoing edges grouped once (O(E log E)), then one depth-first walk (O(V + E)):
+    // a connect on a 1000-node graph must not scan every link for every node.
+    std::vector<std::pair<NodeId, NodeId>> edges;
+    edges.reserve(size_t(links_.size()));
+    for (const Link& l : links_)
+        edges.emplace_back(l.fromNode, l.toNode);
+    std::sort(edges.begin(), edges.end());
+    std::vector<NodeId> stack{from};
     QSet<NodeId> seen;
-    while (!stack.isEmpty()) {
-        const NodeId n = stack.takeLast();
+    while (!stack.empty()) {
+        const NodeId n = stack.back();
+        stack.pop_back();
         if (n == to)
             return true;
         if (seen.contains(n))
             continue;
         seen.insert(n);
-        for (const Link& l : links_)
-            if (l.fromNode == n)
-                stack << l.toNode;
+        auto it = std::lower_bound(edges.begin(), edges.end(), std::make_pair(n, std::numeric_limits<NodeId>::min()));
+        for (; it != edges.end() && it->first == n; ++it)
+            stack.push_back(it->second);
     }
     return false;
 }

@@ -2,6 +2,8 @@
 
 #include "graph_document.h"
 
+#include <algorithm>
+
 namespace kg {
 
 GraphRuntime::GraphRuntime(GraphDocument& doc, double rate, QObject* parent)
@@ -14,7 +16,14 @@ GraphRuntime::GraphRuntime(GraphDocument& doc, double rate, QObject* parent)
             this, [this, generation, shared] { takeResult(generation, std::move(*shared)); }, Qt::QueuedConnection);
     });
     connect(&doc_, &GraphDocument::changed, this, &GraphRuntime::scheduleCompile);
-    connect(&statusTimer_, &QTimer::timeout, this, &GraphRuntime::refreshStatus);
+    connect(&doc_, &GraphDocument::probeAdded, this, &GraphRuntime::syncProbes);
+    connect(&doc_, &GraphDocument::probeRemoved, this, &GraphRuntime::syncProbes);
+    connect(&doc_, &GraphDocument::nodeRemoved, this, &GraphRuntime::syncProbes);
+    syncProbes();
+    connect(&statusTimer_, &QTimer::timeout, this, [this] {
+        drainProbes();
+        refreshStatus();
+    });
 }
 
 GraphRuntime::~GraphRuntime()
@@ -26,23 +35,84 @@ GraphRuntime::~GraphRuntime()
 std::shared_ptr<ProbeRing> GraphRuntime::addProbe(NodeId node, const QString& port, std::size_t capacity, QString* error)
 {
     const NodeTypeInfo* t = doc_.typeOf(node);
-    const int index = t ? t->outputIndex(port) : -1;
-    if (index < 0) {
+    if (!t || t->outputIndex(port) < 0) {
         if (error)
             *error = QStringLiteral("%1: no such output to probe").arg(doc_.describePort(node, port));
         return nullptr;
     }
-    auto ring = probes_.add(node, port, t->outputs[size_t(index)].type, capacity);
-    scheduleCompile();
-    return ring;
+    nextRingCapacity_ = capacity;
+    const bool added = doc_.addProbe(node, port, error);
+    nextRingCapacity_ = 0;
+    if (!added)
+        return nullptr;
+    syncProbes();
+    return ring(node, port);
 }
 
-bool GraphRuntime::removeProbe(const std::shared_ptr<ProbeRing>& ring)
+bool GraphRuntime::removeProbe(const std::shared_ptr<ProbeRing>& r)
 {
-    const bool removed = probes_.remove(ring);
-    if (removed)
-        scheduleCompile();
-    return removed;
+    for (const Tap& t : taps_)
+        if (t.ring == r)
+            return doc_.removeProbe(t.node, t.port);
+    return false;
+}
+
+const GraphRuntime::Tap* GraphRuntime::findTap(NodeId node, const QString& port) const
+{
+    for (const Tap& t : taps_)
+        if (t.node == node && t.port == port)
+            return &t;
+    return nullptr;
+}
+
+std::shared_ptr<ProbeRing> GraphRuntime::ring(NodeId node, const QString& port) const
+{
+    const Tap* t = findTap(node, port);
+    return t ? t->ring : nullptr;
+}
+
+const ProbeHistory* GraphRuntime::history(NodeId node, const QString& port) const
+{
+    const Tap* t = findTap(node, port);
+    return t ? t->history.get() : nullptr;
+}
+
+void GraphRuntime::drainProbes()
+{
+    for (Tap& t : taps_)
+        t.history->drainFrom(*t.ring);
+}
+
+void GraphRuntime::syncProbes()
+{
+    std::vector<Tap> next;
+    for (const ProbeRef& p : doc_.probes()) {
+        const NodeTypeInfo* type = doc_.typeOf(p.node);
+        const int out = type ? type->outputIndex(p.port) : -1;
+        if (out < 0)
+            continue;   // a plugin's port while the plugin is not loaded: kept in the file, not tapped
+        const TypeId valueType = type->outputs[size_t(out)].type;
+        auto same = std::find_if(taps_.begin(), taps_.end(), [&](const Tap& t) {
+            return t.node == p.node && t.port == p.port && t.ring && t.ring->type() == valueType;
+        });
+        if (same != taps_.end()) {
+            next.push_back(std::move(*same));
+            continue;
+        }
+        Tap t;
+        t.node = p.node;
+        t.port = p.port;
+        t.ring = std::make_shared<ProbeRing>(valueType, nextRingCapacity_ ? nextRingCapacity_ : 4096);
+        // At most 32 MiB a history: a Pose probe keeps fewer samples than a Scalar one.
+        const TypeInfo* info = TypeTable::instance().find(valueType);
+        const std::size_t bytesPerSample = 8 * (2 + (info ? std::size_t(info->columns.size()) : 0));
+        t.history = std::make_unique<ProbeHistory>(valueType, std::min(historyCapacity_, (std::size_t(32) << 20) / bytesPerSample));
+        next.push_back(std::move(t));
+    }
+    taps_ = std::move(next);
+    probes_ = ProbeSet();
+    for (const Tap& t : taps_)
+        probes_.adopt(t.node, t.port, t.ring);
 }
 
 void GraphRuntime::scheduleCompile()
@@ -123,6 +193,22 @@ void GraphRuntime::refreshStatus()
     // currentPlan() stays alive until this thread's next collectRetired().
     if (const Plan* plan = scheduler_.currentPlan())
         readPlanStatus(*plan, *s);
+    for (const Tap& t : taps_) {
+        NodeStatus* n = nullptr;
+        for (NodeStatus& candidate : s->nodes)
+            if (candidate.id == t.node)
+                n = &candidate;
+        if (!n)
+            continue;
+        ProbedValue v;
+        v.port = t.port;
+        if (const std::size_t size = t.history->size()) {
+            v.frame = t.history->frame(size - 1);
+            v.time = t.history->time(size - 1);
+            v.components.assign(t.history->values(size - 1), t.history->values(size - 1) + t.history->columns());
+        }
+        n->probes.push_back(std::move(v));
+    }
     status_ = std::move(s);
     emit statusChanged();
 }

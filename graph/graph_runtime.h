@@ -13,14 +13,16 @@
 // While the document does not compile the last good plan keeps running and
 // lastErrors() says why the new one was refused.
 //
-// Node status for the UI: refreshStatus() (or a timer, setStatusInterval) reads the
-// running plan into a NodeStatusSnapshot that readers hold by shared_ptr for as long
-// as they like; no reader ever touches a plan pointer.
+// Node status for the UI: refreshStatus() (or a timer, setStatusInterval, which also
+// drains the probes) reads the running plan and the probe histories into a
+// NodeStatusSnapshot that readers hold by shared_ptr for as long as they like; no
+// reader ever touches a plan pointer.
 #pragma once
 
 #include "compile_worker.h"
 #include "node_status.h"
 #include "probe.h"
+#include "probe_history.h"
 #include "scheduler.h"
 
 #include <QObject>
@@ -42,11 +44,24 @@ public:
     const GraphDocument& document() const { return doc_; }
     double rate() const { return rate_; }
 
-    // Taps node.port; returns the ring to drain, or nullptr (and *error) when there is
-    // no such output. Takes effect with the next compile (queued, or sync()).
+    // ---- probes: the document's probe list is the one model -------------------------
+    // Every probe the document lists on an output its type has gets a ring (made when
+    // the probe appears, kept while it is listed, so a reader's ring outlives plan
+    // swaps) and a ProbeHistory. A ring has one consumer: either drain rings yourself
+    // (ring()) or let drainProbes() move them into the histories, not both.
+
+    // Adds the probe to the document (one undo step) and returns its ring, or nullptr
+    // and *error ("name.port ...") when the node has no such output. `capacity` sizes a
+    // ring made now. Takes effect with the next compile (queued, or sync()).
     std::shared_ptr<ProbeRing> addProbe(NodeId node, const QString& port, std::size_t capacity = 4096,
                                         QString* error = nullptr);
-    bool removeProbe(const std::shared_ptr<ProbeRing>& ring);
+    bool removeProbe(const std::shared_ptr<ProbeRing>& ring);   // removes it from the document
+    std::shared_ptr<ProbeRing> ring(NodeId node, const QString& port) const;
+    void drainProbes();
+    const ProbeHistory* history(NodeId node, const QString& port) const;
+    // Samples each history keeps (for probes added after the call); default 1 << 16,
+    // and never more than 32 MiB of numbers.
+    void setHistoryCapacity(std::size_t samples) { historyCapacity_ = samples; }
 
     // Asks for a compile of the document as it is now and returns at once.
     void requestCompile();
@@ -78,10 +93,21 @@ signals:
 private:
     void scheduleCompile();
     void takeResult(std::uint64_t generation, CompileResult result);
+    void syncProbes();   // rings and histories for exactly the document's probes
+    struct Tap {
+        NodeId node = kInvalidNode;
+        QString port;
+        std::shared_ptr<ProbeRing> ring;
+        std::unique_ptr<ProbeHistory> history;
+    };
+    const Tap* findTap(NodeId node, const QString& port) const;
 
     GraphDocument& doc_;
     double rate_ = 60.0;
-    ProbeSet probes_;
+    std::vector<Tap> taps_;            // in the document's probe order
+    ProbeSet probes_;                  // the same rings, as the compiler reads them
+    std::size_t historyCapacity_ = 1 << 16;
+    std::size_t nextRingCapacity_ = 0; // addProbe's capacity for the ring it makes
     Scheduler scheduler_;
     std::unique_ptr<CompileWorker> worker_;
     GraphSnapshot submitted_;          // what the last submitted plan was built from

@@ -55,6 +55,12 @@ std::shared_ptr<ProbeRing> ProbeSet::add(NodeId node, const QString& port, TypeI
     return ring;
 }
 
+void ProbeSet::adopt(NodeId node, const QString& port, std::shared_ptr<ProbeRing> ring)
+{
+    if (ring)
+        entries_.push_back({node, port, std::move(ring)});
+}
+
 bool ProbeSet::remove(const std::shared_ptr<ProbeRing>& ring)
 {
     auto it = std::find_if(entries_.begin(), entries_.end(), [&](const ProbeEntry& e) { return e.ring == ring; });

@@ -91,6 +91,8 @@ public:
     // The compiler taps the port only while `type` matches the port's type.
     std::shared_ptr<ProbeRing> add(NodeId node, const QString& port, TypeId type, std::size_t capacity = 4096);
     bool remove(const std::shared_ptr<ProbeRing>& ring);
+    // Lists a ring made elsewhere (GraphRuntime's, one per document probe).
+    void adopt(NodeId node, const QString& port, std::shared_ptr<ProbeRing> ring);
     const std::vector<ProbeEntry>& entries() const { return entries_; }
     bool empty() const { return entries_.empty(); }
 

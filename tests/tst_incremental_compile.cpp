@@ -310,6 +310,49 @@ private slots:
         QCOMPARE(plan->opCount(), 2u);
     }
 
+    // One probe model: the document lists the probes, the runtime taps exactly those,
+    // and undo brings a removed probe (and its tapping) back.
+    void runtimeTapsTheDocumentsProbes()
+    {
+        GraphDocument doc(registry_);
+        QVERIFY(test::buildGraph(doc, "n=test.counter", {}));
+        const NodeId n = doc.findNode("n");
+        QVERIFY(doc.addProbe(n, "count"));
+        GraphRuntime rt(doc, 100.0);
+        QVERIFY(rt.ring(n, "count"));
+        QVERIFY(rt.sync());
+        rt.scheduler().runOffline(10, 100.0);
+        rt.drainProbes();
+        const ProbeHistory* h = rt.history(n, "count");
+        QVERIFY(h);
+        QCOMPARE(h->size(), 10u);
+        QCOMPARE(h->values(9)[0], 10.0);
+        QCOMPARE(h->frame(9), std::int64_t(9));
+        rt.refreshStatus();
+        const NodeStatus* s = rt.status()->find(n);
+        QVERIFY(s);
+        QCOMPARE(s->probes.size(), 1u);
+        QCOMPARE(s->probes[0].port, QString("count"));
+        QCOMPARE(s->probes[0].components, std::vector<double>{10.0});
+
+        QVERIFY(doc.removeProbe(n, "count"));
+        QVERIFY(!rt.ring(n, "count"));
+        QVERIFY(rt.sync());
+        rt.scheduler().runOffline(1, 100.0);
+        QCOMPARE(rt.scheduler().currentPlan()->tapCount(), 0u);
+        doc.undoStack()->undo();
+        QVERIFY(rt.ring(n, "count"));
+        QVERIFY(rt.sync());
+        rt.scheduler().runOffline(1, 100.0);
+        QCOMPARE(rt.scheduler().currentPlan()->tapCount(), 1u);
+
+        // Removing the node takes its probe with it (one undo step restores both).
+        QVERIFY(doc.removeNode(n));
+        QVERIFY(!rt.ring(n, "count"));
+        doc.undoStack()->undo();
+        QVERIFY(rt.ring(n, "count"));
+    }
+
     void statusSnapshotOutlivesThePlan()
     {
         GraphDocument doc(registry_);
