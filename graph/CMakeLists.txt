@@ -4,6 +4,7 @@ add_library(kg_graph SHARED
   value_types.h value_types.cpp
   params.h params.cpp
   node.h node.cpp
+  param_binding.h spec_node.h node_spec.h
   node_library.h
   node_registry.h node_registry.cpp
   plugin_loader.h plugin_loader.cpp
