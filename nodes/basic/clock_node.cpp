@@ -1,24 +1,21 @@
 // time.clock: the frame's number and time.
 #include "basic_nodes.h"
 
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 namespace kg::nodes {
 namespace {
 
-class ClockNode final : public Node {
+class ClockNode final : public SpecNode<ClockNode> {
 public:
-    bool configure(const ParamValues& p, QString*) override
-    {
-        speed_ = p.scalar("speed");
-        offset_ = p.scalar("offset");
-        return true;
-    }
+    struct Out { enum { time, frame, dt }; };
+    static NodeSpec<ClockNode> spec();
+
     void process(const FrameContext& f, const PortIO& io) override
     {
-        io.output<Scalar>(0) = f.time * speed_ + offset_;
-        io.output<Scalar>(1) = double(f.frame);
-        io.output<Scalar>(2) = f.dt * speed_;
+        io.output<Scalar>(Out::time) = f.time * speed_ + offset_;
+        io.output<Scalar>(Out::frame) = double(f.frame);
+        io.output<Scalar>(Out::dt) = f.dt * speed_;
     }
 
 private:
@@ -26,22 +23,19 @@ private:
     double offset_ = 0.0;
 };
 
+NodeSpec<ClockNode> ClockNode::spec()
+{
+    return NodeSpec<ClockNode>("time.clock", "Clock", "Time",
+                               "Frame time (scaled and offset), frame number and frame interval.")
+        .out<Scalar>(Out::time, "time", "Seconds: frame time * speed + offset.")
+        .out<Scalar>(Out::frame, "frame", "Frame number since the start of the run.")
+        .out<Scalar>(Out::dt, "dt", "Seconds since the previous frame, times speed.")
+        .scalar("speed", &ClockNode::speed_, 1.0, {}, {}, "Time scale.")
+        .scalar("offset", &ClockNode::offset_, 0.0, {}, "s", "Added to the scaled time.");
+}
+
 } // namespace
 
-std::vector<NodeTypeInfo> clockNodeTypes()
-{
-    NodeTypeInfo t;
-    t.typeName = "time.clock";
-    t.displayName = "Clock";
-    t.category = "Time";
-    t.description = "Frame time (scaled and offset), frame number and frame interval.";
-    t.outputs = {port("time", typeId<Scalar>(), "Seconds: frame time * speed + offset."),
-                 port("frame", typeId<Scalar>(), "Frame number since the start of the run."),
-                 port("dt", typeId<Scalar>(), "Seconds since the previous frame, times speed.")};
-    t.params = {unboundedScalarParam("speed", 1.0, {}, "Time scale."),
-                unboundedScalarParam("offset", 0.0, "s", "Added to the scaled time.")};
-    t.create = factory<ClockNode>();
-    return {t};
-}
+std::vector<NodeTypeInfo> clockNodeTypes() { return {ClockNode::spec().info()}; }
 
 } // namespace kg::nodes

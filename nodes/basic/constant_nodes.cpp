@@ -2,19 +2,20 @@
 #include "basic_nodes.h"
 
 #include "body/euler.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 #include <numbers>
 
 namespace kg::nodes {
 namespace {
 
-class ScalarConstant final : public Node {
+class ScalarConstant final : public SpecNode<ScalarConstant> {
 public:
-    bool configure(const ParamValues& p, QString*) override
+    static NodeSpec<ScalarConstant> spec()
     {
-        value_ = p.scalar("value");
-        return true;
+        return NodeSpec<ScalarConstant>("const.scalar", "Constant", "Constants", "A fixed number.")
+            .out<Scalar>(0, "value")
+            .scalar("value", &ScalarConstant::value_, 0.0, {}, {}, "The value.");
     }
     void process(const FrameContext&, const PortIO& io) override { io.output<Scalar>(0) = value_; }
 
@@ -22,12 +23,13 @@ private:
     Scalar value_ = 0;
 };
 
-class Vec3Constant final : public Node {
+class Vec3Constant final : public SpecNode<Vec3Constant> {
 public:
-    bool configure(const ParamValues& p, QString*) override
+    static NodeSpec<Vec3Constant> spec()
     {
-        value_ = p.vec3("value");
-        return true;
+        return NodeSpec<Vec3Constant>("const.vec3", "Constant Vec3", "Constants", "A fixed vector.")
+            .out<Vec3>(0, "value")
+            .vec3("value", &Vec3Constant::value_, Vec3::Zero(), {}, "The vector.");
     }
     void process(const FrameContext&, const PortIO& io) override { io.output<Vec3>(0) = value_; }
 
@@ -35,19 +37,31 @@ private:
     Vec3 value_ = Vec3::Zero();
 };
 
-class TransformConstant final : public Node {
+class TransformConstant final : public SpecNode<TransformConstant> {
 public:
-    bool configure(const ParamValues& p, QString*) override
+    static NodeSpec<TransformConstant> spec()
     {
-        const Vec3 deg = p.vec3("rotation");
-        constexpr double k = std::numbers::pi / 180.0;
-        value_.position = p.vec3("position");
-        value_.rotation = quatFromEulerYXZ({deg.x() * k, deg.y() * k, deg.z() * k});
-        return true;
+        return NodeSpec<TransformConstant>(
+                   "const.transform", "Constant Transform", "Constants",
+                   "A fixed transform from a position and Euler angles (YXZ order, degrees; see transform.compose).")
+            .out<Transform>(0, "value", "World frame, metres.")
+            .vec3("position", &TransformConstant::position_, Vec3::Zero(), "m", "Translation.")
+            .vec3("rotation", &TransformConstant::rotationDeg_, Vec3::Zero(), "deg",
+                  "Rx, Ry, Rz in degrees, applied as Ry * Rx * Rz.");
     }
     void process(const FrameContext&, const PortIO& io) override { io.output<Transform>(0) = value_; }
 
 private:
+    bool configured(QString*) override
+    {
+        const Vec3& deg = rotationDeg_;
+        constexpr double k = std::numbers::pi / 180.0;
+        value_.position = position_;
+        value_.rotation = quatFromEulerYXZ({deg.x() * k, deg.y() * k, deg.z() * k});
+        return true;
+    }
+
+    Vec3 position_ = Vec3::Zero(), rotationDeg_ = Vec3::Zero();
     Transform value_;
 };
 
@@ -55,34 +69,7 @@ private:
 
 std::vector<NodeTypeInfo> constantNodeTypes()
 {
-    NodeTypeInfo s;
-    s.typeName = "const.scalar";
-    s.displayName = "Constant";
-    s.category = "Constants";
-    s.description = "A fixed number.";
-    s.outputs = {port("value", typeId<Scalar>())};
-    s.params = {unboundedScalarParam("value", 0.0, {}, "The value.")};
-    s.create = factory<ScalarConstant>();
-
-    NodeTypeInfo v;
-    v.typeName = "const.vec3";
-    v.displayName = "Constant Vec3";
-    v.category = "Constants";
-    v.description = "A fixed vector.";
-    v.outputs = {port("value", typeId<Vec3>())};
-    v.params = {vec3Param("value", Vec3::Zero(), {}, "The vector.")};
-    v.create = factory<Vec3Constant>();
-
-    NodeTypeInfo t;
-    t.typeName = "const.transform";
-    t.displayName = "Constant Transform";
-    t.category = "Constants";
-    t.description = "A fixed transform from a position and Euler angles (YXZ order, degrees; see transform.compose).";
-    t.outputs = {port("value", typeId<Transform>(), "World frame, metres.")};
-    t.params = {vec3Param("position", Vec3::Zero(), "m", "Translation."),
-                vec3Param("rotation", Vec3::Zero(), "deg", "Rx, Ry, Rz in degrees, applied as Ry * Rx * Rz.")};
-    t.create = factory<TransformConstant>();
-    return {s, v, t};
+    return {ScalarConstant::spec().info(), Vec3Constant::spec().info(), TransformConstant::spec().info()};
 }
 
 } // namespace kg::nodes

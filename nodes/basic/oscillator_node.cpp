@@ -3,7 +3,7 @@
 // carried across plan swaps.
 #include "basic_nodes.h"
 
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 #include <cmath>
 #include <numbers>
@@ -12,32 +12,29 @@ namespace kg::nodes {
 namespace {
 
 enum class Wave { Sine, Square, Triangle, Saw };
+constexpr EnumName<Wave> kWaves[] = {
+    {Wave::Sine, "sine"}, {Wave::Square, "square"}, {Wave::Triangle, "triangle"}, {Wave::Saw, "saw"}};
 
-class OscillatorNode final : public Node {
+struct OscillatorState {
+    double phase = 0.0;   // cycles, [0, 1)
+};
+
+class OscillatorNode final : public SpecNode<OscillatorNode, OscillatorState> {
 public:
-    bool configure(const ParamValues& p, QString*) override
-    {
-        static const QStringList waves{"sine", "square", "triangle", "saw"};
-        wave_ = Wave(std::max(0, int(waves.indexOf(p.string("waveform")))));
-        amplitude_ = p.scalar("amplitude");
-        offset_ = p.scalar("offset");
-        phase0_ = p.scalar("phase") / 360.0;
-        return true;
-    }
-    void reset() override { phase_ = 0.0; }
-    void adoptState(Node& previous) override { phase_ = static_cast<OscillatorNode&>(previous).phase_; }
+    static NodeSpec<OscillatorNode> spec();
 
     void process(const FrameContext& f, const PortIO& io) override
     {
+        double& phase = state_.phase;
         const double freq = io.input<Scalar>(0);
         if (!std::isfinite(freq)) {
             reportProblem("frequency is not a finite number; holding the phase");
         } else {
             clearProblem();
             if (f.frame > 0)
-                phase_ = std::fmod(phase_ + freq * f.dt, 1.0);
+                phase = std::fmod(phase + freq * f.dt, 1.0);
         }
-        double x = std::fmod(phase_ + phase0_, 1.0);
+        double x = std::fmod(phase + phase0_, 1.0);
         if (x < 0)
             x += 1.0;
         double y = 0.0;
@@ -51,31 +48,35 @@ public:
     }
 
 private:
+    bool configured(QString*) override
+    {
+        phase0_ = phaseDeg_ / 360.0;
+        return true;
+    }
+
     Wave wave_ = Wave::Sine;
     double amplitude_ = 1.0;
     double offset_ = 0.0;
-    double phase0_ = 0.0;
-    double phase_ = 0.0;   // cycles, [0, 1)
+    double phaseDeg_ = 0.0;
+    double phase0_ = 0.0;   // cycles
 };
+
+NodeSpec<OscillatorNode> OscillatorNode::spec()
+{
+    using N = OscillatorNode;
+    return NodeSpec<N>("time.oscillator", "Oscillator", "Time",
+                       "offset + amplitude * wave(phase); the phase advances by frequency * dt each frame.")
+        .in<Scalar>(0, "frequency", "Hz; the parameter of the same name when unconnected.")
+        .out<Scalar>(0, "value")
+        .choice("waveform", &N::wave_, kWaves, Wave::Sine, "Wave shape.")
+        .scalar("frequency", nullptr, 1.0, {-1e6, 1e6}, "Hz", "Cycles per second.")
+        .scalar("amplitude", &N::amplitude_, 1.0, {}, {}, "Peak deviation from offset.")
+        .scalar("offset", &N::offset_, 0.0, {}, {}, "Centre value.")
+        .scalar("phase", &N::phaseDeg_, 0.0, {-360.0, 360.0}, "deg", "Phase at frame 0.");
+}
 
 } // namespace
 
-std::vector<NodeTypeInfo> oscillatorNodeTypes()
-{
-    NodeTypeInfo t;
-    t.typeName = "time.oscillator";
-    t.displayName = "Oscillator";
-    t.category = "Time";
-    t.description = "offset + amplitude * wave(phase); the phase advances by frequency * dt each frame.";
-    t.inputs = {port("frequency", typeId<Scalar>(), "Hz; the parameter of the same name when unconnected.")};
-    t.outputs = {port("value", typeId<Scalar>())};
-    t.params = {enumParam("waveform", {"sine", "square", "triangle", "saw"}, "sine", "Wave shape."),
-                scalarParam("frequency", 1.0, -1e6, 1e6, "Hz", "Cycles per second."),
-                unboundedScalarParam("amplitude", 1.0, {}, "Peak deviation from offset."),
-                unboundedScalarParam("offset", 0.0, {}, "Centre value."),
-                scalarParam("phase", 0.0, -360.0, 360.0, "deg", "Phase at frame 0.")};
-    t.create = factory<OscillatorNode>();
-    return {t};
-}
+std::vector<NodeTypeInfo> oscillatorNodeTypes() { return {OscillatorNode::spec().info()}; }
 
 } // namespace kg::nodes

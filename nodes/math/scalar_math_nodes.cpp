@@ -3,7 +3,7 @@
 // everything downstream.
 #include "nodes/basic/basic_nodes.h"
 
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 #include <cmath>
 #include <numbers>
@@ -11,86 +11,118 @@
 namespace kg::nodes {
 namespace {
 
-const QStringList kBinaryOps{"add", "subtract", "multiply", "divide", "min", "max", "power", "atan2", "modulo"};
-const QStringList kUnaryOps{"negate", "abs", "sqrt", "sin", "cos", "tan", "deg_to_rad", "rad_to_deg", "floor", "sign"};
+enum class BinaryOp { Add, Subtract, Multiply, Divide, Min, Max, Power, Atan2, Modulo };
+constexpr EnumName<BinaryOp> kBinaryOps[] = {
+    {BinaryOp::Add, "add"}, {BinaryOp::Subtract, "subtract"}, {BinaryOp::Multiply, "multiply"},
+    {BinaryOp::Divide, "divide"}, {BinaryOp::Min, "min"}, {BinaryOp::Max, "max"},
+    {BinaryOp::Power, "power"}, {BinaryOp::Atan2, "atan2"}, {BinaryOp::Modulo, "modulo"}};
 
-class Finite : public Node {
+enum class UnaryOp { Negate, Abs, Sqrt, Sin, Cos, Tan, DegToRad, RadToDeg, Floor, Sign };
+constexpr EnumName<UnaryOp> kUnaryOps[] = {
+    {UnaryOp::Negate, "negate"}, {UnaryOp::Abs, "abs"}, {UnaryOp::Sqrt, "sqrt"}, {UnaryOp::Sin, "sin"},
+    {UnaryOp::Cos, "cos"}, {UnaryOp::Tan, "tan"}, {UnaryOp::DegToRad, "deg_to_rad"},
+    {UnaryOp::RadToDeg, "rad_to_deg"}, {UnaryOp::Floor, "floor"}, {UnaryOp::Sign, "sign"}};
+
+template <typename N>
+class Finite : public SpecNode<N> {
 protected:
     double guard(double y) noexcept
     {
         if (std::isfinite(y)) {
-            clearProblem();
+            this->clearProblem();
             return y;
         }
-        reportProblem("non-finite result replaced by 0");
+        this->reportProblem("non-finite result replaced by 0");
         return 0.0;
     }
 };
 
-class BinaryNode final : public Finite {
+class BinaryNode final : public Finite<BinaryNode> {
 public:
-    bool configure(const ParamValues& p, QString*) override
+    struct In { enum { a, b }; };
+    static NodeSpec<BinaryNode> spec()
     {
-        op_ = int(kBinaryOps.indexOf(p.string("op")));
-        return op_ >= 0;
+        return NodeSpec<BinaryNode>("math.scalar", "Math", "Math",
+                                    "out = a <op> b. atan2 is atan2(a, b) in radians; modulo is fmod.")
+            .in<Scalar>(In::a, "a")
+            .in<Scalar>(In::b, "b")
+            .out<Scalar>(0, "out")
+            .choice("op", &BinaryNode::op_, kBinaryOps, BinaryOp::Add, "The operation.")
+            .scalar("a", nullptr, 0.0, {}, {}, "a while its input is not connected.")
+            .scalar("b", nullptr, 0.0, {}, {}, "b while its input is not connected.");
     }
     void process(const FrameContext&, const PortIO& io) override
     {
-        const double a = io.input<Scalar>(0), b = io.input<Scalar>(1);
+        const double a = io.input<Scalar>(In::a), b = io.input<Scalar>(In::b);
         double y = 0.0;
         switch (op_) {
-        case 0: y = a + b; break;
-        case 1: y = a - b; break;
-        case 2: y = a * b; break;
-        case 3: y = a / b; break;
-        case 4: y = std::min(a, b); break;
-        case 5: y = std::max(a, b); break;
-        case 6: y = std::pow(a, b); break;
-        case 7: y = std::atan2(a, b); break;
-        case 8: y = std::fmod(a, b); break;
+        case BinaryOp::Add: y = a + b; break;
+        case BinaryOp::Subtract: y = a - b; break;
+        case BinaryOp::Multiply: y = a * b; break;
+        case BinaryOp::Divide: y = a / b; break;
+        case BinaryOp::Min: y = std::min(a, b); break;
+        case BinaryOp::Max: y = std::max(a, b); break;
+        case BinaryOp::Power: y = std::pow(a, b); break;
+        case BinaryOp::Atan2: y = std::atan2(a, b); break;
+        case BinaryOp::Modulo: y = std::fmod(a, b); break;
         }
         io.output<Scalar>(0) = guard(y);
     }
 
 private:
-    int op_ = 0;
+    BinaryOp op_ = BinaryOp::Add;
 };
 
-class UnaryNode final : public Finite {
+class UnaryNode final : public Finite<UnaryNode> {
 public:
-    bool configure(const ParamValues& p, QString*) override
+    static NodeSpec<UnaryNode> spec()
     {
-        op_ = int(kUnaryOps.indexOf(p.string("op")));
-        return op_ >= 0;
+        return NodeSpec<UnaryNode>("math.unary", "Math (unary)", "Math", "out = op(x). Trigonometry in radians.")
+            .in<Scalar>(0, "x")
+            .out<Scalar>(0, "out")
+            .choice("op", &UnaryNode::op_, kUnaryOps, UnaryOp::Negate, "The operation.")
+            .scalar("x", nullptr, 0.0, {}, {}, "x while its input is not connected.");
     }
     void process(const FrameContext&, const PortIO& io) override
     {
         const double x = io.input<Scalar>(0);
         double y = 0.0;
         switch (op_) {
-        case 0: y = -x; break;
-        case 1: y = std::abs(x); break;
-        case 2: y = std::sqrt(x); break;
-        case 3: y = std::sin(x); break;
-        case 4: y = std::cos(x); break;
-        case 5: y = std::tan(x); break;
-        case 6: y = x * std::numbers::pi / 180.0; break;
-        case 7: y = x * 180.0 / std::numbers::pi; break;
-        case 8: y = std::floor(x); break;
-        case 9: y = (x > 0) - (x < 0); break;
+        case UnaryOp::Negate: y = -x; break;
+        case UnaryOp::Abs: y = std::abs(x); break;
+        case UnaryOp::Sqrt: y = std::sqrt(x); break;
+        case UnaryOp::Sin: y = std::sin(x); break;
+        case UnaryOp::Cos: y = std::cos(x); break;
+        case UnaryOp::Tan: y = std::tan(x); break;
+        case UnaryOp::DegToRad: y = x * std::numbers::pi / 180.0; break;
+        case UnaryOp::RadToDeg: y = x * 180.0 / std::numbers::pi; break;
+        case UnaryOp::Floor: y = std::floor(x); break;
+        case UnaryOp::Sign: y = (x > 0) - (x < 0); break;
         }
         io.output<Scalar>(0) = guard(y);
     }
 
 private:
-    int op_ = 0;
+    UnaryOp op_ = UnaryOp::Negate;
 };
 
-class MulAddNode final : public Finite {
+class MulAddNode final : public Finite<MulAddNode> {
 public:
+    struct In { enum { a, b, c }; };
+    static NodeSpec<MulAddNode> spec()
+    {
+        return NodeSpec<MulAddNode>("math.muladd", "Multiply-Add", "Math", "out = a * b + c.")
+            .in<Scalar>(In::a, "a")
+            .in<Scalar>(In::b, "b")
+            .in<Scalar>(In::c, "c")
+            .out<Scalar>(0, "out")
+            .scalar("a", nullptr, 0.0, {}, {}, "a while unconnected.")
+            .scalar("b", nullptr, 1.0, {}, {}, "b while unconnected.")
+            .scalar("c", nullptr, 0.0, {}, {}, "c while unconnected.");
+    }
     void process(const FrameContext&, const PortIO& io) override
     {
-        io.output<Scalar>(0) = guard(io.input<Scalar>(0) * io.input<Scalar>(1) + io.input<Scalar>(2));
+        io.output<Scalar>(0) = guard(io.input<Scalar>(In::a) * io.input<Scalar>(In::b) + io.input<Scalar>(In::c));
     }
 };
 
@@ -98,41 +130,7 @@ public:
 
 std::vector<NodeTypeInfo> scalarMathNodeTypes()
 {
-    NodeTypeInfo bin;
-    bin.typeName = "math.scalar";
-    bin.displayName = "Math";
-    bin.category = "Math";
-    bin.description = "out = a <op> b. atan2 is atan2(a, b) in radians; modulo is fmod.";
-    bin.inputs = {port("a", typeId<Scalar>()), port("b", typeId<Scalar>())};
-    bin.outputs = {port("out", typeId<Scalar>())};
-    bin.params = {enumParam("op", kBinaryOps, "add", "The operation."),
-                  unboundedScalarParam("a", 0.0, {}, "a while its input is not connected."),
-                  unboundedScalarParam("b", 0.0, {}, "b while its input is not connected.")};
-    bin.create = factory<BinaryNode>();
-
-    NodeTypeInfo un;
-    un.typeName = "math.unary";
-    un.displayName = "Math (unary)";
-    un.category = "Math";
-    un.description = "out = op(x). Trigonometry in radians.";
-    un.inputs = {port("x", typeId<Scalar>())};
-    un.outputs = {port("out", typeId<Scalar>())};
-    un.params = {enumParam("op", kUnaryOps, "negate", "The operation."),
-                 unboundedScalarParam("x", 0.0, {}, "x while its input is not connected.")};
-    un.create = factory<UnaryNode>();
-
-    NodeTypeInfo ma;
-    ma.typeName = "math.muladd";
-    ma.displayName = "Multiply-Add";
-    ma.category = "Math";
-    ma.description = "out = a * b + c.";
-    ma.inputs = {port("a", typeId<Scalar>()), port("b", typeId<Scalar>()), port("c", typeId<Scalar>())};
-    ma.outputs = {port("out", typeId<Scalar>())};
-    ma.params = {unboundedScalarParam("a", 0.0, {}, "a while unconnected."),
-                 unboundedScalarParam("b", 1.0, {}, "b while unconnected."),
-                 unboundedScalarParam("c", 0.0, {}, "c while unconnected.")};
-    ma.create = factory<MulAddNode>();
-    return {bin, un, ma};
+    return {BinaryNode::spec().info(), UnaryNode::spec().info(), MulAddNode::spec().info()};
 }
 
 } // namespace kg::nodes

@@ -4,95 +4,96 @@
 #include "nodes/basic/basic_nodes.h"
 
 #include "body/euler.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 #include <numbers>
 
 namespace kg::nodes {
 namespace {
 
-double angleScale(const ParamValues& p)
+enum class AngleUnit { Deg, Rad };
+constexpr EnumName<AngleUnit> kAngleUnits[] = {{AngleUnit::Deg, "deg"}, {AngleUnit::Rad, "rad"}};
+
+double angleScale(AngleUnit unit) { return unit == AngleUnit::Rad ? 1.0 : 180.0 / std::numbers::pi; }
+
+// The six channels, in port order (Channel::tx .. Channel::rz).
+struct Channel { enum { tx, ty, tz, rx, ry, rz, count }; };
+const char* kChannels[] = {"tx", "ty", "tz", "rx", "ry", "rz"};
+
+template <typename N>
+NodeSpec<N>& unitParam(NodeSpec<N>& spec, AngleUnit N::*member)
 {
-    return p.string("angle_unit") == QLatin1String("rad") ? 1.0 : 180.0 / std::numbers::pi;
+    return spec.choice("angle_unit", member, kAngleUnits, AngleUnit::Deg, "Unit of rx, ry, rz.");
 }
 
-class Decompose final : public Node {
+class Decompose final : public SpecNode<Decompose> {
 public:
-    bool configure(const ParamValues& p, QString*) override
+    static NodeSpec<Decompose> spec()
     {
-        scale_ = angleScale(p);
-        return true;
+        NodeSpec<Decompose> s("transform.decompose", "Decompose Transform", "Transform",
+                              "Transform -> Tx, Ty, Tz (m) and Rx, Ry, Rz (Euler YXZ: R = Ry * Rx * Rz; Ry is yaw about +y).");
+        s.in<Transform>(0, "in");
+        for (int c = 0; c < Channel::count; ++c)
+            s.out<Scalar>(c, kChannels[c]);
+        return unitParam(s, &Decompose::unit_);
     }
     void process(const FrameContext&, const PortIO& io) override
     {
         const Transform& t = io.input<Transform>(0);
         const EulerYXZ e = eulerYXZFromQuat(t.rotation);
-        io.output<Scalar>(0) = t.position.x();
-        io.output<Scalar>(1) = t.position.y();
-        io.output<Scalar>(2) = t.position.z();
-        io.output<Scalar>(3) = e.rx * scale_;
-        io.output<Scalar>(4) = e.ry * scale_;
-        io.output<Scalar>(5) = e.rz * scale_;
+        io.output<Scalar>(Channel::tx) = t.position.x();
+        io.output<Scalar>(Channel::ty) = t.position.y();
+        io.output<Scalar>(Channel::tz) = t.position.z();
+        io.output<Scalar>(Channel::rx) = e.rx * scale_;
+        io.output<Scalar>(Channel::ry) = e.ry * scale_;
+        io.output<Scalar>(Channel::rz) = e.rz * scale_;
     }
 
 private:
+    bool configured(QString*) override
+    {
+        scale_ = angleScale(unit_);
+        return true;
+    }
+
+    AngleUnit unit_ = AngleUnit::Deg;
     double scale_ = 1.0;
 };
 
-class Compose final : public Node {
+class Compose final : public SpecNode<Compose> {
 public:
-    bool configure(const ParamValues& p, QString*) override
+    static NodeSpec<Compose> spec()
     {
-        inv_ = 1.0 / angleScale(p);
-        return true;
+        NodeSpec<Compose> s("transform.compose", "Compose Transform", "Transform",
+                            "Tx, Ty, Tz (m) and Rx, Ry, Rz (Euler YXZ: R = Ry * Rx * Rz) -> Transform.");
+        for (int c = 0; c < Channel::count; ++c) {
+            s.in<Scalar>(c, kChannels[c]);
+            s.scalar(kChannels[c], nullptr, 0.0, {}, {}, QStringLiteral("%1 while unconnected.").arg(kChannels[c]));
+        }
+        unitParam(s, &Compose::unit_);
+        return s.out<Transform>(0, "out");
     }
     void process(const FrameContext&, const PortIO& io) override
     {
         Transform& t = io.output<Transform>(0);
-        t.position = Vec3(io.input<Scalar>(0), io.input<Scalar>(1), io.input<Scalar>(2));
-        t.rotation = quatFromEulerYXZ({io.input<Scalar>(3) * inv_, io.input<Scalar>(4) * inv_, io.input<Scalar>(5) * inv_});
+        t.position = Vec3(io.input<Scalar>(Channel::tx), io.input<Scalar>(Channel::ty), io.input<Scalar>(Channel::tz));
+        t.rotation = quatFromEulerYXZ({io.input<Scalar>(Channel::rx) * inv_, io.input<Scalar>(Channel::ry) * inv_,
+                                       io.input<Scalar>(Channel::rz) * inv_});
     }
 
 private:
+    bool configured(QString*) override
+    {
+        inv_ = 1.0 / angleScale(unit_);
+        return true;
+    }
+
+    AngleUnit unit_ = AngleUnit::Deg;
     double inv_ = 1.0;
 };
 
-const char* kChannels[] = {"tx", "ty", "tz", "rx", "ry", "rz"};
-
-ParamSpec unitParam()
-{
-    return enumParam("angle_unit", {"deg", "rad"}, "deg", "Unit of rx, ry, rz.");
-}
-
 } // namespace
 
-std::vector<NodeTypeInfo> transformChannelNodeTypes()
-{
-    const TypeId S = typeId<Scalar>(), T = typeId<Transform>();
-    NodeTypeInfo d;
-    d.typeName = "transform.decompose";
-    d.displayName = "Decompose Transform";
-    d.category = "Transform";
-    d.description = "Transform -> Tx, Ty, Tz (m) and Rx, Ry, Rz (Euler YXZ: R = Ry * Rx * Rz; Ry is yaw about +y).";
-    d.inputs = {port("in", T)};
-    for (const char* c : kChannels)
-        d.outputs.push_back(port(c, S));
-    d.params = {unitParam()};
-    d.create = factory<Decompose>();
-
-    NodeTypeInfo c;
-    c.typeName = "transform.compose";
-    c.displayName = "Compose Transform";
-    c.category = "Transform";
-    c.description = "Tx, Ty, Tz (m) and Rx, Ry, Rz (Euler YXZ: R = Ry * Rx * Rz) -> Transform.";
-    for (const char* ch : kChannels) {
-        c.inputs.push_back(port(ch, S));
-        c.params.push_back(unboundedScalarParam(ch, 0.0, {}, QStringLiteral("%1 while unconnected.").arg(ch)));
-    }
-    c.params.push_back(unitParam());
-    c.outputs = {port("out", T)};
-    c.create = factory<Compose>();
-    return {d, c};
-}
+std::vector<NodeTypeInfo> transformChannelNodeTypes() { return {Decompose::spec().info(), Compose::spec().info()}; }
 
 } // namespace kg::nodes

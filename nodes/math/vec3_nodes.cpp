@@ -1,153 +1,162 @@
 // Vector nodes: build, split, combine, measure.
 #include "nodes/basic/basic_nodes.h"
 
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 namespace kg::nodes {
 namespace {
 
-const QStringList kVecOps{"add", "subtract", "cross", "multiply", "min", "max"};
+enum class VecOp { Add, Subtract, Cross, Multiply, Min, Max };
+constexpr EnumName<VecOp> kVecOps[] = {{VecOp::Add, "add"}, {VecOp::Subtract, "subtract"}, {VecOp::Cross, "cross"},
+                                       {VecOp::Multiply, "multiply"}, {VecOp::Min, "min"}, {VecOp::Max, "max"}};
 
-class ComposeVec3 final : public Node {
+struct XYZ { enum { x, y, z }; };
+struct AB { enum { a, b }; };
+
+class ComposeVec3 final : public SpecNode<ComposeVec3> {
 public:
+    static NodeSpec<ComposeVec3> spec()
+    {
+        return NodeSpec<ComposeVec3>("vec3.compose", "Compose Vec3", "Vector", "(x, y, z) -> vector.")
+            .in<Scalar>(XYZ::x, "x")
+            .in<Scalar>(XYZ::y, "y")
+            .in<Scalar>(XYZ::z, "z")
+            .out<Vec3>(0, "out")
+            .scalar("x", nullptr, 0, {}, {}, "x while unconnected.")
+            .scalar("y", nullptr, 0, {}, {}, "y while unconnected.")
+            .scalar("z", nullptr, 0, {}, {}, "z while unconnected.");
+    }
     void process(const FrameContext&, const PortIO& io) override
     {
-        io.output<Vec3>(0) = Vec3(io.input<Scalar>(0), io.input<Scalar>(1), io.input<Scalar>(2));
+        io.output<Vec3>(0) = Vec3(io.input<Scalar>(XYZ::x), io.input<Scalar>(XYZ::y), io.input<Scalar>(XYZ::z));
     }
 };
 
-class DecomposeVec3 final : public Node {
+class DecomposeVec3 final : public SpecNode<DecomposeVec3> {
 public:
+    static NodeSpec<DecomposeVec3> spec()
+    {
+        return NodeSpec<DecomposeVec3>("vec3.decompose", "Decompose Vec3", "Vector", "vector -> (x, y, z).")
+            .in<Vec3>(0, "in")
+            .out<Scalar>(XYZ::x, "x")
+            .out<Scalar>(XYZ::y, "y")
+            .out<Scalar>(XYZ::z, "z");
+    }
     void process(const FrameContext&, const PortIO& io) override
     {
         const Vec3& v = io.input<Vec3>(0);
-        io.output<Scalar>(0) = v.x();
-        io.output<Scalar>(1) = v.y();
-        io.output<Scalar>(2) = v.z();
+        io.output<Scalar>(XYZ::x) = v.x();
+        io.output<Scalar>(XYZ::y) = v.y();
+        io.output<Scalar>(XYZ::z) = v.z();
     }
 };
 
-class Vec3Binary final : public Node {
+class Vec3Binary final : public SpecNode<Vec3Binary> {
 public:
-    bool configure(const ParamValues& p, QString*) override
+    static NodeSpec<Vec3Binary> spec()
     {
-        op_ = int(kVecOps.indexOf(p.string("op")));
-        return op_ >= 0;
+        return NodeSpec<Vec3Binary>("vec3.math", "Vector Math", "Vector",
+                                    "out = a <op> b (multiply, min, max per component).")
+            .in<Vec3>(AB::a, "a")
+            .in<Vec3>(AB::b, "b")
+            .out<Vec3>(0, "out")
+            .choice("op", &Vec3Binary::op_, kVecOps, VecOp::Add, "The operation.")
+            .vec3("a", nullptr, Vec3::Zero(), {}, "a while unconnected.")
+            .vec3("b", nullptr, Vec3::Zero(), {}, "b while unconnected.");
     }
     void process(const FrameContext&, const PortIO& io) override
     {
-        const Vec3& a = io.input<Vec3>(0);
-        const Vec3& b = io.input<Vec3>(1);
+        const Vec3& a = io.input<Vec3>(AB::a);
+        const Vec3& b = io.input<Vec3>(AB::b);
         Vec3& out = io.output<Vec3>(0);
         switch (op_) {
-        case 0: out = a + b; break;
-        case 1: out = a - b; break;
-        case 2: out = a.cross(b); break;
-        case 3: out = a.cwiseProduct(b); break;
-        case 4: out = a.cwiseMin(b); break;
-        case 5: out = a.cwiseMax(b); break;
+        case VecOp::Add: out = a + b; break;
+        case VecOp::Subtract: out = a - b; break;
+        case VecOp::Cross: out = a.cross(b); break;
+        case VecOp::Multiply: out = a.cwiseProduct(b); break;
+        case VecOp::Min: out = a.cwiseMin(b); break;
+        case VecOp::Max: out = a.cwiseMax(b); break;
         }
     }
 
 private:
-    int op_ = 0;
+    VecOp op_ = VecOp::Add;
 };
 
-class Vec3Scale final : public Node {
+class Vec3Scale final : public SpecNode<Vec3Scale> {
 public:
+    struct In { enum { v, s }; };
+    static NodeSpec<Vec3Scale> spec()
+    {
+        return NodeSpec<Vec3Scale>("vec3.scale", "Scale Vec3", "Vector", "out = v * s.")
+            .in<Vec3>(In::v, "v")
+            .in<Scalar>(In::s, "s")
+            .out<Vec3>(0, "out")
+            .scalar("s", nullptr, 1.0, {}, {}, "s while unconnected.");
+    }
     void process(const FrameContext&, const PortIO& io) override
     {
-        io.output<Vec3>(0) = io.input<Vec3>(0) * io.input<Scalar>(1);
+        io.output<Vec3>(0) = io.input<Vec3>(In::v) * io.input<Scalar>(In::s);
     }
 };
 
-class Vec3Measure final : public Node {
+class Vec3Measure final : public SpecNode<Vec3Measure> {
 public:
+    struct Out { enum { dot, length, distance }; };
+    static NodeSpec<Vec3Measure> spec()
+    {
+        return NodeSpec<Vec3Measure>("vec3.measure", "Measure Vec3", "Vector", "dot(a, b), |a| and |a - b|.")
+            .in<Vec3>(AB::a, "a")
+            .in<Vec3>(AB::b, "b")
+            .out<Scalar>(Out::dot, "dot")
+            .out<Scalar>(Out::length, "length")
+            .out<Scalar>(Out::distance, "distance");
+    }
     void process(const FrameContext&, const PortIO& io) override
     {
-        const Vec3& a = io.input<Vec3>(0);
-        const Vec3& b = io.input<Vec3>(1);
-        io.output<Scalar>(0) = a.dot(b);
-        io.output<Scalar>(1) = a.norm();
-        io.output<Scalar>(2) = (a - b).norm();
+        const Vec3& a = io.input<Vec3>(AB::a);
+        const Vec3& b = io.input<Vec3>(AB::b);
+        io.output<Scalar>(Out::dot) = a.dot(b);
+        io.output<Scalar>(Out::length) = a.norm();
+        io.output<Scalar>(Out::distance) = (a - b).norm();
     }
 };
 
 // A zero vector has no direction: the output keeps the last good direction and the
 // node reports the problem.
-class Vec3Normalize final : public Node {
+struct NormalizeState {
+    Vec3 last = Vec3::UnitX();
+};
+
+class Vec3Normalize final : public SpecNode<Vec3Normalize, NormalizeState> {
 public:
-    void reset() override { last_ = Vec3::UnitX(); }
-    void adoptState(Node& previous) override { last_ = static_cast<Vec3Normalize&>(previous).last_; }
+    static NodeSpec<Vec3Normalize> spec()
+    {
+        return NodeSpec<Vec3Normalize>("vec3.normalize", "Normalize Vec3", "Vector",
+                                       "v / |v|; holds the last direction for a zero vector.")
+            .in<Vec3>(0, "v")
+            .out<Vec3>(0, "out");
+    }
     void process(const FrameContext&, const PortIO& io) override
     {
         const Vec3& v = io.input<Vec3>(0);
         const double n = v.norm();
         if (n > 1e-12 && std::isfinite(n)) {
-            last_ = v / n;
+            state_.last = v / n;
             clearProblem();
         } else {
             reportProblem("zero or non-finite vector; holding the last direction");
         }
-        io.output<Vec3>(0) = last_;
+        io.output<Vec3>(0) = state_.last;
     }
-
-private:
-    Vec3 last_ = Vec3::UnitX();
 };
-
-NodeTypeInfo make(const char* type, const char* display, const char* description)
-{
-    NodeTypeInfo t;
-    t.typeName = type;
-    t.displayName = display;
-    t.category = "Vector";
-    t.description = description;
-    return t;
-}
 
 } // namespace
 
 std::vector<NodeTypeInfo> vec3NodeTypes()
 {
-    const TypeId S = typeId<Scalar>(), V = typeId<Vec3>();
-    NodeTypeInfo compose = make("vec3.compose", "Compose Vec3", "(x, y, z) -> vector.");
-    compose.inputs = {port("x", S), port("y", S), port("z", S)};
-    compose.outputs = {port("out", V)};
-    compose.params = {unboundedScalarParam("x", 0, {}, "x while unconnected."),
-                      unboundedScalarParam("y", 0, {}, "y while unconnected."),
-                      unboundedScalarParam("z", 0, {}, "z while unconnected.")};
-    compose.create = factory<ComposeVec3>();
-
-    NodeTypeInfo decompose = make("vec3.decompose", "Decompose Vec3", "vector -> (x, y, z).");
-    decompose.inputs = {port("in", V)};
-    decompose.outputs = {port("x", S), port("y", S), port("z", S)};
-    decompose.create = factory<DecomposeVec3>();
-
-    NodeTypeInfo binary = make("vec3.math", "Vector Math", "out = a <op> b (multiply, min, max per component).");
-    binary.inputs = {port("a", V), port("b", V)};
-    binary.outputs = {port("out", V)};
-    binary.params = {enumParam("op", kVecOps, "add", "The operation."),
-                     vec3Param("a", Vec3::Zero(), {}, "a while unconnected."),
-                     vec3Param("b", Vec3::Zero(), {}, "b while unconnected.")};
-    binary.create = factory<Vec3Binary>();
-
-    NodeTypeInfo scale = make("vec3.scale", "Scale Vec3", "out = v * s.");
-    scale.inputs = {port("v", V), port("s", S)};
-    scale.outputs = {port("out", V)};
-    scale.params = {unboundedScalarParam("s", 1.0, {}, "s while unconnected.")};
-    scale.create = factory<Vec3Scale>();
-
-    NodeTypeInfo measure = make("vec3.measure", "Measure Vec3", "dot(a, b), |a| and |a - b|.");
-    measure.inputs = {port("a", V), port("b", V)};
-    measure.outputs = {port("dot", S), port("length", S), port("distance", S)};
-    measure.create = factory<Vec3Measure>();
-
-    NodeTypeInfo normalize = make("vec3.normalize", "Normalize Vec3", "v / |v|; holds the last direction for a zero vector.");
-    normalize.inputs = {port("v", V)};
-    normalize.outputs = {port("out", V)};
-    normalize.create = factory<Vec3Normalize>();
-    return {compose, decompose, binary, scale, measure, normalize};
+    return {ComposeVec3::spec().info(), DecomposeVec3::spec().info(), Vec3Binary::spec().info(),
+            Vec3Scale::spec().info(),   Vec3Measure::spec().info(),   Vec3Normalize::spec().info()};
 }
 
 } // namespace kg::nodes
