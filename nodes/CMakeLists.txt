@@ -11,6 +11,7 @@ add_library(kg_nodes STATIC
   math/transform_nodes.cpp
   math/transform_channels_nodes.cpp
   body/body_nodes.h
+  body/root_from.h
   body/performer_node.cpp
   body/segment_node.cpp
   body/tool_grip_node.cpp

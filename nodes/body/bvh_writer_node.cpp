@@ -16,25 +16,23 @@
 
 #include "body/body_value.h"
 #include "devices/virtual/pose_bvh_recorder.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
+#include <string>
 #include <thread>
 
 namespace kg::nodes {
 namespace {
 
-class BvhWriterNode final : public Node {
+struct BvhWriterState {
+    std::int64_t frames = 0;
+};
+
+class BvhWriterNode final : public SpecNode<BvhWriterNode, BvhWriterState> {
 public:
-    bool configure(const ParamValues& p, QString* error) override
-    {
-        path_ = p.string("file");
-        enabled_ = p.boolean("enabled");
-        if (path_.isEmpty()) {
-            *error = QStringLiteral("file: no file to write the BVH to");
-            return false;
-        }
-        return true;
-    }
+    struct In { enum { pose, body }; };
+    static NodeSpec<BvhWriterNode> spec();
+
     void prepare(const PrepareContext& c) override
     {
         // A disabled writer has no recorder (no thread, no file).
@@ -45,71 +43,69 @@ public:
     {
         if (recorder_)
             recorder_->restart();
-        frames_ = 0;
+        SpecNode::reset();
     }
     void adoptState(Node& previous) override
     {
         auto& o = static_cast<BvhWriterNode&>(previous);
-        if (recorder_ && o.recorder_ && o.recorder_->path() == recorder_->path()
-            && o.recorder_->frameTime() == recorder_->frameTime())
+        if (recorder_ && o.recorder_ && o.pathKey_ == pathKey_ && o.recorder_->frameTime() == recorder_->frameTime())
             std::swap(recorder_, o.recorder_);   // ours (never fed) is released with the old plan
-        frames_ = o.frames_;
+        SpecNode::adoptState(previous);
     }
     void process(const FrameContext& f, const PortIO& io) override
     {
         if (recorder_) {
-            const Pose& pose = io.input<Pose>(0);
-            const auto& dims = io.input<body::BodyDimensions>(1);
+            const Pose& pose = io.input<Pose>(In::pose);
+            const auto& dims = io.input<body::BodyDimensions>(In::body);
             bool queued = recorder_->push(pose, dims);
             while (!queued && !f.realTime && !recorder_->failed()) {
                 std::this_thread::yield();
                 queued = recorder_->push(pose, dims);
             }
             if (queued)
-                ++frames_;
+                ++state_.frames;
             else if (!recorder_->failed())
                 reportProblem("BVH writer fell behind: frames dropped");
             if (recorder_->failed())
                 reportProblem("BVH writer cannot write its file (see the log)");
         }
-        io.output<Scalar>(0) = double(frames_);
+        io.output<Scalar>(0) = double(state_.frames);
     }
 
 private:
+    bool configured(QString* error) override
+    {
+        if (path_.isEmpty()) {
+            *error = QStringLiteral("file: no file to write the BVH to");
+            return false;
+        }
+        pathKey_ = path_.toStdU16String();
+        return true;
+    }
+
     QString path_;
+    std::u16string pathKey_;   // path_ as a std string: adoptState() compares it without Qt
     bool enabled_ = true;
     std::shared_ptr<virt::PoseBvhRecorder> recorder_;
-    std::int64_t frames_ = 0;
 };
+
+NodeSpec<BvhWriterNode> BvhWriterNode::spec()
+{
+    using N = BvhWriterNode;
+    return NodeSpec<N>("body.bvh_writer", "BVH Writer", "Body",
+                       "Records the pose as a BVH file (17 joints, rest offsets from the body, ZYX degrees, metres), "
+                       "complete when the run ends.")
+        .in<Pose>(In::pose, "pose", "The pose to record, world metres.")
+        .in<body::BodyDimensions>(In::body, "body", "Body the pose was made with (the BVH's offsets).")
+        .out<Scalar>(0, "frames", "Frames handed to the writer in this take.")
+        .file("file", &N::path_,
+              "BVH file to write (relative paths: the graph file's folder). Written as FILE.part, renamed "
+              "when the run ends.")
+        .boolean("enabled", &N::enabled_, true, "Record; off passes frames by.");
+}
 
 } // namespace
 
-NodeTypeInfo bvhWriterNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "body.bvh_writer";
-    t.displayName = "BVH Writer";
-    t.category = "Body";
-    t.description = "Records the pose as a BVH file (17 joints, rest offsets from the body, ZYX degrees, metres), "
-                    "complete when the run ends.";
-    t.inputs = {port("pose", typeId<Pose>(), "The pose to record, world metres."),
-                port("body", typeId<body::BodyDimensions>(), "Body the pose was made with (the BVH's offsets).")};
-    t.outputs = {port("frames", typeId<Scalar>(), "Frames handed to the writer in this take.")};
-    ParamSpec file;
-    file.name = "file";
-    file.type = ParamType::String;
-    file.isFilePath = true;
-    file.defaultValue = QString();
-    file.description = "BVH file to write (relative paths: the graph file's folder). Written as FILE.part, renamed "
-                       "when the run ends.";
-    ParamSpec enabled;
-    enabled.name = "enabled";
-    enabled.type = ParamType::Bool;
-    enabled.defaultValue = true;
-    enabled.description = "Record; off passes frames by.";
-    t.params = {file, enabled};
-    t.create = factory<BvhWriterNode>();
-    return t;
-}
+NodeTypeInfo bvhWriterNodeType() { return BvhWriterNode::spec().info(); }
 
 } // namespace kg::nodes

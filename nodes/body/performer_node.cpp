@@ -3,7 +3,7 @@
 #include "body_nodes.h"
 
 #include "body/body_value.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 #include <QFile>
 #include <QJsonDocument>
@@ -11,81 +11,76 @@
 namespace kg::nodes {
 namespace {
 
-class PerformerNode final : public Node {
+class PerformerNode final : public SpecNode<PerformerNode> {
 public:
-    bool configure(const ParamValues& p, QString* error) override
+    static NodeSpec<PerformerNode> spec();
+    void process(const FrameContext&, const PortIO& io) override { io.output<body::BodyDimensions>(0) = body_; }
+
+private:
+    bool configured(QString* error) override
     {
         body::BodyDimensions d;
-        const QString path = p.string("file");
-        if (!path.isEmpty()) {
-            QFile f(path);
+        if (!path_.isEmpty()) {
+            QFile f(path_);
             if (!f.open(QIODevice::ReadOnly)) {
-                *error = QStringLiteral("file: %1: cannot open: %2").arg(path, f.errorString());
+                *error = QStringLiteral("file: %1: cannot open: %2").arg(path_, f.errorString());
                 return false;
             }
             QJsonParseError perr;
             const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &perr);
             QString why;
             if (perr.error != QJsonParseError::NoError) {
-                *error = QStringLiteral("file: %1: byte %2: %3").arg(path).arg(perr.offset).arg(perr.errorString());
+                *error = QStringLiteral("file: %1: byte %2: %3").arg(path_).arg(perr.offset).arg(perr.errorString());
                 return false;
             }
             if (!body::BodyDimensions::fromJson(doc.object(), &d, &why)) {
-                *error = QStringLiteral("file: %1: %2").arg(path, why);
+                *error = QStringLiteral("file: %1: %2").arg(path_, why);
                 return false;
             }
         }
         // A parameter of 0 keeps the file's (or the default) value.
-        auto both = [&](const char* name, std::array<double, 2>& pair) {
-            if (p.scalar(name) > 0)
-                pair = {p.scalar(name), p.scalar(name)};
+        auto both = [](double v, std::array<double, 2>& pair) {
+            if (v > 0)
+                pair = {v, v};
         };
-        both("upper_arm", d.upperArm);
-        both("forearm", d.forearm);
-        both("thigh", d.thigh);
-        both("shank", d.shank);
-        if (p.scalar("grip_left") > 0)
-            d.grip[0] = p.scalar("grip_left");
-        if (p.scalar("grip_right") > 0)
-            d.grip[1] = p.scalar("grip_right");
-        if (p.scalar("tool_length") > 0)
-            d.toolLength = p.scalar("tool_length");
+        both(upperArm_, d.upperArm);
+        both(forearm_, d.forearm);
+        both(thigh_, d.thigh);
+        both(shank_, d.shank);
+        if (gripLeft_ > 0)
+            d.grip[0] = gripLeft_;
+        if (gripRight_ > 0)
+            d.grip[1] = gripRight_;
+        if (toolLength_ > 0)
+            d.toolLength = toolLength_;
         body_ = d;
         return true;
     }
-    void process(const FrameContext&, const PortIO& io) override { io.output<body::BodyDimensions>(0) = body_; }
 
-private:
+    QString path_;
+    double upperArm_ = 0, forearm_ = 0, thigh_ = 0, shank_ = 0, gripLeft_ = 0, gripRight_ = 0, toolLength_ = 0;
     body::BodyDimensions body_;
 };
 
+NodeSpec<PerformerNode> PerformerNode::spec()
+{
+    using N = PerformerNode;
+    return NodeSpec<N>("body.performer", "Performer", "Body",
+                       "Body dimensions of the performer (link lengths, segment offsets, grip points). Values from "
+                       "`file` (JSON, body/skeleton.h keys) or the defaults; a parameter above 0 overrides both sides.")
+        .out<body::BodyDimensions>(0, "body", "Dimensions in metres.")
+        .file("file", &N::path_, "Body dimensions JSON (empty: defaults).")
+        .scalar("upper_arm", &N::upperArm_, 0, {0, 1}, "m", "Shoulder to elbow, both sides (0: keep).")
+        .scalar("forearm", &N::forearm_, 0, {0, 1}, "m", "Elbow to wrist, both sides (0: keep).")
+        .scalar("thigh", &N::thigh_, 0, {0, 1.5}, "m", "Hip to knee, both sides (0: keep).")
+        .scalar("shank", &N::shank_, 0, {0, 1.5}, "m", "Knee to ankle, both sides (0: keep).")
+        .scalar("grip_left", &N::gripLeft_, 0, {0, 3}, "m", "Left hand's distance along the tool from its butt (0: keep).")
+        .scalar("grip_right", &N::gripRight_, 0, {0, 3}, "m", "Right hand's distance along the tool (0: keep).")
+        .scalar("tool_length", &N::toolLength_, 0, {0, 3}, "m", "Butt to tip (0: keep).");
+}
+
 } // namespace
 
-NodeTypeInfo performerNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "body.performer";
-    t.displayName = "Performer";
-    t.category = "Body";
-    t.description = "Body dimensions of the performer (link lengths, segment offsets, grip points). Values from "
-                    "`file` (JSON, body/skeleton.h keys) or the defaults; a parameter above 0 overrides both sides.";
-    t.outputs = {port("body", typeId<body::BodyDimensions>(), "Dimensions in metres.")};
-    ParamSpec file;
-    file.name = "file";
-    file.type = ParamType::String;
-    file.isFilePath = true;
-    file.defaultValue = QString();
-    file.description = "Body dimensions JSON (empty: defaults).";
-    t.params = {file,
-                scalarParam("upper_arm", 0, 0, 1, "m", "Shoulder to elbow, both sides (0: keep)."),
-                scalarParam("forearm", 0, 0, 1, "m", "Elbow to wrist, both sides (0: keep)."),
-                scalarParam("thigh", 0, 0, 1.5, "m", "Hip to knee, both sides (0: keep)."),
-                scalarParam("shank", 0, 0, 1.5, "m", "Knee to ankle, both sides (0: keep)."),
-                scalarParam("grip_left", 0, 0, 3, "m", "Left hand's distance along the tool from its butt (0: keep)."),
-                scalarParam("grip_right", 0, 0, 3, "m", "Right hand's distance along the tool (0: keep)."),
-                scalarParam("tool_length", 0, 0, 3, "m", "Butt to tip (0: keep).")};
-    t.create = factory<PerformerNode>();
-    return t;
-}
+NodeTypeInfo performerNodeType() { return PerformerNode::spec().info(); }
 
 } // namespace kg::nodes

@@ -23,7 +23,8 @@
 
 #include "body/body_value.h"
 #include "body/swivel.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
+#include "root_from.h"
 
 #include <cmath>
 #include <numbers>
@@ -40,115 +41,114 @@ Vec3 horizontal(const Vec3& v, const Vec3& fallback)
     return n > 1e-9 ? Vec3(h / n) : fallback;
 }
 
-class PoleSwivelNode final : public Node {
+struct PoleState {
+    bool initialised = false;
+    std::array<Vec3, 2> footHeading{Vec3::UnitZ(), Vec3::UnitZ()}, lastFoot{Vec3::Zero(), Vec3::Zero()};
+    std::array<double, 4> ua{0, 0, 0, 0};
+};
+
+class PoleSwivelNode final : public SpecNode<PoleSwivelNode, PoleState> {
 public:
-    bool configure(const ParamValues& p, QString*) override
-    {
-        footWeight_ = p.scalar("foot_weight");
-        toeOut_ = p.scalar("toe_out") * kDeg;
-        stepSpeed_ = p.scalar("step_speed");
-        followTime_ = p.scalar("follow_time");
-        armOut_ = p.scalar("arm_out");
-        rootFromInput_ = p.string("root_from") == QLatin1String("input");
-        return true;
-    }
-    void reset() override
-    {
-        initialised_ = false;
-        ua_ = {0, 0, 0, 0};
-    }
-    void adoptState(Node& previous) override
-    {
-        auto& o = static_cast<PoleSwivelNode&>(previous);
-        initialised_ = o.initialised_;
-        footHeading_ = o.footHeading_;
-        lastFoot_ = o.lastFoot_;
-        ua_ = o.ua_;
-    }
+    // Limb-indexed ports follow body::Limb order (left arm, right arm, left leg, right leg).
+    struct In {
+        enum { shoulder, waist, leftHand, rightHand, leftFoot, rightFoot, body, leftShoulder, rightShoulder, leftHip, rightHip };
+    };
+    struct Out { enum { leftArm, rightArm, leftLeg, rightLeg }; };
+    static NodeSpec<PoleSwivelNode> spec();
+
     void process(const FrameContext& f, const PortIO& io) override
     {
-        const Transform& chest = io.input<Transform>(0);
-        const Transform& waist = io.input<Transform>(1);
-        const auto& b = io.input<body::BodyDimensions>(6);
+        const Transform& chest = io.input<Transform>(In::shoulder);
+        const Transform& waist = io.input<Transform>(In::waist);
+        const auto& b = io.input<body::BodyDimensions>(In::body);
         const Vec3 pelvis = horizontal(waist.rotation * Vec3::UnitZ(), Vec3::UnitZ());
         for (int s = 0; s < 2; ++s) {
-            const Vec3& foot = io.input<Vec3>(4 + s);
+            const Vec3& foot = io.input<Vec3>(In::leftFoot + s);
             const double out = s == 0 ? toeOut_ : -toeOut_;   // left foot turns to +x (left)
             const Vec3 turned = Quat(Eigen::AngleAxisd(out, Vec3::UnitY())) * pelvis;
-            const bool moving = initialised_ && f.dt > 0 && (foot - lastFoot_[size_t(s)]).norm() / f.dt > stepSpeed_;
-            Vec3& heading = footHeading_[size_t(s)];
-            if (!initialised_) {
+            const bool moving = state_.initialised && f.dt > 0 && (foot - state_.lastFoot[size_t(s)]).norm() / f.dt > stepSpeed_;
+            Vec3& heading = state_.footHeading[size_t(s)];
+            if (!state_.initialised) {
                 heading = turned;
             } else if (moving) {
                 const double k = followTime_ > 0 ? 1.0 - std::exp(-f.dt / followTime_) : 1.0;
                 heading = horizontal(heading + k * (turned - heading), turned);
             }
-            lastFoot_[size_t(s)] = foot;
+            state_.lastFoot[size_t(s)] = foot;
         }
-        initialised_ = true;
+        state_.initialised = true;
         for (int l = 0; l < body::kLimbCount; ++l) {
             const body::Limb limb = body::Limb(l);
             const bool arm = body::isArm(limb);
             const int side = int(body::sideOf(limb));
             const Transform& seg = arm ? chest : waist;
-            const Vec3 root = rootFromInput_ ? io.input<Vec3>(7 + l) : seg.apply(b.limbRoot_local(limb));
-            const Vec3& end = io.input<Vec3>(2 + l);
+            const Vec3 root = rootFrom_ == RootFrom::Input ? io.input<Vec3>(In::leftShoulder + l) : seg.apply(b.limbRoot_local(limb));
+            const Vec3& end = io.input<Vec3>(In::leftHand + l);
             Vec3 pole;
             if (arm) {
                 const Vec3 outward = seg.rotation * Vec3(side == 0 ? 1.0 : -1.0, 0, 0);
                 pole = Vec3(0, -1, 0) + armOut_ * outward;
             } else {
-                pole = footWeight_ * footHeading_[size_t(side)] + (1.0 - footWeight_) * pelvis;
+                pole = footWeight_ * state_.footHeading[size_t(side)] + (1.0 - footWeight_) * pelvis;
             }
             const Vec3 axis = end - root;
             const double an = axis.norm(), pn = pole.norm();
             if (an < 1e-9 || pn < 1e-9 || axis.cross(pole).norm() < 1e-3 * an * pn) {
-                io.output<Scalar>(l) = ua_[size_t(l)];   // no plane: hold
+                io.output<Scalar>(Out::leftArm + l) = state_.ua[size_t(l)];   // no plane: hold
                 continue;
             }
             const body::SwivelReference ref = body::swivelReference(limb);
             const double phi = body::swivelAngle(root, root + pole / pn * b.upperLength(limb), end,
                                                  seg.rotation * ref.primary_ls, seg.rotation * ref.fallback_ls,
                                                  ref.sign);
-            ua_[size_t(l)] = std::remainder(phi / kDeg - b.calibrationSwivel[size_t(l)], 360.0);
-            io.output<Scalar>(l) = ua_[size_t(l)];
+            state_.ua[size_t(l)] = std::remainder(phi / kDeg - b.calibrationSwivel[size_t(l)], 360.0);
+            io.output<Scalar>(Out::leftArm + l) = state_.ua[size_t(l)];
         }
     }
 
 private:
-    double footWeight_ = 0.5, toeOut_ = 0, stepSpeed_ = 0.25, followTime_ = 0.1, armOut_ = 0.3;
-    bool rootFromInput_ = false, initialised_ = false;
-    std::array<Vec3, 2> footHeading_{Vec3::UnitZ(), Vec3::UnitZ()}, lastFoot_{Vec3::Zero(), Vec3::Zero()};
-    std::array<double, 4> ua_{0, 0, 0, 0};
+    bool configured(QString*) override
+    {
+        toeOut_ = toeOutDeg_ * kDeg;
+        return true;
+    }
+
+    double footWeight_ = 0.5, toeOutDeg_ = 0, toeOut_ = 0, stepSpeed_ = 0.25, followTime_ = 0.1, armOut_ = 0.3;
+    RootFrom rootFrom_ = RootFrom::Segment;
 };
+
+NodeSpec<PoleSwivelNode> PoleSwivelNode::spec()
+{
+    using N = PoleSwivelNode;
+    return NodeSpec<N>("body.pole_swivel", "Pole Swivel", "Body",
+                       "Geometric UA, no fitting: knees toward a direction between the foot's heading (the pelvis heading "
+                       "when the foot was placed) and the pelvis's forward axis; elbows hanging down, tilted outward.")
+        .in<Transform>(In::shoulder, "shoulder", "Shoulder (chest) segment.")
+        .in<Transform>(In::waist, "waist", "Waist segment.")
+        .in<Vec3>(In::leftHand, "left_hand", "Left arm effector target, world metres.")
+        .in<Vec3>(In::rightHand, "right_hand")
+        .in<Vec3>(In::leftFoot, "left_foot", "Left leg effector target (planted ankle).")
+        .in<Vec3>(In::rightFoot, "right_foot")
+        .in<body::BodyDimensions>(In::body, "body")
+        .in<Vec3>(In::leftShoulder, "left_shoulder", "Limb roots, used with root_from = input.")
+        .in<Vec3>(In::rightShoulder, "right_shoulder")
+        .in<Vec3>(In::leftHip, "left_hip")
+        .in<Vec3>(In::rightHip, "right_hip")
+        .out<Scalar>(Out::leftArm, "left_arm", "UA, degrees.")
+        .out<Scalar>(Out::rightArm, "right_arm")
+        .out<Scalar>(Out::leftLeg, "left_leg")
+        .out<Scalar>(Out::rightLeg, "right_leg")
+        .scalar("foot_weight", &N::footWeight_, 0.5, {0.0, 1.0}, {}, "Knee pole: weight of the foot's heading (rest: pelvis).")
+        .scalar("toe_out", &N::toeOutDeg_, 0.0, {-45.0, 45.0}, "deg", "Foot heading turned outward from the pelvis's.")
+        .scalar("step_speed", &N::stepSpeed_, 0.25, {0.0, 10.0}, "m/s", "A foot target faster than this is stepping.")
+        .scalar("follow_time", &N::followTime_, 0.1, {0.0, 5.0}, "s", "How fast a moving foot's heading turns to the pelvis's.")
+        .scalar("arm_out", &N::armOut_, 0.3, {-2.0, 2.0}, {}, "Elbow pole: outward tilt added to world down.")
+        .choice("root_from", &N::rootFrom_, kRootFrom, RootFrom::Segment,
+                "Limb roots from the segments and body offsets, or from the root inputs.");
+}
 
 } // namespace
 
-NodeTypeInfo poleSwivelNodeType()
-{
-    const TypeId T = typeId<Transform>(), V = typeId<Vec3>(), S = typeId<Scalar>();
-    NodeTypeInfo t;
-    t.typeName = "body.pole_swivel";
-    t.displayName = "Pole Swivel";
-    t.category = "Body";
-    t.description = "Geometric UA, no fitting: knees toward a direction between the foot's heading (the pelvis heading "
-                    "when the foot was placed) and the pelvis's forward axis; elbows hanging down, tilted outward.";
-    t.inputs = {port("shoulder", T, "Shoulder (chest) segment."), port("waist", T, "Waist segment."),
-                port("left_hand", V, "Left arm effector target, world metres."), port("right_hand", V),
-                port("left_foot", V, "Left leg effector target (planted ankle)."), port("right_foot", V),
-                port("body", typeId<body::BodyDimensions>()),
-                port("left_shoulder", V, "Limb roots, used with root_from = input."), port("right_shoulder", V),
-                port("left_hip", V), port("right_hip", V)};
-    t.outputs = {port("left_arm", S, "UA, degrees."), port("right_arm", S), port("left_leg", S), port("right_leg", S)};
-    t.params = {scalarParam("foot_weight", 0.5, 0.0, 1.0, {}, "Knee pole: weight of the foot's heading (rest: pelvis)."),
-                scalarParam("toe_out", 0.0, -45.0, 45.0, "deg", "Foot heading turned outward from the pelvis's."),
-                scalarParam("step_speed", 0.25, 0.0, 10.0, "m/s", "A foot target faster than this is stepping."),
-                scalarParam("follow_time", 0.1, 0.0, 5.0, "s", "How fast a moving foot's heading turns to the pelvis's."),
-                scalarParam("arm_out", 0.3, -2.0, 2.0, {}, "Elbow pole: outward tilt added to world down."),
-                enumParam("root_from", {"segment", "input"}, "segment",
-                          "Limb roots from the segments and body offsets, or from the root inputs.")};
-    t.create = factory<PoleSwivelNode>();
-    return t;
-}
+NodeTypeInfo poleSwivelNodeType() { return PoleSwivelNode::spec().info(); }
 
 } // namespace kg::nodes

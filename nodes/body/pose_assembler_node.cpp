@@ -9,7 +9,7 @@
 
 #include "body/body_value.h"
 #include "body/two_bone_ik.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 namespace kg::nodes {
 namespace {
@@ -17,14 +17,20 @@ namespace {
 using body::Joint;
 using body::idx;
 
-class PoseAssemblerNode final : public Node {
+class PoseAssemblerNode final : public SpecNode<PoseAssemblerNode> {
 public:
+    // Per limb (body::Limb order) a mid joint then an end joint, from leftElbow.
+    struct In {
+        enum { waist, chest, tool, leftElbow, leftWrist, rightElbow, rightWrist, leftKnee, leftAnkle, rightKnee, rightAnkle, body };
+    };
+    static NodeSpec<PoseAssemblerNode> spec();
+
     void process(const FrameContext&, const PortIO& io) override
     {
-        const Transform& waist = io.input<Transform>(0);
-        const Transform& chest = io.input<Transform>(1);
-        const Transform& tool = io.input<Transform>(2);
-        const auto& b = io.input<body::BodyDimensions>(11);
+        const Transform& waist = io.input<Transform>(In::waist);
+        const Transform& chest = io.input<Transform>(In::chest);
+        const Transform& tool = io.input<Transform>(In::tool);
+        const auto& b = io.input<body::BodyDimensions>(In::body);
         Pose& pose = io.output<Pose>(0);
         pose.jointCount = body::kJointCount;
         auto set = [&](Joint j, const Vec3& p, const Quat& q) { pose.joints[size_t(idx(j))] = Transform{p, q}; };
@@ -36,29 +42,33 @@ public:
         for (int l = 0; l < body::kLimbCount; ++l) {
             const body::Limb limb = body::Limb(l);
             const Transform& seg = body::isArm(limb) ? chest : waist;
-            body::setLimbPose(pose, limb, seg, seg.apply(b.limbRoot_local(limb)), io.input<Vec3>(3 + 2 * l),
-                              io.input<Vec3>(4 + 2 * l));
+            body::setLimbPose(pose, limb, seg, seg.apply(b.limbRoot_local(limb)), io.input<Vec3>(In::leftElbow + 2 * l),
+                              io.input<Vec3>(In::leftWrist + 2 * l));
         }
     }
 };
 
+NodeSpec<PoseAssemblerNode> PoseAssemblerNode::spec()
+{
+    return NodeSpec<PoseAssemblerNode>("body.pose", "Pose Assembler", "Body",
+                                       "Trunk segments, elbows/wrists/knees/ankles and the tool -> the skeleton's Pose (world).")
+        .in<Transform>(In::waist, "waist")
+        .in<Transform>(In::chest, "chest")
+        .in<Transform>(In::tool, "tool")
+        .in<Vec3>(In::leftElbow, "left_elbow")
+        .in<Vec3>(In::leftWrist, "left_wrist")
+        .in<Vec3>(In::rightElbow, "right_elbow")
+        .in<Vec3>(In::rightWrist, "right_wrist")
+        .in<Vec3>(In::leftKnee, "left_knee")
+        .in<Vec3>(In::leftAnkle, "left_ankle")
+        .in<Vec3>(In::rightKnee, "right_knee")
+        .in<Vec3>(In::rightAnkle, "right_ankle")
+        .in<body::BodyDimensions>(In::body, "body")
+        .out<Pose>(0, "pose", "Joint world transforms in body::Joint order.");
+}
+
 } // namespace
 
-NodeTypeInfo poseAssemblerNodeType()
-{
-    const TypeId T = typeId<Transform>(), V = typeId<Vec3>();
-    NodeTypeInfo t;
-    t.typeName = "body.pose";
-    t.displayName = "Pose Assembler";
-    t.category = "Body";
-    t.description = "Trunk segments, elbows/wrists/knees/ankles and the tool -> the skeleton's Pose (world).";
-    t.inputs = {port("waist", T), port("chest", T), port("tool", T),
-                port("left_elbow", V), port("left_wrist", V), port("right_elbow", V), port("right_wrist", V),
-                port("left_knee", V), port("left_ankle", V), port("right_knee", V), port("right_ankle", V),
-                port("body", typeId<body::BodyDimensions>())};
-    t.outputs = {port("pose", typeId<Pose>(), "Joint world transforms in body::Joint order.")};
-    t.create = factory<PoseAssemblerNode>();
-    return t;
-}
+NodeTypeInfo poseAssemblerNodeType() { return PoseAssemblerNode::spec().info(); }
 
 } // namespace kg::nodes

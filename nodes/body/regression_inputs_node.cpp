@@ -9,67 +9,65 @@
 #include "body_nodes.h"
 
 #include "body/regression.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 namespace kg::nodes {
 namespace {
 
-class RegressionInputsNode final : public Node {
+enum class Origin { Calibration, Absolute };
+constexpr EnumName<Origin> kOrigins[] = {{Origin::Calibration, "calibration"}, {Origin::Absolute, "absolute"}};
+
+struct CalibrationState {
+    bool calibrated = false;
+    body::ChannelValues calibration;
+};
+
+class RegressionInputsNode final : public SpecNode<RegressionInputsNode, CalibrationState> {
 public:
-    bool configure(const ParamValues& p, QString*) override
-    {
-        relative_ = p.string("origin") == QLatin1String("calibration");
-        return true;
-    }
-    void reset() override { calibrated_ = false; }
-    void adoptState(Node& previous) override
-    {
-        auto& o = static_cast<RegressionInputsNode&>(previous);
-        calibrated_ = o.calibrated_;
-        calibration_ = o.calibration_;
-    }
+    struct In { enum { shoulder, waist, tool }; };   // body::kTrackerCount segments
+    // Outputs: tracker t's channel c (Tx..Rz) is output t * body::kChannelCount + c.
+    static NodeSpec<RegressionInputsNode> spec();
+
     void process(const FrameContext&, const PortIO& io) override
     {
-        const std::array<Transform, body::kTrackerCount> segs{io.input<Transform>(0), io.input<Transform>(1),
-                                                              io.input<Transform>(2)};
+        const std::array<Transform, body::kTrackerCount> segs{io.input<Transform>(In::shoulder), io.input<Transform>(In::waist),
+                                                              io.input<Transform>(In::tool)};
         const body::ChannelValues absolute = body::channelsOf(segs, nullptr);
-        if (!calibrated_) {
-            calibration_ = absolute;
-            calibrated_ = true;
+        if (!state_.calibrated) {
+            state_.calibration = absolute;
+            state_.calibrated = true;
         }
-        const body::ChannelValues x = relative_ ? body::relativeChannels(absolute, calibration_) : absolute;
+        const body::ChannelValues x = origin_ == Origin::Calibration ? body::relativeChannels(absolute, state_.calibration) : absolute;
         for (int t = 0; t < body::kTrackerCount; ++t)
             for (int c = 0; c < body::kChannelCount; ++c)
                 io.output<Scalar>(t * body::kChannelCount + c) = x.v[size_t(t)][size_t(c)];
     }
 
 private:
-    bool relative_ = true, calibrated_ = false;
-    body::ChannelValues calibration_;
+    Origin origin_ = Origin::Calibration;
 };
 
-} // namespace
-
-NodeTypeInfo regressionInputsNodeType()
+NodeSpec<RegressionInputsNode> RegressionInputsNode::spec()
 {
-    const TypeId T = typeId<Transform>();
-    NodeTypeInfo t;
-    t.typeName = "body.regression_inputs";
-    t.displayName = "Regression Inputs";
-    t.category = "Body";
-    t.description = "The 18 regression variables (Tx..Rz of shoulder, waist, tool), as body.regression_swivel sees them.";
-    t.inputs = {port("shoulder", T, "Shoulder (chest) segment."), port("waist", T, "Waist segment."),
-                port("tool", T, "Tool segment.")};
+    NodeSpec<RegressionInputsNode> s(
+        "body.regression_inputs", "Regression Inputs", "Body",
+        "The 18 regression variables (Tx..Rz of shoulder, waist, tool), as body.regression_swivel sees them.");
+    s.in<Transform>(In::shoulder, "shoulder", "Shoulder (chest) segment.")
+        .in<Transform>(In::waist, "waist", "Waist segment.")
+        .in<Transform>(In::tool, "tool", "Tool segment.");
+    int index = 0;
     for (const char* tracker : {"shoulder", "waist", "tool"})
         for (const char* ch : {"tx", "ty", "tz", "rx", "ry", "rz"}) {
             const bool angle = ch[0] == 'r';
-            t.outputs.push_back(port(QStringLiteral("%1_%2").arg(QLatin1String(tracker), QLatin1String(ch)),
-                                     typeId<Scalar>(), angle ? "Degrees (Euler YXZ)." : "Metres."));
+            s.out<Scalar>(index++, QStringLiteral("%1_%2").arg(QLatin1String(tracker), QLatin1String(ch)),
+                          angle ? "Degrees (Euler YXZ)." : "Metres.");
         }
-    t.params = {enumParam("origin", {"calibration", "absolute"}, "calibration",
-                          "Relative to the first frame (a set with origin calibration) or absolute.")};
-    t.create = factory<RegressionInputsNode>();
-    return t;
+    return s.choice("origin", &RegressionInputsNode::origin_, kOrigins, Origin::Calibration,
+                    "Relative to the first frame (a set with origin calibration) or absolute.");
 }
+
+} // namespace
+
+NodeTypeInfo regressionInputsNodeType() { return RegressionInputsNode::spec().info(); }
 
 } // namespace kg::nodes

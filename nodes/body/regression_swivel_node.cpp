@@ -20,7 +20,7 @@
 #include "body_nodes.h"
 
 #include "body/regression.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 #include <QCryptographicHash>
 #include <QJsonDocument>
@@ -33,22 +33,116 @@ namespace {
 
 constexpr int kMaxLabels = 8;
 
-class RegressionSwivelNode final : public Node {
+enum class Source { Paper, File };
+constexpr EnumName<Source> kSources[] = {{Source::Paper, "paper"}, {Source::File, "file"}};
+enum class BlendUnit { Frames, Ms };
+constexpr EnumName<BlendUnit> kBlendUnits[] = {{BlendUnit::Frames, "frames"}, {BlendUnit::Ms, "ms"}};
+
+struct LimbState {
+    int choice = 0;
+    bool started = false;
+    double output = 0, offset = 0, remaining = 0;
+};
+struct RegressionState {
+    bool calibrated = false;
+    body::ChannelValues calibration;   // absolute channels of the calibration pose
+    std::array<LimbState, body::kLimbCount> limbs{};
+};
+
+class RegressionSwivelNode final : public SpecNode<RegressionSwivelNode, RegressionState> {
 public:
-    bool configure(const ParamValues& p, QString* error) override
+    struct In { enum { upperState, upperTravel, lowerState, lowerTravel, shoulder, waist, tool }; };
+    struct Out { enum { leftArm, rightArm, leftLeg, rightLeg, upperBlend, lowerBlend }; };
+    static NodeSpec<RegressionSwivelNode> spec();
+
+    void adoptState(Node& previous) override
+    {
+        SpecNode::adoptState(previous);
+        if (static_cast<RegressionSwivelNode&>(previous).signature_ != signature_)
+            for (LimbState& s : state_.limbs)
+                s.choice = -1;   // a new set: blend from the last output into its formulas
+    }
+
+    void process(const FrameContext& f, const PortIO& io) override
+    {
+        const std::array<Transform, 3> segs{io.input<Transform>(In::shoulder), io.input<Transform>(In::waist), io.input<Transform>(In::tool)};
+        const body::ChannelValues absolute = body::channelsOf(segs, nullptr);
+        if (!state_.calibrated) {
+            state_.calibration = absolute;
+            state_.calibrated = true;
+        }
+        const body::ChannelValues x = relative_ ? body::relativeChannels(absolute, state_.calibration) : absolute;
+        const body::ChannelValues xm = x.mirrored();
+        bool missing = false;
+        double progress[2] = {1.0, 1.0};
+        for (int limb = 0; limb < body::kLimbCount; ++limb) {
+            const bool upper = limb < 2;
+            const State& st = io.input<State>(upper ? In::upperState : In::lowerState);
+            const double travelIn = io.input<Scalar>(upper ? In::upperTravel : In::lowerTravel);
+            const int travel = (travelIn >= 0.5 && travelIn < 1.5) ? 1 : (travelIn >= 1.5 && travelIn < 2.5) ? 2 : 0;
+            const int label = labelIndex(st);
+            const Choice* ch = label >= 0 ? &table_[size_t(limb)][size_t(label)][size_t(travel)] : nullptr;
+            if (ch && ch->formula < 0)
+                ch = &table_[size_t(limb)][size_t(label)][0];
+            LimbState& s = state_.limbs[size_t(limb)];
+            double target = 0.0;
+            int id = 0;
+            if (ch && ch->formula >= 0) {
+                target = formulas_[size_t(ch->formula)].evaluate(ch->mirrored ? xm : x);
+                id = ch->id;
+            } else {
+                missing = true;
+            }
+            if (!std::isfinite(target)) {
+                target = s.output;
+                missing = true;
+            }
+            if (id != s.choice) {
+                if (s.choice != 0 || s.started) {   // not the very first frame: blend
+                    s.offset = s.output - target;
+                    s.remaining = byTime_ ? blendSeconds_ : blendFrames_;
+                }
+                s.choice = id;
+            }
+            const double total = byTime_ ? blendSeconds_ : blendFrames_;
+            const double w = (total > 0 && s.remaining > 0) ? s.remaining / total : 0.0;
+            s.output = target + s.offset * w;
+            if (s.remaining > 0)
+                s.remaining = std::max(0.0, s.remaining - (byTime_ ? f.dt : 1.0));
+            s.started = true;
+            progress[upper ? 0 : 1] = std::min(progress[upper ? 0 : 1], 1.0 - w);
+            io.output<Scalar>(Out::leftArm + limb) = s.output;
+        }
+        io.output<Scalar>(Out::upperBlend) = progress[0];
+        io.output<Scalar>(Out::lowerBlend) = progress[1];
+        if (missing)
+            reportProblem("no usable formula for the current state; holding the calibration swivel");
+        else
+            clearProblem();
+    }
+
+private:
+    struct Choice {
+        int formula = -1;
+        bool mirrored = false;
+        int id = 0;
+    };
+
+    bool configured(QString* error) override
     {
         body::RegressionSet set;
-        if (p.string("source") == QLatin1String("paper")) {
+        if (source_ == Source::Paper) {
             set = body::paperTable3();
-        } else if (!body::RegressionSet::load(p.string("file"), &set, error)) {
+        } else if (!body::RegressionSet::load(path_, &set, error)) {
             *error = QStringLiteral("file: %1").arg(*error);
             return false;
         }
         relative_ = set.origin == QLatin1String("calibration");
-        byTime_ = p.string("blend") == QLatin1String("ms");
-        blendFrames_ = double(p.integer("blend_frames"));
-        blendSeconds_ = p.scalar("blend_ms") / 1000.0;
-        signature_ = QCryptographicHash::hash(QJsonDocument(set.toJson()).toJson(), QCryptographicHash::Md5);
+        byTime_ = blendUnit_ == BlendUnit::Ms;
+        blendFrames_ = double(blendFramesParam_);
+        blendSeconds_ = blendMs_ / 1000.0;
+        const QByteArray md5 = QCryptographicHash::hash(QJsonDocument(set.toJson()).toJson(), QCryptographicHash::Md5);
+        std::memcpy(signature_.data(), md5.constData(), signature_.size());
         // Labels the set knows (and their mirrors).
         QStringList labels;
         for (const body::RegressionCase& c : set.cases)
@@ -86,94 +180,6 @@ public:
         return true;
     }
 
-    void reset() override
-    {
-        calibrated_ = false;
-        for (LimbState& s : limbs_)
-            s = LimbState{};
-    }
-
-    void adoptState(Node& previous) override
-    {
-        auto& o = static_cast<RegressionSwivelNode&>(previous);
-        calibrated_ = o.calibrated_;
-        calibration_ = o.calibration_;
-        limbs_ = o.limbs_;
-        if (o.signature_ != signature_)
-            for (LimbState& s : limbs_)
-                s.choice = -1;   // a new set: blend from the last output into its formulas
-    }
-
-    void process(const FrameContext& f, const PortIO& io) override
-    {
-        const std::array<Transform, 3> segs{io.input<Transform>(4), io.input<Transform>(5), io.input<Transform>(6)};
-        const body::ChannelValues absolute = body::channelsOf(segs, nullptr);
-        if (!calibrated_) {
-            calibration_ = absolute;
-            calibrated_ = true;
-        }
-        const body::ChannelValues x = relative_ ? body::relativeChannels(absolute, calibration_) : absolute;
-        const body::ChannelValues xm = x.mirrored();
-        bool missing = false;
-        double progress[2] = {1.0, 1.0};
-        for (int limb = 0; limb < body::kLimbCount; ++limb) {
-            const bool upper = limb < 2;
-            const State& st = io.input<State>(upper ? 0 : 2);
-            const double travelIn = io.input<Scalar>(upper ? 1 : 3);
-            const int travel = (travelIn >= 0.5 && travelIn < 1.5) ? 1 : (travelIn >= 1.5 && travelIn < 2.5) ? 2 : 0;
-            const int label = labelIndex(st);
-            const Choice* ch = label >= 0 ? &table_[size_t(limb)][size_t(label)][size_t(travel)] : nullptr;
-            if (ch && ch->formula < 0)
-                ch = &table_[size_t(limb)][size_t(label)][0];
-            LimbState& s = limbs_[size_t(limb)];
-            double target = 0.0;
-            int id = 0;
-            if (ch && ch->formula >= 0) {
-                target = formulas_[size_t(ch->formula)].evaluate(ch->mirrored ? xm : x);
-                id = ch->id;
-            } else {
-                missing = true;
-            }
-            if (!std::isfinite(target)) {
-                target = s.output;
-                missing = true;
-            }
-            if (id != s.choice) {
-                if (s.choice != 0 || s.started) {   // not the very first frame: blend
-                    s.offset = s.output - target;
-                    s.remaining = byTime_ ? blendSeconds_ : blendFrames_;
-                }
-                s.choice = id;
-            }
-            const double total = byTime_ ? blendSeconds_ : blendFrames_;
-            const double w = (total > 0 && s.remaining > 0) ? s.remaining / total : 0.0;
-            s.output = target + s.offset * w;
-            if (s.remaining > 0)
-                s.remaining = std::max(0.0, s.remaining - (byTime_ ? f.dt : 1.0));
-            s.started = true;
-            progress[upper ? 0 : 1] = std::min(progress[upper ? 0 : 1], 1.0 - w);
-            io.output<Scalar>(limb) = s.output;
-        }
-        io.output<Scalar>(4) = progress[0];
-        io.output<Scalar>(5) = progress[1];
-        if (missing)
-            reportProblem("no usable formula for the current state; holding the calibration swivel");
-        else
-            clearProblem();
-    }
-
-private:
-    struct Choice {
-        int formula = -1;
-        bool mirrored = false;
-        int id = 0;
-    };
-    struct LimbState {
-        int choice = 0;
-        bool started = false;
-        double output = 0, offset = 0, remaining = 0;
-    };
-
     int labelIndex(const State& s) const
     {
         for (int i = 0; i < labelCount_; ++i)
@@ -182,52 +188,48 @@ private:
         return -1;
     }
 
+    Source source_ = Source::Paper;
+    QString path_;
+    BlendUnit blendUnit_ = BlendUnit::Frames;
+    int blendFramesParam_ = 5;
+    double blendMs_ = 100;
     std::vector<body::Formula> formulas_;
     std::array<std::array<std::array<Choice, 3>, kMaxLabels>, body::kLimbCount> table_{};
     std::array<std::array<char, State::kLabelCapacity>, kMaxLabels> labels_{};
     int labelCount_ = 0;
     bool relative_ = true, byTime_ = false;
     double blendFrames_ = 5, blendSeconds_ = 0.1;
-    QByteArray signature_;
-    bool calibrated_ = false;
-    body::ChannelValues calibration_;   // absolute channels of the calibration pose
-    std::array<LimbState, body::kLimbCount> limbs_{};
+    std::array<char, 16> signature_{};   // MD5 of the set, to tell a new set on adoption
 };
+
+NodeSpec<RegressionSwivelNode> RegressionSwivelNode::spec()
+{
+    using N = RegressionSwivelNode;
+    return NodeSpec<N>("body.regression_swivel", "Regression Up-Vector", "Body",
+                       "Each limb's UA from the regression set's formula for the current state and travel; formula "
+                       "switches blended over 5 frames (paper) or a time in ms.")
+        .in<State>(In::upperState, "upper_state", "Arms' state (shoulder yaw).")
+        .in<Scalar>(In::upperTravel, "upper_travel", "0/1/2 any/toward side/toward front.")
+        .in<State>(In::lowerState, "lower_state", "Legs' state (waist yaw).")
+        .in<Scalar>(In::lowerTravel, "lower_travel")
+        .in<Transform>(In::shoulder, "shoulder", "Shoulder (chest) segment.")
+        .in<Transform>(In::waist, "waist", "Waist segment.")
+        .in<Transform>(In::tool, "tool", "Tool segment.")
+        .out<Scalar>(Out::leftArm, "left_arm", "UA, degrees.")
+        .out<Scalar>(Out::rightArm, "right_arm")
+        .out<Scalar>(Out::leftLeg, "left_leg")
+        .out<Scalar>(Out::rightLeg, "right_leg")
+        .out<Scalar>(Out::upperBlend, "upper_blend", "Blend progress of the arms, 0..1 (1: settled).")
+        .out<Scalar>(Out::lowerBlend, "lower_blend")
+        .choice("source", &N::source_, kSources, Source::Paper, "The paper's Table 3 preset, or a set from `file`.")
+        .file("file", &N::path_, "Regression set JSON (examples/regressions/*.json) when source = file.")
+        .choice("blend", &N::blendUnit_, kBlendUnits, BlendUnit::Frames, "Blend measured in frames (paper) or time.")
+        .integer("blend_frames", &N::blendFramesParam_, 5, {0, 240}, {}, "Blend length in frames (mode frames).")
+        .scalar("blend_ms", &N::blendMs_, 100.0, {0.0, 2000.0}, "ms", "Blend length in milliseconds (mode ms).");
+}
 
 } // namespace
 
-NodeTypeInfo regressionSwivelNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "body.regression_swivel";
-    t.displayName = "Regression Up-Vector";
-    t.category = "Body";
-    t.description = "Each limb's UA from the regression set's formula for the current state and travel; formula "
-                    "switches blended over 5 frames (paper) or a time in ms.";
-    const TypeId S = typeId<Scalar>(), T = typeId<Transform>(), St = typeId<State>();
-    t.inputs = {port("upper_state", St, "Arms' state (shoulder yaw)."), port("upper_travel", S, "0/1/2 any/toward side/toward front."),
-                port("lower_state", St, "Legs' state (waist yaw)."), port("lower_travel", S),
-                port("shoulder", T, "Shoulder (chest) segment."), port("waist", T, "Waist segment."), port("tool", T, "Tool segment.")};
-    t.outputs = {port("left_arm", S, "UA, degrees."), port("right_arm", S), port("left_leg", S), port("right_leg", S),
-                 port("upper_blend", S, "Blend progress of the arms, 0..1 (1: settled)."), port("lower_blend", S)};
-    ParamSpec file;
-    file.name = "file";
-    file.type = ParamType::String;
-    file.isFilePath = true;
-    file.defaultValue = QString();
-    file.description = "Regression set JSON (examples/regressions/*.json) when source = file.";
-    ParamSpec frames;
-    frames.name = "blend_frames";
-    frames.type = ParamType::Int;
-    frames.defaultValue = 5;
-    frames.min = 0;
-    frames.max = 240;
-    frames.description = "Blend length in frames (mode frames).";
-    t.params = {enumParam("source", {"paper", "file"}, "paper", "The paper's Table 3 preset, or a set from `file`."),
-                file, enumParam("blend", {"frames", "ms"}, "frames", "Blend measured in frames (paper) or time."), frames,
-                scalarParam("blend_ms", 100.0, 0.0, 2000.0, "ms", "Blend length in milliseconds (mode ms).")};
-    t.create = factory<RegressionSwivelNode>();
-    return t;
-}
+NodeTypeInfo regressionSwivelNodeType() { return RegressionSwivelNode::spec().info(); }
 
 } // namespace kg::nodes

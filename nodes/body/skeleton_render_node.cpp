@@ -3,18 +3,22 @@
 // independent of the tracker rate. Also passes the pose through for probes.
 #include "body_nodes.h"
 
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 #include "pose_channel.h"
 
 namespace kg::nodes {
 namespace {
 
-class SkeletonRenderNode final : public Node {
+class SkeletonRenderNode final : public SpecNode<SkeletonRenderNode> {
 public:
-    bool configure(const ParamValues& p, QString*) override
+    static NodeSpec<SkeletonRenderNode> spec()
     {
-        channel_ = poseChannel(p.string("channel"));
-        return true;
+        return NodeSpec<SkeletonRenderNode>("body.skeleton_render", "Skeleton Render", "Body",
+                                            "Publishes the pose to viewers on a named channel (lock-free, latest wins).")
+            .in<Pose>(0, "pose")
+            .out<Scalar>(0, "joints", "Joint count of the published pose.")
+            .string("channel", &SkeletonRenderNode::channelName_, QStringLiteral("main"),
+                    "Channel name viewers subscribe to.");
     }
     void process(const FrameContext&, const PortIO& io) override
     {
@@ -24,28 +28,18 @@ public:
     }
 
 private:
+    bool configured(QString*) override
+    {
+        channel_ = poseChannel(channelName_);
+        return true;
+    }
+
+    QString channelName_;
     std::shared_ptr<PoseChannel> channel_;
 };
 
 } // namespace
 
-NodeTypeInfo skeletonRenderNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "body.skeleton_render";
-    t.displayName = "Skeleton Render";
-    t.category = "Body";
-    t.description = "Publishes the pose to viewers on a named channel (lock-free, latest wins).";
-    t.inputs = {port("pose", typeId<Pose>())};
-    t.outputs = {port("joints", typeId<Scalar>(), "Joint count of the published pose.")};
-    ParamSpec ch;
-    ch.name = "channel";
-    ch.type = ParamType::String;
-    ch.defaultValue = QStringLiteral("main");
-    ch.description = "Channel name viewers subscribe to.";
-    t.params = {ch};
-    t.create = factory<SkeletonRenderNode>();
-    return t;
-}
+NodeTypeInfo skeletonRenderNodeType() { return SkeletonRenderNode::spec().info(); }
 
 } // namespace kg::nodes

@@ -7,7 +7,7 @@
 
 #include "body/body_value.h"
 #include "body/swing_phase.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 namespace kg::nodes {
 namespace {
@@ -20,17 +20,55 @@ bool sameParams(const body::SwingPhaseParams& a, const body::SwingPhaseParams& b
         && a.exitDwellMs == b.exitDwellMs && a.minDownswingMs == b.minDownswingMs;
 }
 
-class SwingPhaseNode final : public Node {
+struct SwingState {
+    body::SwingPhaseParams used;
+    body::SwingPhaseClassifier classifier{body::SwingPhaseParams{}};
+    bool configured = false;
+};
+
+class SwingPhaseNode final : public SpecNode<SwingPhaseNode, SwingState> {
 public:
-    bool configure(const ParamValues& p, QString* error) override
+    struct In { enum { tool, body }; };
+    struct Out { enum { state, travel, forwardAcceleration, forwardVelocity }; };
+    static NodeSpec<SwingPhaseNode> spec();
+
+    void adoptState(Node& previous) override
     {
-        params_.pointOffset = p.scalar("point_offset");   // 0: the body's tool length, set on the first frame
-        params_.forwardAxis = p.vec3("forward_axis");
-        params_.smoothCutoffHz = p.scalar("cutoff");
-        params_.enterAcceleration = p.scalar("enter_acceleration");
-        params_.enterVelocity = p.scalar("enter_velocity");
-        params_.restSpeed = p.scalar("rest_speed");
-        params_.exitDwellMs = p.scalar("exit_dwell");
+        auto& o = static_cast<SwingPhaseNode&>(previous);
+        if (o.state_.configured && sameParams(o.params_, params_))
+            state_ = o.state_;
+    }
+    void process(const FrameContext& f, const PortIO& io) override
+    {
+        SwingState& st = state_;
+        const auto& b = io.input<body::BodyDimensions>(In::body);
+        if (!st.configured) {
+            st.used = params_;
+            if (st.used.pointOffset <= 0)
+                st.used.pointOffset = b.toolLength;
+            st.classifier = body::SwingPhaseClassifier(st.used);   // trivially copyable: no allocation
+            st.configured = true;
+        }
+        const body::SwingPhase phase = st.classifier.update(io.input<Transform>(In::tool), f.dt > 0 ? f.dt : 1.0 / 120.0);
+        State& s = io.output<State>(Out::state);
+        s.value = int(phase);
+        s.setLabel(body::swingPhaseName(phase));
+        io.output<Scalar>(Out::travel) = 0.0;
+        io.output<Scalar>(Out::forwardAcceleration) = st.classifier.forwardAcceleration();
+        io.output<Scalar>(Out::forwardVelocity) = st.classifier.forwardVelocity();
+    }
+
+private:
+    bool configured(QString* error) override
+    {
+        params_ = body::SwingPhaseParams{};
+        params_.pointOffset = pointOffset_;   // 0: the body's tool length, set on the first frame
+        params_.forwardAxis = forwardAxis_;
+        params_.smoothCutoffHz = cutoff_;
+        params_.enterAcceleration = enterAcceleration_;
+        params_.enterVelocity = enterVelocity_;
+        params_.restSpeed = restSpeed_;
+        params_.exitDwellMs = exitDwell_;
         body::SwingPhaseParams check = params_;
         if (check.pointOffset <= 0)
             check.pointOffset = 1.0;
@@ -40,66 +78,37 @@ public:
         }
         return true;
     }
-    void reset() override { configured_ = false; }
-    void adoptState(Node& previous) override
-    {
-        auto& o = static_cast<SwingPhaseNode&>(previous);
-        if (o.configured_ && sameParams(o.params_, params_)) {
-            classifier_ = o.classifier_;
-            used_ = o.used_;
-            configured_ = true;
-        }
-    }
-    void process(const FrameContext& f, const PortIO& io) override
-    {
-        const auto& b = io.input<body::BodyDimensions>(1);
-        if (!configured_) {
-            used_ = params_;
-            if (used_.pointOffset <= 0)
-                used_.pointOffset = b.toolLength;
-            classifier_ = body::SwingPhaseClassifier(used_);   // trivially copyable: no allocation
-            configured_ = true;
-        }
-        const body::SwingPhase phase = classifier_.update(io.input<Transform>(0), f.dt > 0 ? f.dt : 1.0 / 120.0);
-        State& s = io.output<State>(0);
-        s.value = int(phase);
-        s.setLabel(body::swingPhaseName(phase));
-        io.output<Scalar>(1) = 0.0;
-        io.output<Scalar>(2) = classifier_.forwardAcceleration();
-        io.output<Scalar>(3) = classifier_.forwardVelocity();
-    }
 
-private:
-    body::SwingPhaseParams params_, used_;
-    body::SwingPhaseClassifier classifier_;
-    bool configured_ = false;
+    double pointOffset_ = 0, cutoff_ = 0, enterAcceleration_ = 0, enterVelocity_ = 0, restSpeed_ = 0, exitDwell_ = 0;
+    Vec3 forwardAxis_ = Vec3::Zero();
+    body::SwingPhaseParams params_;
 };
+
+NodeSpec<SwingPhaseNode> SwingPhaseNode::spec()
+{
+    using N = SwingPhaseNode;
+    const body::SwingPhaseParams d;
+    return NodeSpec<N>("body.swing_phase", "Swing Phase", "Body",
+                       "Golf backswing / downswing from the direction of the tool's acceleration in its own frame "
+                       "(filtered, with hysteresis; see body/swing_phase.h).")
+        .in<Transform>(In::tool, "tool", "Tool (club) segment.")
+        .in<body::BodyDimensions>(In::body, "body")
+        .out<State>(Out::state, "state", "0 backswing, 1 downswing (labels backswing/downswing).")
+        .out<Scalar>(Out::travel, "travel", "Always 0 (golf formulas do not split by travel).")
+        .out<Scalar>(Out::forwardAcceleration, "forward_acceleration", "m/s^2 along forward_axis, tool frame, filtered.")
+        .out<Scalar>(Out::forwardVelocity, "forward_velocity", "m/s along forward_axis, tool frame, filtered.")
+        .scalar("point_offset", &N::pointOffset_, 0.0, {0.0, 3.0}, "m", "Point on the shaft (0: the clubhead, the tool length).")
+        .vec3("forward_axis", &N::forwardAxis_, d.forwardAxis, {}, "Downswing direction of travel in the tool frame.")
+        .scalar("cutoff", &N::cutoff_, d.smoothCutoffHz, {0.5, 60.0}, "Hz", "Acceleration low-pass (-3 dB).")
+        .scalar("enter_acceleration", &N::enterAcceleration_, d.enterAcceleration, {0.0, 1000.0}, "m/s^2",
+                "Forward acceleration to enter the downswing.")
+        .scalar("enter_velocity", &N::enterVelocity_, d.enterVelocity, {0.0, 50.0}, "m/s", "Forward speed to enter the downswing.")
+        .scalar("rest_speed", &N::restSpeed_, d.restSpeed, {0.0, 50.0}, "m/s", "Speed below which the swing has ended.")
+        .scalar("exit_dwell", &N::exitDwell_, d.exitDwellMs, {0.0, 2000.0}, "ms", "How long at rest before backswing again.");
+}
 
 } // namespace
 
-NodeTypeInfo swingPhaseNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "body.swing_phase";
-    t.displayName = "Swing Phase";
-    t.category = "Body";
-    t.description = "Golf backswing / downswing from the direction of the tool's acceleration in its own frame "
-                    "(filtered, with hysteresis; see body/swing_phase.h).";
-    t.inputs = {port("tool", typeId<Transform>(), "Tool (club) segment."), port("body", typeId<body::BodyDimensions>())};
-    t.outputs = {port("state", typeId<State>(), "0 backswing, 1 downswing (labels backswing/downswing)."),
-                 port("travel", typeId<Scalar>(), "Always 0 (golf formulas do not split by travel)."),
-                 port("forward_acceleration", typeId<Scalar>(), "m/s^2 along forward_axis, tool frame, filtered."),
-                 port("forward_velocity", typeId<Scalar>(), "m/s along forward_axis, tool frame, filtered.")};
-    const body::SwingPhaseParams d;
-    t.params = {scalarParam("point_offset", 0.0, 0.0, 3.0, "m", "Point on the shaft (0: the clubhead, the tool length)."),
-                vec3Param("forward_axis", d.forwardAxis, {}, "Downswing direction of travel in the tool frame."),
-                scalarParam("cutoff", d.smoothCutoffHz, 0.5, 60.0, "Hz", "Acceleration low-pass (-3 dB)."),
-                scalarParam("enter_acceleration", d.enterAcceleration, 0.0, 1000.0, "m/s^2", "Forward acceleration to enter the downswing."),
-                scalarParam("enter_velocity", d.enterVelocity, 0.0, 50.0, "m/s", "Forward speed to enter the downswing."),
-                scalarParam("rest_speed", d.restSpeed, 0.0, 50.0, "m/s", "Speed below which the swing has ended."),
-                scalarParam("exit_dwell", d.exitDwellMs, 0.0, 2000.0, "ms", "How long at rest before backswing again.")};
-    t.create = factory<SwingPhaseNode>();
-    return t;
-}
+NodeTypeInfo swingPhaseNodeType() { return SwingPhaseNode::spec().info(); }
 
 } // namespace kg::nodes

@@ -7,7 +7,8 @@
 
 #include "body/body_value.h"
 #include "body/swivel.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
+#include "root_from.h"
 
 #include <cmath>
 #include <numbers>
@@ -17,57 +18,52 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-class SwivelMeasureNode final : public Node {
+class SwivelMeasureNode final : public SpecNode<SwivelMeasureNode> {
 public:
-    bool configure(const ParamValues& p, QString*) override
-    {
-        const int l = int(body::limbNames().indexOf(p.string("limb")));
-        limb_ = body::Limb(std::max(l, 0));
-        phi0_ = p.scalar("phi0");
-        rootFromInput_ = p.string("root_from") == QLatin1String("input");
-        return l >= 0;
-    }
+    struct In { enum { segment, mid, end, body, root }; };
+    struct Out { enum { ua, phi }; };
+    static NodeSpec<SwivelMeasureNode> spec();
+
     void process(const FrameContext&, const PortIO& io) override
     {
-        const Transform& seg = io.input<Transform>(0);
-        const auto& b = io.input<body::BodyDimensions>(3);
+        const Transform& seg = io.input<Transform>(In::segment);
+        const auto& b = io.input<body::BodyDimensions>(In::body);
         const body::SwivelReference ref = body::swivelReference(limb_);
-        const Vec3 root = rootFromInput_ ? io.input<Vec3>(4) : seg.apply(b.limbRoot_local(limb_));
-        const double phi = body::swivelAngle(root, io.input<Vec3>(1), io.input<Vec3>(2),
+        const Vec3 root = rootFrom_ == RootFrom::Input ? io.input<Vec3>(In::root) : seg.apply(b.limbRoot_local(limb_));
+        const double phi = body::swivelAngle(root, io.input<Vec3>(In::mid), io.input<Vec3>(In::end),
                                              seg.rotation * ref.primary_ls, seg.rotation * ref.fallback_ls, ref.sign)
                          / kDeg;
-        io.output<Scalar>(0) = std::remainder(phi - b.calibrationSwivel[size_t(limb_)] - phi0_, 360.0);
-        io.output<Scalar>(1) = phi;
+        io.output<Scalar>(Out::ua) = std::remainder(phi - b.calibrationSwivel[size_t(limb_)] - phi0_, 360.0);
+        io.output<Scalar>(Out::phi) = phi;
     }
 
 private:
     body::Limb limb_ = body::Limb::LeftArm;
     double phi0_ = 0;
-    bool rootFromInput_ = false;
+    RootFrom rootFrom_ = RootFrom::Segment;
 };
+
+NodeSpec<SwivelMeasureNode> SwivelMeasureNode::spec()
+{
+    using N = SwivelMeasureNode;
+    return NodeSpec<N>("body.swivel_measure", "Measure Swivel", "Body",
+                       "UA = phi - calibration swivel - phi0 of a limb whose mid joint is measured (elbow/knee tracker "
+                       "or mocap).")
+        .in<Transform>(In::segment, "segment", "Chest (arms) or waist (legs) segment.")
+        .in<Vec3>(In::mid, "mid", "Measured elbow / knee, world metres.")
+        .in<Vec3>(In::end, "end", "Effector (wrist / ankle), world metres.")
+        .in<body::BodyDimensions>(In::body, "body")
+        .in<Vec3>(In::root, "root", "Limb root, world metres: used with root_from = input (e.g. mocap truth).")
+        .out<Scalar>(Out::ua, "ua", "Degrees, outward positive.")
+        .out<Scalar>(Out::phi, "phi", "Absolute swivel, degrees.")
+        .choice("limb", &N::limb_, body::limbNames(), body::Limb::LeftArm, "Which limb.")
+        .scalar("phi0", &N::phi0_, 0.0, {-180, 180}, "deg", "Added to the body's calibration swivel of the limb.")
+        .choice("root_from", &N::rootFrom_, kRootFrom, RootFrom::Segment,
+                "Limb root from the segment and body offsets, or from the root input.");
+}
 
 } // namespace
 
-NodeTypeInfo swivelMeasureNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "body.swivel_measure";
-    t.displayName = "Measure Swivel";
-    t.category = "Body";
-    t.description = "UA = phi - calibration swivel - phi0 of a limb whose mid joint is measured (elbow/knee tracker "
-                    "or mocap).";
-    t.inputs = {port("segment", typeId<Transform>(), "Chest (arms) or waist (legs) segment."),
-                port("mid", typeId<Vec3>(), "Measured elbow / knee, world metres."),
-                port("end", typeId<Vec3>(), "Effector (wrist / ankle), world metres."),
-                port("body", typeId<body::BodyDimensions>()),
-                port("root", typeId<Vec3>(), "Limb root, world metres: used with root_from = input (e.g. mocap truth).")};
-    t.outputs = {port("ua", typeId<Scalar>(), "Degrees, outward positive."), port("phi", typeId<Scalar>(), "Absolute swivel, degrees.")};
-    t.params = {enumParam("limb", body::limbNames(), "left_arm", "Which limb."),
-                scalarParam("phi0", 0.0, -180, 180, "deg", "Added to the body's calibration swivel of the limb."),
-                enumParam("root_from", {"segment", "input"}, "segment",
-                          "Limb root from the segment and body offsets, or from the root input.")};
-    t.create = factory<SwivelMeasureNode>();
-    return t;
-}
+NodeTypeInfo swivelMeasureNodeType() { return SwivelMeasureNode::spec().info(); }
 
 } // namespace kg::nodes

@@ -3,38 +3,37 @@
 #include "body_nodes.h"
 
 #include "body/body_value.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 namespace kg::nodes {
 namespace {
 
-class ToolGripNode final : public Node {
+class ToolGripNode final : public SpecNode<ToolGripNode> {
 public:
+    struct In { enum { tool, body }; };
+    struct Out { enum { leftHand, rightHand, tip }; };
+    static NodeSpec<ToolGripNode> spec()
+    {
+        return NodeSpec<ToolGripNode>("body.tool_grip", "Tool Grip", "Body",
+                                      "Left and right hand targets at the body's grip distances along the tool's +y; the tip.")
+            .in<Transform>(In::tool, "tool", "Tool segment (origin at the butt, +y to the tip).")
+            .in<body::BodyDimensions>(In::body, "body")
+            .out<Vec3>(Out::leftHand, "left_hand", "World, metres.")
+            .out<Vec3>(Out::rightHand, "right_hand")
+            .out<Vec3>(Out::tip, "tip");
+    }
     void process(const FrameContext&, const PortIO& io) override
     {
-        const Transform& tool = io.input<Transform>(0);
-        const auto& b = io.input<body::BodyDimensions>(1);
-        io.output<Vec3>(0) = tool.apply(Vec3(0, b.grip[0], 0));
-        io.output<Vec3>(1) = tool.apply(Vec3(0, b.grip[1], 0));
-        io.output<Vec3>(2) = tool.apply(Vec3(0, b.toolLength, 0));
+        const Transform& tool = io.input<Transform>(In::tool);
+        const auto& b = io.input<body::BodyDimensions>(In::body);
+        io.output<Vec3>(Out::leftHand) = tool.apply(Vec3(0, b.grip[0], 0));
+        io.output<Vec3>(Out::rightHand) = tool.apply(Vec3(0, b.grip[1], 0));
+        io.output<Vec3>(Out::tip) = tool.apply(Vec3(0, b.toolLength, 0));
     }
 };
 
 } // namespace
 
-NodeTypeInfo toolGripNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "body.tool_grip";
-    t.displayName = "Tool Grip";
-    t.category = "Body";
-    t.description = "Left and right hand targets at the body's grip distances along the tool's +y; the tip.";
-    t.inputs = {port("tool", typeId<Transform>(), "Tool segment (origin at the butt, +y to the tip)."),
-                port("body", typeId<body::BodyDimensions>())};
-    t.outputs = {port("left_hand", typeId<Vec3>(), "World, metres."), port("right_hand", typeId<Vec3>()),
-                 port("tip", typeId<Vec3>())};
-    t.create = factory<ToolGripNode>();
-    return t;
-}
+NodeTypeInfo toolGripNodeType() { return ToolGripNode::spec().info(); }
 
 } // namespace kg::nodes

@@ -8,7 +8,8 @@
 #include "body/body_value.h"
 #include "body/swivel.h"
 #include "body/two_bone_ik.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
+#include "root_from.h"
 
 #include <cmath>
 #include <numbers>
@@ -18,31 +19,26 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-class TwoBoneIkNode final : public Node {
+struct IkState {
+    Vec3 axis = Vec3(0, -1, 0);
+};
+
+class TwoBoneIkNode final : public SpecNode<TwoBoneIkNode, IkState> {
 public:
-    bool configure(const ParamValues& p, QString*) override
-    {
-        const int l = int(body::limbNames().indexOf(p.string("limb")));
-        if (l < 0)
-            return false;
-        limb_ = body::Limb(l);
-        phi0_ = p.scalar("phi0") * kDeg;
-        rootFromInput_ = p.string("root_from") == QLatin1String("input");
-        minInterior_ = p.scalar("min_interior") * kDeg;
-        return true;
-    }
-    void reset() override { axis_ = Vec3(0, -1, 0); }
-    void adoptState(Node& previous) override { axis_ = static_cast<TwoBoneIkNode&>(previous).axis_; }
+    struct In { enum { segment, target, ua, body, root }; };
+    struct Out { enum { root, mid, end, reached, swivel }; };
+    static NodeSpec<TwoBoneIkNode> spec();
+
     void process(const FrameContext&, const PortIO& io) override
     {
-        const Transform& seg = io.input<Transform>(0);
-        const Vec3& target = io.input<Vec3>(1);
-        const double ua = io.input<Scalar>(2);
-        const auto& b = io.input<body::BodyDimensions>(3);
-        const Vec3& rootIn = io.input<Vec3>(4);
+        const Transform& seg = io.input<Transform>(In::segment);
+        const Vec3& target = io.input<Vec3>(In::target);
+        const double ua = io.input<Scalar>(In::ua);
+        const auto& b = io.input<body::BodyDimensions>(In::body);
+        const Vec3& rootIn = io.input<Vec3>(In::root);
         const body::SwivelReference ref = body::swivelReference(limb_);
         body::TwoBoneIkJob job;
-        job.root_ws = rootFromInput_ ? rootIn : seg.apply(b.limbRoot_local(limb_));
+        job.root_ws = rootFrom_ == RootFrom::Input ? rootIn : seg.apply(b.limbRoot_local(limb_));
         job.target_ws = target;
         job.upperLength = b.upperLength(limb_);
         job.lowerLength = b.lowerLength(limb_);
@@ -51,7 +47,7 @@ public:
         job.sign = ref.sign;
         job.swivel = (std::isfinite(ua) ? ua * kDeg : 0.0) + b.calibrationSwivel[size_t(limb_)] * kDeg + phi0_;
         job.minInterior = minInterior_;
-        job.previousAxis_ws = axis_;
+        job.previousAxis_ws = state_.axis;
         Vec3 mid, end, axis;
         bool reached = false;
         job.mid_ws = &mid;
@@ -66,47 +62,54 @@ public:
             reportProblem("UA input not finite; using the calibration swivel");
         else
             clearProblem();
-        axis_ = axis;
-        io.output<Vec3>(0) = job.root_ws;
-        io.output<Vec3>(1) = mid;
-        io.output<Vec3>(2) = end;
-        io.output<Scalar>(3) = reached ? 1.0 : 0.0;
-        io.output<Scalar>(4) = job.swivel / kDeg;
+        state_.axis = axis;
+        io.output<Vec3>(Out::root) = job.root_ws;
+        io.output<Vec3>(Out::mid) = mid;
+        io.output<Vec3>(Out::end) = end;
+        io.output<Scalar>(Out::reached) = reached ? 1.0 : 0.0;
+        io.output<Scalar>(Out::swivel) = job.swivel / kDeg;
     }
 
 private:
+    bool configured(QString*) override
+    {
+        phi0_ = phi0Deg_ * kDeg;
+        minInterior_ = minInteriorDeg_ * kDeg;
+        return true;
+    }
+
     body::Limb limb_ = body::Limb::LeftArm;
-    double phi0_ = 0, minInterior_ = 0.35;
-    bool rootFromInput_ = false;
-    Vec3 axis_ = Vec3(0, -1, 0);
+    RootFrom rootFrom_ = RootFrom::Segment;
+    double phi0Deg_ = 0, minInteriorDeg_ = 20;
+    double phi0_ = 0, minInterior_ = 0.35;   // radians
 };
+
+NodeSpec<TwoBoneIkNode> TwoBoneIkNode::spec()
+{
+    using N = TwoBoneIkNode;
+    return NodeSpec<N>("body.two_bone_ik", "Two-Bone IK", "Body",
+                       "Elbow or knee by the law of cosines; the limb plane from UA + phi0 (swivel.h). Never bends "
+                       "backwards; an unreachable target is clamped and `reached` is 0.")
+        .in<Transform>(In::segment, "segment", "Chest (arms) or waist (legs) segment.")
+        .in<Vec3>(In::target, "target", "Effector target (hand on the grip, planted ankle), world metres.")
+        .in<Scalar>(In::ua, "ua", "Swivel relative to calibration, degrees, outward positive.")
+        .in<body::BodyDimensions>(In::body, "body")
+        .in<Vec3>(In::root, "root", "Limb root, world metres: used with root_from = input (e.g. mocap truth).")
+        .out<Vec3>(Out::root, "root")
+        .out<Vec3>(Out::mid, "mid", "Elbow / knee.")
+        .out<Vec3>(Out::end, "end", "Effector as placed.")
+        .out<Scalar>(Out::reached, "reached", "1 or 0.")
+        .out<Scalar>(Out::swivel, "swivel", "Absolute swivel phi, degrees.")
+        .choice("limb", &N::limb_, body::limbNames(), body::Limb::LeftArm, "Which limb.")
+        .scalar("ua", nullptr, 0.0, {-180, 180}, "deg", "UA while the input is not connected.")
+        .scalar("phi0", &N::phi0Deg_, 0.0, {-180, 180}, "deg", "Added to the body's calibration swivel of the limb.")
+        .scalar("min_interior", &N::minInteriorDeg_, 20.0, {0.0, 170.0}, "deg", "Tightest fold of the hinge.")
+        .choice("root_from", &N::rootFrom_, kRootFrom, RootFrom::Segment,
+                "Limb root from the segment and body offsets, or from the root input.");
+}
 
 } // namespace
 
-NodeTypeInfo twoBoneIkNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "body.two_bone_ik";
-    t.displayName = "Two-Bone IK";
-    t.category = "Body";
-    t.description = "Elbow or knee by the law of cosines; the limb plane from UA + phi0 (swivel.h). Never bends "
-                    "backwards; an unreachable target is clamped and `reached` is 0.";
-    t.inputs = {port("segment", typeId<Transform>(), "Chest (arms) or waist (legs) segment."),
-                port("target", typeId<Vec3>(), "Effector target (hand on the grip, planted ankle), world metres."),
-                port("ua", typeId<Scalar>(), "Swivel relative to calibration, degrees, outward positive."),
-                port("body", typeId<body::BodyDimensions>()),
-                port("root", typeId<Vec3>(), "Limb root, world metres: used with root_from = input (e.g. mocap truth).")};
-    t.outputs = {port("root", typeId<Vec3>()), port("mid", typeId<Vec3>(), "Elbow / knee."),
-                 port("end", typeId<Vec3>(), "Effector as placed."), port("reached", typeId<Scalar>(), "1 or 0."),
-                 port("swivel", typeId<Scalar>(), "Absolute swivel phi, degrees.")};
-    t.params = {enumParam("limb", body::limbNames(), "left_arm", "Which limb."),
-                scalarParam("ua", 0.0, -180, 180, "deg", "UA while the input is not connected."),
-                scalarParam("phi0", 0.0, -180, 180, "deg", "Added to the body's calibration swivel of the limb."),
-                scalarParam("min_interior", 20.0, 0.0, 170.0, "deg", "Tightest fold of the hinge."),
-                enumParam("root_from", {"segment", "input"}, "segment",
-                          "Limb root from the segment and body offsets, or from the root input.")};
-    t.create = factory<TwoBoneIkNode>();
-    return t;
-}
+NodeTypeInfo twoBoneIkNodeType() { return TwoBoneIkNode::spec().info(); }
 
 } // namespace kg::nodes

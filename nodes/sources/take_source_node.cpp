@@ -9,47 +9,36 @@
 #include "nodes/body/body_nodes.h"
 
 #include "devices/take/take.h"
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 #include <cmath>
 
 namespace kg::nodes {
 namespace {
 
+// Outputs: the tracker ports 0 .. kPortCount - 1 in this order, then kTakeFrame, kFinished.
 const char* kPorts[] = {"shoulder",      "waist",          "tool",      "left_elbow", "right_elbow",
                         "left_knee",     "right_knee",     "left_wrist", "right_wrist", "left_ankle",
                         "right_ankle",   "left_shoulder",  "right_shoulder", "left_hip", "right_hip"};
 constexpr int kPortCount = 15;
+constexpr int kTakeFrame = kPortCount, kFinished = kPortCount + 1;
 
-class TakeSourceNode final : public Node {
+struct CursorState {
+    int cursor = 0;
+};
+
+class TakeSourceNode final : public SpecNode<TakeSourceNode, CursorState> {
 public:
-    bool configure(const ParamValues& p, QString* error) override
-    {
-        QString why;
-        if (!take::loadTake(p.string("file"), &take_, &why)) {
-            *error = QStringLiteral("file: %1").arg(why);
-            return false;
-        }
-        if (take_.frameCount() == 0) {
-            *error = QStringLiteral("file: %1: the take has no frames").arg(p.string("file"));
-            return false;
-        }
-        for (int i = 0; i < kPortCount; ++i)
-            column_[size_t(i)] = take_.trackerIndex(kPorts[i]);
-        loop_ = p.boolean("loop");
-        start_ = p.scalar("start");
-        return true;
-    }
+    static NodeSpec<TakeSourceNode> spec();
+
     double sourceDuration() const override
     {
         const double span = take_.times.back() - take_.times.front();
         return std::max(0.0, span - start_) + 1.0 / take_.rate;
     }
-    void reset() override { cursor_ = 0; }
-    void adoptState(Node& previous) override { cursor_ = static_cast<TakeSourceNode&>(previous).cursor_; }
-
     void process(const FrameContext& f, const PortIO& io) override
     {
+        int& cursor = state_.cursor;
         const int n = take_.frameCount();
         const double t0 = take_.times.front();
         const double span = take_.times.back() - t0 + 1.0 / take_.rate;
@@ -60,59 +49,64 @@ public:
         else if (t0 + t > take_.times.back())
             finished = true;
         const double want = t0 + t + 1e-9;
-        if (cursor_ >= n || take_.times[size_t(cursor_)] > want)
-            cursor_ = 0;   // looped (or time went back): search from the start
-        while (cursor_ + 1 < n && take_.times[size_t(cursor_ + 1)] <= want)
-            ++cursor_;
+        if (cursor >= n || take_.times[size_t(cursor)] > want)
+            cursor = 0;   // looped (or time went back): search from the start
+        while (cursor + 1 < n && take_.times[size_t(cursor + 1)] <= want)
+            ++cursor;
         for (int i = 0; i < kPortCount; ++i) {
             TrackerSample& out = io.output<TrackerSample>(i);
             if (column_[size_t(i)] < 0) {
                 out = TrackerSample{};
                 continue;
             }
-            out = take_.samples[size_t(column_[size_t(i)])][size_t(cursor_)];
+            out = take_.samples[size_t(column_[size_t(i)])][size_t(cursor)];
         }
-        io.output<Scalar>(kPortCount) = double(cursor_);
-        io.output<Scalar>(kPortCount + 1) = finished ? 1.0 : 0.0;
+        io.output<Scalar>(kTakeFrame) = double(cursor);
+        io.output<Scalar>(kFinished) = finished ? 1.0 : 0.0;
     }
 
 private:
+    bool configured(QString* error) override
+    {
+        QString why;
+        if (!take::loadTake(path_, &take_, &why)) {
+            *error = QStringLiteral("file: %1").arg(why);
+            return false;
+        }
+        if (take_.frameCount() == 0) {
+            *error = QStringLiteral("file: %1: the take has no frames").arg(path_);
+            return false;
+        }
+        for (int i = 0; i < kPortCount; ++i)
+            column_[size_t(i)] = take_.trackerIndex(kPorts[i]);
+        return true;
+    }
+
+    QString path_;
     take::Take take_;
     std::array<int, kPortCount> column_{};
     bool loop_ = false;
     double start_ = 0;
-    int cursor_ = 0;
 };
+
+NodeSpec<TakeSourceNode> TakeSourceNode::spec()
+{
+    using N = TakeSourceNode;
+    NodeSpec<N> s("source.take", "Take Player", "Sources",
+                  "Plays a take CSV: the tracker samples at each frame time (shoulder, waist, tool; elbow, knee, "
+                  "wrist, ankle, shoulder-joint and hip-joint trackers when the take has them: fitting and "
+                  "evaluation takes made from mocap do).");
+    for (int i = 0; i < kPortCount; ++i)
+        s.out<TrackerSample>(i, kPorts[i], "World, metres; invalid when the take lacks it.");
+    return s.out<Scalar>(kTakeFrame, "take_frame", "Index of the take frame played.")
+        .out<Scalar>(kFinished, "finished", "1 once past the take's end (without loop).")
+        .file("file", &N::path_, "Take CSV (paths relative to the working directory).")
+        .boolean("loop", &N::loop_, false, "Start again at the end.")
+        .scalar("start", &N::start_, 0.0, {0.0, 1e6}, "s", "Take time that frame 0 plays.");
+}
 
 } // namespace
 
-NodeTypeInfo takeSourceNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "source.take";
-    t.displayName = "Take Player";
-    t.category = "Sources";
-    t.description = "Plays a take CSV: the tracker samples at each frame time (shoulder, waist, tool; elbow, knee, "
-                    "wrist, ankle, shoulder-joint and hip-joint trackers when the take has them: fitting and "
-                    "evaluation takes made from mocap do).";
-    for (const char* p : kPorts)
-        t.outputs.push_back(port(p, typeId<TrackerSample>(), "World, metres; invalid when the take lacks it."));
-    t.outputs.push_back(port("take_frame", typeId<Scalar>(), "Index of the take frame played."));
-    t.outputs.push_back(port("finished", typeId<Scalar>(), "1 once past the take's end (without loop)."));
-    ParamSpec file;
-    file.name = "file";
-    file.type = ParamType::String;
-    file.isFilePath = true;
-    file.defaultValue = QString();
-    file.description = "Take CSV (paths relative to the working directory).";
-    ParamSpec loop;
-    loop.name = "loop";
-    loop.type = ParamType::Bool;
-    loop.defaultValue = false;
-    loop.description = "Start again at the end.";
-    t.params = {file, loop, scalarParam("start", 0.0, 0.0, 1e6, "s", "Take time that frame 0 plays.")};
-    t.create = factory<TakeSourceNode>();
-    return t;
-}
+NodeTypeInfo takeSourceNodeType() { return TakeSourceNode::spec().info(); }
 
 } // namespace kg::nodes

@@ -3,45 +3,43 @@
 // last valid pose.
 #include "nodes/body/body_nodes.h"
 
-#include "nodes/node_helpers.h"
+#include "graph/node_spec.h"
 
 namespace kg::nodes {
 namespace {
 
-class TrackerSplitNode final : public Node {
+struct LastPose {
+    Transform last;
+};
+
+class TrackerSplitNode final : public SpecNode<TrackerSplitNode, LastPose> {
 public:
-    void reset() override { last_ = Transform{}; }
-    void adoptState(Node& previous) override { last_ = static_cast<TrackerSplitNode&>(previous).last_; }
+    struct Out { enum { pose, position, valid, timestamp }; };
+    static NodeSpec<TrackerSplitNode> spec()
+    {
+        return NodeSpec<TrackerSplitNode>("tracker.split", "Split Tracker", "Sources",
+                                          "TrackerSample -> pose, position, valid, timestamp (holds the last valid pose).")
+            .in<TrackerSample>(0, "sample")
+            .out<Transform>(Out::pose, "pose")
+            .out<Vec3>(Out::position, "position", "World, metres.")
+            .out<Scalar>(Out::valid, "valid", "1 or 0.")
+            .out<Scalar>(Out::timestamp, "timestamp", "Seconds.");
+    }
     void process(const FrameContext&, const PortIO& io) override
     {
         const TrackerSample& s = io.input<TrackerSample>(0);
         const bool ok = s.valid && s.pose.position.allFinite() && s.pose.rotation.coeffs().allFinite();
         if (ok)
-            last_ = s.pose;
-        io.output<Transform>(0) = last_;
-        io.output<Vec3>(1) = last_.position;
-        io.output<Scalar>(2) = ok ? 1.0 : 0.0;
-        io.output<Scalar>(3) = s.timestamp;
+            state_.last = s.pose;
+        io.output<Transform>(Out::pose) = state_.last;
+        io.output<Vec3>(Out::position) = state_.last.position;
+        io.output<Scalar>(Out::valid) = ok ? 1.0 : 0.0;
+        io.output<Scalar>(Out::timestamp) = s.timestamp;
     }
-
-private:
-    Transform last_;
 };
 
 } // namespace
 
-NodeTypeInfo trackerSplitNodeType()
-{
-    NodeTypeInfo t;
-    t.typeName = "tracker.split";
-    t.displayName = "Split Tracker";
-    t.category = "Sources";
-    t.description = "TrackerSample -> pose, position, valid, timestamp (holds the last valid pose).";
-    t.inputs = {port("sample", typeId<TrackerSample>())};
-    t.outputs = {port("pose", typeId<Transform>()), port("position", typeId<Vec3>(), "World, metres."),
-                 port("valid", typeId<Scalar>(), "1 or 0."), port("timestamp", typeId<Scalar>(), "Seconds.")};
-    t.create = factory<TrackerSplitNode>();
-    return t;
-}
+NodeTypeInfo trackerSplitNodeType() { return TrackerSplitNode::spec().info(); }
 
 } // namespace kg::nodes
