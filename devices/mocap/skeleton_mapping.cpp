@@ -1,5 +1,7 @@
 #include "skeleton_mapping.h"
 
+#include "graph/json_file.h"
+
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -23,20 +25,6 @@ RigMapping make(const char* rig, std::initializer_list<const char*> names)
         m.joints[std::size_t(i++)] = QString::fromLatin1(n);
     Q_ASSERT(i == kBodyJointCount);
     return m;
-}
-
-QString lineColumn(const QByteArray& json, int offset)
-{
-    int line = 1, column = 1;
-    for (int i = 0; i < offset && i < json.size(); ++i) {
-        if (json[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return QStringLiteral("line %1, column %2").arg(line).arg(column);
 }
 
 } // namespace
@@ -99,10 +87,10 @@ std::optional<RigMapping> rigMappingFromJson(const QByteArray& json, const QStri
             *error = QStringLiteral("%1: %2: %3").arg(fileName, path, message);
         return std::nullopt;
     };
-    QJsonParseError perr;
-    const QJsonDocument doc = QJsonDocument::fromJson(json, &perr);
-    if (perr.error != QJsonParseError::NoError)
-        return refuse(QStringLiteral("$"), QStringLiteral("not valid JSON: %1 at %2").arg(perr.errorString(), lineColumn(json, perr.offset)));
+    QJsonDocument doc;
+    QString syntax;
+    if (!parseJson(json, &doc, &syntax))
+        return refuse(QStringLiteral("$"), syntax);
     if (!doc.isObject())
         return refuse(QStringLiteral("$"), QStringLiteral("expected a JSON object {\"rig\": ..., \"joints\": {...}}"));
     const QJsonObject root = doc.object();
