@@ -9,7 +9,6 @@
 #include "cli_common.h"
 #include "cli_fit.h"
 
-#include "body/body_file.h"
 #include "devices/take/take.h"
 #include "cli_mocap.h"
 #include "fit_report.h"
@@ -17,7 +16,6 @@
 
 #include <QCommandLineParser>
 #include <QFileInfo>
-#include <QTemporaryDir>
 
 #include <cstdio>
 
@@ -50,9 +48,9 @@ private:
     bool shown_ = false;
 };
 
-// The virtual take and body of a mocap file, written where the training graph can
-// read them; the two-handed mask unless allFrames.
-TrainingTake mocapTake(const QString& path, const QCommandLineParser& p, bool allFrames, const QTemporaryDir& tmp, int index)
+// The virtual take and body of a mocap file, handed to the training graph in memory
+// (as a file would read back); the two-handed mask unless allFrames.
+TrainingTake mocapTake(const QString& path, const QCommandLineParser& p, bool allFrames)
 {
     const virt::VirtualOptions options = virtualOptionsFrom(p, "fit");
     const MocapInput in = loadMocap(path, p);
@@ -65,13 +63,16 @@ TrainingTake mocapTake(const QString& path, const QCommandLineParser& p, bool al
     TrainingTake t;
     t.label = path;
     t.rate = c.take.rate;
-    t.takePath = tmp.filePath(QStringLiteral("mocap%1.csv").arg(index));
-    t.bodyPath = tmp.filePath(QStringLiteral("mocap%1.body.json").arg(index));
     c.take.source = QStringLiteral("kinegraph-cli fit: %1").arg(c.take.source);
-    if (!take::saveTake(t.takePath, c.take, &why))
-        throw CliError{why};
-    if (!body::saveBodyFile(t.bodyPath, c.dims, &why))
-        throw CliError{why};
+    auto dims = std::make_shared<body::BodyDimensions>();
+    if (!body::BodyDimensions::fromJson(c.dims.toJson(), dims.get(), &why))
+        throw CliError{QStringLiteral("fit: %1: body dimensions: %2").arg(path, why)};
+    t.takeInput = std::make_shared<const ScopedMemoryResource>(
+        QStringLiteral("fit-take"), std::make_shared<const take::Take>(take::canonicalTake(c.take)));
+    t.bodyInput = std::make_shared<const ScopedMemoryResource>(QStringLiteral("fit-body"),
+                                                               std::shared_ptr<const body::BodyDimensions>(dims));
+    t.takePath = t.takeInput->name();
+    t.bodyPath = t.bodyInput->name();
     if (!allFrames) {
         if (c.twoHandedCount == 0)
             throw CliError{QStringLiteral("fit: %1: no two-handed frame (wrists closer than %2 m; use --frames all or a "
@@ -177,14 +178,15 @@ int fitSportCommand(const QStringList& args)
                 throw CliError{QStringLiteral("fit: --take %1").arg(why)};
             takeRate = t.rate;
         }
-        takes.push_back({path, p.value("body"), path, takeRate, {}});
+        TrainingTake t;
+        t.takePath = path;
+        t.bodyPath = p.value("body");
+        t.label = path;
+        t.rate = takeRate;
+        takes.push_back(std::move(t));
     }
-    QTemporaryDir tmp;
-    if (p.isSet("mocap") && !tmp.isValid())
-        throw CliError{QStringLiteral("fit: cannot make a temporary folder: %1").arg(tmp.errorString())};
-    int index = 0;
     for (const QString& path : p.values("mocap"))
-        takes.push_back(mocapTake(path, p, framesMode == QLatin1String("all"), tmp, index++));
+        takes.push_back(mocapTake(path, p, framesMode == QLatin1String("all")));
 
     Progress progress;
     std::vector<body::FitFrame> fitFrames;

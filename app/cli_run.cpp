@@ -3,19 +3,17 @@
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "graph_edit.h"
+#include "offline_run.h"
 
 #include "body/body_value.h"
 #include "devices/mocap/bvh_writer.h"
 #include "devices/virtual/pose_clip.h"
 
-#include "graph/compiler.h"
 #include "graph/graph_document.h"
 #include "graph/graph_file.h"
 #include "graph/probe_csv.h"
-#include "graph/scheduler.h"
 
 #include <QCommandLineParser>
-#include <QElapsedTimer>
 #include <QFileInfo>
 
 #include <algorithm>
@@ -187,16 +185,9 @@ int runCommand(const QStringList& args)
         throw CliError{QStringLiteral("run: --pose needs --bvh-out"), 2};
     }
 
-    Compiler compiler;
-    CompileResult compiled = compiler.compile(doc, &probes, PrepareContext{rate});
-    if (!compiled.ok()) {
-        QString msg = QStringLiteral("%1: %2").arg(path, compiled.errors.first().message);
-        if (compiled.errors.size() > 1)
-            msg += QStringLiteral(" (and %1 more errors)").arg(compiled.errors.size() - 1);
-        throw CliError{msg};
-    }
+    std::unique_ptr<Plan> plan = compileForRun(doc, &probes, rate, path);
     if (p.isSet("dump-plan"))
-        std::fputs(compiled.plan->dump().toLocal8Bit().constData(), stdout);
+        std::fputs(plan->dump().toLocal8Bit().constData(), stdout);
 
     ProbeCsvWriter csv;
     const bool writeCsv = p.isSet("probe-out");
@@ -209,12 +200,14 @@ int runCommand(const QStringList& args)
             throw CliError{why};
     }
 
-    Scheduler scheduler;
-    scheduler.submit(std::move(compiled.plan));
     const bool quiet = p.isSet("quiet");
     const bool progress = !quiet && stderrIsTerminal() && frames >= 10000;
     std::vector<QString> lastValues(requests.size());
-    auto drainAll = [&] {
+    OfflineRunOptions options;
+    options.frames = frames;
+    options.rate = rate;
+    options.drainEvery = kDrainEvery;
+    options.drain = [&] {
         if (poseRing)
             poseRing->drain([&](std::int64_t, double, const void* v) { poses.push_back(*static_cast<const Pose*>(v)); });
         if (bodyRing)
@@ -232,21 +225,14 @@ int runCommand(const QStringList& args)
                 lastValues[i] = formatValue(requests[i].ring->type(), v);
             });
     };
-    QElapsedTimer timer;
-    timer.start();
-    scheduler.runOffline(frames, rate, [&](std::int64_t f) {
-        if ((f + 1) % kDrainEvery == 0) {
-            drainAll();
-            if (progress && (f + 1) % (kDrainEvery * 16) == 0)
-                printProgress(f + 1, frames);
-        }
-    });
-    drainAll();
-    const double seconds = double(timer.nsecsElapsed()) * 1e-9;
-    if (progress) {
-        printProgress(frames, frames);
-        std::fputc('\n', stderr);
-    }
+    if (progress)
+        options.progress = [](std::int64_t done, std::int64_t total) {
+            printProgress(done, total);
+            if (done == total)
+                std::fputc('\n', stderr);
+        };
+    const OfflineRunResult run = runPlanOffline(std::move(plan), options);
+    const double seconds = run.wallSeconds;
     if (writeCsv) {
         QString why;
         if (!csv.close(&why))
@@ -262,20 +248,17 @@ int runCommand(const QStringList& args)
     }
 
     if (!quiet) {
-        const Plan* plan = scheduler.currentPlan();
         std::printf("graph: %s\n", QFileInfo(path).fileName().toLocal8Bit().constData());
         std::printf("nodes: %d\nlinks: %d\n", int(doc.nodeIds().size()), int(doc.links().size()));
         std::printf("frames: %lld at %g Hz (%.3f s of signal)\n", static_cast<long long>(frames), rate,
                     double(frames) / rate);
         std::printf("wall: %.3f s (%.0f frames/s)\n", seconds, seconds > 0 ? double(frames) / seconds : 0.0);
-        if (plan) {
+        if (!run.nodes.empty()) {
             std::printf("cook time per node (sampled mean):\n");
-            for (std::size_t i = 0; i < plan->opCount(); ++i) {
-                const char* problem = plan->node(i).problem();
-                std::printf("  %-20s %-24s %8u ns%s%s\n", plan->opInfo(i).name.toLocal8Bit().constData(),
-                            plan->opInfo(i).type.toLocal8Bit().constData(), plan->opStats(i).meanNs.load(),
-                            problem ? "  problem: " : "", problem ? problem : "");
-            }
+            for (const NodeRunReport& n : run.nodes)
+                std::printf("  %-20s %-24s %8u ns%s%s\n", n.name.toLocal8Bit().constData(),
+                            n.type.toLocal8Bit().constData(), n.meanCookNs, n.problem.isEmpty() ? "" : "  problem: ",
+                            n.problem.toLocal8Bit().constData());
         }
         if (writeBvh)
             std::printf("bvh: %d frames written to %s\n", int(poses.size()), qPrintable(p.value("bvh-out")));

@@ -3,15 +3,14 @@
 #include "cli_common.h"
 #include "graph_edit.h"
 
-#include "graph/compiler.h"
+#include "offline_run.h"
+
+#include "devices/take/take.h"
 #include "graph/graph_file.h"
 #include "graph/probe.h"
-#include "graph/scheduler.h"
+#include "graph/resource_cache.h"
 
 #include <QDir>
-#include <QFile>
-#include <QJsonDocument>
-#include <QTemporaryDir>
 
 #include <map>
 
@@ -147,16 +146,6 @@ private:
     std::map<QString, NodeId> splits_;
 };
 
-void writeInputs(const virt::VirtualCapture& capture, const QString& takePath, const QString& bodyPath)
-{
-    QString why;
-    if (!take::saveTake(takePath, capture.take, &why))
-        throw CliError{why};
-    QFile f(bodyPath);
-    if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(capture.dims.toJson()).toJson()) < 0)
-        throw CliError{QStringLiteral("%1: cannot write: %2").arg(bodyPath, f.errorString())};
-}
-
 } // namespace
 
 const char* baselineName(Baseline b)
@@ -178,11 +167,15 @@ EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setu
         throw CliError{QStringLiteral("%1: no two-handed frame in the take (use --frames all or a larger "
                                       "--two-handed-threshold)")
                            .arg(capture.take.source)};
-    QTemporaryDir tmp;
-    if (!tmp.isValid())
-        throw CliError{QStringLiteral("cannot make a temporary folder: %1").arg(tmp.errorString())};
-    const QString takePath = tmp.filePath("virtual.csv"), bodyPath = tmp.filePath("virtual.body.json");
-    writeInputs(capture, takePath, bodyPath);
+    // The capture goes to the graph in memory, as a file would (no temporary files).
+    const ScopedMemoryResource takeInput(QStringLiteral("eval-take"),
+                                         std::make_shared<const take::Take>(take::canonicalTake(capture.take)));
+    auto dims = std::make_shared<body::BodyDimensions>();
+    QString why;
+    if (!body::BodyDimensions::fromJson(capture.dims.toJson(), dims.get(), &why))
+        throw CliError{QStringLiteral("%1: body dimensions: %2").arg(capture.take.source, why)};
+    const ScopedMemoryResource bodyInput(QStringLiteral("eval-body"), std::shared_ptr<const body::BodyDimensions>(dims));
+    const QString takePath = takeInput.name(), bodyPath = bodyInput.name();
 
     GraphDocument doc(registry);
     const GraphLoadResult load = loadGraph(setup.graphPath, doc);
@@ -213,36 +206,26 @@ EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setu
     for (int l = 0; l < body::kLimbCount; ++l)
         swivelRings[size_t(l)] = probes.add(p.ik[size_t(l)], "swivel", typeId<Scalar>(), 4 * kDrainEvery);
 
-    const double rate = capture.take.rate;
-    Compiler compiler;
-    CompileResult compiled = compiler.compile(doc, &probes, PrepareContext{rate});
-    if (!compiled.ok())
-        throw CliError{QStringLiteral("%1: %2").arg(setup.graphPath, compiled.errors.first().message)};
-
     EvalRun run;
     const std::int64_t frames = capture.frameCount();
     run.poses.reserve(size_t(frames));
-    auto drain = [&] {
+    OfflineRunOptions options;
+    options.rate = capture.take.rate;
+    options.frames = frames;
+    options.drainEvery = kDrainEvery;
+    options.drain = [&] {
         poseRing->drain([&](std::int64_t, double, const void* v) { run.poses.push_back(*static_cast<const Pose*>(v)); });
         for (int l = 0; l < body::kLimbCount; ++l)
             swivelRings[size_t(l)]->drain([&](std::int64_t, double, const void* v) {
                 run.swivelDeg[size_t(l)].push_back(*static_cast<const double*>(v));
             });
     };
-    Scheduler scheduler;
-    scheduler.submit(std::move(compiled.plan));
-    scheduler.runOffline(frames, rate, [&](std::int64_t f) {
-        if ((f + 1) % kDrainEvery == 0)
-            drain();
-    });
-    drain();
+    const OfflineRunResult result =
+        runPlanOffline(compileForRun(doc, &probes, options.rate, setup.graphPath), options);
     if (std::int64_t(run.poses.size()) != frames)
         throw CliError{QStringLiteral("%1: %2 of %3 poses came back from the run")
                            .arg(setup.graphPath).arg(run.poses.size()).arg(frames)};
-    if (const Plan* plan = scheduler.currentPlan())
-        for (std::size_t i = 0; i < plan->opCount(); ++i)
-            if (const char* problem = plan->node(i).problem())
-                run.problems << QStringLiteral("%1: %2").arg(plan->opInfo(i).name, QLatin1String(problem));
+    run.problems = result.problems;
 
     std::vector<bool> used = setup.allFrames ? std::vector<bool>(size_t(frames), true) : capture.twoHanded;
     run.metrics = virt::evaluatePoses(run.poses, capture.truth, run.swivelDeg, used);

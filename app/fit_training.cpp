@@ -44,10 +44,11 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
     NodeRegistry registry;
     setUpRegistry(registry, {});
     GraphDocument doc(registry);
-    const NodeId take = add(doc, "source.take", "take", {{"file", QFileInfo(t.takePath).absoluteFilePath()}});
+    auto absolute = [](const QString& path) { return isMemoryResource(path) ? path : QFileInfo(path).absoluteFilePath(); };
+    const NodeId take = add(doc, "source.take", "take", {{"file", absolute(t.takePath)}});
     QVariantMap bodyParams;
     if (!t.bodyPath.isEmpty())
-        bodyParams["file"] = QFileInfo(t.bodyPath).absoluteFilePath();
+        bodyParams["file"] = absolute(t.bodyPath);
     const NodeId perf = add(doc, "body.performer", "performer", bodyParams);
     NodeId seg[3];
     const char* segNames[] = {"shoulder", "waist", "tool"};

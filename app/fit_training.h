@@ -10,21 +10,25 @@
 #pragma once
 
 #include "body/fit_set.h"
+#include "graph/resource_cache.h"
 
 #include <QString>
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace kg::cli {
 
 struct TrainingTake {
-    QString takePath;                 // take CSV
-    QString bodyPath;                 // body dimensions JSON; empty: the default body
+    QString takePath;                 // take CSV, or a "memory:" take (a converted mocap file)
+    QString bodyPath;                 // body dimensions JSON or "memory:" body; empty: the default body
     QString label;                    // for messages and the set's note
     double rate = 120.0;              // Hz the pipeline runs at
     std::vector<bool> usable;         // per take frame; false: UA left NaN (not fitted). Empty: every frame
+    // Keep the memory take and body (if any) listed while the take is in use.
+    std::shared_ptr<const ScopedMemoryResource> takeInput, bodyInput;
 };
 
 struct TrainingFrames {

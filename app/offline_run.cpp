@@ -33,7 +33,7 @@ OfflineRunResult runPlanOffline(std::unique_ptr<Plan> plan, const OfflineRunOpti
             return;
         if (o.drain)
             o.drain();
-        if (o.progress && (f + 1) % (every * 16) == 0)
+        if (o.progress && (f + 1) % (every * 16) == 0 && f + 1 < o.frames)
             o.progress(f + 1, o.frames);
     });
     if (o.drain)

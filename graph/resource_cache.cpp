@@ -4,6 +4,7 @@
 #include <QFileInfo>
 
 #include <algorithm>
+#include <atomic>
 
 namespace kg {
 
@@ -128,6 +129,12 @@ std::uint64_t ResourceCache::misses() const
 {
     std::lock_guard lock(mutex_);
     return misses_;
+}
+
+QString ScopedMemoryResource::freshName(const QString& prefix)
+{
+    static std::atomic<std::uint64_t> next{0};
+    return QStringLiteral("memory:%1-%2").arg(prefix).arg(next.fetch_add(1) + 1);
 }
 
 void ResourceCache::evictLocked()

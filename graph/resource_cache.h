@@ -92,4 +92,26 @@ private:
     std::uint64_t misses_ = 0;
 };
 
+// A memory resource for the life of this object: put under a fresh name
+// ("memory:PREFIX-N", unique in the process) on construction, removed on
+// destruction. Nodes that loaded it keep their shared_ptr. Thread: as ResourceCache.
+class ScopedMemoryResource {
+public:
+    template <typename T>
+    ScopedMemoryResource(const QString& prefix, std::shared_ptr<const T> value, ResourceCache& cache = ResourceCache::global())
+        : cache_(cache), name_(freshName(prefix))
+    {
+        cache_.put<T>(name_, std::move(value));
+    }
+    ~ScopedMemoryResource() { cache_.remove(name_); }
+    ScopedMemoryResource(const ScopedMemoryResource&) = delete;
+    ScopedMemoryResource& operator=(const ScopedMemoryResource&) = delete;
+    const QString& name() const { return name_; }
+
+private:
+    static QString freshName(const QString& prefix);
+    ResourceCache& cache_;
+    QString name_;
+};
+
 } // namespace kg

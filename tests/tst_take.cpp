@@ -14,6 +14,46 @@ class TestTake : public QObject {
     Q_OBJECT
 
 private slots:
+    // A take handed over in memory (canonicalTake) is exactly what a save and load
+    // would give: odd quality, stale timestamps, junk in invalid samples and quaternions
+    // slightly off unit length included.
+    void canonicalTakeEqualsASaveAndLoad()
+    {
+        Take t;
+        for (const char* name : {"shoulder", "tool"})
+            t.addTracker(name);
+        std::mt19937 rng(5);
+        std::uniform_real_distribution<double> u(-2, 2);
+        for (int f = 0; f < 40; ++f) {
+            t.addFrame(f / 60.0);
+            for (auto& column : t.samples) {
+                TrackerSample& s = column.back();
+                Quat q = Quat::UnitRandom();
+                if (f % 5 == 0)
+                    q.coeffs() *= 1.0 + 1e-9;   // off unit length: normalised by the loader
+                s.pose = Transform{Vec3(u(rng), u(rng), u(rng)), q};
+                s.valid = (f % 6) != 2;
+                s.quality = 0.5f;
+                s.timestamp = -1.0;
+            }
+        }
+        Take read;
+        QString why;
+        QVERIFY2(parseTake(takeToCsv(t), "t.csv", &read, &why), qPrintable(why));
+        const Take mem = canonicalTake(t);
+        QCOMPARE(mem.times, read.times);
+        for (std::size_t c = 0; c < read.samples.size(); ++c)
+            for (std::size_t f = 0; f < read.samples[c].size(); ++f) {
+                const TrackerSample& a = mem.samples[c][f];
+                const TrackerSample& b = read.samples[c][f];
+                QCOMPARE(a.valid, b.valid);
+                QCOMPARE(a.quality, b.quality);
+                QCOMPARE(a.timestamp, b.timestamp);
+                QVERIFY(a.pose.position == b.pose.position);
+                QVERIFY(a.pose.rotation.coeffs() == b.pose.rotation.coeffs());
+            }
+    }
+
     void roundTripIsExact()
     {
         Take t;

@@ -135,6 +135,28 @@ bool parseTake(const QByteArray& text, const QString& fileName, Take* out, QStri
     return true;
 }
 
+Take canonicalTake(const Take& take)
+{
+    Take out = take;
+    for (auto& column : out.samples)
+        for (std::size_t f = 0; f < column.size(); ++f) {
+            TrackerSample& s = column[f];
+            const double time = out.times[f];
+            if (!s.valid) {
+                s = TrackerSample{};
+                s.valid = false;
+                s.quality = 0.0f;
+            } else {
+                s.quality = 1.0f;
+                const Quat& q = s.pose.rotation;
+                if (std::abs(q.norm() - 1.0) > 1e-12)
+                    s.pose.rotation = q.normalized();
+            }
+            s.timestamp = time;
+        }
+    return out;
+}
+
 bool loadTake(const QString& path, Take* out, QString* error)
 {
     QFile f(path);

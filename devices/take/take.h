@@ -48,6 +48,14 @@ struct Take {
     int addTracker(const QString& name);
 };
 
+// The take exactly as loadTake would read it back after saveTake (numbers are
+// written in shortest round-trip form, so only these change): every sample carries
+// its frame's time, quality 1 when valid and 0 when not, an invalid sample holds the
+// default pose, and a quaternion more than 1e-12 off unit length is normalised. A
+// runner hands a take to a graph in memory this way (ResourceCache "memory:")
+// with the results a file would give.
+Take canonicalTake(const Take& take);
+
 bool loadTake(const QString& path, Take* out, QString* error);
 bool parseTake(const QByteArray& text, const QString& fileName, Take* out, QString* error);
 QByteArray takeToCsv(const Take& take);

@@ -2,11 +2,11 @@
 // parameters, as a Body value for every node that needs lengths and offsets.
 #include "body_nodes.h"
 
+#include "body/body_file.h"
 #include "body/body_value.h"
 #include "graph/node_spec.h"
+#include "graph/resource_cache.h"
 
-#include <QFile>
-#include <QJsonDocument>
 
 namespace kg::nodes {
 namespace {
@@ -21,22 +21,13 @@ private:
     {
         body::BodyDimensions d;
         if (!path_.isEmpty()) {
-            QFile f(path_);
-            if (!f.open(QIODevice::ReadOnly)) {
-                *error = QStringLiteral("file: %1: cannot open: %2").arg(path_, f.errorString());
-                return false;
-            }
-            QJsonParseError perr;
-            const QJsonDocument doc = QJsonDocument::fromJson(f.readAll(), &perr);
             QString why;
-            if (perr.error != QJsonParseError::NoError) {
-                *error = QStringLiteral("file: %1: byte %2: %3").arg(path_).arg(perr.offset).arg(perr.errorString());
+            const auto file = ResourceCache::global().load<body::BodyDimensions>(path_, body::loadBodyFile, &why);
+            if (!file) {
+                *error = QStringLiteral("file: %1").arg(why);
                 return false;
             }
-            if (!body::BodyDimensions::fromJson(doc.object(), &d, &why)) {
-                *error = QStringLiteral("file: %1: %2").arg(path_, why);
-                return false;
-            }
+            d = *file;
         }
         // A parameter of 0 keeps the file's (or the default) value.
         auto both = [](double v, std::array<double, 2>& pair) {

@@ -21,6 +21,7 @@
 
 #include "body/regression.h"
 #include "graph/node_spec.h"
+#include "graph/resource_cache.h"
 
 #include <QCryptographicHash>
 #include <QJsonDocument>
@@ -133,9 +134,13 @@ private:
         body::RegressionSet set;
         if (source_ == Source::Paper) {
             set = body::paperTable3();
-        } else if (!body::RegressionSet::load(path_, &set, error)) {
-            *error = QStringLiteral("file: %1").arg(*error);
-            return false;
+        } else {
+            const auto file = ResourceCache::global().load<body::RegressionSet>(path_, body::RegressionSet::load, error);
+            if (!file) {
+                *error = QStringLiteral("file: %1").arg(*error);
+                return false;
+            }
+            set = *file;
         }
         relative_ = set.origin == QLatin1String("calibration");
         byTime_ = blendUnit_ == BlendUnit::Ms;

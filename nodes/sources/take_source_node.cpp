@@ -1,6 +1,8 @@
 // source.take: plays a take file (devices/take/take.h) frame by frame.
 //
-// The take is loaded in configure() (control thread). At frame time t the node
+// The take is loaded in configure() (compile thread), through the ResourceCache: an
+// edit that re-configures the node does not read the file again, and `file` may name
+// a take a runner put in memory ("memory:..."). At frame time t the node
 // outputs, for each tracker port, the last sample whose take time is <= start + t
 // (a forward cursor: offline runs are exact and allocation-free). Past the end it
 // holds the last frame (or loops with `loop`) and `finished` is 1. A port whose
@@ -10,6 +12,7 @@
 
 #include "devices/take/take.h"
 #include "graph/node_spec.h"
+#include "graph/resource_cache.h"
 
 #include <cmath>
 
@@ -33,25 +36,25 @@ public:
 
     double sourceDuration() const override
     {
-        const double span = take_.times.back() - take_.times.front();
-        return std::max(0.0, span - start_) + 1.0 / take_.rate;
+        const double span = take_->times.back() - take_->times.front();
+        return std::max(0.0, span - start_) + 1.0 / take_->rate;
     }
     void process(const FrameContext& f, const PortIO& io) override
     {
         int& cursor = state_.cursor;
-        const int n = take_.frameCount();
-        const double t0 = take_.times.front();
-        const double span = take_.times.back() - t0 + 1.0 / take_.rate;
+        const int n = take_->frameCount();
+        const double t0 = take_->times.front();
+        const double span = take_->times.back() - t0 + 1.0 / take_->rate;
         double t = start_ + f.time;
         bool finished = false;
         if (loop_ && span > 0)
             t = std::fmod(t, span);
-        else if (t0 + t > take_.times.back())
+        else if (t0 + t > take_->times.back())
             finished = true;
         const double want = t0 + t + 1e-9;
-        if (cursor >= n || take_.times[size_t(cursor)] > want)
+        if (cursor >= n || take_->times[size_t(cursor)] > want)
             cursor = 0;   // looped (or time went back): search from the start
-        while (cursor + 1 < n && take_.times[size_t(cursor + 1)] <= want)
+        while (cursor + 1 < n && take_->times[size_t(cursor + 1)] <= want)
             ++cursor;
         for (int i = 0; i < kPortCount; ++i) {
             TrackerSample& out = io.output<TrackerSample>(i);
@@ -59,7 +62,7 @@ public:
                 out = TrackerSample{};
                 continue;
             }
-            out = take_.samples[size_t(column_[size_t(i)])][size_t(cursor)];
+            out = take_->samples[size_t(column_[size_t(i)])][size_t(cursor)];
         }
         io.output<Scalar>(kTakeFrame) = double(cursor);
         io.output<Scalar>(kFinished) = finished ? 1.0 : 0.0;
@@ -69,21 +72,22 @@ private:
     bool configured(QString* error) override
     {
         QString why;
-        if (!take::loadTake(path_, &take_, &why)) {
+        take_ = ResourceCache::global().load<take::Take>(path_, take::loadTake, &why);
+        if (!take_) {
             *error = QStringLiteral("file: %1").arg(why);
             return false;
         }
-        if (take_.frameCount() == 0) {
+        if (take_->frameCount() == 0) {
             *error = QStringLiteral("file: %1: the take has no frames").arg(path_);
             return false;
         }
         for (int i = 0; i < kPortCount; ++i)
-            column_[size_t(i)] = take_.trackerIndex(kPorts[i]);
+            column_[size_t(i)] = take_->trackerIndex(kPorts[i]);
         return true;
     }
 
     QString path_;
-    take::Take take_;
+    std::shared_ptr<const take::Take> take_;   // shared read-only with every instance playing the file
     std::array<int, kPortCount> column_{};
     bool loop_ = false;
     double start_ = 0;
