@@ -221,29 +221,46 @@ PlanBuilder::PlanBuilder(const GraphSnapshot& s, const LinkTable& links, const s
 void PlanBuilder::allocateSlots()
 {
     Plan& p = *plan_;
+    // Sized up front: the ops' spans point into these tables.
+    std::size_t ports = 0, inputs = 0;
+    for (const Plan::OpInfo& op : p.info_) {
+        ports += op.typeInfo->inputs.size() + op.typeInfo->outputs.size();
+        inputs += op.typeInfo->inputs.size();
+    }
+    p.slotTable_.assign(ports, -1);
+    p.linkedTable_.assign(inputs, 0);
+    p.slots_.reserve(ports);
+    int* slotAt = p.slotTable_.data();
+    char* linkedAt = p.linkedTable_.data();
     auto newSlot = [&](TypeId type) {
         p.slots_.push_back({type, 0});
         return int(p.slots_.size() - 1);
     };
-    for (Plan::OpInfo& op : p.info_) {
-        op.outputSlots.reserve(op.typeInfo->outputs.size());
+    std::vector<int*> outputsOf(p.info_.size());
+    for (std::size_t i = 0; i < p.info_.size(); ++i) {
+        Plan::OpInfo& op = p.info_[i];
+        outputsOf[i] = slotAt;
         for (const PortSpec& port : op.typeInfo->outputs)
-            op.outputSlots.push_back(newSlot(port.type));
+            *slotAt++ = newSlot(port.type);
+        op.outputSlots = std::span<const int>(outputsOf[i], op.typeInfo->outputs.size());
     }
     for (std::size_t i = 0; i < p.info_.size(); ++i) {
         Plan::OpInfo& op = p.info_[i];
         const auto& drivers = links_.drivers[size_t(order_[i])];
-        op.inputSlots.reserve(op.typeInfo->inputs.size());
+        int* first = slotAt;
+        char* firstLinked = linkedAt;
         for (std::size_t in = 0; in < op.typeInfo->inputs.size(); ++in) {
             const auto [fromNode, fromOutput] = drivers[in];
             if (fromNode >= 0) {
-                op.inputSlots.push_back(p.info_[size_t(opOfNode_[size_t(fromNode)])].outputSlots[size_t(fromOutput)]);
-                op.inputLinked.push_back(true);
+                *slotAt++ = outputsOf[size_t(opOfNode_[size_t(fromNode)])][fromOutput];
+                *linkedAt++ = 1;
             } else {
-                op.inputSlots.push_back(newSlot(op.typeInfo->inputs[in].type));
-                op.inputLinked.push_back(false);
+                *slotAt++ = newSlot(op.typeInfo->inputs[in].type);
+                *linkedAt++ = 0;
             }
         }
+        op.inputSlots = std::span<const int>(first, op.typeInfo->inputs.size());
+        op.inputLinked = std::span<const char>(firstLinked, op.typeInfo->inputs.size());
     }
     std::size_t offset = 0;
     for (Plan::SlotInfo& slot : p.slots_) {

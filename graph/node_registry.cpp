@@ -49,6 +49,7 @@ bool NodeRegistry::add(NodeTypeInfo info, QString* error)
     if (info.displayName.isEmpty())
         info.displayName = info.typeName;
     entries_.push_back({std::move(info), currentLibrary_});
+    byName_.insert(entries_.back().info.typeName, &entries_.back().info);
     return true;
 }
 
@@ -70,10 +71,7 @@ bool NodeRegistry::addLibrary(NodeLibrary& library, QString* error)
 
 const NodeTypeInfo* NodeRegistry::find(const QString& typeName) const
 {
-    for (const Entry& e : entries_)
-        if (e.info.typeName == typeName)
-            return &e.info;
-    return nullptr;
+    return byName_.value(typeName, nullptr);
 }
 
 QStringList NodeRegistry::typeNames() const

@@ -6,6 +6,8 @@
 
 #include "node.h"
 
+#include <QHash>
+
 #include <deque>
 
 namespace kg {
@@ -33,6 +35,7 @@ private:
         QString library;
     };
     std::deque<Entry> entries_;   // deque: entries never move
+    QHash<QString, const NodeTypeInfo*> byName_;   // into entries_ (a snapshot looks up every node's type)
     QString currentLibrary_;
     bool inLibrary_ = false;
     QStringList libraryErrors_;

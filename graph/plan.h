@@ -19,6 +19,7 @@
 
 #include <atomic>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace kg {
@@ -40,9 +41,10 @@ public:
         QString name;
         QString type;
         const NodeTypeInfo* typeInfo = nullptr;
-        std::vector<int> inputSlots;    // slot index per input port
-        std::vector<int> outputSlots;   // slot index per output port
-        std::vector<bool> inputLinked;  // false: a constant slot (parameter or type default)
+        // Views into the plan's flat tables (one allocation for all ops, not three per op).
+        std::span<const int> inputSlots;    // slot index per input port
+        std::span<const int> outputSlots;   // slot index per output port
+        std::span<const char> inputLinked;  // 0: a constant slot (parameter or type default)
     };
     struct SlotInfo {
         TypeId type = kInvalidType;
@@ -99,6 +101,8 @@ private:
     std::unique_ptr<OpStats[]> stats_;
     std::vector<std::pair<NodeId, int>> byId_;        // (node id, op index), sorted by id
     std::vector<SlotInfo> slots_;
+    std::vector<int> slotTable_;                      // OpInfo::inputSlots/outputSlots point here
+    std::vector<char> linkedTable_;                   // OpInfo::inputLinked points here
     std::byte* arena_ = nullptr;
     std::size_t arenaSize_ = 0;
     std::vector<const void*> inPtrs_;
