@@ -82,6 +82,8 @@ int evalCommand(const QStringList& args)
     p.addOption({"set", "Override a parameter after the rewiring (repeatable).", "NODE.PARAM=VALUE"});
     p.addOption({"plugins", "Also load node plugins from this folder (repeatable).", "DIR"});
     p.addOption({"json", "Write the metrics as JSON.", "FILE"});
+    p.addOption({"write-graph", "Also save the graph as evaluated (rewired for the baseline and effectors; the take and "
+                                "body written beside it), to open in the editor or run with `run`.", "FILE.kgraph"});
     p.addOption({"quiet", "No table."});
     if (!p.parse(args))
         throw CliError{QStringLiteral("eval: %1").arg(p.errorText()), 2};
@@ -105,6 +107,7 @@ int evalCommand(const QStringList& args)
     setup.allFrames = p.value("frames") == QLatin1String("all");
     setup.poseNode = p.value("pose");
     setup.sets = p.values("set");
+    setup.variantPath = p.value("write-graph");
     const virt::VirtualOptions options = virtualOptionsFrom(p, "eval");
 
     const MocapInput in = loadMocap(p.value("mocap"), p);

@@ -5,12 +5,15 @@
 
 #include "offline_run.h"
 
+#include "body/body_file.h"
+
 #include "devices/take/take.h"
 #include "graph/graph_file.h"
 #include "graph/probe.h"
 #include "graph/resource_cache.h"
 
 #include <QDir>
+#include <QFileInfo>
 
 #include <map>
 
@@ -146,6 +149,38 @@ private:
     std::map<QString, NodeId> splits_;
 };
 
+// Saves the evaluated graph at `path` (see EvalSetup::variantPath); the take and
+// performer files go back to what they were (the in-memory capture) afterwards.
+void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, const virt::VirtualCapture& capture,
+                  const QString& path)
+{
+    const QFileInfo info(path);
+    const QString takeFile = info.completeBaseName() + QStringLiteral(".take.csv");
+    const QString bodyFile = info.completeBaseName() + QStringLiteral(".body.json");
+    QString why;
+    if (!take::saveTake(info.dir().filePath(takeFile), capture.take, &why)
+        || !body::saveBodyFile(info.dir().filePath(bodyFile), capture.dims, &why))
+        throw CliError{QStringLiteral("--write-graph: %1").arg(why)};
+    const QDir base(doc.baseDirectory());
+    for (NodeId id : doc.nodeIds()) {
+        const NodeTypeInfo* t = doc.typeOf(id);
+        if (!t || id == p.take || id == p.performer)
+            continue;
+        for (const ParamSpec& spec : t->params) {
+            const QString v = doc.paramValue(id, spec.name).toString();
+            if (spec.isFilePath && !v.isEmpty() && !isMemoryResource(v) && QDir::isRelativePath(v))
+                g.setParam(id, spec.name, base.absoluteFilePath(v));
+        }
+    }
+    const QVariant takeInput = g.param(p.take, "file"), bodyInput = g.param(p.performer, "file");
+    g.setParam(p.take, "file", takeFile);
+    g.setParam(p.performer, "file", bodyFile);
+    if (!saveGraph(path, doc, &why))
+        throw CliError{QStringLiteral("--write-graph: %1").arg(why)};
+    g.setParam(p.take, "file", takeInput);
+    g.setParam(p.performer, "file", bodyInput);
+}
+
 } // namespace
 
 const char* baselineName(Baseline b)
@@ -198,6 +233,8 @@ EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setu
     case Baseline::Heuristic: rewire.heuristic(); break;
     }
     g.applySets(setup.sets);
+    if (!setup.variantPath.isEmpty())
+        writeVariant(doc, g, p, capture, setup.variantPath);
 
     constexpr std::int64_t kDrainEvery = 256;
     ProbeSet probes;

@@ -29,6 +29,10 @@
 // pipeline effectors that axis is not the truth's, so the comparison then mixes the
 // swivel error with the effector error (the positions are the measure that counts).
 //
+// The evaluated graph is a variant built from the user's graph (eval_* nodes, the
+// rewiring above): nothing of it lives on the user's nodes as a hidden mode, and
+// EvalSetup::variantPath (`eval --write-graph`) saves it as a graph of its own.
+//
 // Errors (unreadable graph, missing or ambiguous nodes, a graph that does not
 // compile, no two-handed frame with frames = two-handed) throw CliError with one
 // line naming the culprit. Control (main) thread.
@@ -59,6 +63,11 @@ struct EvalSetup {
     bool allFrames = false;          // false: the two-handed frames only
     QString poseNode;                // empty: the graph's only body.pose
     QStringList sets;                // NODE.PARAM=VALUE, applied after the rewiring
+    // When set: the graph as evaluated (the user's graph rewired for the baseline and
+    // effectors) is also saved there, with the take and body beside it
+    // (NAME.take.csv, NAME.body.json) and every other relative file parameter made
+    // absolute, so the editor can open it and `kinegraph-cli run` runs it.
+    QString variantPath;
 };
 
 struct EvalRun {

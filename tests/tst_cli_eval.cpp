@@ -57,6 +57,32 @@ class TestCliEval : public QObject {
     Q_OBJECT
 
 private slots:
+    // The evaluated graph is a variant of the user's graph, saved on request: it
+    // opens and runs on its own, with the baseline's nodes in it.
+    void evalWritesItsVariantGraph()
+    {
+        REQUIRE_MOCAP_DATA(dir);
+        QTemporaryDir tmp;
+        const QString variant = tmp.filePath("variant.kgraph");
+        const CliResult r = runCli({"eval", graph("sword-fitted.kgraph"), "--mocap", dir + "/02_08_iclone.bvh",
+                                    "--baseline", "constant", "--effectors", "mocap", "--frames-to", "119",
+                                    "--write-graph", variant, "--json", tmp.filePath("eval.json")});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QVERIFY(QFile::exists(tmp.filePath("variant.take.csv")));
+        QVERIFY(QFile::exists(tmp.filePath("variant.body.json")));
+        NodeRegistry registry;
+        registerBuiltinNodes(registry);
+        GraphDocument doc(registry);
+        const GraphLoadResult load = loadGraph(variant, doc);
+        QVERIFY2(load.ok, qPrintable(load.errorText()));
+        bool rewired = false;
+        for (NodeId id : doc.nodeIds())
+            rewired = rewired || doc.node(id)->name.startsWith("eval_");
+        QVERIFY(rewired);   // the mocap effectors' tracker splits
+        const CliResult run = runCli({"run", variant, "--frames", "120", "--rate", "120", "--quiet"});
+        QVERIFY2(run.exitCode == 0, qPrintable(run.err));
+    }
+
     void convertWritesTakeAndBody()
     {
         REQUIRE_MOCAP_DATA(dir);
