@@ -1,5 +1,7 @@
 #include "graph_file.h"
 
+#include "json_file.h"
+
 #include "node_registry.h"
 
 #include <QFile>
@@ -27,20 +29,6 @@ QString GraphLoadResult::errorText() const
 
 namespace {
 
-// Line and column of a byte offset, for JSON syntax errors.
-QString lineColumn(const QByteArray& json, int offset)
-{
-    int line = 1, col = 1;
-    for (int i = 0; i < offset && i < json.size(); ++i) {
-        if (json[i] == '\n') {
-            ++line;
-            col = 1;
-        } else {
-            ++col;
-        }
-    }
-    return QStringLiteral("line %1, column %2 (byte %3)").arg(line).arg(col).arg(offset);
-}
 
 class Loader {
 public:
@@ -49,10 +37,10 @@ public:
     GraphLoadResult run(const QByteArray& json)
     {
         doc_.clear();
-        QJsonParseError perr;
-        const QJsonDocument jd = QJsonDocument::fromJson(json, &perr);
-        if (perr.error != QJsonParseError::NoError) {
-            error("$", QStringLiteral("not valid JSON: %1 at %2").arg(perr.errorString(), lineColumn(json, perr.offset)));
+        QJsonDocument jd;
+        QString syntax;
+        if (!parseJson(json, &jd, &syntax)) {
+            error("$", syntax);
             return finish();
         }
         if (!jd.isObject()) {
