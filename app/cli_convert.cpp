@@ -1,5 +1,5 @@
 // kinegraph-cli convert: a mocap file -> a virtual take (CSV) and body dimensions
-// (JSON), with the construction of devices/virtual/virtual_capture.h.
+// (JSON), with the construction of capture/virtual_capture.h.
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "cli_mocap.h"

@@ -9,7 +9,7 @@
 #include "cli_common.h"
 #include "cli_fit.h"
 
-#include "devices/take/take.h"
+#include "take/take.h"
 #include "cli_mocap.h"
 #include "fit_report.h"
 #include "fit_training.h"

@@ -2,8 +2,8 @@
 
 #include "cli_common.h"
 
-#include "devices/mocap/amc_reader.h"
-#include "devices/mocap/bvh_reader.h"
+#include "mocap/amc_reader.h"
+#include "mocap/bvh_reader.h"
 
 #include <QDir>
 #include <QFileInfo>
@@ -75,7 +75,7 @@ void addMocapOptions(QCommandLineParser& p)
 {
     p.addOption({"asf", "Skeleton of an .amc (default: <subject>.asf beside it).", "SKEL.asf"});
     p.addOption({"rig", "Built-in rig mapping: cmu-cgspeed-bvh, cmu-asf, iclone-cc-bvh (default: detected).", "NAME"});
-    p.addOption({"rig-file", "Rig mapping JSON (devices/mocap/skeleton_mapping.h).", "F.json"});
+    p.addOption({"rig-file", "Rig mapping JSON (mocap/skeleton_mapping.h).", "F.json"});
     p.addOption({"two-handed-threshold", "Wrist distance under which the tool is held, metres (default 0.25).", "M",
                  "0.25"});
     p.addOption({"calibration-frame", "Mocap frame of the calibration pose (default: the first two-handed one).", "N"});

@@ -3,9 +3,9 @@
 // naming the culprit (file, rig, option).
 #pragma once
 
-#include "devices/mocap/motion_clip.h"
-#include "devices/mocap/rig_binding.h"
-#include "devices/virtual/virtual_capture.h"
+#include "mocap/motion_clip.h"
+#include "mocap/rig_binding.h"
+#include "capture/virtual_capture.h"
 
 #include <QCommandLineParser>
 

@@ -1,13 +1,13 @@
 // kinegraph-cli run: load a graph, override parameters, tap probes, run offline;
-// optionally write the Pose of a body.pose node as BVH (devices/virtual/pose_clip.h).
+// optionally write the Pose of a body.pose node as BVH (capture/pose_clip.h).
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "graph_edit.h"
 #include "offline_run.h"
 
 #include "body/body_value.h"
-#include "devices/mocap/bvh_writer.h"
-#include "devices/virtual/pose_clip.h"
+#include "mocap/bvh_writer.h"
+#include "capture/pose_clip.h"
 
 #include "graph/graph_document.h"
 #include "graph/graph_file.h"

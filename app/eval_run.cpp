@@ -5,7 +5,7 @@
 
 #include "offline_run.h"
 
-#include "devices/take/take.h"
+#include "take/take.h"
 #include "graph/graph_file.h"
 #include "graph/probe.h"
 #include "graph/resource_cache.h"

@@ -1,6 +1,6 @@
 // The evaluation behind `kinegraph-cli eval`: a pipeline graph run on a virtual
-// capture (devices/virtual/virtual_capture.h) and compared with its truth
-// (devices/virtual/eval_metrics.h).
+// capture (capture/virtual_capture.h) and compared with its truth
+// (capture/eval_metrics.h).
 //
 // Steps: write the capture's take (CSV) and body dimensions (JSON) into a temporary
 // folder; load the graph; point its one source.take `file` (start 0, no loop) and
@@ -34,8 +34,8 @@
 // line naming the culprit. Control (main) thread.
 #pragma once
 
-#include "devices/virtual/eval_metrics.h"
-#include "devices/virtual/virtual_capture.h"
+#include "capture/eval_metrics.h"
+#include "capture/virtual_capture.h"
 
 #include <QString>
 #include <QStringList>

@@ -1,7 +1,8 @@
-# Body kinematics shared by nodes, devices, evaluation and fitting: the skeleton
-# definition, body dimensions, the swivel (UA) definition, two-bone IK, Euler angles,
-# the golf swing-phase classifier.
-# Layer: after graph/ (value types), before devices/ and nodes/. QtCore + Eigen.
+# Body kinematics shared by nodes, capture, synthetic, evaluation and fitting: the
+# skeleton definition, body dimensions, the swivel (UA) definition, two-bone IK, Euler
+# angles, the golf swing-phase classifier.
+# Layer: after graph/ (value types), before mocap/, take/, capture/, synthetic/,
+# devices/ and nodes/. QtCore + Eigen.
 add_library(kg_body STATIC
   euler.h euler.cpp
   skeleton.h skeleton.cpp

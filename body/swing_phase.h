@@ -41,7 +41,7 @@
 //     its dwell time, and a downswing lasts at least minDownswingMs. The first
 //     update starts in backswing (the golfer at address), as does reset(); the
 //     filters start from rest.
-// Measured on the synthetic drive (devices/synthetic, 120 Hz, tests/tst_swing_phase):
+// Measured on the synthetic drive (synthetic/, 120 Hz, tests/tst_swing_phase):
 // switch 41-46 ms after the true top without noise; with tracker noise of 2 mm and
 // 0.5 deg per axis 21-60 ms, never a spurious switch in 200 seeded takes, labels
 // agreeing with the true phase on 97.6 % of frames or more.

@@ -3,11 +3,11 @@
 // starts), units (1 unit = 1/0.45 inch), refusal of garbled files with file and line,
 // plausibility on the real 124.asf / 124_08.amc, and ASF -> BVH conversion.
 #include "support/mocap_data.h"
-#include "devices/mocap/amc_reader.h"
-#include "devices/mocap/bvh_reader.h"
-#include "devices/mocap/bvh_writer.h"
-#include "devices/mocap/data_dir.h"
-#include "devices/mocap/units.h"
+#include "mocap/amc_reader.h"
+#include "mocap/bvh_reader.h"
+#include "mocap/bvh_writer.h"
+#include "mocap/data_dir.h"
+#include "mocap/units.h"
 
 #include <QRegularExpression>
 #include <QTest>

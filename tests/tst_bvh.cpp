@@ -3,10 +3,10 @@
 // CMU files of shared/data/mocap (frame counts, frame times, units, FK sanity), the
 // writer's layout, and read -> write -> read round trips to 1e-6 m.
 #include "support/mocap_data.h"
-#include "devices/mocap/bvh_reader.h"
-#include "devices/mocap/bvh_writer.h"
-#include "devices/mocap/data_dir.h"
-#include "devices/mocap/units.h"
+#include "mocap/bvh_reader.h"
+#include "mocap/bvh_writer.h"
+#include "mocap/data_dir.h"
+#include "mocap/units.h"
 
 #include <QRegularExpression>
 #include <QTemporaryDir>

@@ -6,7 +6,7 @@
 #include "body/euler.h"
 #include "body/regression.h"
 #include "body/swivel.h"
-#include "devices/take/take.h"
+#include "take/take.h"
 #include "graph/triple_buffer.h"
 #include "nodes/body/pose_channel.h"
 #include "nodes/builtin_library.h"

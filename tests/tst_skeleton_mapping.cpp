@@ -3,10 +3,10 @@
 // the real takes: limb lengths per rig, upright posture, the two-handed grip of the
 // swordplay takes.
 #include "support/mocap_data.h"
-#include "devices/mocap/amc_reader.h"
-#include "devices/mocap/bvh_reader.h"
-#include "devices/mocap/data_dir.h"
-#include "devices/mocap/rig_binding.h"
+#include "mocap/amc_reader.h"
+#include "mocap/bvh_reader.h"
+#include "mocap/data_dir.h"
+#include "mocap/rig_binding.h"
 
 #include <QSet>
 #include <QTemporaryDir>

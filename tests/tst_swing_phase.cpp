@@ -1,10 +1,10 @@
 // body/swing_phase: the golf backswing/downswing classifier. Its filters' documented
-// delays, its decisions on the synthetic drive (devices/synthetic) with and without
+// delays, its decisions on the synthetic drive (synthetic/) with and without
 // tracker noise, invariance to where the golfer stands, copyable state, skipped
 // samples, and no allocation in update() (global operator new counted here).
 #include "body/swing_phase.h"
-#include "devices/synthetic/synthetic.h"
-#include "devices/synthetic/tracker_noise.h"
+#include "synthetic/synthetic.h"
+#include "synthetic/tracker_noise.h"
 
 #include <QTest>
 

@@ -1,9 +1,9 @@
-// devices/synthetic: the synthetic performer's takes and their ground truth. Every
+// synthetic/: the synthetic performer's takes and their ground truth. Every
 // motion: hands exactly on the grip points, link lengths kept, feet planted, the
 // stored swivel is the pose's, trackers consistent with the truth; the sword
 // states, squat and turn amplitudes; the golf swing's kinematics; file round trip;
 // determinism and noise.
-#include "devices/synthetic/synthetic.h"
+#include "synthetic/synthetic.h"
 
 #include "body/euler.h"
 #include "body/swivel.h"

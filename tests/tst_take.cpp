@@ -1,6 +1,6 @@
 // Take files: CSV round trip (bit-exact doubles), metadata, invalid samples, and
 // every parse error naming file, line and column.
-#include "devices/take/take.h"
+#include "take/take.h"
 
 #include <QTemporaryDir>
 #include <QTest>

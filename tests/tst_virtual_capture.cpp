@@ -1,4 +1,4 @@
-// Virtual capture (devices/virtual/): the segment frames, trackers -> segments ->
+// Virtual capture (capture/): the segment frames, trackers -> segments ->
 // truth consistency, two-handed counts and dimensions on the CMU takes; the oracle
 // through the real pipeline graph (examples/graphs/sword.kgraph) reproduces elbows
 // and knees on every take; the metrics on cases with a known error; Pose clips
@@ -8,13 +8,13 @@
 #include "app/eval_run.h"
 
 #include "body/swivel.h"
-#include "devices/mocap/amc_reader.h"
-#include "devices/mocap/bvh_reader.h"
-#include "devices/mocap/bvh_writer.h"
-#include "devices/mocap/data_dir.h"
-#include "devices/virtual/eval_metrics.h"
-#include "devices/virtual/pose_clip.h"
-#include "devices/virtual/virtual_capture.h"
+#include "mocap/amc_reader.h"
+#include "mocap/bvh_reader.h"
+#include "mocap/bvh_writer.h"
+#include "mocap/data_dir.h"
+#include "capture/eval_metrics.h"
+#include "capture/pose_clip.h"
+#include "capture/virtual_capture.h"
 #include "graph/node_registry.h"
 #include "nodes/builtin_library.h"
 

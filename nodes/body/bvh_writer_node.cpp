@@ -1,5 +1,5 @@
 // body.bvh_writer: records the reconstructed animation as a BVH file (the layout of
-// devices/virtual/pose_clip.h: the body's 17 joints, rest offsets from the body
+// capture/pose_clip.h: the body's 17 joints, rest offsets from the body
 // input, ZYX rotations in degrees, metres) that Blender's importer accepts.
 //
 // Threads: process() hands each frame's Pose to a virt::PoseBvhRecorder (lock-free,
@@ -15,7 +15,7 @@
 #include "body_nodes.h"
 
 #include "body/body_value.h"
-#include "devices/virtual/pose_bvh_recorder.h"
+#include "capture/pose_bvh_recorder.h"
 #include "graph/node_spec.h"
 
 #include <string>

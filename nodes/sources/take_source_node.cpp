@@ -1,4 +1,4 @@
-// source.take: plays a take file (devices/take/take.h) frame by frame.
+// source.take: plays a take file (take/take.h) frame by frame.
 //
 // The take is loaded in configure() (compile thread), through the ResourceCache: an
 // edit that re-configures the node does not read the file again, and `file` may name
@@ -10,7 +10,7 @@
 // across plan swaps.
 #include "nodes/body/body_nodes.h"
 
-#include "devices/take/take.h"
+#include "take/take.h"
 #include "graph/node_spec.h"
 #include "graph/resource_cache.h"
 

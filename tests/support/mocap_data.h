@@ -3,7 +3,7 @@
 // test with a clear message when the data is absent. Needs KG_SOURCE_DIR.
 #pragma once
 
-#include "devices/mocap/data_dir.h"
+#include "mocap/data_dir.h"
 
 #include <QTest>
 

@@ -1,6 +1,6 @@
 #include "pose_clip.h"
 
-#include "devices/mocap/rotation_channels.h"
+#include "mocap/rotation_channels.h"
 
 #include <array>
 

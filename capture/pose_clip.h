@@ -1,5 +1,5 @@
 // A sequence of skeleton Poses (body/skeleton.h) as a MotionClip, for BVH export
-// (devices/mocap/bvh_writer.h) in a form Blender's importer accepts.
+// (mocap/bvh_writer.h) in a form Blender's importer accepts.
 //
 // Hierarchy: the body::Joint joints in their order, parents from body::parentOf
 // (root: waist), each with its rest offset from `dims` (BodyDimensions::restOffset,
@@ -25,7 +25,7 @@
 #pragma once
 
 #include "body/skeleton.h"
-#include "devices/mocap/motion_clip.h"
+#include "mocap/motion_clip.h"
 
 #include <QString>
 

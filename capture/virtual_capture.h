@@ -64,9 +64,9 @@
 #pragma once
 
 #include "body/skeleton.h"
-#include "devices/mocap/motion_clip.h"
-#include "devices/mocap/rig_binding.h"
-#include "devices/take/take.h"
+#include "mocap/motion_clip.h"
+#include "mocap/rig_binding.h"
+#include "take/take.h"
 
 #include <QString>
 

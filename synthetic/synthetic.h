@@ -31,7 +31,7 @@
 #include "golf_swing.h"
 
 #include "body/regression.h"
-#include "devices/take/take.h"
+#include "take/take.h"
 
 #include <QString>
 #include <QStringList>

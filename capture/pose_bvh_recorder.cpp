@@ -1,6 +1,6 @@
 #include "pose_bvh_recorder.h"
 
-#include "devices/mocap/bvh_writer.h"
+#include "mocap/bvh_writer.h"
 #include "pose_clip.h"
 
 #include <QDebug>
