@@ -19,7 +19,7 @@ bool stderrIsTerminal() { return ::isatty(2) == 1; }
 
 void setUpRegistry(NodeRegistry& registry, const QStringList& extraDirs)
 {
-    registerBuiltinNodes(registry);
+    nodes::registerBuiltinNodes(registry);
     QStringList dirs = qEnvironmentVariable("KINEGRAPH_PLUGIN_PATH").split(':', Qt::SkipEmptyParts);
     dirs << extraDirs;
     for (const QString& dir : dirs)

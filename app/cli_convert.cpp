@@ -59,13 +59,13 @@ int convertCommand(const QStringList& args)
         throw CliError{QStringLiteral("convert: expected one mocap file (try convert --help)"), 2};
     if (!p.isSet("take"))
         throw CliError{QStringLiteral("convert: --take OUT.csv is required"), 2};
-    const virt::VirtualOptions options = virtualOptionsFrom(p, "convert");
+    const capture::VirtualOptions options = virtualOptionsFrom(p, "convert");
     const QString input = p.positionalArguments().first();
     const MocapInput in = loadMocap(input, p);
 
-    virt::VirtualCapture c;
+    capture::VirtualCapture c;
     QString why;
-    if (!virt::makeVirtualCapture(in.clip, in.binding, options, &c, &why))
+    if (!capture::makeVirtualCapture(in.clip, in.binding, options, &c, &why))
         throw CliError{why};
     c.take.source = QStringLiteral("kinegraph-cli convert: %1").arg(c.take.source);
     if (!take::saveTake(p.value("take"), c.take, &why))

@@ -44,9 +44,9 @@ Effectors parseEffectors(const QString& s)
 QJsonObject reportJson(const EvalSetup& setup, const QString& mocap, const EvalRun& run)
 {
     QJsonObject joints;
-    for (int k = 0; k < virt::kEvalJointCount; ++k) {
-        const virt::JointMetrics& m = run.metrics.joints[size_t(k)];
-        joints.insert(QLatin1String(body::jointName(virt::evaluatedJoints()[size_t(k)].joint)),
+    for (int k = 0; k < capture::kEvalJointCount; ++k) {
+        const capture::JointMetrics& m = run.metrics.joints[size_t(k)];
+        joints.insert(QLatin1String(body::jointName(capture::evaluatedJoints()[size_t(k)].joint)),
                       QJsonObject{{"mean_cm", number(m.meanCm)},
                                   {"p95_cm", number(m.p95Cm)},
                                   {"max_cm", number(m.maxCm)},
@@ -105,12 +105,12 @@ int evalCommand(const QStringList& args)
     setup.allFrames = p.value("frames") == QLatin1String("all");
     setup.poseNode = p.value("pose");
     setup.sets = p.values("set");
-    const virt::VirtualOptions options = virtualOptionsFrom(p, "eval");
+    const capture::VirtualOptions options = virtualOptionsFrom(p, "eval");
 
     const MocapInput in = loadMocap(p.value("mocap"), p);
-    virt::VirtualCapture capture;
+    capture::VirtualCapture capture;
     QString why;
-    if (!virt::makeVirtualCapture(in.clip, in.binding, options, &capture, &why))
+    if (!capture::makeVirtualCapture(in.clip, in.binding, options, &capture, &why))
         throw CliError{why};
 
     NodeRegistry registry;
@@ -126,9 +126,9 @@ int evalCommand(const QStringList& args)
         std::printf("baseline: %s   effectors: %s   frames: %d (%s)\n", baselineName(setup.baseline),
                     effectorsName(setup.effectors), run.metrics.frames, setup.allFrames ? "all" : "two-handed");
         std::printf("%-14s %8s %8s %8s %11s %10s\n", "joint", "mean cm", "p95 cm", "max cm", "swivel deg", "jitter mm");
-        for (int k = 0; k < virt::kEvalJointCount; ++k) {
-            const virt::JointMetrics& m = run.metrics.joints[size_t(k)];
-            std::printf("%-14s %s %s %s %s %s\n", body::jointName(virt::evaluatedJoints()[size_t(k)].joint),
+        for (int k = 0; k < capture::kEvalJointCount; ++k) {
+            const capture::JointMetrics& m = run.metrics.joints[size_t(k)];
+            std::printf("%-14s %s %s %s %s %s\n", body::jointName(capture::evaluatedJoints()[size_t(k)].joint),
                         qPrintable(cell(m.meanCm, 8)), qPrintable(cell(m.p95Cm, 8)), qPrintable(cell(m.maxCm, 8)),
                         qPrintable(cell(m.swivelDeg, 11)), qPrintable(cell(m.jitterMm, 10)));
         }

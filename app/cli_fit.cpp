@@ -52,13 +52,13 @@ private:
 // (as a file would read back); the two-handed mask unless allFrames.
 TrainingTake mocapTake(const QString& path, const QCommandLineParser& p, bool allFrames)
 {
-    const virt::VirtualOptions options = virtualOptionsFrom(p, "fit");
+    const capture::VirtualOptions options = virtualOptionsFrom(p, "fit");
     const MocapInput in = loadMocap(path, p);
     for (const QString& note : in.notes)
         std::printf("note: %s\n", qPrintable(note));
-    virt::VirtualCapture c;
+    capture::VirtualCapture c;
     QString why;
-    if (!virt::makeVirtualCapture(in.clip, in.binding, options, &c, &why))
+    if (!capture::makeVirtualCapture(in.clip, in.binding, options, &c, &why))
         throw CliError{why};
     TrainingTake t;
     t.label = path;

@@ -69,10 +69,10 @@ void writeText(const QString& path, const QByteArray& text)
         throw CliError{QStringLiteral("%1: cannot write: %2").arg(path, f.errorString())};
 }
 
-void writeFigure(const QString& path, const fit::PlotSpec& spec)
+void writeFigure(const QString& path, const fitting::PlotSpec& spec)
 {
     QString why;
-    if (!fit::writeSvg(path, spec, &why))
+    if (!fitting::writeSvg(path, spec, &why))
         throw CliError{why};
 }
 
@@ -139,9 +139,9 @@ int fitCsvCommand(const QStringList& args)
         whereValues.push_back(v);
     }
 
-    fit::NumericColumns table;
+    fitting::NumericColumns table;
     QString why;
-    if (!fit::readNumericColumns(csv, QStringList{yName} + xNames + whereNames, &table, &why))
+    if (!fitting::readNumericColumns(csv, QStringList{yName} + xNames + whereNames, &table, &why))
         throw CliError{QStringLiteral("fit: %1").arg(why)};
     if (table.skippedRows > 0)
         std::printf("note: skipped %d of %d rows with a missing value (NaN or empty; first at %s:%d)\n", table.skippedRows,
@@ -169,46 +169,46 @@ int fitCsvCommand(const QStringList& args)
     if (!whereNames.isEmpty())
         json["where"] = QJsonArray::fromStringList(p.values("where"));
     QString reportBody;
-    fit::LinearFit lf;
+    fitting::LinearFit lf;
     QStringList terms;
     if (poly) {
         if (autoDegree) {
-            const fit::DegreeSelection sel = fit::selectDegree(X.col(0), y, {intOption(p, "max-degree", 1, 20), intOption(p, "folds", 2, 100), intercept});
+            const fitting::DegreeSelection sel = fitting::selectDegree(X.col(0), y, {intOption(p, "max-degree", 1, 20), intOption(p, "folds", 2, 100), intercept});
             if (!sel.ok)
                 throw CliError{QStringLiteral("fit: %1: %2").arg(csv, sel.error)};
             degree = sel.chosen;
-            fit::MarkdownTable t({"degree", "CV RMSE", "CV s.e.", "R²", "adj. R²"}, "rrrrr");
+            fitting::MarkdownTable t({"degree", "CV RMSE", "CV s.e.", "R²", "adj. R²"}, "rrrrr");
             QJsonArray scores;
             std::printf("degree selection (%s-fold contiguous CV, one-SE rule): chosen %d, lowest CV RMSE at %d\n",
                         qPrintable(p.value("folds")), sel.chosen, sel.best);
-            for (const fit::DegreeScore& s : sel.scores) {
-                t.addRow({QString::number(s.degree), fit::formatSignificant(s.cvRmse, 5), fit::formatSignificant(s.cvSe, 3),
-                          fit::formatFixed(s.r2, 5), fit::formatFixed(s.adjR2, 5)});
+            for (const fitting::DegreeScore& s : sel.scores) {
+                t.addRow({QString::number(s.degree), fitting::formatSignificant(s.cvRmse, 5), fitting::formatSignificant(s.cvSe, 3),
+                          fitting::formatFixed(s.r2, 5), fitting::formatFixed(s.adjR2, 5)});
                 scores.append(QJsonObject{{"degree", s.degree}, {"ok", s.ok}, {"cv_rmse", num(s.cvRmse)}, {"cv_se", num(s.cvSe)},
                                           {"r2", num(s.r2)}, {"adj_r2", num(s.adjR2)}});
-                std::printf("  degree %2d  CV RMSE %-12s  adj R2 %s\n", s.degree, qPrintable(fit::formatSignificant(s.cvRmse, 5)),
-                            qPrintable(fit::formatFixed(s.adjR2, 5)));
+                std::printf("  degree %2d  CV RMSE %-12s  adj R2 %s\n", s.degree, qPrintable(fitting::formatSignificant(s.cvRmse, 5)),
+                            qPrintable(fitting::formatFixed(s.adjR2, 5)));
             }
             json["degree_selection"] = QJsonObject{{"chosen", sel.chosen}, {"best", sel.best}, {"folds", intOption(p, "folds", 2, 100)}, {"scores", scores}};
             reportBody += QStringLiteral("## Degree selection\n\nContiguous-block cross-validation; the lowest degree within one "
                                          "standard error of the best CV RMSE: **%1** (lowest CV RMSE at %2).\n\n%3\n")
                               .arg(sel.chosen).arg(sel.best).arg(t.toString());
         }
-        lf = fit::fitPolynomial(X.col(0), y, degree, intercept);
-        terms = fit::polynomialTerms(xNames[0], degree, intercept);
+        lf = fitting::fitPolynomial(X.col(0), y, degree, intercept);
+        terms = fitting::polynomialTerms(xNames[0], degree, intercept);
         json["model"] = "poly";
         json["degree"] = degree;
     } else if (p.isSet("linear")) {
-        lf = fit::fitLinear(X, y, intercept);
+        lf = fitting::fitLinear(X, y, intercept);
         terms = (intercept ? QStringList{"intercept"} : QStringList{}) + xNames;
         json["model"] = "linear";
     } else {
-        fit::StepwiseOptions o;
+        fitting::StepwiseOptions o;
         o.fEnter = doubleOption(p, "f-enter");
         o.fRemove = doubleOption(p, "f-remove");
         o.collinearR = doubleOption(p, "collinear");
         o.intercept = intercept;
-        const fit::StepwiseResult sw = fit::stepwise(X, y, o);
+        const fitting::StepwiseResult sw = fitting::stepwise(X, y, o);
         if (!sw.ok)
             throw CliError{QStringLiteral("fit: %1: %2").arg(csv, sw.error)};
         lf = sw.fit;
@@ -217,19 +217,19 @@ int fitCsvCommand(const QStringList& args)
         for (int j : sw.chosen)
             terms << xNames[j];
         QJsonArray steps;
-        fit::MarkdownTable t({"step", "action", "variable", "partial F", "R²", "adj. R²"}, "rllrrr");
+        fitting::MarkdownTable t({"step", "action", "variable", "partial F", "R²", "adj. R²"}, "rllrrr");
         for (size_t k = 0; k < sw.steps.size(); ++k) {
-            const fit::StepwiseStep& s = sw.steps[k];
+            const fitting::StepwiseStep& s = sw.steps[k];
             steps.append(QJsonObject{{"action", s.entered ? "enter" : "remove"}, {"variable", xNames[s.variable]},
                                      {"f", num(s.f)}, {"r2", num(s.r2)}, {"adj_r2", num(s.adjR2)}});
-            t.addRow({QString::number(k + 1), s.entered ? "enter" : "remove", xNames[s.variable], fit::formatSignificant(s.f, 5),
-                      fit::formatFixed(s.r2, 5), fit::formatFixed(s.adjR2, 5)});
+            t.addRow({QString::number(k + 1), s.entered ? "enter" : "remove", xNames[s.variable], fitting::formatSignificant(s.f, 5),
+                      fitting::formatFixed(s.r2, 5), fitting::formatFixed(s.adjR2, 5)});
             std::printf("step %zu: %s %s (F = %s)\n", k + 1, s.entered ? "enter" : "remove", qPrintable(xNames[s.variable]),
-                        qPrintable(fit::formatSignificant(s.f, 5)));
+                        qPrintable(fitting::formatSignificant(s.f, 5)));
         }
         QStringList flagged;
-        for (const fit::CollinearPair& c : sw.correlations.collinear)
-            flagged << QStringLiteral("%1 ~ %2 (r = %3)").arg(xNames[c.a], xNames[c.b], fit::formatFixed(c.r, 3));
+        for (const fitting::CollinearPair& c : sw.correlations.collinear)
+            flagged << QStringLiteral("%1 ~ %2 (r = %3)").arg(xNames[c.a], xNames[c.b], fitting::formatFixed(c.r, 3));
         for (const QString& f : flagged)
             std::printf("collinear: %s: only the one more correlated with %s is eligible\n", qPrintable(f), qPrintable(yName));
         if (sw.stoppedByGuard)
@@ -243,14 +243,14 @@ int fitCsvCommand(const QStringList& args)
     }
     if (!lf.ok)
         throw CliError{QStringLiteral("fit: %1: %2").arg(csv, lf.error)};
-    const fit::Diagnostics dg = fit::diagnose(lf);
+    const fitting::Diagnostics dg = fitting::diagnose(lf);
 
     std::printf("%-24s %22s %22s\n", "term", "coefficient", "std. error");
     for (Eigen::Index k = 0; k < lf.coefficients.size(); ++k)
         std::printf("%-24s %22.15g %22.15g\n", qPrintable(terms[k]), lf.coefficients(k), lf.stdErrors(k));
     std::printf("n %d, residual SD %.15g, R2 %.15g, adjusted R2 %.15g\n", lf.n, lf.residualSd, lf.r2, lf.adjR2);
     std::printf("diagnostics: corr(|residual|, predicted) %s, Durbin-Watson %s\n",
-                qPrintable(fit::formatFixed(dg.spreadCorrelation, 3)), qPrintable(fit::formatFixed(dg.durbinWatson, 3)));
+                qPrintable(fitting::formatFixed(dg.spreadCorrelation, 3)), qPrintable(fitting::formatFixed(dg.durbinWatson, 3)));
 
     json["terms"] = QJsonArray::fromStringList(terms);
     json["coefficients"] = array(lf.coefficients);
@@ -272,18 +272,18 @@ int fitCsvCommand(const QStringList& args)
                                    : QStringLiteral("%1 regression on %2").arg(p.isSet("linear") ? "linear" : "stepwise", xNames.join(", "));
         if (poly)
             writeFigure(QDir(dir).filePath("fit.svg"),
-                        fit::polynomialFigure(X.col(0), y, fit::fullPolynomial(lf), QStringLiteral("%1 vs %2").arg(yName, xNames[0]), xNames[0], yName));
+                        fitting::polynomialFigure(X.col(0), y, fitting::fullPolynomial(lf), QStringLiteral("%1 vs %2").arg(yName, xNames[0]), xNames[0], yName));
         else
-            writeFigure(QDir(dir).filePath("fit.svg"), fit::observedFigure(lf, y, QStringLiteral("%1: observed vs predicted").arg(yName), yName));
-        writeFigure(QDir(dir).filePath("residuals.svg"), fit::residualFigure(lf, QStringLiteral("%1: residuals vs predicted").arg(yName), yName));
-        fit::MarkdownTable stats({"n", "skipped rows", "residual SD", "R²", "adj. R²", "corr(|e|, ŷ)", "Durbin-Watson"}, "rrrrrrr");
-        stats.addRow({QString::number(lf.n), QString::number(table.skippedRows), fit::formatSignificant(lf.residualSd, 6),
-                      fit::formatFixed(lf.r2, 6), fit::formatFixed(lf.adjR2, 6), fit::formatFixed(dg.spreadCorrelation, 3),
-                      fit::formatFixed(dg.durbinWatson, 3)});
+            writeFigure(QDir(dir).filePath("fit.svg"), fitting::observedFigure(lf, y, QStringLiteral("%1: observed vs predicted").arg(yName), yName));
+        writeFigure(QDir(dir).filePath("residuals.svg"), fitting::residualFigure(lf, QStringLiteral("%1: residuals vs predicted").arg(yName), yName));
+        fitting::MarkdownTable stats({"n", "skipped rows", "residual SD", "R²", "adj. R²", "corr(|e|, ŷ)", "Durbin-Watson"}, "rrrrrrr");
+        stats.addRow({QString::number(lf.n), QString::number(table.skippedRows), fitting::formatSignificant(lf.residualSd, 6),
+                      fitting::formatFixed(lf.r2, 6), fitting::formatFixed(lf.adjR2, 6), fitting::formatFixed(dg.spreadCorrelation, 3),
+                      fitting::formatFixed(dg.durbinWatson, 3)});
         const QString md = QStringLiteral("# Fit of %1\n\nData: `%2`. Model: %3%4.\n\n%5\n## Coefficients\n\n%6\n%7\n"
                                           "![%1 vs the fit](fit.svg)\n\n![residuals vs predicted](residuals.svg)\n")
                                .arg(yName, csv, model, intercept ? QString() : QStringLiteral(", no intercept"), reportBody,
-                                    fit::coefficientTable(terms, lf), stats.toString());
+                                    fitting::coefficientTable(terms, lf), stats.toString());
         writeText(QDir(dir).filePath("report.md"), md.toUtf8());
         std::printf("wrote %s\n", qPrintable(QDir(dir).filePath("report.md")));
     }

@@ -88,7 +88,7 @@ MocapInput loadMocap(const QString& path, const QCommandLineParser& p)
     return loadMocap(path, p.value("asf"), p.value("rig"), p.value("rig-file"));
 }
 
-virt::VirtualOptions virtualOptionsFrom(const QCommandLineParser& p, const QString& command)
+capture::VirtualOptions virtualOptionsFrom(const QCommandLineParser& p, const QString& command)
 {
     auto integer = [&](const char* name, int min) {
         bool ok = false;
@@ -97,7 +97,7 @@ virt::VirtualOptions virtualOptionsFrom(const QCommandLineParser& p, const QStri
             throw CliError{QStringLiteral("%1: --%2 '%3' is not a frame number").arg(command, name, p.value(name)), 2};
         return v;
     };
-    virt::VirtualOptions o;
+    capture::VirtualOptions o;
     bool ok = false;
     o.twoHandedThreshold = p.value("two-handed-threshold").toDouble(&ok);
     if (!ok || !(o.twoHandedThreshold > 0))

@@ -34,6 +34,6 @@ void addMocapOptions(QCommandLineParser& parser);
 MocapInput loadMocap(const QString& path, const QCommandLineParser& parser);
 // The virtual capture's options from those flags; `command` names the command in
 // messages ("eval: --frames-to 'x' is not a frame number").
-virt::VirtualOptions virtualOptionsFrom(const QCommandLineParser& parser, const QString& command);
+capture::VirtualOptions virtualOptionsFrom(const QCommandLineParser& parser, const QString& command);
 
 } // namespace kg::cli

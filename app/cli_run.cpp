@@ -240,7 +240,7 @@ int runCommand(const QStringList& args)
     }
     if (writeBvh) {
         QString why;
-        const std::optional<mocap::MotionClip> clip = virt::poseClip(poses, 1.0 / rate, poseBody, &why);
+        const std::optional<mocap::MotionClip> clip = capture::poseClip(poses, 1.0 / rate, poseBody, &why);
         if (!clip)
             throw CliError{QStringLiteral("--bvh-out %1: %2").arg(p.value("bvh-out"), why)};
         if (!mocap::writeBvhFile(*clip, p.value("bvh-out"), &why))

@@ -161,7 +161,7 @@ const char* baselineName(Baseline b)
 
 const char* effectorsName(Effectors e) { return e == Effectors::Mocap ? "mocap" : "pipeline"; }
 
-EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry)
+EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry)
 {
     if (!setup.allFrames && capture.twoHandedCount == 0)
         throw CliError{QStringLiteral("%1: no two-handed frame in the take (use --frames all or a larger "
@@ -228,7 +228,7 @@ EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setu
     run.problems = result.problems;
 
     std::vector<bool> used = setup.allFrames ? std::vector<bool>(size_t(frames), true) : capture.twoHanded;
-    run.metrics = virt::evaluatePoses(run.poses, capture.truth, run.swivelDeg, used);
+    run.metrics = capture::evaluatePoses(run.poses, capture.truth, run.swivelDeg, used);
     return run;
 }
 

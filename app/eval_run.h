@@ -62,12 +62,12 @@ struct EvalSetup {
 };
 
 struct EvalRun {
-    virt::EvalMetrics metrics;
+    capture::EvalMetrics metrics;
     std::vector<Pose> poses;                                        // per take frame
     std::array<std::vector<double>, body::kLimbCount> swivelDeg;    // IK absolute swivel per frame
     QStringList problems;                                           // "node: problem" after the run
 };
 
-EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry);
+EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry);
 
 } // namespace kg::cli

@@ -34,40 +34,40 @@ QString caseTitle(const body::CaseSpec& c)
                                                 body::travelName(c.travel), c.motion);
 }
 
-void figure(const QString& path, const fit::PlotSpec& spec)
+void figure(const QString& path, const fitting::PlotSpec& spec)
 {
     QString why;
-    if (!fit::writeSvg(path, spec, &why))
+    if (!fitting::writeSvg(path, spec, &why))
         throw CliError{why};
 }
 
 // The 3 x 6 grid of r(UA, channel), the collinear pairs, the eligible channels.
-QString correlationSection(const fit::CorrelationTable& t, const std::vector<bool>& eligible)
+QString correlationSection(const fitting::CorrelationTable& t, const std::vector<bool>& eligible)
 {
-    fit::MarkdownTable grid({"tracker", "Tx", "Ty", "Tz", "Rx", "Ry", "Rz"}, "lrrrrrr");
+    fitting::MarkdownTable grid({"tracker", "Tx", "Ty", "Tz", "Rx", "Ry", "Rz"}, "lrrrrrr");
     for (int tr = 0; tr < body::kTrackerCount; ++tr) {
         QStringList row{candidate(tr * body::kChannelCount).name().section('.', 0, 0)};
         for (int ch = 0; ch < body::kChannelCount; ++ch) {
             const int j = tr * body::kChannelCount + ch;
-            row << fit::formatFixed(t.withTarget(j), 3) + (eligible[size_t(j)] ? QString() : QStringLiteral("*"));
+            row << fitting::formatFixed(t.withTarget(j), 3) + (eligible[size_t(j)] ? QString() : QStringLiteral("*"));
         }
         grid.addRow(row);
     }
     QStringList pairs;
-    for (const fit::CollinearPair& c : t.collinear)
-        pairs << QStringLiteral("%1 ~ %2 (r = %3)").arg(candidate(c.a).name(), candidate(c.b).name(), fit::formatFixed(c.r, 3));
+    for (const fitting::CollinearPair& c : t.collinear)
+        pairs << QStringLiteral("%1 ~ %2 (r = %3)").arg(candidate(c.a).name(), candidate(c.b).name(), fitting::formatFixed(c.r, 3));
     return QStringLiteral("Correlation of UA with each channel (* = not eligible for the stepwise regression: constant, "
                           "or the less correlated member of a collinear pair):\n\n%1\nCollinear pairs (|r| ≥ 0.95): %2.\n\n")
         .arg(grid.toString(), pairs.isEmpty() ? QStringLiteral("none") : pairs.join(QLatin1String("; ")));
 }
 
-QString stepwiseSection(const fit::StepwiseResult& sw)
+QString stepwiseSection(const fitting::StepwiseResult& sw)
 {
     if (!sw.ok)
         return QStringLiteral("Stepwise regression: not fitted (%1).\n\n").arg(sw.error);
     QStringList steps;
-    for (const fit::StepwiseStep& s : sw.steps)
-        steps << QStringLiteral("%1 %2 (F %3)").arg(s.entered ? "+" : "−", candidate(s.variable).name(), fit::formatSignificant(s.f, 4));
+    for (const fitting::StepwiseStep& s : sw.steps)
+        steps << QStringLiteral("%1 %2 (F %3)").arg(s.entered ? "+" : "−", candidate(s.variable).name(), fitting::formatSignificant(s.f, 4));
     QStringList terms{QStringLiteral("intercept")};
     for (int j : sw.chosen)
         terms << candidate(j).name();
@@ -75,8 +75,8 @@ QString stepwiseSection(const fit::StepwiseResult& sw)
                           "residual SD %5 deg%6.\n\n%7\n")
         .arg(steps.isEmpty() ? QStringLiteral("none") : steps.join(QLatin1String(", ")),
              sw.chosen.empty() ? QStringLiteral("nothing") : terms.mid(1).join(QLatin1String(", ")),
-             fit::formatFixed(sw.fit.r2, 3), fit::formatFixed(sw.fit.adjR2, 3), fit::formatSignificant(sw.fit.residualSd, 4),
-             sw.stoppedByGuard ? QStringLiteral(" (stopped by the cycle guard)") : QString(), fit::coefficientTable(terms, sw.fit));
+             fitting::formatFixed(sw.fit.r2, 3), fitting::formatFixed(sw.fit.adjR2, 3), fitting::formatSignificant(sw.fit.residualSd, 4),
+             sw.stoppedByGuard ? QStringLiteral(" (stopped by the cycle guard)") : QString(), fitting::coefficientTable(terms, sw.fit));
 }
 
 } // namespace
@@ -87,7 +87,7 @@ void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vect
     if (!QDir().mkpath(setup.dir))
         throw CliError{QStringLiteral("%1: cannot make the folder").arg(setup.dir)};
     const QDir dir(setup.dir);
-    fit::MarkdownTable summary({"case", "limb", "n", "x", "degree", "R²", "adj. R²", "res. SD (deg)", "CV degree",
+    fitting::MarkdownTable summary({"case", "limb", "n", "x", "degree", "R²", "adj. R²", "res. SD (deg)", "CV degree",
                                 "CV adj. R²", "stepwise", "stepwise adj. R²"},
                                "lllllrrrrrlr");
     QString sections;
@@ -124,26 +124,26 @@ void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vect
             sections += QStringLiteral("%1 frames.\n\n").arg(n);
 
             // Correlations and stepwise on all 18 channels.
-            const fit::StepwiseResult sw = fit::stepwise(X, y);
-            const fit::CorrelationTable corr = sw.ok ? sw.correlations : fit::correlate(X, y);
-            sections += correlationSection(corr, sw.ok ? sw.eligible : fit::eligibleColumns(corr));
+            const fitting::StepwiseResult sw = fitting::stepwise(X, y);
+            const fitting::CorrelationTable corr = sw.ok ? sw.correlations : fitting::correlate(X, y);
+            sections += correlationSection(corr, sw.ok ? sw.eligible : fitting::eligibleColumns(corr));
             sections += stepwiseSection(sw);
 
             // The case's polynomial and the CV choice.
-            const fit::LinearFit given = fit::fitPolynomial(x, y, c.degree);
-            const fit::DegreeSelection sel = fit::selectDegree(x, y, {setup.maxDegree, setup.folds, true});
-            const fit::LinearFit chosen = sel.ok ? fit::fitPolynomial(x, y, sel.chosen) : fit::LinearFit{};
-            fit::MarkdownTable formulas({"formula", "degree", "R²", "adj. R²", "residual SD (deg)", "corr(|e|, ŷ)", "Durbin-Watson"},
+            const fitting::LinearFit given = fitting::fitPolynomial(x, y, c.degree);
+            const fitting::DegreeSelection sel = fitting::selectDegree(x, y, {setup.maxDegree, setup.folds, true});
+            const fitting::LinearFit chosen = sel.ok ? fitting::fitPolynomial(x, y, sel.chosen) : fitting::LinearFit{};
+            fitting::MarkdownTable formulas({"formula", "degree", "R²", "adj. R²", "residual SD (deg)", "corr(|e|, ŷ)", "Durbin-Watson"},
                                         "lrrrrrr");
-            auto formulaRow = [&](const QString& what, int degree, const fit::LinearFit& f) {
+            auto formulaRow = [&](const QString& what, int degree, const fitting::LinearFit& f) {
                 if (!f.ok) {
                     formulas.addRow({what, QString::number(degree), QStringLiteral("not fitted: %1").arg(f.error)});
                     return;
                 }
-                const fit::Diagnostics d = fit::diagnose(f);
-                formulas.addRow({what, QString::number(degree), fit::formatFixed(f.r2, 3), fit::formatFixed(f.adjR2, 3),
-                                 fit::formatSignificant(f.residualSd, 4), fit::formatFixed(d.spreadCorrelation, 3),
-                                 fit::formatFixed(d.durbinWatson, 3)});
+                const fitting::Diagnostics d = fitting::diagnose(f);
+                formulas.addRow({what, QString::number(degree), fitting::formatFixed(f.r2, 3), fitting::formatFixed(f.adjR2, 3),
+                                 fitting::formatSignificant(f.residualSd, 4), fitting::formatFixed(d.spreadCorrelation, 3),
+                                 fitting::formatFixed(d.durbinWatson, 3)});
             };
             formulaRow(QStringLiteral("case's degree (in the set)"), c.degree, given);
             if (sel.ok)
@@ -151,31 +151,31 @@ void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vect
             sections += QStringLiteral("Polynomial on %1 (%2):\n\n%3\n").arg(c.variable.name(), unitOf(c.variable), formulas.toString());
             if (sel.ok) {
                 QStringList cv;
-                for (const fit::DegreeScore& s : sel.scores)
-                    cv << QStringLiteral("%1: %2").arg(s.degree).arg(s.ok ? fit::formatSignificant(s.cvRmse, 4) : QStringLiteral("-"));
+                for (const fitting::DegreeScore& s : sel.scores)
+                    cv << QStringLiteral("%1: %2").arg(s.degree).arg(s.ok ? fitting::formatSignificant(s.cvRmse, 4) : QStringLiteral("-"));
                 sections += QStringLiteral("CV RMSE by degree (%1 contiguous folds; lowest at %2, chosen %3 by the one-SE rule): %4.\n\n")
                                 .arg(setup.folds).arg(sel.best).arg(sel.chosen).arg(cv.join(QLatin1String(", ")));
             } else {
                 sections += QStringLiteral("CV degree selection: %1.\n\n").arg(sel.error);
             }
             if (given.ok) {
-                sections += fit::coefficientTable(fit::polynomialTerms(c.variable.name(), c.degree, true), given) + "\n";
+                sections += fitting::coefficientTable(fitting::polynomialTerms(c.variable.name(), c.degree, true), given) + "\n";
                 const QString stem = QStringLiteral("case%1_%2").arg(k + 1).arg(limb);
                 const QString title = QStringLiteral("case %1 %2: UA vs %3, degree %4").arg(k + 1).arg(limb, c.variable.name()).arg(c.degree);
                 figure(dir.filePath(stem + "_fit.svg"),
-                       fit::polynomialFigure(x, y, given.coefficients, title,
+                       fitting::polynomialFigure(x, y, given.coefficients, title,
                                              QStringLiteral("%1 (%2)").arg(c.variable.name(), unitOf(c.variable)), "UA (deg)"));
                 figure(dir.filePath(stem + "_residuals.svg"),
-                       fit::residualFigure(given, QStringLiteral("case %1 %2: residuals vs predicted").arg(k + 1).arg(limb), "UA (deg)"));
+                       fitting::residualFigure(given, QStringLiteral("case %1 %2: residuals vs predicted").arg(k + 1).arg(limb), "UA (deg)"));
                 sections += QStringLiteral("![UA vs %1](%2_fit.svg) ![residuals](%2_residuals.svg)\n\n").arg(c.variable.name(), stem);
             }
             QStringList swVars;
             for (int j : sw.chosen)
                 swVars << candidate(j).name();
-            row << (given.ok ? fit::formatFixed(given.r2, 3) : "-") << (given.ok ? fit::formatFixed(given.adjR2, 3) : "-")
-                << (given.ok ? fit::formatSignificant(given.residualSd, 4) : "-") << (sel.ok ? QString::number(sel.chosen) : "-")
-                << (chosen.ok ? fit::formatFixed(chosen.adjR2, 3) : "-") << (sw.ok ? swVars.join(", ") : "-")
-                << (sw.ok ? fit::formatFixed(sw.fit.adjR2, 3) : "-");
+            row << (given.ok ? fitting::formatFixed(given.r2, 3) : "-") << (given.ok ? fitting::formatFixed(given.adjR2, 3) : "-")
+                << (given.ok ? fitting::formatSignificant(given.residualSd, 4) : "-") << (sel.ok ? QString::number(sel.chosen) : "-")
+                << (chosen.ok ? fitting::formatFixed(chosen.adjR2, 3) : "-") << (sw.ok ? swVars.join(", ") : "-")
+                << (sw.ok ? fitting::formatFixed(sw.fit.adjR2, 3) : "-");
             summary.addRow(row);
             if (progress)
                 progress(++done, total);

@@ -36,7 +36,7 @@ Vec3 at(const synthetic::SyntheticTake& s, int f, body::Joint j) { return s.trut
 
 double yawDeg(const synthetic::SyntheticTake& s, int f, body::Joint j)
 {
-    return eulerYXZFromQuat(s.truth[size_t(f)].joints[size_t(body::idx(j))].rotation).ry * 180.0 / M_PI;
+    return body::eulerYXZFromQuat(s.truth[size_t(f)].joints[size_t(body::idx(j))].rotation).ry * 180.0 / M_PI;
 }
 
 void printGolf(const synthetic::SyntheticTake& s)

@@ -125,7 +125,7 @@ int main(int argc, char** argv)
 {
     QCoreApplication app(argc, argv);
     NodeRegistry registry;
-    registerBuiltinNodes(registry);
+    nodes::registerBuiltinNodes(registry);
     GraphDocument doc(registry);
     buildChain(doc);
     std::printf("# build type %s; %d-node math.muladd chain; %d trials; medians\n", KG_BENCH_BUILD_TYPE, kNodes, kTrials);

@@ -33,7 +33,7 @@ int main(int argc, char** argv)
 {
     QCoreApplication app(argc, argv);
     NodeRegistry registry;
-    registerBuiltinNodes(registry);
+    nodes::registerBuiltinNodes(registry);
     GraphDocument doc(registry);
     const QString path = QStringLiteral(KG_SOURCE_DIR "/examples/graphs/golf.kgraph");
     const GraphLoadResult r = loadGraph(path, doc);

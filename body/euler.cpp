@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace kg {
+namespace kg::body {
 
 Quat quatFromEulerYXZ(const EulerYXZ& e)
 {
@@ -33,4 +33,4 @@ EulerYXZ eulerYXZFromQuat(const Quat& q)
     return e;
 }
 
-} // namespace kg
+} // namespace kg::body

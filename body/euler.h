@@ -10,7 +10,7 @@
 
 #include "graph/value_types.h"
 
-namespace kg {
+namespace kg::body {
 
 struct EulerYXZ {
     double rx = 0.0;   // pitch
@@ -21,4 +21,4 @@ struct EulerYXZ {
 Quat quatFromEulerYXZ(const EulerYXZ& e);
 EulerYXZ eulerYXZFromQuat(const Quat& q);
 
-} // namespace kg
+} // namespace kg::body

@@ -65,7 +65,7 @@ RegressionSet fitRegressionSet(const std::vector<FitFrame>& frames, const std::v
                                  .arg(side == 0 ? "left" : "right").arg(xs.size());
                 continue;
             }
-            const fit::LinearFit poly = fit::fitPolynomial(Eigen::Map<const Eigen::VectorXd>(xs.data(), Eigen::Index(xs.size())),
+            const fitting::LinearFit poly = fitting::fitPolynomial(Eigen::Map<const Eigen::VectorXd>(xs.data(), Eigen::Index(xs.size())),
                                                 Eigen::Map<const Eigen::VectorXd>(ys.data(), Eigen::Index(ys.size())),
                                                 c.degree);
             if (!poly.ok) {

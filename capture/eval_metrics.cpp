@@ -7,7 +7,7 @@
 #include <limits>
 #include <numbers>
 
-namespace kg::virt {
+namespace kg::capture {
 
 namespace {
 
@@ -91,4 +91,4 @@ EvalMetrics evaluatePoses(const std::vector<Pose>& poses, const std::vector<Pose
     return m;
 }
 
-} // namespace kg::virt
+} // namespace kg::capture

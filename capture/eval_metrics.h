@@ -21,7 +21,7 @@
 #include <array>
 #include <vector>
 
-namespace kg::virt {
+namespace kg::capture {
 
 inline constexpr int kEvalJointCount = 8;
 
@@ -50,4 +50,4 @@ EvalMetrics evaluatePoses(const std::vector<Pose>& poses, const std::vector<Pose
                           const std::array<std::vector<double>, body::kLimbCount>& ikSwivelDeg,
                           const std::vector<bool>& used);
 
-} // namespace kg::virt
+} // namespace kg::capture

@@ -10,7 +10,7 @@
 #include <optional>
 #include <vector>
 
-namespace kg::virt {
+namespace kg::capture {
 
 namespace {
 
@@ -214,4 +214,4 @@ QString PoseBvhRecorder::error() const
     return error_;
 }
 
-} // namespace kg::virt
+} // namespace kg::capture

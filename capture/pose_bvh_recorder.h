@@ -33,7 +33,7 @@
 #include <mutex>
 #include <thread>
 
-namespace kg::virt {
+namespace kg::capture {
 
 class PoseBvhRecorder {
 public:
@@ -86,4 +86,4 @@ private:
     std::thread thread_;
 };
 
-} // namespace kg::virt
+} // namespace kg::capture

@@ -4,7 +4,7 @@
 
 #include <array>
 
-namespace kg::virt {
+namespace kg::capture {
 
 namespace {
 
@@ -117,4 +117,4 @@ std::optional<mocap::MotionClip> poseClip(std::span<const Pose> poses, double fr
     return clip;
 }
 
-} // namespace kg::virt
+} // namespace kg::capture

@@ -33,7 +33,7 @@
 #include <optional>
 #include <span>
 
-namespace kg::virt {
+namespace kg::capture {
 
 // Euler continuity between consecutive calls over one stream of poses (a recorder
 // that converts a take in chunks): each joint's angles of the last frame converted.
@@ -47,4 +47,4 @@ std::optional<mocap::MotionClip> poseClip(std::span<const Pose> poses, double fr
                                           const body::BodyDimensions& dims, QString* error,
                                           PoseClipContinuity* continuity = nullptr);
 
-} // namespace kg::virt
+} // namespace kg::capture

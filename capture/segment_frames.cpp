@@ -1,6 +1,6 @@
 #include "segment_frames.h"
 
-namespace kg::virt {
+namespace kg::capture {
 
 Quat rotationFromAxes(const Vec3& x, const Vec3& y, const Vec3& z)
 {
@@ -42,4 +42,4 @@ Transform toolFrame(const Vec3& leftWrist, const Vec3& rightWrist, double gripLe
     return Transform{leftWrist - gripLeft * y, rotationFromAxes(x, y, z)};
 }
 
-} // namespace kg::virt
+} // namespace kg::capture

@@ -5,7 +5,7 @@
 
 #include "graph/value_types.h"
 
-namespace kg::virt {
+namespace kg::capture {
 
 // A frame with its origin at `origin`, +x along `left` (unit(left)), +z = unit(x × up0)
 // and +y = z × x, so +y is up0 made orthogonal to x. Preconditions: left and up0 not
@@ -21,4 +21,4 @@ Transform toolFrame(const Vec3& leftWrist, const Vec3& rightWrist, double gripLe
 // The world rotation of a frame given by three orthonormal axes (columns).
 Quat rotationFromAxes(const Vec3& x, const Vec3& y, const Vec3& z);
 
-} // namespace kg::virt
+} // namespace kg::capture

@@ -11,7 +11,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace kg::virt {
+namespace kg::capture {
 
 namespace {
 
@@ -251,7 +251,7 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         // from the point below the model's hip, in the waist's heading frame.
         const mocap::BodyPose& b = body[size_t(c.calibrationFrame)];
         const Transform& waist = waistSeg[size_t(c.calibrationFrame)];
-        const Quat heading(Eigen::AngleAxisd(eulerYXZFromQuat(waist.rotation).ry, Vec3::UnitY()));
+        const Quat heading(Eigen::AngleAxisd(body::eulerYXZFromQuat(waist.rotation).ry, Vec3::UnitY()));
         for (int s = 0; s < 2; ++s) {
             const Vec3 hip = waist.apply(d.limbRoot_local(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
             const Vec3 below(hip.x(), d.ankleHeight, hip.z());
@@ -264,4 +264,4 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
     return true;
 }
 
-} // namespace kg::virt
+} // namespace kg::capture

@@ -72,7 +72,7 @@
 
 #include <vector>
 
-namespace kg::virt {
+namespace kg::capture {
 
 struct VirtualOptions {
     double twoHandedThreshold = 0.25;                // m: wrists closer than this hold the tool
@@ -108,4 +108,4 @@ const QStringList& virtualTrackerNames();
 bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& binding,
                         const VirtualOptions& options, VirtualCapture* out, QString* error);
 
-} // namespace kg::virt
+} // namespace kg::capture

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 double pearson(const Eigen::VectorXd& a, const Eigen::VectorXd& b)
 {
@@ -53,4 +53,4 @@ std::vector<bool> eligibleColumns(const CorrelationTable& table)
     return ok;
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

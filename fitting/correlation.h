@@ -9,7 +9,7 @@
 
 #include <vector>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 // r of a and b (same length); NaN when either has zero variance or n < 2.
 double pearson(const Eigen::VectorXd& a, const Eigen::VectorXd& b);
@@ -34,4 +34,4 @@ CorrelationTable correlate(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, d
 // (r NaN) are never eligible.
 std::vector<bool> eligibleColumns(const CorrelationTable& table);
 
-} // namespace kg::fit
+} // namespace kg::fitting

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 std::vector<int> contiguousFolds(int n, int k)
 {
@@ -108,4 +108,4 @@ DegreeSelection selectDegree(const Eigen::VectorXd& x, const Eigen::VectorXd& y,
     return sel;
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

@@ -27,7 +27,7 @@
 
 #include <vector>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 // Fold (0..k-1) of each of n rows: contiguous blocks, sizes differing by at most 1.
 std::vector<int> contiguousFolds(int n, int k);
@@ -56,4 +56,4 @@ struct DegreeSelection {
 
 DegreeSelection selectDegree(const Eigen::VectorXd& x, const Eigen::VectorXd& y, const DegreeOptions& options = {});
 
-} // namespace kg::fit
+} // namespace kg::fitting

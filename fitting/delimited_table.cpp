@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 namespace {
 
@@ -177,4 +177,4 @@ bool readNumericColumns(const QString& path, const QStringList& wanted, NumericC
     return parseNumericColumns(f.readAll(), path, wanted, out, error);
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

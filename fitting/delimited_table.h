@@ -22,7 +22,7 @@
 #include <QString>
 #include <QStringList>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 struct NumericColumns {
     QStringList available;          // every header name, in order
@@ -39,4 +39,4 @@ bool readNumericColumns(const QString& path, const QStringList& wanted, NumericC
 bool parseNumericColumns(const QByteArray& text, const QString& fileName, const QStringList& wanted,
                          NumericColumns* out, QString* error);
 
-} // namespace kg::fit
+} // namespace kg::fitting

@@ -4,7 +4,7 @@
 
 #include <limits>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 Diagnostics diagnose(const LinearFit& fit)
 {
@@ -27,4 +27,4 @@ Diagnostics diagnose(const LinearFit& fit)
     return d;
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

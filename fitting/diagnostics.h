@@ -17,7 +17,7 @@
 
 #include "least_squares.h"
 
-namespace kg::fit {
+namespace kg::fitting {
 
 struct Diagnostics {
     double r2 = 0.0, adjR2 = 0.0, residualSd = 0.0;
@@ -30,4 +30,4 @@ struct Diagnostics {
 // `fit` must be ok.
 Diagnostics diagnose(const LinearFit& fit);
 
-} // namespace kg::fit
+} // namespace kg::fitting

@@ -2,7 +2,7 @@
 
 #include "report.h"
 
-namespace kg::fit {
+namespace kg::fitting {
 
 namespace {
 
@@ -77,4 +77,4 @@ QStringList polynomialTerms(const QString& x, int degree, bool intercept)
     return t;
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

@@ -9,7 +9,7 @@
 
 #include <QStringList>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 // Scatter of (x, y) and the polynomial c0 + c1 x + ... (ascending; c0 included
 // even when fitted without an intercept: pass 0) on 200 vertices over x's range.
@@ -31,4 +31,4 @@ QString coefficientTable(const QStringList& terms, const LinearFit& fit);
 // `intercept` is false).
 QStringList polynomialTerms(const QString& x, int degree, bool intercept);
 
-} // namespace kg::fit
+} // namespace kg::fitting

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 namespace {
 
@@ -134,4 +134,4 @@ Eigen::VectorXd fullPolynomial(const LinearFit& fit)
     return c;
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

@@ -18,7 +18,7 @@
 
 #include <QString>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 struct LinearFit {
     bool ok = false;
@@ -51,4 +51,4 @@ double evaluatePolynomial(const Eigen::VectorXd& coefficients, double x);
 // c0 prepended when it was fitted without an intercept).
 Eigen::VectorXd fullPolynomial(const LinearFit& fit);
 
-} // namespace kg::fit
+} // namespace kg::fitting

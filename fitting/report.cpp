@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 namespace {
 
@@ -60,4 +60,4 @@ QString formatFixed(double v, int decimals)
     return QString::number(v, 'f', decimals);
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

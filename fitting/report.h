@@ -7,7 +7,7 @@
 
 #include <vector>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 // A GitHub-flavoured markdown table. Cells are escaped ('|' -> '\|', newlines ->
 // spaces); a row shorter than the header is padded with empty cells.
@@ -30,4 +30,4 @@ QString formatSignificant(double v, int significant = 4);
 // `v` with `decimals` places; "-" for NaN / infinity.
 QString formatFixed(double v, int decimals = 3);
 
-} // namespace kg::fit
+} // namespace kg::fitting

@@ -4,7 +4,7 @@
 #include <limits>
 #include <set>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 namespace {
 
@@ -140,4 +140,4 @@ StepwiseResult stepwise(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, cons
     return res;
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

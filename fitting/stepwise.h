@@ -22,7 +22,7 @@
 
 #include <vector>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 struct StepwiseOptions {
     double fEnter = 2.0;
@@ -52,4 +52,4 @@ struct StepwiseResult {
 
 StepwiseResult stepwise(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const StepwiseOptions& options = {});
 
-} // namespace kg::fit
+} // namespace kg::fitting

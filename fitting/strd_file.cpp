@@ -6,7 +6,7 @@
 
 #include <algorithm>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 namespace {
 
@@ -168,4 +168,4 @@ bool readStrdFile(const QString& path, StrdDataset* out, QString* error)
     return true;
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

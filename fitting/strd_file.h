@@ -19,7 +19,7 @@
 
 #include <vector>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 struct StrdDataset {
     QString name;                        // "Filip"
@@ -42,4 +42,4 @@ struct StrdDataset {
 
 bool readStrdFile(const QString& path, StrdDataset* out, QString* error);
 
-} // namespace kg::fit
+} // namespace kg::fitting

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 namespace {
 
@@ -156,4 +156,4 @@ bool writeSvg(const QString& path, const PlotSpec& spec, QString* error)
     return true;
 }
 
-} // namespace kg::fit
+} // namespace kg::fitting

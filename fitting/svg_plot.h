@@ -16,7 +16,7 @@
 
 #include <vector>
 
-namespace kg::fit {
+namespace kg::fitting {
 
 struct PlotSpec {
     QString title, xLabel, yLabel;
@@ -33,4 +33,4 @@ bool writeSvg(const QString& path, const PlotSpec& spec, QString* error);
 // Tick values covering [lo, hi], about `target` of them, at a 1/2/5 x 10^k step.
 std::vector<double> niceTicks(double lo, double hi, int target = 6);
 
-} // namespace kg::fit
+} // namespace kg::fitting

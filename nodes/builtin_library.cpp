@@ -4,7 +4,7 @@
 #include "body/body_nodes.h"
 #include "graph/node_registry.h"
 
-namespace kg {
+namespace kg::nodes {
 
 void BuiltinNodeLibrary::registerNodes(NodeRegistry& registry)
 {
@@ -27,4 +27,4 @@ void registerBuiltinNodes(NodeRegistry& registry)
     registry.addLibrary(library);
 }
 
-} // namespace kg
+} // namespace kg::nodes

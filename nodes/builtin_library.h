@@ -4,7 +4,7 @@
 
 #include "graph/node_library.h"
 
-namespace kg {
+namespace kg::nodes {
 
 class BuiltinNodeLibrary final : public NodeLibrary {
 public:
@@ -16,4 +16,4 @@ public:
 // Convenience: a registry with the built-in nodes. Control thread.
 void registerBuiltinNodes(NodeRegistry& registry);
 
-} // namespace kg
+} // namespace kg::nodes

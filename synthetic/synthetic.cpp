@@ -36,7 +36,7 @@ QString yawState(double relDeg)
     return QStringLiteral("front");
 }
 
-double yawDeg(const Quat& q) { return eulerYXZFromQuat(q).ry * 180.0 / M_PI; }
+double yawDeg(const Quat& q) { return body::eulerYXZFromQuat(q).ry * 180.0 / M_PI; }
 
 // The source of the per-frame drive: a keyframe timeline or the golf swing.
 class Performer {

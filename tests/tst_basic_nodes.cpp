@@ -25,7 +25,7 @@ class TestBasicNodes : public QObject {
     NodeRegistry r_;
 
 private slots:
-    void initTestCase() { registerBuiltinNodes(r_); }
+    void initTestCase() { nodes::registerBuiltinNodes(r_); }
 
     void constants()
     {
@@ -227,7 +227,7 @@ private slots:
         Harness c(r_, "transform.compose", {{"tx", 0.1}, {"ty", 1.2}, {"tz", -0.3}, {"rx", 15.0}, {"ry", -120.0}, {"rz", 30.0}});
         c.run();
         const Transform& t = c.out<Transform>(0);
-        QVERIFY(t.rotation.isApprox(quatFromEulerYXZ({15 * kDeg, -120 * kDeg, 30 * kDeg}), 1e-12));
+        QVERIFY(t.rotation.isApprox(body::quatFromEulerYXZ({15 * kDeg, -120 * kDeg, 30 * kDeg}), 1e-12));
         Harness d(r_, "transform.decompose");
         d.in<Transform>(0) = t;
         d.run();

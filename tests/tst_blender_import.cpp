@@ -35,7 +35,7 @@ private slots:
             QSKIP("blender is not installed (tools/setup-debian.sh installs it)");
 
         NodeRegistry registry;
-        registerBuiltinNodes(registry);
+        nodes::registerBuiltinNodes(registry);
         QTemporaryDir tmp;
         const QString bvh = tmp.filePath("bat.bvh");
         GraphDocument doc(registry);

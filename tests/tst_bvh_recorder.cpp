@@ -1,4 +1,4 @@
-// The streaming BVH export: virt::PoseBvhRecorder and the body.bvh_writer node. The
+// The streaming BVH export: capture::PoseBvhRecorder and the body.bvh_writer node. The
 // streamed file must be the batch export (poseClip + bvhText) of the same poses, byte
 // for byte apart from the padded "Frames:" line; takes, failures and recompiles.
 #include "support/node_harness.h"
@@ -67,7 +67,7 @@ std::vector<Pose> turningPoses(const body::BodyDimensions& dims, int n)
 QByteArray batchText(const std::vector<Pose>& poses, double frameTime, const body::BodyDimensions& dims)
 {
     QString why;
-    const auto clip = virt::poseClip(poses, frameTime, dims, &why);
+    const auto clip = capture::poseClip(poses, frameTime, dims, &why);
     if (!clip)
         return QByteArray("poseClip: ") + why.toUtf8();
     const auto text = mocap::bvhText(*clip, &why);
@@ -80,7 +80,7 @@ class TstBvhRecorder : public QObject {
     Q_OBJECT
 
 private slots:
-    void initTestCase() { registerBuiltinNodes(registry_); }
+    void initTestCase() { nodes::registerBuiltinNodes(registry_); }
 
     void streamedFileIsTheBatchExport()
     {
@@ -89,7 +89,7 @@ private slots:
         const body::BodyDimensions dims;
         const std::vector<Pose> poses = turningPoses(dims, 700);   // > 5 chunks of 128
         {
-            virt::PoseBvhRecorder r(path, 1.0 / 120.0);
+            capture::PoseBvhRecorder r(path, 1.0 / 120.0);
             for (const Pose& p : poses)
                 while (!r.push(p, dims))
                     QThread::usleep(100);
@@ -117,7 +117,7 @@ private slots:
         const QString path = tmp.filePath("take.bvh");
         const body::BodyDimensions dims;
         const std::vector<Pose> poses = turningPoses(dims, 30);
-        virt::PoseBvhRecorder r(path, 1.0 / 60.0);
+        capture::PoseBvhRecorder r(path, 1.0 / 60.0);
         for (int i = 0; i < 20; ++i)
             QVERIFY(r.push(poses[size_t(i)], dims));
         r.restart();
@@ -134,7 +134,7 @@ private slots:
         QTemporaryDir tmp;
         const QString path = tmp.filePath("none.bvh");
         {
-            virt::PoseBvhRecorder r(path, 1.0 / 60.0);
+            capture::PoseBvhRecorder r(path, 1.0 / 60.0);
         }
         QVERIFY(!QFile::exists(path));
         QVERIFY(!QFile::exists(path + ".part"));
@@ -146,7 +146,7 @@ private slots:
         const QString path = tmp.filePath("no/such/folder/out.bvh");
         const body::BodyDimensions dims;
         const std::vector<Pose> poses = turningPoses(dims, 600);
-        virt::PoseBvhRecorder r(path, 1.0 / 60.0);
+        capture::PoseBvhRecorder r(path, 1.0 / 60.0);
         // Offline-style producer: waits while the queue is full, gives up once the
         // recorder has failed (the node does the same).
         std::int64_t accepted = 0;
@@ -175,7 +175,7 @@ private slots:
         std::vector<Pose> poses = turningPoses(dims, 10);
         Pose bad = poses[4];
         bad.joints[3].position.x() = std::nan("");
-        virt::PoseBvhRecorder r(path, 1.0 / 60.0);
+        capture::PoseBvhRecorder r(path, 1.0 / 60.0);
         for (int i = 0; i < 10; ++i)
             QVERIFY(r.push(i == 4 ? bad : poses[size_t(i)], dims));
         QString why;

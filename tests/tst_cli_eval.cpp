@@ -138,7 +138,7 @@ private slots:
         QVERIFY2(r.out.contains("bvh: 120 frames written"), qPrintable(r.out));
 
         NodeRegistry registry;
-        registerBuiltinNodes(registry);
+        nodes::registerBuiltinNodes(registry);
         GraphDocument doc(registry);
         QVERIFY(loadGraph(graph("bat.kgraph"), doc).ok);
         ProbeSet probes;

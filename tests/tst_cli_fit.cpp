@@ -45,7 +45,7 @@ QJsonObject readJson(const QString& path)
 }
 
 // A StRD dataset as CSV with `sep` and a quoted header.
-QByteArray strdCsv(const kg::fit::StrdDataset& d, char sep)
+QByteArray strdCsv(const kg::fitting::StrdDataset& d, char sep)
 {
     QByteArray text;
     for (int j = 0; j < d.columns.size(); ++j)
@@ -95,9 +95,9 @@ void TestCliFit::csvMatchesCertified()
     QFETCH(QString, name);
     QFETCH(char, sep);
     QFETCH(QString, model);
-    kg::fit::StrdDataset d;
+    kg::fitting::StrdDataset d;
     QString why;
-    QVERIFY2(kg::fit::readStrdFile(QStringLiteral(KG_NIST_DIR "/%1.dat").arg(name), &d, &why),
+    QVERIFY2(kg::fitting::readStrdFile(QStringLiteral(KG_NIST_DIR "/%1.dat").arg(name), &d, &why),
              qPrintable(why));
     QTemporaryDir tmp;
     const QString csv = tmp.filePath(name + ".csv"), json = tmp.filePath("fit.json");

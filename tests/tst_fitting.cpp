@@ -15,7 +15,7 @@
 #include <cmath>
 #include <random>
 
-using namespace kg::fit;
+using namespace kg::fitting;
 
 namespace {
 

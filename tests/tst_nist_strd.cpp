@@ -17,7 +17,7 @@
 #include <algorithm>
 #include <cmath>
 
-using namespace kg::fit;
+using namespace kg::fitting;
 
 namespace {
 

@@ -23,7 +23,7 @@ using kg::test::Harness;
 
 namespace {
 constexpr double kDeg = M_PI / 180.0;
-Transform yawed(double deg, Vec3 p = Vec3(0, 1.4, 0)) { return Transform{p, quatFromEulerYXZ({0, deg * kDeg, 0})}; }
+Transform yawed(double deg, Vec3 p = Vec3(0, 1.4, 0)) { return Transform{p, body::quatFromEulerYXZ({0, deg * kDeg, 0})}; }
 State state(int v, const char* label)
 {
     State s;
@@ -38,7 +38,7 @@ class TestPipelineNodes : public QObject {
     NodeRegistry r_;
 
 private slots:
-    void initTestCase() { registerBuiltinNodes(r_); }
+    void initTestCase() { nodes::registerBuiltinNodes(r_); }
 
     void yawStateThresholdsHysteresisAndTravel()
     {

@@ -48,7 +48,7 @@ private slots:
     void builtinsRegisterAsALibrary()
     {
         NodeRegistry r;
-        registerBuiltinNodes(r);
+        nodes::registerBuiltinNodes(r);
         for (const char* t : {"const.scalar", "time.clock", "time.oscillator", "math.muladd", "math.scalar",
                               "transform.compose", "transform.decompose", "vec3.compose", "transform.multiply"}) {
             QVERIFY2(r.find(t), t);

@@ -14,7 +14,7 @@
 
 using namespace kg;
 using namespace kg::body;
-using namespace kg::fit;
+using namespace kg::fitting;
 
 namespace {
 ChannelValues withValue(Tracker t, Channel c, double x)

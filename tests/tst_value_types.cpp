@@ -141,29 +141,29 @@ private slots:
     {
         constexpr double d = std::numbers::pi / 180.0;
         // Pure yaw of +90 deg turns +z (forward) into +x.
-        const Quat yaw = quatFromEulerYXZ({0, 90 * d, 0});
+        const Quat yaw = body::quatFromEulerYXZ({0, 90 * d, 0});
         QVERIFY((yaw * Vec3::UnitZ()).isApprox(Vec3::UnitX(), 1e-12));
-        QCOMPARE(eulerYXZFromQuat(yaw).ry, 90 * d);
+        QCOMPARE(body::eulerYXZFromQuat(yaw).ry, 90 * d);
         // The order is R = Ry * Rx * Rz.
-        const EulerYXZ e{20 * d, -130 * d, 45 * d};
+        const body::EulerYXZ e{20 * d, -130 * d, 45 * d};
         const Quat expected = Quat(Eigen::AngleAxisd(e.ry, Vec3::UnitY())) * Quat(Eigen::AngleAxisd(e.rx, Vec3::UnitX()))
                             * Quat(Eigen::AngleAxisd(e.rz, Vec3::UnitZ()));
-        QVERIFY(quatFromEulerYXZ(e).isApprox(expected, 1e-12));
+        QVERIFY(body::quatFromEulerYXZ(e).isApprox(expected, 1e-12));
         // Round trip over the whole range.
         std::mt19937 rng(3);
         std::uniform_real_distribution<double> yawRoll(-179.9, 179.9), pitch(-89.9, 89.9);
         for (int i = 0; i < 1000; ++i) {
-            const EulerYXZ in{pitch(rng) * d, yawRoll(rng) * d, yawRoll(rng) * d};
-            const EulerYXZ out = eulerYXZFromQuat(quatFromEulerYXZ(in));
+            const body::EulerYXZ in{pitch(rng) * d, yawRoll(rng) * d, yawRoll(rng) * d};
+            const body::EulerYXZ out = body::eulerYXZFromQuat(body::quatFromEulerYXZ(in));
             QVERIFY(std::abs(out.rx - in.rx) < 1e-9);
             QVERIFY(std::abs(out.ry - in.ry) < 1e-9);
             QVERIFY(std::abs(out.rz - in.rz) < 1e-9);
         }
         // Gimbal lock: the rotation is still reproduced exactly.
-        const Quat lock = quatFromEulerYXZ({90 * d, 30 * d, 10 * d});
-        const EulerYXZ l = eulerYXZFromQuat(lock);
+        const Quat lock = body::quatFromEulerYXZ({90 * d, 30 * d, 10 * d});
+        const body::EulerYXZ l = body::eulerYXZFromQuat(lock);
         QCOMPARE(l.rz, 0.0);
-        QVERIFY(quatFromEulerYXZ(l).isApprox(lock, 1e-9) || quatFromEulerYXZ(l).isApprox(Quat(-lock.coeffs()), 1e-9));
+        QVERIFY(body::quatFromEulerYXZ(l).isApprox(lock, 1e-9) || body::quatFromEulerYXZ(l).isApprox(Quat(-lock.coeffs()), 1e-9));
     }
 };
 

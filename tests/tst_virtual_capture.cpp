@@ -57,11 +57,11 @@ std::optional<Loaded> load(const QString& dir, const QString& file)
     return Loaded{std::move(*clip), std::move(*b)};
 }
 
-std::optional<virt::VirtualCapture> capture(const Loaded& in, const virt::VirtualOptions& o = {})
+std::optional<capture::VirtualCapture> capture(const Loaded& in, const capture::VirtualOptions& o = {})
 {
-    virt::VirtualCapture c;
+    capture::VirtualCapture c;
     QString err;
-    if (!virt::makeVirtualCapture(in.clip, in.binding, o, &c, &err)) {
+    if (!capture::makeVirtualCapture(in.clip, in.binding, o, &c, &err)) {
         qWarning("%s", qPrintable(err));
         return std::nullopt;
     }
@@ -69,7 +69,7 @@ std::optional<virt::VirtualCapture> capture(const Loaded& in, const virt::Virtua
 }
 
 const Transform& joint(const Pose& p, Joint j) { return p.joints[size_t(body::idx(j))]; }
-const TrackerSample& tracker(const virt::VirtualCapture& c, const char* name, int frame)
+const TrackerSample& tracker(const capture::VirtualCapture& c, const char* name, int frame)
 {
     return c.take.samples[size_t(c.take.trackerIndex(name))][size_t(frame)];
 }
@@ -86,7 +86,7 @@ class TestVirtualCapture : public QObject {
 
     NodeRegistry registry_;
 
-    cli::EvalRun evaluate(const virt::VirtualCapture& c, cli::Baseline b, cli::Effectors e,
+    cli::EvalRun evaluate(const capture::VirtualCapture& c, cli::Baseline b, cli::Effectors e,
                           const QStringList& sets = {})
     {
         cli::EvalSetup s;
@@ -104,7 +104,7 @@ class TestVirtualCapture : public QObject {
     }
 
 private slots:
-    void initTestCase() { registerBuiltinNodes(registry_); }
+    void initTestCase() { nodes::registerBuiltinNodes(registry_); }
 
     // The waist, chest and tool frames follow the documented rules, and are
     // orthonormal and right-handed.
@@ -114,7 +114,7 @@ private slots:
         for (const char* file : {"02_07_iclone.bvh", "124_08.amc"}) {
             const auto in = load(dir, file);
             QVERIFY(in);
-            virt::VirtualOptions o;
+            capture::VirtualOptions o;
             o.lastFrame = 299;
             const auto c = capture(*in, o);
             QVERIFY(c);
@@ -165,7 +165,7 @@ private slots:
         QVERIFY(in);
         const auto c = capture(*in);
         QVERIFY(c);
-        QCOMPARE(c->take.trackers, virt::virtualTrackerNames());
+        QCOMPARE(c->take.trackers, capture::virtualTrackerNames());
         QCOMPARE(c->take.trackers.size(), qsizetype(15));
         QCOMPARE(c->take.rate, 120.0);
         for (int f = 0; f < c->frameCount(); f += 5) {
@@ -225,7 +225,7 @@ private slots:
             }
             QCOMPARE(counted, k.twoHanded);
             // A tighter threshold holds fewer frames.
-            virt::VirtualOptions tight;
+            capture::VirtualOptions tight;
             tight.twoHandedThreshold = 0.15;
             QVERIFY(capture(*in, tight)->twoHandedCount < k.twoHanded);
         }
@@ -301,7 +301,7 @@ private slots:
         for (int l = 0; l < body::kLimbCount; ++l)
             QCOMPARE(c->dims.calibrationSwivel[size_t(l)], body::swivelAngle(c->truth[0], Limb(l)) * kDeg);
         // Chosen frame, inside a frame range: take frame = clip frame - first.
-        virt::VirtualOptions o;
+        capture::VirtualOptions o;
         o.firstFrame = 100;
         o.lastFrame = 400;
         o.calibrationFrame = 250;
@@ -313,14 +313,14 @@ private slots:
             QCOMPARE(r->dims.calibrationSwivel[size_t(l)], body::swivelAngle(r->truth[150], Limb(l)) * kDeg);
         QVERIFY(near(joint(r->truth[150], Joint::LeftElbow).position, joint(c->truth[250], Joint::LeftElbow).position, 0));
         // Refusals name the problem.
-        virt::VirtualCapture bad;
+        capture::VirtualCapture bad;
         QString err;
         o.calibrationFrame = 50;
-        QVERIFY(!virt::makeVirtualCapture(in->clip, in->binding, o, &bad, &err));
+        QVERIFY(!capture::makeVirtualCapture(in->clip, in->binding, o, &bad, &err));
         QVERIFY2(err.contains("calibration frame 50"), qPrintable(err));
         o = {};
         o.lastFrame = 5000;
-        QVERIFY(!virt::makeVirtualCapture(in->clip, in->binding, o, &bad, &err));
+        QVERIFY(!capture::makeVirtualCapture(in->clip, in->binding, o, &bad, &err));
         QVERIFY2(err.contains("124_08.amc") && err.contains("0..785"), qPrintable(err));
     }
 
@@ -346,9 +346,9 @@ private slots:
         const cli::EvalRun run = evaluate(*c, cli::Baseline::Oracle, cli::Effectors::Mocap);
         QCOMPARE(run.metrics.frames, c->frameCount());
         double worst = 0;
-        for (int k = 0; k < virt::kEvalJointCount; ++k) {
-            const virt::EvalJoint& ej = virt::evaluatedJoints()[size_t(k)];
-            const virt::JointMetrics& m = run.metrics.joints[size_t(k)];
+        for (int k = 0; k < capture::kEvalJointCount; ++k) {
+            const capture::EvalJoint& ej = capture::evaluatedJoints()[size_t(k)];
+            const capture::JointMetrics& m = run.metrics.joints[size_t(k)];
             QVERIFY2(m.maxCm < 0.1, qPrintable(QStringLiteral("%1: %2 cm").arg(body::jointName(ej.joint)).arg(m.maxCm)));
             if (ej.swivel)
                 QVERIFY2(m.swivelDeg < 0.01, qPrintable(QStringLiteral("%1: %2 deg").arg(body::jointName(ej.joint)).arg(m.swivelDeg)));
@@ -372,9 +372,9 @@ private slots:
                                           {"ik_left_arm.phi0=10", "ik_right_arm.phi0=-20", "ik_left_leg.phi0=5",
                                            "ik_right_leg.phi0=30"});
         QCOMPARE(run.metrics.frames, c->frameCount());
-        for (int k = 0; k < virt::kEvalJointCount; ++k) {
-            const virt::EvalJoint& ej = virt::evaluatedJoints()[size_t(k)];
-            const virt::JointMetrics& m = run.metrics.joints[size_t(k)];
+        for (int k = 0; k < capture::kEvalJointCount; ++k) {
+            const capture::EvalJoint& ej = capture::evaluatedJoints()[size_t(k)];
+            const capture::JointMetrics& m = run.metrics.joints[size_t(k)];
             if (!ej.swivel) {
                 QVERIFY(m.maxCm < 1e-6);   // effectors stay on the truth
                 continue;
@@ -404,7 +404,7 @@ private slots:
         REQUIRE_MOCAP_DATA(dir);
         const auto in = load(dir, "02_07_iclone.bvh");
         QVERIFY(in);
-        virt::VirtualOptions o;
+        capture::VirtualOptions o;
         o.lastFrame = 599;
         const auto c = capture(*in, o);
         QVERIFY(c);
@@ -412,7 +412,7 @@ private slots:
         const cli::EvalRun pole = evaluate(*c, cli::Baseline::Heuristic, cli::Effectors::Mocap);
         QCOMPARE(pole.metrics.frames, 600);
         for (int k : {4, 5}) {   // left_knee, right_knee
-            const virt::JointMetrics& p = pole.metrics.joints[size_t(k)];
+            const capture::JointMetrics& p = pole.metrics.joints[size_t(k)];
             QVERIFY2(p.meanCm < constant.metrics.joints[size_t(k)].meanCm,
                      qPrintable(QStringLiteral("%1 vs %2 cm").arg(p.meanCm).arg(constant.metrics.joints[size_t(k)].meanCm)));
             QVERIFY2(p.jitterMm < 1.0, qPrintable(QString::number(p.jitterMm)));
@@ -440,16 +440,16 @@ private slots:
         std::vector<bool> used(50, true);
         used[10] = false;
         const std::array<std::vector<double>, 4> noSwivel{};
-        const virt::EvalMetrics s = virt::evaluatePoses(shifted, truth, noSwivel, used);
+        const capture::EvalMetrics s = capture::evaluatePoses(shifted, truth, noSwivel, used);
         QCOMPARE(s.frames, 49);
-        for (const virt::JointMetrics& m : s.joints) {
+        for (const capture::JointMetrics& m : s.joints) {
             QVERIFY(std::abs(m.meanCm - 5.0) < 1e-9 && std::abs(m.p95Cm - 5.0) < 1e-9 && std::abs(m.maxCm - 5.0) < 1e-9);
             QVERIFY(std::abs(m.jitterMm) < 1e-9);
             QVERIFY(std::isnan(m.swivelDeg));
         }
         // +-1 mm alternating: second difference 4 mm per frame^2 on top of none.
-        const virt::EvalMetrics z = virt::evaluatePoses(zigzag, truth, noSwivel, used);
-        for (const virt::JointMetrics& m : z.joints) {
+        const capture::EvalMetrics z = capture::evaluatePoses(zigzag, truth, noSwivel, used);
+        for (const capture::JointMetrics& m : z.joints) {
             QVERIFY(std::abs(m.jitterMm - 4.0) < 1e-9);
             QVERIFY(std::abs(m.maxCm - 0.1) < 1e-9);
         }
@@ -460,7 +460,7 @@ private slots:
             ramp[size_t(i)].joints[size_t(body::idx(Joint::LeftElbow))].position.y() += 0.001 * (i + 1);
             first20[size_t(i)] = true;
         }
-        const virt::EvalMetrics r = virt::evaluatePoses(ramp, truth, noSwivel, first20);
+        const capture::EvalMetrics r = capture::evaluatePoses(ramp, truth, noSwivel, first20);
         QVERIFY(std::abs(r.joints[0].p95Cm - 1.9) < 1e-9);
         QVERIFY(std::abs(r.joints[0].meanCm - 1.05) < 1e-9);
         QVERIFY(std::abs(r.joints[0].maxCm - 2.0) < 1e-9);
@@ -473,14 +473,14 @@ private slots:
         REQUIRE_MOCAP_DATA(dir);
         const auto in = load(dir, "124_08.amc");
         QVERIFY(in);
-        virt::VirtualOptions o;
+        capture::VirtualOptions o;
         o.lastFrame = 239;
         const auto c = capture(*in, o);
         QVERIFY(c);
         const cli::EvalRun run = evaluate(*c, cli::Baseline::Constant, cli::Effectors::Pipeline);
         QCOMPARE(int(run.poses.size()), 240);
         QString err;
-        const auto clip = virt::poseClip(run.poses, c->frameTime, c->dims, &err);
+        const auto clip = capture::poseClip(run.poses, c->frameTime, c->dims, &err);
         QVERIFY2(clip, qPrintable(err));
         const auto text = mocap::bvhText(*clip, &err);
         QVERIFY2(text, qPrintable(err));
@@ -503,9 +503,9 @@ private slots:
         }
         QVERIFY2(worst < 1e-6, qPrintable(QString::number(worst)));
         // Refusals.
-        QVERIFY(!virt::poseClip({}, 0.01, c->dims, &err));
+        QVERIFY(!capture::poseClip({}, 0.01, c->dims, &err));
         std::vector<Pose> wrong(1);
-        QVERIFY(!virt::poseClip(wrong, 0.01, c->dims, &err));
+        QVERIFY(!capture::poseClip(wrong, 0.01, c->dims, &err));
         QVERIFY2(err.contains("0 joints"), qPrintable(err));
     }
 };

@@ -57,7 +57,7 @@ private:
         const Vec3& deg = rotationDeg_;
         constexpr double k = std::numbers::pi / 180.0;
         value_.position = position_;
-        value_.rotation = quatFromEulerYXZ({deg.x() * k, deg.y() * k, deg.z() * k});
+        value_.rotation = body::quatFromEulerYXZ({deg.x() * k, deg.y() * k, deg.z() * k});
         return true;
     }
 

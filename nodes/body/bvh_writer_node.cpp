@@ -2,7 +2,7 @@
 // capture/pose_clip.h: the body's 17 joints, rest offsets from the body
 // input, ZYX rotations in degrees, metres) that Blender's importer accepts.
 //
-// Threads: process() hands each frame's Pose to a virt::PoseBvhRecorder (lock-free,
+// Threads: process() hands each frame's Pose to a capture::PoseBvhRecorder (lock-free,
 // no allocation); the recorder's own thread formats and writes. The recorder is
 // created in prepare() (control thread) and opens the file only when frames come,
 // so a recompile does not truncate a recording: adoptState() keeps the previous
@@ -37,7 +37,7 @@ public:
     {
         // A disabled writer has no recorder (no thread, no file).
         if (enabled_)
-            recorder_ = std::make_shared<virt::PoseBvhRecorder>(path_, 1.0 / (c.rate > 0 ? c.rate : 60.0));
+            recorder_ = std::make_shared<capture::PoseBvhRecorder>(path_, 1.0 / (c.rate > 0 ? c.rate : 60.0));
     }
     void reset() override
     {
@@ -86,7 +86,7 @@ private:
     QString path_;
     std::u16string pathKey_;   // path_ as a std string: adoptState() compares it without Qt
     bool enabled_ = true;
-    std::shared_ptr<virt::PoseBvhRecorder> recorder_;
+    std::shared_ptr<capture::PoseBvhRecorder> recorder_;
 };
 
 NodeSpec<BvhWriterNode> BvhWriterNode::spec()

@@ -44,7 +44,7 @@ public:
     {
         const Transform& waist = io.input<Transform>(In::waist);
         const auto& b = io.input<body::BodyDimensions>(In::body);
-        const double yaw = eulerYXZFromQuat(waist.rotation).ry;
+        const double yaw = body::eulerYXZFromQuat(waist.rotation).ry;
         const Quat yawOnly(Eigen::AngleAxisd(yaw, Vec3::UnitY()));
         for (int s = 0; s < 2; ++s) {
             const Vec3 hip = waist.apply(b.limbRoot_local(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));

@@ -51,7 +51,7 @@ private:
     bool configured(QString*) override
     {
         const Vec3 deg = alignmentRotationDeg_ * (std::numbers::pi / 180.0);
-        alignment_ = Transform{alignmentPosition_, quatFromEulerYXZ({deg.x(), deg.y(), deg.z()})};
+        alignment_ = Transform{alignmentPosition_, body::quatFromEulerYXZ({deg.x(), deg.y(), deg.z()})};
         return true;
     }
 

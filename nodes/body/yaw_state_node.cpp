@@ -40,7 +40,7 @@ public:
     void process(const FrameContext& f, const PortIO& io) override
     {
         YawState& st = state_;
-        const double ry = eulerYXZFromQuat(io.input<Transform>(0).rotation).ry * kToDeg;
+        const double ry = body::eulerYXZFromQuat(io.input<Transform>(0).rotation).ry * kToDeg;
         if (!st.initialised) {
             st.reference = mode_ == Mode::Calibrate ? ry : fixedReference_;
             st.lastYaw = std::remainder(ry - st.reference, 360.0);

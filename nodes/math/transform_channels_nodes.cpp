@@ -40,7 +40,7 @@ public:
     void process(const FrameContext&, const PortIO& io) override
     {
         const Transform& t = io.input<Transform>(0);
-        const EulerYXZ e = eulerYXZFromQuat(t.rotation);
+        const body::EulerYXZ e = body::eulerYXZFromQuat(t.rotation);
         io.output<Scalar>(Channel::tx) = t.position.x();
         io.output<Scalar>(Channel::ty) = t.position.y();
         io.output<Scalar>(Channel::tz) = t.position.z();
@@ -77,7 +77,7 @@ public:
     {
         Transform& t = io.output<Transform>(0);
         t.position = Vec3(io.input<Scalar>(Channel::tx), io.input<Scalar>(Channel::ty), io.input<Scalar>(Channel::tz));
-        t.rotation = quatFromEulerYXZ({io.input<Scalar>(Channel::rx) * inv_, io.input<Scalar>(Channel::ry) * inv_,
+        t.rotation = body::quatFromEulerYXZ({io.input<Scalar>(Channel::rx) * inv_, io.input<Scalar>(Channel::ry) * inv_,
                                        io.input<Scalar>(Channel::rz) * inv_});
     }
 
