@@ -27,8 +27,8 @@ void printDims(const body::BodyDimensions& d)
     std::printf("  thigh            %s\n", qPrintable(pair(d.thigh)));
     std::printf("  shank            %s\n", qPrintable(pair(d.shank)));
     std::printf("  left_shoulder_cs %s\n", qPrintable(vec(d.leftShoulder_cs)));
-    std::printf("  left_hip_ws      %s\n", qPrintable(vec(d.leftHip_ws)));
-    std::printf("  chest_ws         %s\n", qPrintable(vec(d.chest_ws)));
+    std::printf("  left_hip_ps      %s\n", qPrintable(vec(d.leftHip_ps)));
+    std::printf("  chest_ps         %s\n", qPrintable(vec(d.chest_ps)));
     std::printf("  head_cs          %s\n", qPrintable(vec(d.head_cs)));
     std::printf("  grip             %s\n", qPrintable(pair(d.grip)));
     std::printf("  tool_length      %.4f m\n", d.toolLength);

@@ -74,9 +74,9 @@ double BodyDimensions::lowerLength(Limb limb) const
     return isArm(limb) ? forearm[size_t(s)] : shank[size_t(s)];
 }
 
-Vec3 BodyDimensions::limbRoot_local(Limb limb) const
+Vec3 BodyDimensions::limbRoot_ls(Limb limb) const
 {
-    const Vec3 left = isArm(limb) ? leftShoulder_cs : leftHip_ws;
+    const Vec3 left = isArm(limb) ? leftShoulder_cs : leftHip_ps;
     return sideOf(limb) == Side::Left ? left : mirrorX(left);
 }
 
@@ -84,12 +84,12 @@ Vec3 BodyDimensions::restOffset(Joint j) const
 {
     switch (j) {
     case Joint::Waist: return Vec3::Zero();
-    case Joint::Chest: return chest_ws;
+    case Joint::Chest: return chest_ps;
     case Joint::Head: return head_cs;
-    case Joint::LeftShoulder: return limbRoot_local(Limb::LeftArm);
-    case Joint::RightShoulder: return limbRoot_local(Limb::RightArm);
-    case Joint::LeftHip: return limbRoot_local(Limb::LeftLeg);
-    case Joint::RightHip: return limbRoot_local(Limb::RightLeg);
+    case Joint::LeftShoulder: return limbRoot_ls(Limb::LeftArm);
+    case Joint::RightShoulder: return limbRoot_ls(Limb::RightArm);
+    case Joint::LeftHip: return limbRoot_ls(Limb::LeftLeg);
+    case Joint::RightHip: return limbRoot_ls(Limb::RightLeg);
     case Joint::LeftElbow: return Vec3(0, -upperArm[0], 0);
     case Joint::RightElbow: return Vec3(0, -upperArm[1], 0);
     case Joint::LeftWrist: return Vec3(0, -forearm[0], 0);
@@ -135,6 +135,18 @@ bool readVec(const QJsonObject& o, const char* key, Vec3* out, QString* error)
     return true;
 }
 
+// A key renamed in a later version: reads `key`, or else `oldKey` (an older file)
+// into the same field; both in one file is refused.
+bool readRenamedVec(const QJsonObject& o, const char* key, const char* oldKey, Vec3* out, QString* error)
+{
+    if (o.contains(key) && o.contains(oldKey)) {
+        *error = QStringLiteral("$: both \"%1\" and \"%2\" (its old name) are given; keep only \"%1\"")
+                     .arg(QLatin1String(key), QLatin1String(oldKey));
+        return false;
+    }
+    return readVec(o, o.contains(oldKey) ? oldKey : key, out, error);
+}
+
 bool readTransform(const QJsonObject& o, const char* key, Transform* out, QString* error)
 {
     if (!o.contains(key))
@@ -168,8 +180,8 @@ QJsonObject BodyDimensions::toJson() const
                        {"thigh", pair(thigh)},
                        {"shank", pair(shank)},
                        {"left_shoulder_cs", vec(leftShoulder_cs)},
-                       {"left_hip_ws", vec(leftHip_ws)},
-                       {"chest_ws", vec(chest_ws)},
+                       {"left_hip_ps", vec(leftHip_ps)},
+                       {"chest_ps", vec(chest_ps)},
                        {"head_cs", vec(head_cs)},
                        {"ankle_height", ankleHeight},
                        {"shoulder_tracker_to_chest", ValueTraits<Transform>::toJson(shoulderTrackerToChest)},
@@ -188,8 +200,9 @@ bool BodyDimensions::fromJson(const QJsonObject& o, BodyDimensions* out, QString
     QString& e = error ? *error : dummy;
     if (!readPair(o, "upper_arm", &d.upperArm, &e) || !readPair(o, "forearm", &d.forearm, &e)
         || !readPair(o, "thigh", &d.thigh, &e) || !readPair(o, "shank", &d.shank, &e)
-        || !readVec(o, "left_shoulder_cs", &d.leftShoulder_cs, &e) || !readVec(o, "left_hip_ws", &d.leftHip_ws, &e)
-        || !readVec(o, "chest_ws", &d.chest_ws, &e) || !readVec(o, "head_cs", &d.head_cs, &e)
+        || !readVec(o, "left_shoulder_cs", &d.leftShoulder_cs, &e)
+        || !readRenamedVec(o, "left_hip_ps", "left_hip_ws", &d.leftHip_ps, &e)
+        || !readRenamedVec(o, "chest_ps", "chest_ws", &d.chest_ps, &e) || !readVec(o, "head_cs", &d.head_cs, &e)
         || !readNumber(o, "ankle_height", &d.ankleHeight, &e)
         || !readTransform(o, "shoulder_tracker_to_chest", &d.shoulderTrackerToChest, &e)
         || !readTransform(o, "waist_tracker_to_waist", &d.waistTrackerToWaist, &e)

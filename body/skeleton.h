@@ -71,8 +71,8 @@ struct BodyDimensions {
     std::array<double, 2> thigh{0.44, 0.44};      // hip joint -> knee
     std::array<double, 2> shank{0.43, 0.43};      // knee -> ankle
     Vec3 leftShoulder_cs{0.18, 0.08, 0.0};        // left arm root in the chest frame (right: x mirrored)
-    Vec3 leftHip_ws{0.09, -0.06, 0.0};            // left leg root in the waist frame (right: x mirrored)
-    Vec3 chest_ws{0.0, 0.33, 0.0};                // chest centre in the waist frame, rest pose only
+    Vec3 leftHip_ps{0.09, -0.06, 0.0};            // left leg root in the waist frame (right: x mirrored)
+    Vec3 chest_ps{0.0, 0.33, 0.0};                // chest centre in the waist frame, rest pose only
     Vec3 head_cs{0.0, 0.30, 0.02};                // head centre in the chest frame
     double ankleHeight = 0.08;                    // ankle above the floor when standing
     // Tracker -> segment rotation centre, each expressed in its tracker's frame.
@@ -94,12 +94,15 @@ struct BodyDimensions {
 
     double upperLength(Limb limb) const;
     double lowerLength(Limb limb) const;
-    Vec3 limbRoot_local(Limb limb) const;         // in the chest frame (arms) or waist frame (legs)
+    Vec3 limbRoot_ls(Limb limb) const;            // in the chest frame (arms) or waist frame (legs)
     Vec3 restOffset(Joint j) const;               // from the parent joint, in the rest pose
 
     QJsonObject toJson() const;
     // Missing keys keep their defaults; a key of the wrong shape fails with *error
-    // naming it ("$.thigh: expected [left, right]").
+    // naming it ("$.thigh: expected [left, right]"). The old names of two keys
+    // ("left_hip_ws", "chest_ws", before the _ps suffix) still read as "left_hip_ps"
+    // and "chest_ps"; a file with both names of one key fails naming both. toJson
+    // writes the new names.
     static bool fromJson(const QJsonObject& json, BodyDimensions* out, QString* error);
 };
 

@@ -160,7 +160,7 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
     // Dimensions first: the tool and the trackers depend on them.
     body::BodyDimensions& d = c.dims;
     std::vector<double> upper[2], lower[2], thigh[2], shank[2], shoulderHalf, hipHalf, wristDist, ankleY;
-    std::vector<Vec3> head_cs, chest_ws;
+    std::vector<Vec3> head_cs, chest_ps;
     std::vector<Transform> waistSeg(static_cast<size_t>(n)), chestSeg(static_cast<size_t>(n));
     c.twoHanded.assign(size_t(n), false);
     double lowestToe = std::numeric_limits<double>::infinity();
@@ -180,7 +180,7 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         waistSeg[size_t(i)] = waistFrame(b);
         chestSeg[size_t(i)] = chestFrame(b);
         head_cs.push_back(chestSeg[size_t(i)].inverse().apply(b.position(BodyJoint::Head)));
-        chest_ws.push_back(waistSeg[size_t(i)].inverse().apply(chestSeg[size_t(i)].position));
+        chest_ps.push_back(waistSeg[size_t(i)].inverse().apply(chestSeg[size_t(i)].position));
         const double wd = dist(BodyJoint::LeftWrist, BodyJoint::RightWrist);
         wristDist.push_back(wd);
         if (wd < options.twoHandedThreshold) {
@@ -197,9 +197,9 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         d.shank[size_t(s)] = median(shank[s]);
     }
     d.leftShoulder_cs = Vec3(median(shoulderHalf), 0, 0);
-    d.leftHip_ws = Vec3(median(hipHalf), 0, 0);
+    d.leftHip_ps = Vec3(median(hipHalf), 0, 0);
     d.head_cs = medianVec(head_cs);
-    d.chest_ws = medianVec(chest_ws);
+    d.chest_ps = medianVec(chest_ps);
     std::vector<double> held;
     for (int i = 0; i < n; ++i)
         if (c.twoHanded[size_t(i)])
@@ -253,7 +253,7 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         const Transform& waist = waistSeg[size_t(c.calibrationFrame)];
         const Quat heading(Eigen::AngleAxisd(body::eulerYXZFromQuat(waist.rotation).ry, Vec3::UnitY()));
         for (int s = 0; s < 2; ++s) {
-            const Vec3 hip = waist.apply(d.limbRoot_local(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
+            const Vec3 hip = waist.apply(d.limbRoot_ls(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
             const Vec3 below(hip.x(), d.ankleHeight, hip.z());
             const Vec3 ankle = b.position(s == 0 ? BodyJoint::LeftAnkle : BodyJoint::RightAnkle);
             d.stanceOffset[size_t(s)] = heading.conjugate() * (ankle - below);

@@ -39,9 +39,9 @@
 // Dimensions (body::BodyDimensions), over the frames of the take:
 //   upperArm, forearm, thigh, shank: per side, the median of the mocap distances
 //   leftShoulder_cs = (median |left_shoulder - right_shoulder| / 2, 0, 0)
-//   leftHip_ws      = (median |left_hip - right_hip| / 2, 0, 0)
+//   leftHip_ps      = (median |left_hip - right_hip| / 2, 0, 0)
 //   head_cs  = per-component median of the head in the chest frame
-//   chest_ws = per-component median of the chest origin in the waist frame
+//   chest_ps = per-component median of the chest origin in the waist frame
 //   grip = {g, g + median wrist distance over the two-handed frames} with
 //          g = options.gripLeft (0.05 m; all frames when none is two-handed)
 //   toolLength = options.toolLength (the default body's)
@@ -51,7 +51,7 @@
 //   shoulder/waist tracker offsets: the defaults
 //   calibrationSwivel[limb] = body::swivelAngle(truth[calibrationFrame], limb), degrees
 //   stanceOffset[side] = the true ankle at the calibration frame minus the point at
-//          ankleHeight below the model's hip (waist.apply(limbRoot_local)), in the
+//          ankleHeight below the model's hip (waist.apply(limbRoot_ls)), in the
 //          waist's heading frame (its YXZ yaw): where body.foot_lock plants it
 //
 // Two-handed: |left_wrist - right_wrist| < options.twoHandedThreshold (0.25 m).

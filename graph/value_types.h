@@ -28,7 +28,7 @@ using Scalar = double;
 using Vec3 = Eigen::Vector3d;
 using Quat = Eigen::Quaterniond;
 
-// A rigid transform: rotation first, then translation (p_world = R p_local + t).
+// A rigid transform: rotation first, then translation (p_ws = R p_ls + t).
 struct Transform {
     Vec3 position = Vec3::Zero();
     Quat rotation = Quat::Identity();

@@ -23,7 +23,7 @@ Vec3 limbTarget(const BodyDrive& d, const body::BodyDimensions& dims, const Stan
 Vec3 limbRoot(const BodyDrive& d, const body::BodyDimensions& dims, body::Limb limb)
 {
     const Transform& seg = body::isArm(limb) ? d.chest : d.waist;
-    return seg.apply(dims.limbRoot_local(limb));
+    return seg.apply(dims.limbRoot_ls(limb));
 }
 
 } // namespace

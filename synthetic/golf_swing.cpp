@@ -109,7 +109,7 @@ Transform GolfSwing::chestAt(double t, Transform* waist) const
     w.position = waistBase_ + Vec3(pelvisShift_(t), -pelvisDrop_(t), 0.0);
     if (waist)
         *waist = w;
-    return w * Transform{dims_.chest_ws, (ry(chestTwist_(t)) * rx(kChestPitch) * rz(chestSideBend_(t))).normalized()};
+    return w * Transform{dims_.chest_ps, (ry(chestTwist_(t)) * rx(kChestPitch) * rz(chestSideBend_(t))).normalized()};
 }
 
 namespace {
@@ -135,8 +135,8 @@ Vec3 GolfSwing::leadHand(double t, const Transform& chest, double gammaDeg) cons
     const Vec3 u = inPlane(alpha_(t));
     const Vec3 h = hub(t);
     const Vec3 shaft = inPlane(gammaDeg);
-    const Vec3 leadShoulder = chest.apply(dims_.limbRoot_local(body::Limb::LeftArm));
-    const Vec3 trailShoulder = chest.apply(dims_.limbRoot_local(body::Limb::RightArm));
+    const Vec3 leadShoulder = chest.apply(dims_.limbRoot_ls(body::Limb::LeftArm));
+    const Vec3 trailShoulder = chest.apply(dims_.limbRoot_ls(body::Limb::RightArm));
     const double lead = rayToSphere(h, u, leadShoulder, leadReach_(t) * (dims_.upperArm[0] + dims_.forearm[0]));
     const double trail = rayToSphere(h + (dims_.grip[1] - dims_.grip[0]) * shaft, u, trailShoulder,
                                      kTrailReach * (dims_.upperArm[1] + dims_.forearm[1]));
@@ -205,7 +205,7 @@ GolfSwing::GolfSwing(const body::BodyDimensions& dims, int swings) : dims_(dims)
             const double y = 0.5 * (lo + hi);
             double worst = 0.0;
             for (body::Limb limb : {body::Limb::LeftLeg, body::Limb::RightLeg}) {
-                const Vec3 hip = Vec3(0.0, y, kPelvisBack) + pelvis * dims.limbRoot_local(limb);
+                const Vec3 hip = Vec3(0.0, y, kPelvisBack) + pelvis * dims.limbRoot_ls(limb);
                 const double reach = dims.upperLength(limb) + dims.lowerLength(limb);
                 worst = std::max(worst, (stance_.ankle_ws[size_t(int(body::sideOf(limb)))] - hip).norm() / reach);
             }

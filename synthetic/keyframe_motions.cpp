@@ -124,7 +124,7 @@ double standingWaistHeight(const body::BodyDimensions& dims, const Stance& stanc
 {
     double height = 0.0;
     for (body::Limb limb : {body::Limb::LeftLeg, body::Limb::RightLeg}) {
-        const Vec3 hip = dims.limbRoot_local(limb);   // pelvis level: the waist frame is the world's
+        const Vec3 hip = dims.limbRoot_ls(limb);   // pelvis level: the waist frame is the world's
         const Vec3& ankle = stance.ankle_ws[size_t(int(body::sideOf(limb)))];
         const double reach = ratio * (dims.upperLength(limb) + dims.lowerLength(limb));
         const double horizontal = std::hypot(ankle.x() - hip.x(), ankle.z() - hip.z());
@@ -140,7 +140,7 @@ BodyDrive driveOf(const KeyPose& k, const body::BodyDimensions& dims, const Vec3
     BodyDrive d;
     d.waist.position = waistBase + Vec3(0.0, -k.waistDrop, k.waistShiftZ);
     d.waist.rotation = (ry(k.waistYaw) * rx(k.waistPitch)).normalized();
-    d.chest = d.waist * Transform{dims.chest_ws, (ry(k.chestYaw) * rx(k.chestPitch)).normalized()};
+    d.chest = d.waist * Transform{dims.chest_ps, (ry(k.chestYaw) * rx(k.chestPitch)).normalized()};
     // Tool +y at `toolElevation` above the chest's horizontal, headed by toolYaw:
     // Rx(90 - e) takes +y to (0, sin e, cos e).
     const Quat toolRot = (d.chest.rotation * ry(k.toolYaw) * rx(90.0 - k.toolElevation)).normalized();

@@ -4,10 +4,14 @@
 #include "body/swivel.h"
 #include "body/two_bone_ik.h"
 
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QTest>
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 using namespace kg;
 using namespace kg::body;
@@ -83,6 +87,43 @@ private slots:
         QVERIFY2(why.startsWith("$.thigh"), qPrintable(why));
         QVERIFY(!BodyDimensions::fromJson(QJsonObject{{"tool_length", -1}}, &back, &why));
         QVERIFY(why.contains("tool_length"));
+    }
+
+    // Body files before the _ps suffix named two keys "left_hip_ws" and "chest_ws":
+    // such a file loads to the same dimensions; both names of one key are refused.
+    void dimensionsJsonReadsTheOldKeyNames()
+    {
+        QFile f(QStringLiteral(KG_SOURCE_DIR "/examples/takes/sword-02_07.body.json"));
+        QVERIFY2(f.open(QIODevice::ReadOnly), qPrintable(f.fileName()));
+        const QJsonObject current = QJsonDocument::fromJson(f.readAll()).object();
+        QVERIFY(current.contains("left_hip_ps") && current.contains("chest_ps"));
+        QVERIFY(!current.contains("left_hip_ws") && !current.contains("chest_ws"));
+
+        QJsonObject old = current;
+        old.remove("left_hip_ps");
+        old.remove("chest_ps");
+        old.insert("left_hip_ws", current.value("left_hip_ps"));
+        old.insert("chest_ws", current.value("chest_ps"));
+
+        BodyDimensions a, b;
+        QString why;
+        QVERIFY2(BodyDimensions::fromJson(current, &a, &why), qPrintable(why));
+        QVERIFY2(BodyDimensions::fromJson(old, &b, &why), qPrintable(why));
+        QVERIFY(a.leftHip_ps != BodyDimensions{}.leftHip_ps);
+        QVERIFY(a.chest_ps != BodyDimensions{}.chest_ps);
+        QCOMPARE(b.leftHip_ps, a.leftHip_ps);
+        QCOMPARE(b.chest_ps, a.chest_ps);
+        QCOMPARE(b.toJson(), a.toJson());   // every field
+        QCOMPARE(b.toJson().keys(), current.keys());   // written back with the new names
+        QVERIFY(!b.toJson().contains("left_hip_ws") && !b.toJson().contains("chest_ws"));
+
+        for (const auto& [key, oldKey] : {std::pair{"left_hip_ps", "left_hip_ws"}, std::pair{"chest_ps", "chest_ws"}}) {
+            QJsonObject both = current;
+            both.insert(oldKey, current.value(key));
+            BodyDimensions c;
+            QVERIFY(!BodyDimensions::fromJson(both, &c, &why));
+            QVERIFY2(why.contains(QLatin1String(key)) && why.contains(QLatin1String(oldKey)), qPrintable(why));
+        }
     }
 
     // Outward (away from the midline) is a positive swivel on every limb.

@@ -217,10 +217,10 @@ private slots:
         const double leg = b.thigh[1] + b.shank[1];
         b.stanceOffset = {Vec3::Zero(), Vec3(0, 0, -0.30)};   // right foot 30 cm behind
         h.in<body::BodyDimensions>(1) = b;
-        const Vec3 waist0(0, b.ankleHeight + 0.98 * leg - b.leftHip_ws.y(), 0);
+        const Vec3 waist0(0, b.ankleHeight + 0.98 * leg - b.leftHip_ps.y(), 0);
         h.in<Transform>(0) = Transform{waist0, Quat::Identity()};
         h.run(0, 100.0);
-        const Vec3 hip = waist0 + Vec3(-b.leftHip_ws.x(), b.leftHip_ws.y(), 0);
+        const Vec3 hip = waist0 + Vec3(-b.leftHip_ps.x(), b.leftHip_ps.y(), 0);
         const double d0 = (hip - h.out<Vec3>(1)).norm();
         QVERIFY2(d0 > 0.97 * leg, "the stance stretches the rear leg beyond reach");
         QCOMPARE(h.out<Scalar>(3), 1.0);
@@ -278,7 +278,7 @@ private slots:
         h.in<Transform>(0) = Transform{Vec3(0, 0.95, 0), Quat::Identity()};
         h.run(0, 100.0);
         const Vec3 left0 = h.out<Vec3>(0);
-        QVERIFY(left0.isApprox(Vec3(b.leftHip_ws.x(), b.ankleHeight, 0), 1e-12));
+        QVERIFY(left0.isApprox(Vec3(b.leftHip_ps.x(), b.ankleHeight, 0), 1e-12));
         QCOMPARE(h.out<Scalar>(2), 1.0);
         // A small move: the feet stay.
         h.in<Transform>(0) = Transform{Vec3(0.1, 0.9, 0.05), Quat::Identity()};
@@ -293,7 +293,7 @@ private slots:
                 ++frames;
         }
         QVERIFY(frames >= 24 && frames <= 26);
-        QVERIFY(h.out<Vec3>(0).isApprox(Vec3(b.leftHip_ws.x(), b.ankleHeight, 1.0), 1e-9));
+        QVERIFY(h.out<Vec3>(0).isApprox(Vec3(b.leftHip_ps.x(), b.ankleHeight, 1.0), 1e-9));
         QCOMPARE(h.out<Scalar>(2), 1.0);
     }
 
@@ -307,7 +307,7 @@ private slots:
         const Quat turn(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
         h.in<Transform>(0) = Transform{Vec3(0, 0.95, 0), turn};
         h.run(0, 100.0);
-        const Vec3 hipL = turn * b.leftHip_ws + Vec3(0, 0.95, 0);
+        const Vec3 hipL = turn * b.leftHip_ps + Vec3(0, 0.95, 0);
         const Vec3 expectL = Vec3(hipL.x(), b.ankleHeight, hipL.z()) + turn * b.stanceOffset[0];
         QVERIFY2(h.out<Vec3>(0).isApprox(expectL, 1e-12), "left ankle at the turned stance");
         QVERIFY(std::abs(h.out<Vec3>(0).x() - 0.20) < 1e-12);   // 0.20 m forward = world +x
@@ -325,7 +325,7 @@ private slots:
         body::BodyDimensions b;
         b.calibrationSwivel[0] = 25.0;
         h.in<Transform>(0) = Transform{Vec3(0, 1.4, 0), Quat::Identity()};
-        const Vec3 root = h.in<Transform>(0).apply(b.limbRoot_local(body::Limb::LeftArm));
+        const Vec3 root = h.in<Transform>(0).apply(b.limbRoot_ls(body::Limb::LeftArm));
         h.in<Vec3>(1) = root + Vec3(-0.05, -0.3, 0.3);
         h.in<Scalar>(2) = 10.0;
         h.in<body::BodyDimensions>(3) = b;
@@ -355,7 +355,7 @@ private slots:
         h.in<Transform>(0) = waist;
         h.in<Transform>(1) = chest;
         h.in<Transform>(2) = Transform{Vec3(0, 1.1, 0.3), Quat::Identity()};
-        const Vec3 ls = chest.apply(b.limbRoot_local(body::Limb::LeftArm));
+        const Vec3 ls = chest.apply(b.limbRoot_ls(body::Limb::LeftArm));
         h.in<Vec3>(3) = ls + Vec3(0.05, -b.upperArm[0] * 0.95, -0.09);   // elbow
         h.in<Vec3>(4) = h.in<Vec3>(3) + Vec3(0, 0, b.forearm[0]);          // wrist
         for (int i = 5; i < 11; ++i)

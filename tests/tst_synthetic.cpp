@@ -124,7 +124,7 @@ private slots:
                 const Limb limb = Limb(l);
                 const LimbJoints j = limbJoints(limb);
                 const Transform& seg = isArm(limb) ? chest : waist;
-                worstLink = std::max(worstLink, (at(p, j.root) - seg.apply(d.limbRoot_local(limb))).norm());
+                worstLink = std::max(worstLink, (at(p, j.root) - seg.apply(d.limbRoot_ls(limb))).norm());
                 worstLink = std::max(worstLink,
                                      std::abs((at(p, j.mid) - at(p, j.root)).norm() - d.upperLength(limb)));
                 worstLink = std::max(worstLink, std::abs((at(p, j.end) - at(p, j.mid)).norm() - d.lowerLength(limb)));
@@ -291,7 +291,7 @@ private slots:
             // Lead-arm/shaft hinge: about 90 deg at the top, nearly released at impact.
             auto hinge = [&](double t) {
                 const BodyDrive d = model.drive(t);
-                const Vec3 shoulder = d.chest.apply(s.dims.limbRoot_local(Limb::LeftArm));
+                const Vec3 shoulder = d.chest.apply(s.dims.limbRoot_ls(Limb::LeftArm));
                 const Vec3 hand = d.tool.apply(Vec3(0, s.dims.grip[0], 0));
                 const Vec3 shaft = d.tool.rotation * Vec3(0, 1, 0);
                 return std::acos(std::clamp((hand - shoulder).normalized().dot(shaft), -1.0, 1.0)) * 180.0 / M_PI;

@@ -248,8 +248,8 @@ private slots:
             }
             QVERIFY(d.leftShoulder_cs.x() > 0.12 && d.leftShoulder_cs.x() < 0.25);
             QCOMPARE(d.leftShoulder_cs.y(), 0.0);
-            QVERIFY(d.leftHip_ws.x() > 0.05 && d.leftHip_ws.x() < 0.15);
-            QVERIFY(d.chest_ws.y() > 0.3 && d.chest_ws.y() < 0.65);
+            QVERIFY(d.leftHip_ps.x() > 0.05 && d.leftHip_ps.x() < 0.15);
+            QVERIFY(d.chest_ps.y() > 0.3 && d.chest_ps.y() < 0.65);
             QVERIFY(d.head_cs.y() > 0.05 && d.head_cs.y() < 0.35);
             QCOMPARE(d.grip[0], 0.05);
             QVERIFY(d.grip[1] - d.grip[0] > 0.1 && d.grip[1] - d.grip[0] < 0.25);

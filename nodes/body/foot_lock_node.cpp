@@ -47,7 +47,7 @@ public:
         const double yaw = body::eulerYXZFromQuat(waist.rotation).ry;
         const Quat yawOnly(Eigen::AngleAxisd(yaw, Vec3::UnitY()));
         for (int s = 0; s < 2; ++s) {
-            const Vec3 hip = waist.apply(b.limbRoot_local(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
+            const Vec3 hip = waist.apply(b.limbRoot_ls(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
             const Vec3 below(hip.x(), floorY_ + b.ankleHeight, hip.z());
             const double leg = b.thigh[size_t(s)] + b.shank[size_t(s)];
             if (!state_.initialised) {

@@ -82,7 +82,7 @@ public:
             const bool arm = body::isArm(limb);
             const int side = int(body::sideOf(limb));
             const Transform& seg = arm ? chest : waist;
-            const Vec3 root = rootFrom_ == RootFrom::Input ? io.input<Vec3>(In::leftShoulder + l) : seg.apply(b.limbRoot_local(limb));
+            const Vec3 root = rootFrom_ == RootFrom::Input ? io.input<Vec3>(In::leftShoulder + l) : seg.apply(b.limbRoot_ls(limb));
             const Vec3& end = io.input<Vec3>(In::leftHand + l);
             Vec3 pole;
             if (arm) {

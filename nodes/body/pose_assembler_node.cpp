@@ -42,7 +42,7 @@ public:
         for (int l = 0; l < body::kLimbCount; ++l) {
             const body::Limb limb = body::Limb(l);
             const Transform& seg = body::isArm(limb) ? chest : waist;
-            body::setLimbPose(pose, limb, seg, seg.apply(b.limbRoot_local(limb)), io.input<Vec3>(In::leftElbow + 2 * l),
+            body::setLimbPose(pose, limb, seg, seg.apply(b.limbRoot_ls(limb)), io.input<Vec3>(In::leftElbow + 2 * l),
                               io.input<Vec3>(In::leftWrist + 2 * l));
         }
     }

@@ -29,7 +29,7 @@ public:
         const Transform& seg = io.input<Transform>(In::segment);
         const auto& b = io.input<body::BodyDimensions>(In::body);
         const body::SwivelReference ref = body::swivelReference(limb_);
-        const Vec3 root = rootFrom_ == RootFrom::Input ? io.input<Vec3>(In::root) : seg.apply(b.limbRoot_local(limb_));
+        const Vec3 root = rootFrom_ == RootFrom::Input ? io.input<Vec3>(In::root) : seg.apply(b.limbRoot_ls(limb_));
         const double phi = body::swivelAngle(root, io.input<Vec3>(In::mid), io.input<Vec3>(In::end),
                                              seg.rotation * ref.primary_ls, seg.rotation * ref.fallback_ls, ref.sign)
                          / kDeg;

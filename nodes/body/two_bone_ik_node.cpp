@@ -38,7 +38,7 @@ public:
         const Vec3& rootIn = io.input<Vec3>(In::root);
         const body::SwivelReference ref = body::swivelReference(limb_);
         body::TwoBoneIkJob job;
-        job.root_ws = rootFrom_ == RootFrom::Input ? rootIn : seg.apply(b.limbRoot_local(limb_));
+        job.root_ws = rootFrom_ == RootFrom::Input ? rootIn : seg.apply(b.limbRoot_ls(limb_));
         job.target_ws = target;
         job.upperLength = b.upperLength(limb_);
         job.lowerLength = b.lowerLength(limb_);

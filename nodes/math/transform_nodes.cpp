@@ -1,5 +1,5 @@
 // Rigid transform arithmetic. Frames: a Transform maps its local frame into its
-// parent's (p_parent = R p_local + t).
+// parent's (p_parent = R p_ls + t).
 #include "nodes/basic/basic_nodes.h"
 
 #include "graph/node_spec.h"
