@@ -1,11 +1,11 @@
-// kinegraph-synth: writes a synthetic take (synthetic.h) as a take file and prints
+// kinegraph-synth: writes a synthetic take (synthetic/synthetic.h) as a take file and prints
 // what it holds.
 //
 //   kinegraph-synth --motion NAME --out TAKE.csv [--rate HZ] [--seed N]
 //                   [--repetitions N] [--noise-mm X] [--noise-deg X]
 //
 // Exit code 0 on success; 1 with one line on stderr naming the problem otherwise.
-#include "synthetic.h"
+#include "synthetic/synthetic.h"
 
 #include "body/euler.h"
 

@@ -57,7 +57,7 @@ std::optional<Loaded> load(const QString& dir, const QString& file)
     return Loaded{std::move(*clip), std::move(*b)};
 }
 
-std::optional<capture::VirtualCapture> capture(const Loaded& in, const capture::VirtualOptions& o = {})
+std::optional<capture::VirtualCapture> captureOf(const Loaded& in, const capture::VirtualOptions& o = {})
 {
     capture::VirtualCapture c;
     QString err;
@@ -116,7 +116,7 @@ private slots:
             QVERIFY(in);
             capture::VirtualOptions o;
             o.lastFrame = 299;
-            const auto c = capture(*in, o);
+            const auto c = captureOf(*in, o);
             QVERIFY(c);
             QCOMPARE(c->frameCount(), 300);
             for (int f = 0; f < c->frameCount(); f += 7) {
@@ -163,7 +163,7 @@ private slots:
         REQUIRE_MOCAP_DATA(dir);
         const auto in = load(dir, "124_08.amc");
         QVERIFY(in);
-        const auto c = capture(*in);
+        const auto c = captureOf(*in);
         QVERIFY(c);
         QCOMPARE(c->take.trackers, capture::virtualTrackerNames());
         QCOMPARE(c->take.trackers.size(), qsizetype(15));
@@ -213,7 +213,7 @@ private slots:
         for (const Case& k : {Case{"02_07_iclone.bvh", 1126, 1116}, Case{"124_08.amc", 786, 386}}) {
             const auto in = load(dir, k.file);
             QVERIFY(in);
-            const auto c = capture(*in);
+            const auto c = captureOf(*in);
             QVERIFY(c);
             QCOMPARE(c->frameCount(), k.frames);
             QCOMPARE(c->twoHandedCount, k.twoHanded);
@@ -227,7 +227,7 @@ private slots:
             // A tighter threshold holds fewer frames.
             capture::VirtualOptions tight;
             tight.twoHandedThreshold = 0.15;
-            QVERIFY(capture(*in, tight)->twoHandedCount < k.twoHanded);
+            QVERIFY(captureOf(*in, tight)->twoHandedCount < k.twoHanded);
         }
     }
 
@@ -237,7 +237,7 @@ private slots:
         for (const char* file : {"02_07_iclone.bvh", "124_08.amc"}) {
             const auto in = load(dir, file);
             QVERIFY(in);
-            const auto c = capture(*in);
+            const auto c = captureOf(*in);
             QVERIFY(c);
             const body::BodyDimensions& d = c->dims;
             for (int s = 0; s < 2; ++s) {
@@ -274,7 +274,7 @@ private slots:
         for (const char* file : {"124_08.amc", "02_07_iclone.bvh"}) {
             const auto in = load(dir, file);
             QVERIFY(in);
-            const auto c = capture(*in);
+            const auto c = captureOf(*in);
             QVERIFY(c);
             test::Harness h(registry_, "body.foot_lock");
             const int f = c->calibrationFrame;
@@ -294,7 +294,7 @@ private slots:
         REQUIRE_MOCAP_DATA(dir);
         const auto in = load(dir, "124_08.amc");
         QVERIFY(in);
-        const auto c = capture(*in);
+        const auto c = captureOf(*in);
         QVERIFY(c);
         QCOMPARE(c->calibrationFrame, 0);   // the bunt starts with both hands on the bat
         QVERIFY(c->twoHanded[0]);
@@ -305,7 +305,7 @@ private slots:
         o.firstFrame = 100;
         o.lastFrame = 400;
         o.calibrationFrame = 250;
-        const auto r = capture(*in, o);
+        const auto r = captureOf(*in, o);
         QVERIFY(r);
         QCOMPARE(r->firstFrame, 100);
         QCOMPARE(r->calibrationFrame, 150);
@@ -341,7 +341,7 @@ private slots:
         QFETCH(QString, file);
         const auto in = load(dir, file);
         QVERIFY(in);
-        const auto c = capture(*in);
+        const auto c = captureOf(*in);
         QVERIFY(c);
         const cli::EvalRun run = evaluate(*c, cli::Baseline::Oracle, cli::Effectors::Mocap);
         QCOMPARE(run.metrics.frames, c->frameCount());
@@ -365,7 +365,7 @@ private slots:
         REQUIRE_MOCAP_DATA(dir);
         const auto in = load(dir, "124_08.amc");
         QVERIFY(in);
-        const auto c = capture(*in);
+        const auto c = captureOf(*in);
         QVERIFY(c);
         const double offset[4] = {10.0, -20.0, 5.0, 30.0};
         const cli::EvalRun run = evaluate(*c, cli::Baseline::Oracle, cli::Effectors::Mocap,
@@ -406,7 +406,7 @@ private slots:
         QVERIFY(in);
         capture::VirtualOptions o;
         o.lastFrame = 599;
-        const auto c = capture(*in, o);
+        const auto c = captureOf(*in, o);
         QVERIFY(c);
         const cli::EvalRun constant = evaluate(*c, cli::Baseline::Constant, cli::Effectors::Mocap);
         const cli::EvalRun pole = evaluate(*c, cli::Baseline::Heuristic, cli::Effectors::Mocap);
@@ -475,7 +475,7 @@ private slots:
         QVERIFY(in);
         capture::VirtualOptions o;
         o.lastFrame = 239;
-        const auto c = capture(*in, o);
+        const auto c = captureOf(*in, o);
         QVERIFY(c);
         const cli::EvalRun run = evaluate(*c, cli::Baseline::Constant, cli::Effectors::Pipeline);
         QCOMPARE(int(run.poses.size()), 240);
