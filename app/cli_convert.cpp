@@ -1,5 +1,5 @@
 // kinegraph-cli convert: a mocap file -> a virtual take (CSV) and body dimensions
-// (JSON), with the construction of devices/virtual/virtual_capture.h.
+// (JSON), with the construction of capture/virtual_capture.h.
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "cli_mocap.h"
@@ -27,8 +27,8 @@ void printDims(const body::BodyDimensions& d)
     std::printf("  thigh            %s\n", qPrintable(pair(d.thigh)));
     std::printf("  shank            %s\n", qPrintable(pair(d.shank)));
     std::printf("  left_shoulder_cs %s\n", qPrintable(vec(d.leftShoulder_cs)));
-    std::printf("  left_hip_ws      %s\n", qPrintable(vec(d.leftHip_ws)));
-    std::printf("  chest_ws         %s\n", qPrintable(vec(d.chest_ws)));
+    std::printf("  left_hip_ps      %s\n", qPrintable(vec(d.leftHip_ps)));
+    std::printf("  chest_ps         %s\n", qPrintable(vec(d.chest_ps)));
     std::printf("  head_cs          %s\n", qPrintable(vec(d.head_cs)));
     std::printf("  grip             %s\n", qPrintable(pair(d.grip)));
     std::printf("  tool_length      %.4f m\n", d.toolLength);
@@ -59,13 +59,13 @@ int convertCommand(const QStringList& args)
         throw CliError{QStringLiteral("convert: expected one mocap file (try convert --help)"), 2};
     if (!p.isSet("take"))
         throw CliError{QStringLiteral("convert: --take OUT.csv is required"), 2};
-    const virt::VirtualOptions options = virtualOptionsFrom(p, "convert");
+    const capture::VirtualOptions options = virtualOptionsFrom(p, "convert");
     const QString input = p.positionalArguments().first();
     const MocapInput in = loadMocap(input, p);
 
-    virt::VirtualCapture c;
+    capture::VirtualCapture c;
     QString why;
-    if (!virt::makeVirtualCapture(in.clip, in.binding, options, &c, &why))
+    if (!capture::makeVirtualCapture(in.clip, in.binding, options, &c, &why))
         throw CliError{why};
     c.take.source = QStringLiteral("kinegraph-cli convert: %1").arg(c.take.source);
     if (!take::saveTake(p.value("take"), c.take, &why))

@@ -3,9 +3,9 @@
 // naming the culprit (file, rig, option).
 #pragma once
 
-#include "devices/mocap/motion_clip.h"
-#include "devices/mocap/rig_binding.h"
-#include "devices/virtual/virtual_capture.h"
+#include "mocap/motion_clip.h"
+#include "mocap/rig_binding.h"
+#include "capture/virtual_capture.h"
 
 #include <QCommandLineParser>
 
@@ -34,6 +34,6 @@ void addMocapOptions(QCommandLineParser& parser);
 MocapInput loadMocap(const QString& path, const QCommandLineParser& parser);
 // The virtual capture's options from those flags; `command` names the command in
 // messages ("eval: --frames-to 'x' is not a frame number").
-virt::VirtualOptions virtualOptionsFrom(const QCommandLineParser& parser, const QString& command);
+capture::VirtualOptions virtualOptionsFrom(const QCommandLineParser& parser, const QString& command);
 
 } // namespace kg::cli

@@ -6,8 +6,7 @@
 #include "offline_run.h"
 
 #include "body/body_file.h"
-
-#include "devices/take/take.h"
+#include "take/take.h"
 #include "graph/graph_file.h"
 #include "graph/probe.h"
 #include "graph/resource_cache.h"
@@ -151,7 +150,7 @@ private:
 
 // Saves the evaluated graph at `path` (see EvalSetup::variantPath); the take and
 // performer files go back to what they were (the in-memory capture) afterwards.
-void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, const virt::VirtualCapture& capture,
+void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, const capture::VirtualCapture& capture,
                   const QString& path)
 {
     const QFileInfo info(path);
@@ -196,7 +195,7 @@ const char* baselineName(Baseline b)
 
 const char* effectorsName(Effectors e) { return e == Effectors::Mocap ? "mocap" : "pipeline"; }
 
-EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry)
+EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry)
 {
     if (!setup.allFrames && capture.twoHandedCount == 0)
         throw CliError{QStringLiteral("%1: no two-handed frame in the take (use --frames all or a larger "
@@ -265,7 +264,7 @@ EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setu
     run.problems = result.problems;
 
     std::vector<bool> used = setup.allFrames ? std::vector<bool>(size_t(frames), true) : capture.twoHanded;
-    run.metrics = virt::evaluatePoses(run.poses, capture.truth, run.swivelDeg, used);
+    run.metrics = capture::evaluatePoses(run.poses, capture.truth, run.swivelDeg, used);
     return run;
 }
 

@@ -1,6 +1,6 @@
 // The evaluation behind `kinegraph-cli eval`: a pipeline graph run on a virtual
-// capture (devices/virtual/virtual_capture.h) and compared with its truth
-// (devices/virtual/eval_metrics.h).
+// capture (capture/virtual_capture.h) and compared with its truth
+// (capture/eval_metrics.h).
 //
 // Steps: write the capture's take (CSV) and body dimensions (JSON) into a temporary
 // folder; load the graph; point its one source.take `file` (start 0, no loop) and
@@ -38,8 +38,8 @@
 // line naming the culprit. Control (main) thread.
 #pragma once
 
-#include "devices/virtual/eval_metrics.h"
-#include "devices/virtual/virtual_capture.h"
+#include "capture/eval_metrics.h"
+#include "capture/virtual_capture.h"
 
 #include <QString>
 #include <QStringList>
@@ -71,12 +71,12 @@ struct EvalSetup {
 };
 
 struct EvalRun {
-    virt::EvalMetrics metrics;
+    capture::EvalMetrics metrics;
     std::vector<Pose> poses;                                        // per take frame
     std::array<std::vector<double>, body::kLimbCount> swivelDeg;    // IK absolute swivel per frame
     QStringList problems;                                           // "node: problem" after the run
 };
 
-EvalRun runEvaluation(const virt::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry);
+EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry);
 
 } // namespace kg::cli

@@ -4,9 +4,9 @@
 #include "support/cli_process.h"
 #include "support/mocap_data.h"
 #include "body/body_value.h"
-#include "devices/mocap/bvh_reader.h"
-#include "devices/mocap/data_dir.h"
-#include "devices/take/take.h"
+#include "mocap/bvh_reader.h"
+#include "mocap/data_dir.h"
+#include "take/take.h"
 #include "graph/compiler.h"
 #include "graph/graph_file.h"
 #include "graph/node_registry.h"
@@ -164,7 +164,7 @@ private slots:
         QVERIFY2(r.out.contains("bvh: 120 frames written"), qPrintable(r.out));
 
         NodeRegistry registry;
-        registerBuiltinNodes(registry);
+        nodes::registerBuiltinNodes(registry);
         GraphDocument doc(registry);
         QVERIFY(loadGraph(graph("bat.kgraph"), doc).ok);
         ProbeSet probes;

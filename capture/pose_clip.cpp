@@ -1,10 +1,10 @@
 #include "pose_clip.h"
 
-#include "devices/mocap/rotation_channels.h"
+#include "mocap/rotation_channels.h"
 
 #include <array>
 
-namespace kg::virt {
+namespace kg::capture {
 
 namespace {
 
@@ -117,4 +117,4 @@ std::optional<mocap::MotionClip> poseClip(std::span<const Pose> poses, double fr
     return clip;
 }
 
-} // namespace kg::virt
+} // namespace kg::capture

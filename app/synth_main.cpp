@@ -1,11 +1,11 @@
-// kinegraph-synth: writes a synthetic take (synthetic.h) as a take file and prints
+// kinegraph-synth: writes a synthetic take (synthetic/synthetic.h) as a take file and prints
 // what it holds.
 //
 //   kinegraph-synth --motion NAME --out TAKE.csv [--rate HZ] [--seed N]
 //                   [--repetitions N] [--noise-mm X] [--noise-deg X]
 //
 // Exit code 0 on success; 1 with one line on stderr naming the problem otherwise.
-#include "synthetic.h"
+#include "synthetic/synthetic.h"
 
 #include "body/euler.h"
 
@@ -36,7 +36,7 @@ Vec3 at(const synthetic::SyntheticTake& s, int f, body::Joint j) { return s.trut
 
 double yawDeg(const synthetic::SyntheticTake& s, int f, body::Joint j)
 {
-    return eulerYXZFromQuat(s.truth[size_t(f)].joints[size_t(body::idx(j))].rotation).ry * 180.0 / M_PI;
+    return body::eulerYXZFromQuat(s.truth[size_t(f)].joints[size_t(body::idx(j))].rotation).ry * 180.0 / M_PI;
 }
 
 void printGolf(const synthetic::SyntheticTake& s)
