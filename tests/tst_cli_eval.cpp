@@ -71,7 +71,7 @@ private slots:
         QVERIFY(QFile::exists(tmp.filePath("variant.take.csv")));
         QVERIFY(QFile::exists(tmp.filePath("variant.body.json")));
         NodeRegistry registry;
-        registerBuiltinNodes(registry);
+        nodes::registerBuiltinNodes(registry);
         GraphDocument doc(registry);
         const GraphLoadResult load = loadGraph(variant, doc);
         QVERIFY2(load.ok, qPrintable(load.errorText()));
