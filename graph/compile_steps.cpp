@@ -156,6 +156,11 @@ std::vector<Instance> configureNodes(const GraphSnapshot& s, const std::vector<i
     for (int index : order) {
         const NodeSnapshot& n = s.nodes[size_t(index)];
         Instance inst;
+        if (n.bypassed) {
+            inst.bypassed = true;
+            out.push_back(std::move(inst));
+            continue;
+        }
         auto it = std::lower_bound(previous.begin(), previous.end(), n.id,
                                    [](const InstanceRecord& r, NodeId id) { return r.id < id; });
         if (it != previous.end() && it->id == n.id && it->type == n.typeInfo && it->rate == prepare.rate
@@ -204,8 +209,11 @@ PlanBuilder::PlanBuilder(const GraphSnapshot& s, const LinkTable& links, const s
     plan_->info_.reserve(order_.size());
     plan_->nodes_.reserve(order_.size());
     for (std::size_t i = 0; i < order_.size(); ++i) {
+        if (instances_[i].bypassed)
+            continue;
         const NodeSnapshot& n = s.nodes[size_t(order_[i])];
-        opOfNode_[size_t(order_[i])] = int(i);
+        opOfNode_[size_t(order_[i])] = int(ops_.size());
+        ops_.push_back(int(i));
         Plan::OpInfo info;
         info.id = n.id;
         info.name = n.name;
@@ -222,45 +230,64 @@ void PlanBuilder::allocateSlots()
 {
     Plan& p = *plan_;
     // Sized up front: the ops' spans point into these tables.
-    std::size_t ports = 0, inputs = 0;
+    std::size_t ports = 0, inputs = 0, bypassed = 0;
     for (const Plan::OpInfo& op : p.info_) {
         ports += op.typeInfo->inputs.size() + op.typeInfo->outputs.size();
         inputs += op.typeInfo->inputs.size();
     }
+    for (std::size_t i = 0; i < order_.size(); ++i)
+        if (instances_[i].bypassed)
+            bypassed += s_.nodes[size_t(order_[i])].typeInfo->outputs.size();
     p.slotTable_.assign(ports, -1);
     p.linkedTable_.assign(inputs, 0);
-    p.slots_.reserve(ports);
+    bypassSlots_.assign(bypassed, -1);
+    p.slots_.reserve(ports + bypassed);
+    outputsOfNode_.assign(s_.nodes.size(), nullptr);
     int* slotAt = p.slotTable_.data();
     char* linkedAt = p.linkedTable_.data();
+    int* bypassAt = bypassSlots_.data();
     auto newSlot = [&](TypeId type) {
         p.slots_.push_back({type, 0});
         return int(p.slots_.size() - 1);
     };
-    std::vector<int*> outputsOf(p.info_.size());
-    for (std::size_t i = 0; i < p.info_.size(); ++i) {
-        Plan::OpInfo& op = p.info_[i];
-        outputsOf[i] = slotAt;
-        for (const PortSpec& port : op.typeInfo->outputs)
+    // Outputs of the ops first, in op order, then inputs in evaluation order (the
+    // numbering --dump-plan and the golden plans show).
+    for (std::size_t op = 0; op < p.info_.size(); ++op) {
+        Plan::OpInfo& info = p.info_[op];
+        outputsOfNode_[size_t(order_[size_t(ops_[op])])] = slotAt;
+        info.outputSlots = std::span<const int>(slotAt, info.typeInfo->outputs.size());
+        for (const PortSpec& port : info.typeInfo->outputs)
             *slotAt++ = newSlot(port.type);
-        op.outputSlots = std::span<const int>(outputsOf[i], op.typeInfo->outputs.size());
     }
-    for (std::size_t i = 0; i < p.info_.size(); ++i) {
-        Plan::OpInfo& op = p.info_[i];
-        const auto& drivers = links_.drivers[size_t(order_[i])];
+    for (std::size_t i = 0; i < order_.size(); ++i) {
+        const int node = order_[i];
+        const NodeTypeInfo& t = *s_.nodes[size_t(node)].typeInfo;
+        const auto& drivers = links_.drivers[size_t(node)];
+        auto driverSlot = [&](std::size_t in) {
+            const auto [fromNode, fromOutput] = drivers[in];
+            return fromNode >= 0 ? outputsOfNode_[size_t(fromNode)][fromOutput] : -1;
+        };
+        if (instances_[i].bypassed) {
+            outputsOfNode_[size_t(node)] = bypassAt;
+            for (const PortSpec& out : t.outputs) {
+                int slot = -1;
+                for (std::size_t in = 0; in < t.inputs.size() && slot < 0; ++in)
+                    if (t.inputs[in].type == out.type)
+                        slot = driverSlot(in);
+                *bypassAt++ = slot >= 0 ? slot : newSlot(out.type);
+            }
+            continue;
+        }
+        Plan::OpInfo& info = p.info_[size_t(opOfNode_[size_t(node)])];
         int* first = slotAt;
         char* firstLinked = linkedAt;
-        for (std::size_t in = 0; in < op.typeInfo->inputs.size(); ++in) {
-            const auto [fromNode, fromOutput] = drivers[in];
-            if (fromNode >= 0) {
-                *slotAt++ = outputsOf[size_t(opOfNode_[size_t(fromNode)])][fromOutput];
-                *linkedAt++ = 1;
-            } else {
-                *slotAt++ = newSlot(op.typeInfo->inputs[in].type);
-                *linkedAt++ = 0;
-            }
+        for (std::size_t in = 0; in < t.inputs.size(); ++in) {
+            const int slot = driverSlot(in);
+            *slotAt++ = slot >= 0 ? slot : newSlot(t.inputs[in].type);
+            *linkedAt++ = slot >= 0 ? 1 : 0;
         }
-        op.inputSlots = std::span<const int>(first, op.typeInfo->inputs.size());
-        op.inputLinked = std::span<const char>(firstLinked, op.typeInfo->inputs.size());
+        info.inputSlots = std::span<const int>(first, t.inputs.size());
+        info.inputLinked = std::span<const char>(firstLinked, t.inputs.size());
     }
     std::size_t offset = 0;
     for (Plan::SlotInfo& slot : p.slots_) {
@@ -283,7 +310,7 @@ void PlanBuilder::bindPorts()
         const Plan::OpInfo& op = p.info_[i];
         for (std::size_t in = 0; in < op.inputSlots.size(); ++in)
             if (!op.inputLinked[in])
-                initConstantInput(*op.typeInfo, op.typeInfo->inputs[in], instances_[i].params,
+                initConstantInput(*op.typeInfo, op.typeInfo->inputs[in], instances_[size_t(ops_[i])].params,
                                   p.arena_ + p.slots_[size_t(op.inputSlots[in])].offset);
         inTotal += op.inputSlots.size();
         outTotal += op.outputSlots.size();
@@ -320,7 +347,7 @@ void PlanBuilder::attachTaps()
         const int o = t ? t->outputIndex(tap.port) : -1;
         if (o < 0)
             continue;
-        const int slot = p.info_[size_t(opOfNode_[size_t(n)])].outputSlots[size_t(o)];
+        const int slot = outputsOfNode_[size_t(n)][o];
         if (p.slots_[size_t(slot)].type != tap.ring->type())
             continue;
         p.taps_.push_back({p.arena_ + p.slots_[size_t(slot)].offset, tap.ring.get()});

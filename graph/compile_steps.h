@@ -71,6 +71,7 @@ struct Instance {
     std::shared_ptr<Node> node;
     ParamValues params;    // every declared parameter, file paths resolved
     bool reused = false;   // taken from `previous` without configure/prepare
+    bool bypassed = false; // no instance: the node's outputs pass through (PlanBuilder)
 };
 
 // The values a node is configured with: every declared parameter (set value, or the
@@ -85,7 +86,9 @@ std::vector<Instance> configureNodes(const GraphSnapshot& s, const std::vector<i
 InstanceCache recordInstances(const GraphSnapshot& s, const std::vector<int>& order,
                               const std::vector<Instance>& instances);
 
-// Steps 5-7: lays out the plan. Plan's only builder.
+// Steps 5-7: lays out the plan. Plan's only builder. A bypassed node gets no op:
+// each of its outputs is the slot of its first connected input of the same type,
+// or a slot holding the type's default; downstream nodes and taps read that.
 class PlanBuilder {
 public:
     PlanBuilder(const GraphSnapshot& s, const LinkTable& links, const std::vector<int>& order,
@@ -100,7 +103,10 @@ private:
     const LinkTable& links_;
     std::vector<int> order_;
     std::vector<Instance> instances_;
-    std::vector<int> opOfNode_;   // node index -> op index
+    std::vector<int> opOfNode_;   // node index -> op index (-1: bypassed)
+    std::vector<int> ops_;        // op index -> index into order_/instances_
+    std::vector<const int*> outputsOfNode_;   // node index -> its output slot indices
+    std::vector<int> bypassSlots_;            // output slots of bypassed nodes
     std::unique_ptr<Plan> plan_;
 };
 

@@ -26,7 +26,8 @@ CompileResult Compiler::compile(const GraphSnapshot& s)
     if (!result.ok())
         return result;
     for (const compile::Instance& i : instances)
-        ++(i.reused ? result.reused : result.configured);
+        if (!i.bypassed)
+            ++(i.reused ? result.reused : result.configured);
     compile::InstanceCache cache = compile::recordInstances(s, order, instances);
 
     compile::PlanBuilder builder(s, links, order, std::move(instances));

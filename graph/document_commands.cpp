@@ -80,6 +80,12 @@ RenameNodeCommand::RenameNodeCommand(GraphDocument& doc, NodeId id, QString name
     setText(QStringLiteral("Rename %1 to %2").arg(old_, new_));
 }
 
+SetBypassCommand::SetBypassCommand(GraphDocument& doc, NodeId id, bool bypassed)
+    : doc_(doc), id_(id), bypassed_(bypassed)
+{
+    setText(QStringLiteral("%1 %2").arg(bypassed ? QStringLiteral("Bypass") : QStringLiteral("Enable"), doc.node(id)->name));
+}
+
 MoveNodesCommand::MoveNodesCommand(GraphDocument& doc, QHash<NodeId, QPointF> positions)
     : doc_(doc), new_(std::move(positions))
 {

@@ -93,6 +93,18 @@ private:
     QString new_;
 };
 
+class SetBypassCommand : public QUndoCommand {
+public:
+    SetBypassCommand(GraphDocument& doc, NodeId id, bool bypassed);
+    void redo() override { doc_.applySetBypassed(id_, bypassed_); }
+    void undo() override { doc_.applySetBypassed(id_, !bypassed_); }
+
+private:
+    GraphDocument& doc_;
+    NodeId id_;
+    bool bypassed_;
+};
+
 // New positions for a set of nodes. Successive moves of the same set of nodes merge
 // into one undo step (a drag); a move of a different set starts a new one.
 class MoveNodesCommand : public QUndoCommand {

@@ -399,6 +399,25 @@ void GraphDocument::applySetParam(NodeId id, const QString& param, const QVarian
     emit changed();
 }
 
+bool GraphDocument::setBypassed(NodeId id, bool bypassed)
+{
+    const NodeRecord* r = node(id);
+    if (!r || r->bypassed == bypassed)
+        return false;
+    undo_.push(new SetBypassCommand(*this, id, bypassed));
+    return true;
+}
+
+void GraphDocument::applySetBypassed(NodeId id, bool bypassed)
+{
+    auto it = nodes_.find(id);
+    if (it == nodes_.end() || it->second.bypassed == bypassed)
+        return;
+    it->second.bypassed = bypassed;
+    emit bypassChanged(id);
+    emit changed();
+}
+
 void GraphDocument::applyRename(NodeId id, const QString& name)
 {
     auto it = nodes_.find(id);

@@ -39,6 +39,9 @@ struct NodeRecord {
     // version (older files are upgraded on load); for an unknown type (plugin not
     // loaded) it is the version the file gave, kept so saving round-trips.
     int typeVersion = 1;
+    // Bypassed: the node does not run; each output passes on the node's first input
+    // of the same type, or holds its type's default (a DCC's bypass flag).
+    bool bypassed = false;
 };
 
 struct Link {
@@ -87,6 +90,8 @@ public:
     bool disconnectPorts(const Link& link);
     bool setParam(NodeId id, const QString& param, const QVariant& value, QString* error = nullptr);
     bool renameNode(NodeId id, const QString& name, QString* error = nullptr);
+    // One undo step; false when the node does not exist or already is so.
+    bool setBypassed(NodeId id, bool bypassed);
 
     // Layout and probes. Each is one undo step; nothing is pushed when the edit
     // changes nothing or is refused.
@@ -142,6 +147,7 @@ public:
     void applyRemoveLink(const Link& link);
     void applySetParam(NodeId id, const QString& param, const QVariant& valueOrInvalid);
     void applyRename(NodeId id, const QString& name);
+    void applySetBypassed(NodeId id, bool bypassed);
     // nullopt removes the position. The node must exist when pos is set.
     void applySetPosition(NodeId id, std::optional<QPointF> pos);
     void applyInsertComment(int index, const LayoutComment& comment);   // 0 <= index <= size
@@ -158,6 +164,7 @@ signals:
     void nodeAdded(kg::NodeId id);
     void nodeRemoved(kg::NodeId id);
     void nodeRenamed(kg::NodeId id);
+    void bypassChanged(kg::NodeId id);
     void linkAdded(const kg::Link& link);
     void linkRemoved(const kg::Link& link);
     void paramChanged(kg::NodeId id, const QString& param);

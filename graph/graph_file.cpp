@@ -161,6 +161,12 @@ private:
                 continue;
             }
             r.typeVersion = typeVersion.isUndefined() ? 1 : typeVersion.toInt();
+            const QJsonValue bypass = n.value("bypass");
+            if (!bypass.isUndefined() && !bypass.isBool()) {
+                error(path + ".bypass", QStringLiteral("expected true or false"));
+                continue;
+            }
+            r.bypassed = bypass.toBool(false);
             QVariantMap values = params.toObject().toVariantMap();
             if (t && !upgrade(path, r, *t, values))
                 continue;
@@ -398,6 +404,8 @@ QByteArray graphToJson(const GraphDocument& doc)
             n["typeVersion"] = typeVersion;
         if (!params.isEmpty())
             n["params"] = params;
+        if (r->bypassed)
+            n["bypass"] = true;   // left out when false, so files read as before
         nodes.append(n);
     }
     QJsonArray links;

@@ -19,6 +19,9 @@
 // that fails, or a version newer than the registered one, is an error naming the
 // node and both versions. A node of unknown type keeps the version it was saved with.
 //
+// "bypass" (optional, true or false; absent = false) marks a bypassed node
+// (NodeRecord::bypassed); saving writes it only when true.
+//
 // The layout and the probes are the document's own (GraphDocument::layout(),
 // probes()); loading replaces them with the rest, saving writes them.
 // Loading validates everything and reports each problem with the file and the JSON

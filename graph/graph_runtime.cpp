@@ -191,8 +191,15 @@ void GraphRuntime::refreshStatus()
     s->planSwaps = scheduler_.planSwaps();
     s->framesCooked = scheduler_.framesCooked();
     // currentPlan() stays alive until this thread's next collectRetired().
-    if (const Plan* plan = scheduler_.currentPlan())
+    if (const Plan* plan = scheduler_.currentPlan()) {
         readPlanStatus(*plan, *s);
+        std::vector<NodeId> bypassed;
+        if (haveSubmitted_)
+            for (const NodeSnapshot& n : submitted_.nodes)
+                if (n.bypassed)
+                    bypassed.push_back(n.id);
+        addBypassedStatus(bypassed, *s);
+    }
     for (const Tap& t : taps_) {
         NodeStatus* n = nullptr;
         for (NodeStatus& candidate : s->nodes)

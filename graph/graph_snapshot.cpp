@@ -15,7 +15,7 @@ GraphSnapshot GraphSnapshot::of(const GraphDocument& doc, const ProbeSet* probes
     s.nodes.reserve(size_t(ids.size()));
     for (NodeId id : ids) {
         const NodeRecord* r = doc.node(id);
-        s.nodes.push_back({id, r->type, r->name, doc.typeOf(id), r->params});
+        s.nodes.push_back({id, r->type, r->name, doc.typeOf(id), r->params, r->bypassed});
     }
     s.links.reserve(size_t(doc.links().size()));
     for (const Link& l : doc.links())
@@ -32,7 +32,7 @@ bool GraphSnapshot::samePlanAs(const GraphSnapshot& o) const
         || taps != o.taps)
         return false;
     for (std::size_t i = 0; i < nodes.size(); ++i)
-        if (!nodes[i].sameInstanceAs(o.nodes[i]))
+        if (!nodes[i].samePlanAs(o.nodes[i]))
             return false;
     return true;
 }

@@ -30,12 +30,14 @@ struct NodeSnapshot {
     QString name;                               // for messages only: not part of the signature
     const NodeTypeInfo* typeInfo = nullptr;     // nullptr: type not registered
     QVariantMap params;                         // values set by the user (absent = default)
+    bool bypassed = false;                      // runs no instance: outputs pass through (compile_steps.h)
 
     // Same id, type and parameter values: the same configured instance.
     bool sameInstanceAs(const NodeSnapshot& o) const
     {
         return id == o.id && typeInfo == o.typeInfo && type == o.type && params == o.params;
     }
+    bool samePlanAs(const NodeSnapshot& o) const { return bypassed == o.bypassed && sameInstanceAs(o); }
 };
 
 // A link as the document holds it (node id + port name at each end); the compiler

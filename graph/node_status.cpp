@@ -31,4 +31,15 @@ void readPlanStatus(const Plan& plan, NodeStatusSnapshot& out)
     std::sort(out.nodes.begin(), out.nodes.end(), [](const NodeStatus& a, const NodeStatus& b) { return a.id < b.id; });
 }
 
+void addBypassedStatus(const std::vector<NodeId>& bypassed, NodeStatusSnapshot& out)
+{
+    for (NodeId id : bypassed) {
+        NodeStatus s;
+        s.id = id;
+        s.bypassed = true;
+        out.nodes.push_back(std::move(s));
+    }
+    std::sort(out.nodes.begin(), out.nodes.end(), [](const NodeStatus& a, const NodeStatus& b) { return a.id < b.id; });
+}
+
 } // namespace kg

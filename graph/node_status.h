@@ -1,6 +1,6 @@
 // What the UI shows on each node of the running graph, as a value it can keep:
-// problem text, sampled cook time, whether the node is in the running plan, and the
-// last value of each probed output port.
+// problem text, sampled cook time, whether the node is in the running plan or
+// bypassed, and the last value of each probed output port.
 //
 // A NodeStatusSnapshot is made on the control thread from the scheduler's current
 // plan (while that plan is certainly alive: before the same thread's next
@@ -28,7 +28,8 @@ struct ProbedValue {
 
 struct NodeStatus {
     NodeId id = kInvalidNode;
-    bool inPlan = false;                // false: not in the running plan (new, or refused)
+    bool inPlan = false;                // false: not in the running plan (new, refused or bypassed)
+    bool bypassed = false;              // in the graph that runs, and bypassed there
     QString problem;                    // the node's run-time problem; empty when none
     std::uint32_t lastCookNs = 0;       // sampled (every 64th frame by default)
     std::uint32_t meanCookNs = 0;
@@ -46,5 +47,8 @@ struct NodeStatusSnapshot {
 
 // Control thread, with `plan` alive. Fills one entry per op of the plan.
 void readPlanStatus(const Plan& plan, NodeStatusSnapshot& out);
+// Adds an entry (bypassed, not in plan) for each node bypassed in the graph last
+// submitted to the scheduler.
+void addBypassedStatus(const std::vector<NodeId>& bypassed, NodeStatusSnapshot& out);
 
 } // namespace kg

@@ -4,6 +4,7 @@
 // runtime's worker compile with stale results dropped and the node-status snapshot.
 #include "graph/compile_steps.h"
 #include "graph/compiler.h"
+#include "graph/graph_file.h"
 #include "graph/graph_runtime.h"
 #include "graph/resource_cache.h"
 #include "graph/scheduler.h"
@@ -351,6 +352,59 @@ private slots:
         QVERIFY(!rt.ring(n, "count"));
         doc.undoStack()->undo();
         QVERIFY(rt.ring(n, "count"));
+    }
+
+    // A bypassed node runs nothing: each output passes on the first connected input
+    // of its type (else the type's default); one undo step; saved with the graph;
+    // shown in the node status.
+    void bypassPassesTheFirstInputThrough()
+    {
+        GraphDocument doc(registry_);
+        QVERIFY(test::buildGraph(doc, "n=test.counter m=math.muladd k=math.muladd", {"n.count->m.b", "m.out->k.a"}));
+        const NodeId m = doc.findNode("m"), k = doc.findNode("k");
+        QVERIFY(doc.setParam(m, "a", 10.0));
+        QVERIFY(doc.addProbe(m, "out"));
+        QVERIFY(doc.addProbe(k, "out"));
+        GraphRuntime rt(doc, 100.0);
+        auto runOne = [&] {
+            QVERIFY(rt.sync());
+            rt.scheduler().runOffline(3, 100.0);
+            rt.drainProbes();
+        };
+        auto last = [&](NodeId id) {
+            const ProbeHistory* h = rt.history(id, "out");
+            return h && h->size() ? h->values(h->size() - 1)[0] : -1.0;
+        };
+        runOne();
+        QCOMPARE(last(m), 10.0 * 3.0);   // a * b + c with b = count
+        QSignalSpy bypass(&doc, &GraphDocument::bypassChanged);
+        QVERIFY(doc.setBypassed(m, true));
+        QVERIFY(!doc.setBypassed(m, true));   // already so: nothing pushed
+        QCOMPARE(bypass.count(), 1);
+        runOne();
+        QCOMPARE(last(m), 3.0);          // b's count passed through (the first connected Scalar input)
+        QCOMPARE(last(k), 3.0);
+        QCOMPARE(rt.scheduler().currentPlan()->opCount(), 2u);
+        rt.refreshStatus();
+        QVERIFY(rt.status()->find(m) && rt.status()->find(m)->bypassed && !rt.status()->find(m)->inPlan);
+        QVERIFY(!rt.status()->find(k)->bypassed);
+
+        // Saved with the graph, loaded back.
+        GraphDocument copy(registry_);
+        QVERIFY(loadGraphFromJson(graphToJson(doc), "copy.kgraph", copy).ok);
+        QVERIFY(copy.node(m)->bypassed);
+        QVERIFY(!copy.node(k)->bypassed);
+
+        doc.undoStack()->undo();
+        QVERIFY(!doc.node(m)->bypassed);
+        runOne();
+        QCOMPARE(last(m), 30.0);
+
+        // Nothing of the type connected: the type's default.
+        QVERIFY(doc.disconnectPorts({doc.findNode("n"), "count", m, "b"}));
+        QVERIFY(doc.setBypassed(m, true));
+        runOne();
+        QCOMPARE(last(m), 0.0);
     }
 
     void statusSnapshotOutlivesThePlan()
