@@ -42,6 +42,8 @@ constexpr int kNodes = 1000;
 constexpr int kTrials = 41;
 constexpr double kRate = 120.0;
 
+volatile bool gSame = false;   // keeps the comparison from being optimised away
+
 double usSince(Clock::time_point t0) { return std::chrono::duration<double, std::micro>(Clock::now() - t0).count(); }
 
 double median(std::vector<double> v)
@@ -169,6 +171,32 @@ int main(int argc, char** argv)
         asyncTrial(rt, paramEdit, paramAsync);
         asyncTrial(rt, linkEdit, linkAsync);
     }
+    // Where a parameter edit's time goes, each part alone on the same graph.
+    std::vector<double> editUs, snapshotUs, compareUs, compileUs;
+    {
+        Compiler compiler;
+        std::unique_ptr<Plan> held = compiler.compile(doc, nullptr, PrepareContext{kRate}).plan;
+        for (int t = 0; t < kTrials; ++t) {
+            auto t0 = Clock::now();
+            paramEdit();
+            editUs.push_back(usSince(t0));
+            t0 = Clock::now();
+            const GraphSnapshot a = GraphSnapshot::of(doc, nullptr, PrepareContext{kRate});
+            snapshotUs.push_back(usSince(t0));
+            const GraphSnapshot b = GraphSnapshot::of(doc, nullptr, PrepareContext{kRate});
+            t0 = Clock::now();
+            gSame = a.samePlanAs(b);
+            compareUs.push_back(usSince(t0));
+            t0 = Clock::now();
+            CompileResult r = compiler.compile(a);
+            compileUs.push_back(usSince(t0));
+            held = std::move(r.plan);   // the previous one freed here, outside the timing
+        }
+    }
+    print("edit_param_set_us_1000", median(editUs), "us");
+    print("edit_snapshot_us_1000", median(snapshotUs), "us");
+    print("edit_snapshot_compare_us_1000", median(compareUs), "us");
+    print("edit_compile_reusing_us_1000", median(compileUs), "us");
     print("edit_to_plan_us_1000", median(param.editToPlan), "us");
     print("edit_to_plan_link_us_1000", median(link.editToPlan), "us");
     print("edit_to_plan_async_us_1000", median(paramAsync.editToPlan), "us");
@@ -179,6 +207,8 @@ int main(int argc, char** argv)
     std::printf("# edit_to_plan_us_1000: a parameter edit (setParam, undoable) to the first frame of the new plan, "
                 "compiled by GraphRuntime::sync on this thread, minus a plain frame; _link_: connect or disconnect one "
                 "wire; _async_: compiled on the runtime's worker thread, waited for through the event loop "
-                "(includes two thread hand-offs); full_compile_us_1000: the same graph by a fresh compiler\n");
+                "(includes two thread hand-offs); full_compile_us_1000: the same graph by a fresh compiler; edit_*: the parts of a "
+                "parameter edit alone (the undoable setParam, one snapshot, one comparison, one compile reusing 999 "
+                "instances)\n");
     return 0;
 }

@@ -247,7 +247,7 @@ void PlanBuilder::allocateSlots()
     char* linkedAt = p.linkedTable_.data();
     int* bypassAt = bypassSlots_.data();
     auto newSlot = [&](TypeId type) {
-        p.slots_.push_back({type, 0});
+        p.slots_.push_back({type, 0, nullptr});
         return int(p.slots_.size() - 1);
     };
     // Outputs of the ops first, in op order, then inputs in evaluation order (the
@@ -290,8 +290,14 @@ void PlanBuilder::allocateSlots()
         info.inputLinked = std::span<const char>(firstLinked, t.inputs.size());
     }
     std::size_t offset = 0;
+    std::vector<const TypeInfo*> infoOf;   // by TypeId: one type-table look-up per type, not per slot
     for (Plan::SlotInfo& slot : p.slots_) {
-        const TypeInfo* t = TypeTable::instance().find(slot.type);
+        if (slot.type >= infoOf.size())
+            infoOf.resize(std::size_t(slot.type) + 1, nullptr);
+        if (!infoOf[slot.type])
+            infoOf[slot.type] = TypeTable::instance().find(slot.type);
+        const TypeInfo* t = infoOf[slot.type];
+        slot.info = t;
         offset = alignUp(offset, std::max<std::size_t>(t->align, 8));
         slot.offset = offset;
         offset += t->size;
@@ -299,7 +305,7 @@ void PlanBuilder::allocateSlots()
     p.arenaSize_ = std::max<std::size_t>(alignUp(offset, 64), 64);
     p.arena_ = static_cast<std::byte*>(::operator new(p.arenaSize_, std::align_val_t(64)));
     for (const Plan::SlotInfo& slot : p.slots_)
-        TypeTable::instance().find(slot.type)->construct(p.arena_ + slot.offset);
+        slot.info->construct(p.arena_ + slot.offset);
 }
 
 void PlanBuilder::bindPorts()

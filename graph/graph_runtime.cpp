@@ -179,7 +179,7 @@ void GraphRuntime::takeResult(std::uint64_t generation, CompileResult result)
     ++compiles_;
     lastConfigured_ = result.configured;
     lastReused_ = result.reused;
-    submitted_ = requested_;
+    submitted_ = std::move(requested_);   // requested_ is not needed once it runs
     haveSubmitted_ = true;
     scheduler_.submit(std::move(result.plan));
     emit compiled();

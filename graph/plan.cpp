@@ -13,7 +13,7 @@ Plan::~Plan()
 {
     nodes_.clear();
     for (const SlotInfo& s : slots_)
-        TypeTable::instance().find(s.type)->destroy(arena_ + s.offset);
+        s.info->destroy(arena_ + s.offset);
     if (arena_)
         ::operator delete(arena_, std::align_val_t(64));
 }

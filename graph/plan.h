@@ -49,6 +49,7 @@ public:
     struct SlotInfo {
         TypeId type = kInvalidType;
         std::size_t offset = 0;
+        const TypeInfo* info = nullptr;   // resolved once at compile (the type table locks)
     };
 
     ~Plan();
