@@ -160,15 +160,14 @@ void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, const c
     if (!take::saveTake(info.dir().filePath(takeFile), capture.take, &why)
         || !body::saveBodyFile(info.dir().filePath(bodyFile), capture.dims, &why))
         throw CliError{QStringLiteral("--write-graph: %1").arg(why)};
-    const QDir base(doc.baseDirectory());
     for (NodeId id : doc.nodeIds()) {
         const NodeTypeInfo* t = doc.typeOf(id);
         if (!t || id == p.take || id == p.performer)
             continue;
         for (const ParamSpec& spec : t->params) {
             const QString v = doc.paramValue(id, spec.name).toString();
-            if (spec.isFilePath && !v.isEmpty() && !isMemoryResource(v) && QDir::isRelativePath(v))
-                g.setParam(id, spec.name, base.absoluteFilePath(v));
+            if (spec.isFilePath && resolveFilePath(v, doc.baseDirectory()) != v)
+                g.setParam(id, spec.name, resolveFilePath(v, doc.baseDirectory()));
         }
     }
     const QVariant takeInput = g.param(p.take, "file"), bodyInput = g.param(p.performer, "file");

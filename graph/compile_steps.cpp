@@ -1,8 +1,6 @@
 #include "compile_steps.h"
 
-#include "resource_cache.h"
 
-#include <QDir>
 
 #include <algorithm>
 #include <new>
@@ -138,11 +136,8 @@ ParamValues resolveParams(const GraphSnapshot& s, const NodeSnapshot& n)
     for (const ParamSpec& p : n.typeInfo->params) {
         QVariant v = n.params.contains(p.name) ? n.params.value(p.name)
                                                : checkParamValue(p, p.defaultValue, nullptr).value_or(QVariant());
-        if (p.isFilePath) {
-            const QString path = v.toString();
-            if (!path.isEmpty() && !isMemoryResource(path) && QDir::isRelativePath(path) && !s.baseDirectory.isEmpty())
-                v = QDir(s.baseDirectory).filePath(path);
-        }
+        if (p.isFilePath)
+            v = resolveFilePath(v.toString(), s.baseDirectory);
         values[p.name] = v;
     }
     return ParamValues(values);

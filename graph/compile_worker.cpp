@@ -27,7 +27,6 @@ void CompileWorker::request(std::uint64_t generation, GraphSnapshot snapshot)
 CompileResult CompileWorker::compileNow(const GraphSnapshot& snapshot)
 {
     std::lock_guard lock(compilerMutex_);
-    ++compilesRun_;
     return compiler_.compile(snapshot);
 }
 
@@ -35,12 +34,6 @@ void CompileWorker::invalidate()
 {
     std::lock_guard lock(compilerMutex_);
     compiler_.invalidate();
-}
-
-std::uint64_t CompileWorker::compilesRun() const
-{
-    std::lock_guard lock(compilerMutex_);
-    return compilesRun_;
 }
 
 void CompileWorker::threadMain()
@@ -58,7 +51,6 @@ void CompileWorker::threadMain()
         CompileResult result;
         {
             std::lock_guard lock(compilerMutex_);
-            ++compilesRun_;
             result = compiler_.compile(job.snapshot);
         }
         done_(job.generation, std::move(result));

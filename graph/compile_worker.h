@@ -37,7 +37,6 @@ public:
     CompileResult compileNow(const GraphSnapshot& snapshot);
     // The next compile configures every node afresh.
     void invalidate();
-    std::uint64_t compilesRun() const;   // both paths
 
 private:
     struct Job {
@@ -51,9 +50,8 @@ private:
     std::condition_variable wake_;
     std::optional<Job> job_;
     bool stop_ = false;
-    mutable std::mutex compilerMutex_;
+    std::mutex compilerMutex_;
     Compiler compiler_;
-    std::uint64_t compilesRun_ = 0;
     std::thread thread_;   // last: starts after every member above exists
 };
 

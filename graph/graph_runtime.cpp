@@ -18,7 +18,6 @@ GraphRuntime::GraphRuntime(GraphDocument& doc, double rate, QObject* parent)
     connect(&doc_, &GraphDocument::changed, this, &GraphRuntime::scheduleCompile);
     connect(&doc_, &GraphDocument::probeAdded, this, &GraphRuntime::syncProbes);
     connect(&doc_, &GraphDocument::probeRemoved, this, &GraphRuntime::syncProbes);
-    connect(&doc_, &GraphDocument::nodeRemoved, this, &GraphRuntime::syncProbes);
     syncProbes();
     connect(&statusTimer_, &QTimer::timeout, this, [this] {
         drainProbes();
@@ -34,19 +33,18 @@ GraphRuntime::~GraphRuntime()
 
 std::shared_ptr<ProbeRing> GraphRuntime::addProbe(NodeId node, const QString& port, std::size_t capacity, QString* error)
 {
-    const NodeTypeInfo* t = doc_.typeOf(node);
-    if (!t || t->outputIndex(port) < 0) {
-        if (error)
-            *error = QStringLiteral("%1: no such output to probe").arg(doc_.describePort(node, port));
-        return nullptr;
-    }
+    // The document checks the port (and names it in *error); its probeAdded signal
+    // makes the ring, sized by nextRingCapacity_.
     nextRingCapacity_ = capacity;
     const bool added = doc_.addProbe(node, port, error);
     nextRingCapacity_ = 0;
     if (!added)
         return nullptr;
-    syncProbes();
-    return ring(node, port);
+    std::shared_ptr<ProbeRing> r = ring(node, port);
+    if (!r && error)
+        *error = QStringLiteral("%1: kept, but not tapped: the node's type is not registered (is its plugin loaded?)")
+                     .arg(doc_.describePort(node, port));
+    return r;
 }
 
 bool GraphRuntime::removeProbe(const std::shared_ptr<ProbeRing>& r)

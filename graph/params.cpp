@@ -1,10 +1,21 @@
 #include "params.h"
 
+#include "resource_cache.h"
+
+#include <QDir>
+
 #include <QJsonArray>
 
 #include <cmath>
 
 namespace kg {
+
+QString resolveFilePath(const QString& path, const QString& baseDirectory)
+{
+    if (path.isEmpty() || isMemoryResource(path) || !QDir::isRelativePath(path) || baseDirectory.isEmpty())
+        return path;
+    return QDir(baseDirectory).filePath(path);
+}
 
 QString paramTypeName(ParamType t)
 {

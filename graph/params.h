@@ -45,6 +45,11 @@ std::optional<QVariant> checkParamValue(const ParamSpec& spec, const QVariant& v
 
 QJsonValue paramToJson(const ParamSpec& spec, const QVariant& canonical);
 
+// A file parameter's path as a node opens it: a relative path joined to the graph's
+// folder (`baseDirectory`, empty: the working directory, the path left as it is);
+// empty, absolute and "memory:" paths unchanged.
+QString resolveFilePath(const QString& path, const QString& baseDirectory);
+
 // The values a node instance is configured with: every declared parameter is present
 // (defaults filled in by the compiler).
 class ParamValues {
