@@ -51,8 +51,10 @@ public:
     // (ring()) or let drainProbes() move them into the histories, not both.
 
     // Adds the probe to the document (one undo step) and returns its ring, or nullptr
-    // and *error ("name.port ...") when the node has no such output. `capacity` sizes a
-    // ring made now. Takes effect with the next compile (queued, or sync()).
+    // and *error ("name.port ...") when the node's type has no such output. A node of
+    // an unregistered type keeps the probe in the document (saved with the graph) but
+    // has no ring: nullptr, with *error saying so. `capacity` sizes a ring made now.
+    // Takes effect with the next compile (queued, or sync()).
     std::shared_ptr<ProbeRing> addProbe(NodeId node, const QString& port, std::size_t capacity = 4096,
                                         QString* error = nullptr);
     bool removeProbe(const std::shared_ptr<ProbeRing>& ring);   // removes it from the document
