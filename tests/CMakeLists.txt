@@ -10,7 +10,7 @@ file(GLOB KG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tst_*.cp
 foreach(src ${KG_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE kg_test_support kg_cli kg_mocap kg_take kg_synthetic kg_capture kg_warnings)
+  target_link_libraries(${name} PRIVATE kg_test_support kg_cli kg_ui kg_mocap kg_take kg_synthetic kg_capture kg_warnings)
   target_compile_definitions(${name} PRIVATE
     KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     KG_BINARY_DIR="${CMAKE_BINARY_DIR}"

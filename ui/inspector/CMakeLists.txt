@@ -1,0 +1,1 @@
+# ui/inspector sources (kg_ui).

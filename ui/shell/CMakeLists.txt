@@ -1,0 +1,1 @@
+# ui/shell sources (kg_ui).
