@@ -14,9 +14,9 @@ void AddNodeCommand::undo() { doc_.applyRemoveNode(record_.id); }
 RemoveNodeCommand::RemoveNodeCommand(GraphDocument& doc, NodeId id) : doc_(doc)
 {
     record_ = *doc.node(id);
-    for (const Link& l : doc.links())
-        if (l.fromNode == id || l.toNode == id)
-            links_ << l;
+    for (int i = 0; i < doc.links().size(); ++i)
+        if (doc.links()[i].fromNode == id || doc.links()[i].toNode == id)
+            links_.append({i, doc.links()[i]});
     if (doc.hasPosition(id))
         position_ = doc.position(id);
     for (int i = 0; i < doc.probes().size(); ++i)
@@ -27,8 +27,8 @@ RemoveNodeCommand::RemoveNodeCommand(GraphDocument& doc, NodeId id) : doc_(doc)
 
 void RemoveNodeCommand::redo()
 {
-    for (const Link& l : links_)
-        doc_.applyRemoveLink(l);
+    for (const auto& entry : links_)
+        doc_.applyRemoveLink(entry.second);
     for (const auto& entry : probes_)
         doc_.applyRemoveProbe(entry.second);
     doc_.applyRemoveNode(record_.id);   // drops the position
@@ -39,9 +39,10 @@ void RemoveNodeCommand::undo()
     doc_.applyInsertNode(record_);
     if (position_)
         doc_.applySetPosition(record_.id, position_);
-    for (const Link& l : links_)
-        doc_.applyInsertLink(l);
-    // Ascending indices: each lands where it was once the earlier ones are back.
+    // Ascending indices: each lands where it was once the earlier ones are back, so
+    // an undone removal saves the same file as before it.
+    for (const auto& [index, link] : links_)
+        doc_.applyInsertLink(link, index);
     for (const auto& [index, probe] : probes_)
         doc_.applyInsertProbe(probe, index);
 }
@@ -52,7 +53,8 @@ ConnectCommand::ConnectCommand(GraphDocument& doc, Link link) : doc_(doc), link_
                 .arg(doc.describePort(link_.fromNode, link_.fromPort), doc.describePort(link_.toNode, link_.toPort)));
 }
 
-DisconnectCommand::DisconnectCommand(GraphDocument& doc, Link link) : doc_(doc), link_(std::move(link))
+DisconnectCommand::DisconnectCommand(GraphDocument& doc, Link link)
+    : doc_(doc), link_(std::move(link)), index_(int(doc.links().indexOf(link_)))
 {
     setText(QStringLiteral("Disconnect %1 from %2")
                 .arg(doc.describePort(link_.fromNode, link_.fromPort), doc.describePort(link_.toNode, link_.toPort)));

@@ -36,7 +36,7 @@ public:
 private:
     GraphDocument& doc_;
     NodeRecord record_;
-    QList<Link> links_;
+    QList<std::pair<int, Link>> links_;        // (index in the list, link), ascending
     std::optional<QPointF> position_;
     QList<std::pair<int, ProbeRef>> probes_;   // (index in the list, probe), ascending
 };
@@ -56,11 +56,12 @@ class DisconnectCommand : public QUndoCommand {
 public:
     DisconnectCommand(GraphDocument& doc, Link link);
     void redo() override { doc_.applyRemoveLink(link_); }
-    void undo() override { doc_.applyInsertLink(link_); }
+    void undo() override { doc_.applyInsertLink(link_, index_); }   // back where it was
 
 private:
     GraphDocument& doc_;
     Link link_;
+    int index_ = -1;
 };
 
 // Successive edits of the same parameter merge into one undo step (a slider drag).

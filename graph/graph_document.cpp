@@ -372,9 +372,12 @@ void GraphDocument::applyRemoveNode(NodeId id)
     emit changed();
 }
 
-void GraphDocument::applyInsertLink(const Link& link)
+void GraphDocument::applyInsertLink(const Link& link, int index)
 {
-    links_.append(link);
+    if (index < 0 || index > links_.size())
+        links_.append(link);
+    else
+        links_.insert(index, link);
     emit linkAdded(link);
     emit changed();
 }

@@ -143,7 +143,8 @@ public:
     void applyInsertNode(const NodeRecord& record);     // record.id must be free
     // Its links and probes must be gone; drops its position (no nodeMoved).
     void applyRemoveNode(NodeId id);
-    void applyInsertLink(const Link& link);
+    // index -1 (or out of range) appends; undo passes where the link was.
+    void applyInsertLink(const Link& link, int index = -1);
     void applyRemoveLink(const Link& link);
     void applySetParam(NodeId id, const QString& param, const QVariant& valueOrInvalid);
     void applyRename(NodeId id, const QString& name);

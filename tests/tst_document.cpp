@@ -38,6 +38,21 @@ private slots:
         QCOMPARE(doc.node(id + 1)->name, QString("muladd2"));
     }
 
+    void undoneRemovalsKeepTheLinkOrder()
+    {
+        // An undone removal or disconnection saves the same file as before it.
+        GraphDocument doc(registry_);
+        QVERIFY(test::buildGraph(doc, "c=time.clock m=math.muladd n=math.muladd s=test.sink",
+                                 {"c.time->m.a", "c.time->n.a", "m.out->s.x", "c.dt->m.b", "n.out->m.c"}));
+        const QList<Link> before = doc.links();
+        QVERIFY(doc.removeNode(doc.findNode("n")));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.links(), before);
+        QVERIFY(doc.disconnectPorts(before[1]));
+        doc.undoStack()->undo();
+        QCOMPARE(doc.links(), before);
+    }
+
     void addNodeRefusals()
     {
         GraphDocument doc(registry_);
