@@ -1,5 +1,7 @@
 #include "document_commands.h"
 
+#include "node_registry.h"
+
 namespace kg {
 
 AddNodeCommand::AddNodeCommand(GraphDocument& doc, NodeRecord record)
@@ -43,6 +45,58 @@ void RemoveNodeCommand::undo()
         doc_.applyInsertLink(l);
     // Ascending indices: each lands where it was once the earlier ones are back.
     for (const auto& [index, probe] : probes_)
+        doc_.applyInsertProbe(probe, index);
+}
+
+ReplaceNodeCommand::ReplaceNodeCommand(GraphDocument& doc, NodeRecord replacement)
+    : doc_(doc), new_(std::move(replacement))
+{
+    old_ = *doc.node(new_.id);
+    const NodeId id = old_.id;
+    for (int i = 0; i < doc.links().size(); ++i)
+        if (doc.links()[i].fromNode == id || doc.links()[i].toNode == id)
+            links_.append({i, doc.links()[i]});
+    if (doc.hasPosition(id))
+        position_ = doc.position(id);
+    // A probe stays when the new type has an output of its name and value type. Its
+    // index after redo: its place among the probes that remain.
+    const NodeTypeInfo* from = doc.registry().find(old_.type);
+    const NodeTypeInfo* to = doc.registry().find(new_.type);
+    int dropped = 0;
+    for (int i = 0; i < doc.probes().size(); ++i) {
+        const ProbeRef& p = doc.probes()[i];
+        if (p.node != id)
+            continue;
+        oldProbes_.append({i, p});
+        const int a = from ? from->outputIndex(p.port) : -1;
+        const int b = to ? to->outputIndex(p.port) : -1;
+        if (a >= 0 && b >= 0 && from->outputs[size_t(a)].type == to->outputs[size_t(b)].type)
+            newProbes_.append({i - dropped, p});
+        else
+            ++dropped;
+    }
+    setText(QStringLiteral("Replace %1 with %2").arg(old_.name, new_.type));
+}
+
+void ReplaceNodeCommand::install(const NodeRecord& record, const QList<std::pair<int, ProbeRef>>& probes)
+{
+    const NodeId id = record.id;
+    for (const auto& entry : links_)
+        doc_.applyRemoveLink(entry.second);
+    QList<ProbeRef> current;
+    for (const ProbeRef& p : doc_.probes())
+        if (p.node == id)
+            current << p;
+    for (const ProbeRef& p : current)
+        doc_.applyRemoveProbe(p);
+    doc_.applyRemoveNode(id);   // drops the position
+    doc_.applyInsertNode(record);
+    if (position_)
+        doc_.applySetPosition(id, position_);
+    // Ascending indices: each lands where it was once the earlier ones are back.
+    for (const auto& [index, link] : links_)
+        doc_.applyInsertLink(link, index);
+    for (const auto& [index, probe] : probes)
         doc_.applyInsertProbe(probe, index);
 }
 

@@ -41,6 +41,31 @@ private:
     QList<std::pair<int, ProbeRef>> probes_;   // (index in the list, probe), ascending
 };
 
+// Swaps a node's record for one of another type (same id), keeping its links and
+// the probes the new type can carry, in one step: to the document it reads as the
+// node removed (links, probes, node) and added again (node, position, links, kept
+// probes), each link and probe back at its place in the list. Undo is the same swap
+// back, with every old probe. The caller checked that the new type takes every link.
+class ReplaceNodeCommand : public QUndoCommand {
+public:
+    ReplaceNodeCommand(GraphDocument& doc, NodeRecord replacement);
+    void redo() override { install(new_, newProbes_); }
+    void undo() override { install(old_, oldProbes_); }
+
+private:
+    // Takes the node (its links and probes) out, puts `record` in its place, then
+    // the position, the links and `probes`, each at its index.
+    void install(const NodeRecord& record, const QList<std::pair<int, ProbeRef>>& probes);
+
+    GraphDocument& doc_;
+    NodeRecord old_;
+    NodeRecord new_;
+    QList<std::pair<int, Link>> links_;                  // (index in links(), link), ascending
+    std::optional<QPointF> position_;
+    QList<std::pair<int, ProbeRef>> oldProbes_;          // (index in probes(), probe), ascending
+    QList<std::pair<int, ProbeRef>> newProbes_;          // the kept ones, at their indices after redo
+};
+
 class ConnectCommand : public QUndoCommand {
 public:
     ConnectCommand(GraphDocument& doc, Link link);

@@ -21,6 +21,7 @@
 #include <QList>
 #include <QObject>
 #include <QSet>
+#include <QStringList>
 #include <QUndoStack>
 
 #include <map>
@@ -92,6 +93,19 @@ public:
     bool renameNode(NodeId id, const QString& name, QString* error = nullptr);
     // One undo step; false when the node does not exist or already is so.
     bool setBypassed(NodeId id, bool bypassed);
+    // Swaps the node's type in one undo step ("Replace <name> with <type>"). The node
+    // keeps its id, name, position, bypass flag and every link; it gets newType at
+    // its registered version; it keeps each parameter the new type declares whose
+    // value the new ParamSpec accepts (others are dropped) and each probe on an
+    // output the new type has with the same value type (others are removed). Refused
+    // (false, *error naming the node and the wired port that does not fit) unless
+    // newType is one of replacementTypes(id). Signals as a remove and an add of the
+    // same id: linkRemoved and probeRemoved for the node's links and probes,
+    // nodeRemoved(id), nodeAdded(id), nodeMoved(id) when it has a position, then
+    // linkAdded and probeAdded for the links and the probes it keeps, and changed().
+    // Links and probes keep their places in links() and probes(); undo restores the
+    // old type, version, parameters, links and probes exactly.
+    bool replaceNode(NodeId id, const QString& newType, QString* error = nullptr);
 
     // Layout and probes. Each is one undo step; nothing is pushed when the edit
     // changes nothing or is refused.
@@ -119,6 +133,11 @@ public:
     const NodeTypeInfo* typeOf(NodeId id) const;         // nullptr for an unknown type
     // The parameter value in effect (set value or the declared default).
     QVariant paramValue(NodeId id, const QString& param) const;
+    // The registered types (sorted; the node's own excluded) that can take all of the
+    // node's current wires: for each linked input an input of the same name and value
+    // type, for each linked output an output of the same name and value type. Empty
+    // for an unknown node or one whose type is not registered.
+    QStringList replacementTypes(NodeId id) const;
     // base + the first number that makes a name no node (and nothing in `reserved`) has.
     QString uniqueName(const QString& base, const QSet<QString>& reserved = {}) const;
     // Letters, digits and '_', not starting with a digit: what --set/--probe can address.
@@ -143,7 +162,8 @@ public:
     void applyInsertNode(const NodeRecord& record);     // record.id must be free
     // Its links and probes must be gone; drops its position (no nodeMoved).
     void applyRemoveNode(NodeId id);
-    void applyInsertLink(const Link& link);
+    // index -1 (or past the end) appends; otherwise the link lands at links()[index].
+    void applyInsertLink(const Link& link, int index = -1);
     void applyRemoveLink(const Link& link);
     void applySetParam(NodeId id, const QString& param, const QVariant& valueOrInvalid);
     void applyRename(NodeId id, const QString& name);
@@ -179,6 +199,8 @@ signals:
 
 private:
     bool reaches(NodeId from, NodeId to) const;   // is `to` downstream of `from`?
+    // Why `type` cannot take node `id`'s wires ("name.port ..."); empty when it can.
+    QString replacementProblem(NodeId id, const NodeTypeInfo& type) const;
 
     const NodeRegistry& registry_;
     std::map<NodeId, NodeRecord> nodes_;
