@@ -4,8 +4,8 @@
 //  - NodeTypeInfo is immutable once registered; any thread may read it.
 //  - An instance is created, configured and prepared on the control thread (the
 //    thread that owns the GraphDocument) when a plan is compiled; the plan owns it.
-//  - reset(), adoptState() and process() run on the scheduler thread only, and must
-//    not allocate, free, lock, log or touch Qt containers.
+//  - reset(), adoptState(), adoptForeignState() and process() run on the scheduler
+//    thread only, and must not allocate, free, lock, log or touch Qt containers.
 //  - problem() may be read from any thread.
 #pragma once
 
@@ -79,6 +79,13 @@ public:
     // take over `previous`'s run-time state (same node id, same node type). May copy
     // or move plain members; must not allocate or free.
     virtual void adoptState(Node& previous) { (void)previous; }
+    // Scheduler thread, at the same boundary, when the node with this id had another
+    // type in the plan this one replaces (GraphDocument::replaceNode): take over what
+    // makes sense from `previous` (a node of a type this one knows, e.g. through an
+    // interface found with dynamic_cast; anything else is left alone). Same rules as
+    // adoptState: no allocation, freeing, locks, logging or Qt containers. Default:
+    // nothing (the node starts as a fresh one would).
+    virtual void adoptForeignState(Node& previous) { (void)previous; }
     // Scheduler thread, once per frame, inputs already written by upstream nodes.
     virtual void process(const FrameContext& frame, const PortIO& io) = 0;
 

@@ -72,6 +72,10 @@ void Plan::adoptStateFrom(Plan& previous) noexcept
                 stats_[mine].lastNs.store(o.lastNs.load(std::memory_order_relaxed), std::memory_order_relaxed);
                 stats_[mine].meanNs.store(o.meanNs.load(std::memory_order_relaxed), std::memory_order_relaxed);
                 stats_[mine].samples.store(o.samples.load(std::memory_order_relaxed), std::memory_order_relaxed);
+            } else {
+                // The same node replaced by one of another type: it may take over
+                // what it understands (its cook stats are its own).
+                nodes_[mine]->adoptForeignState(*previous.nodes_[theirs]);
             }
             ++a;
             ++b;

@@ -62,7 +62,9 @@ public:
     void runProfiled(const FrameContext& frame) noexcept;
     void resetNodes() noexcept;
     // Carries node state (and cook stats) over from the plan this one replaces,
-    // matching nodes by id and type. Allocation-free (merge of two sorted id lists).
+    // matching nodes by id: the same type adopts (Node::adoptState) with the stats;
+    // another type under the same id (a replaced node) gets adoptForeignState and
+    // keeps its own stats. Allocation-free (merge of two sorted id lists).
     void adoptStateFrom(Plan& previous) noexcept;
 
     // ---- any thread (immutable parts) ---------------------------------------------

@@ -1,9 +1,9 @@
-// The frame path stays free of Qt strings: the bodies of process(), reset() and
-// adoptState() in the node library (nodes/**) and in SpecNode (graph/spec_node.h)
-// must not name QString, QLatin1String, QStringLiteral, QStringList, QVariant* or
-// QByteArray. Those run on the scheduler thread, where copying or comparing a Qt
-// string may allocate (a detach, a conversion) and costs time proportional to the
-// text; nodes resolve strings to enums or indices in configure().
+// The frame path stays free of Qt strings: the bodies of process(), reset(),
+// adoptState() and adoptForeignState() in the node library (nodes/**) and in
+// SpecNode (graph/spec_node.h) must not name QString, QLatin1String, QStringLiteral,
+// QStringList, QVariant* or QByteArray. Those run on the scheduler thread, where
+// copying or comparing a Qt string may allocate (a detach, a conversion) and costs
+// time proportional to the text; nodes resolve strings to enums or indices in configure().
 //
 // The scan is textual: comments and literal contents are blanked, then each
 // definition's body is found by brace matching. A helper called from a body is not
@@ -89,7 +89,7 @@ struct ScanResult {
 
 ScanResult scanFramePath(const QString& source, const QString& fileName)
 {
-    static const QRegularExpression def(QStringLiteral(R"(\b(process|reset|adoptState)\s*\()"));
+    static const QRegularExpression def(QStringLiteral(R"(\b(process|reset|adoptState|adoptForeignState)\s*\()"));
     static const QRegularExpression banned(
         QStringLiteral(R"(\b(QString\w*|QLatin1\w*|QVariant\w*|QByteArray\w*)\b)"));
     static const QRegularExpression trailer(QStringLiteral(R"(^(\s|\bconst\b|\boverride\b|\bfinal\b|\bnoexcept\b)*)"));
@@ -142,11 +142,13 @@ private slots:
             "        reset();\n"
             "}\n"
             "void process(const FrameContext&, const PortIO& io) override { io.output<Scalar>(0) = 1; }\n"
-            "void Node::reset() noexcept { QVariant v; }\n");
+            "void Node::reset() noexcept { QVariant v; }\n"
+            "void adoptForeignState(Node& p) override { QByteArray b; }\n");
         const ScanResult r = scanFramePath(sample, QStringLiteral("sample.cpp"));
-        QCOMPARE(r.bodies, 3);
+        QCOMPARE(r.bodies, 4);
         QCOMPARE(r.violations, QStringList({QStringLiteral("sample.cpp:7: QLatin1String in adoptState()"),
-                                            QStringLiteral("sample.cpp:11: QVariant in reset()")}));
+                                            QStringLiteral("sample.cpp:11: QVariant in reset()"),
+                                            QStringLiteral("sample.cpp:12: QByteArray in adoptForeignState()")}));
     }
 
     void nodesKeepQtStringsOffTheFramePath()

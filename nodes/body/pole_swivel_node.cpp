@@ -19,7 +19,14 @@
 // Roots: the body's limb roots on the segments, or the root inputs with
 // root_from = input (as body.two_bone_ik). State (foot headings, last targets, last
 // UA) is carried across plan swaps.
+//
+// Replacing another swivel estimator (a body.regression_swivel swapped for this node
+// under the same id, GraphDocument::replaceNode): the first frame's outputs start a
+// blend from that node's last outputs, exactly as body.regression_swivel blends a
+// formula switch (offset = its last output - this node's UA, decaying linearly to
+// zero over `blend_frames` frames or `blend_ms` ms). Otherwise nothing is blended.
 #include "body_nodes.h"
+#include "swivel_estimator.h"
 
 #include "body/body_value.h"
 #include "body/swivel.h"
@@ -44,10 +51,14 @@ Vec3 horizontal(const Vec3& v, const Vec3& fallback)
 struct PoleState {
     bool initialised = false;
     std::array<Vec3, 2> footHeading{Vec3::UnitZ(), Vec3::UnitZ()}, lastFoot{Vec3::Zero(), Vec3::Zero()};
-    std::array<double, 4> ua{0, 0, 0, 0};
+    std::array<double, 4> ua{0, 0, 0, 0};       // the rule's UA (held when there is no plane)
+    std::array<double, 4> output{0, 0, 0, 0};   // what was output: ua, blended after a swap
+    std::array<SwivelBlend, 4> blend{};
+    bool blendPending = false;                  // start the blends from blendFrom next frame
+    std::array<double, 4> blendFrom{0, 0, 0, 0};
 };
 
-class PoleSwivelNode final : public SpecNode<PoleSwivelNode, PoleState> {
+class PoleSwivelNode final : public SpecNode<PoleSwivelNode, PoleState>, public SwivelEstimator {
 public:
     // Limb-indexed ports follow body::Limb order (left arm, right arm, left leg, right leg).
     struct In {
@@ -55,6 +66,17 @@ public:
     };
     struct Out { enum { leftArm, rightArm, leftLeg, rightLeg }; };
     static NodeSpec<PoleSwivelNode> spec();
+
+    void adoptForeignState(Node& previous) override
+    {
+        const auto* other = dynamic_cast<const SwivelEstimator*>(&previous);
+        if (!other || !other->hasSwivels())
+            return;
+        state_.blendFrom = other->lastSwivels();
+        state_.blendPending = true;
+    }
+    std::array<double, 4> lastSwivels() const noexcept override { return state_.output; }
+    bool hasSwivels() const noexcept override { return state_.initialised; }
 
     void process(const FrameContext& f, const PortIO& io) override
     {
@@ -93,26 +115,37 @@ public:
             }
             const Vec3 axis = end - root;
             const double an = axis.norm(), pn = pole.norm();
-            if (an < 1e-9 || pn < 1e-9 || axis.cross(pole).norm() < 1e-3 * an * pn) {
-                io.output<Scalar>(Out::leftArm + l) = state_.ua[size_t(l)];   // no plane: hold
-                continue;
+            const bool noPlane = an < 1e-9 || pn < 1e-9 || axis.cross(pole).norm() < 1e-3 * an * pn;
+            if (!noPlane) {   // no plane: the last UA is held
+                const body::SwivelReference ref = body::swivelReference(limb);
+                const double phi = body::swivelAngle(root, root + pole / pn * b.upperLength(limb), end,
+                                                     seg.rotation * ref.primary_ls, seg.rotation * ref.fallback_ls,
+                                                     ref.sign);
+                state_.ua[size_t(l)] = std::remainder(phi / kDeg - b.calibrationSwivel[size_t(l)], 360.0);
             }
-            const body::SwivelReference ref = body::swivelReference(limb);
-            const double phi = body::swivelAngle(root, root + pole / pn * b.upperLength(limb), end,
-                                                 seg.rotation * ref.primary_ls, seg.rotation * ref.fallback_ls,
-                                                 ref.sign);
-            state_.ua[size_t(l)] = std::remainder(phi / kDeg - b.calibrationSwivel[size_t(l)], 360.0);
-            io.output<Scalar>(Out::leftArm + l) = state_.ua[size_t(l)];
+            SwivelBlend& blend = state_.blend[size_t(l)];
+            if (state_.blendPending)
+                blend.start(state_.blendFrom[size_t(l)], state_.ua[size_t(l)], blendLength_);
+            state_.output[size_t(l)] = blend.apply(state_.ua[size_t(l)], blendLength_, byTime_ ? f.dt : 1.0);
+            io.output<Scalar>(Out::leftArm + l) = state_.output[size_t(l)];
         }
+        state_.blendPending = false;
     }
 
 private:
     bool configured(QString*) override
     {
         toeOut_ = toeOutDeg_ * kDeg;
+        byTime_ = blendUnit_ == BlendUnit::Ms;
+        blendLength_ = byTime_ ? blendMs_ / 1000.0 : double(blendFrames_);
         return true;
     }
 
+    BlendUnit blendUnit_ = BlendUnit::Frames;
+    int blendFrames_ = 5;
+    double blendMs_ = 100;
+    bool byTime_ = false;
+    double blendLength_ = 5;   // frames, or seconds with byTime_
     double footWeight_ = 0.5, toeOutDeg_ = 0, toeOut_ = 0, stepSpeed_ = 0.25, followTime_ = 0.1, armOut_ = 0.3;
     RootFrom rootFrom_ = RootFrom::Segment;
 };
@@ -144,7 +177,13 @@ NodeSpec<PoleSwivelNode> PoleSwivelNode::spec()
         .scalar("follow_time", &N::followTime_, 0.1, {0.0, 5.0}, "s", "How fast a moving foot's heading turns to the pelvis's.")
         .scalar("arm_out", &N::armOut_, 0.3, {-2.0, 2.0}, {}, "Elbow pole: outward tilt added to world down.")
         .choice("root_from", &N::rootFrom_, kRootFrom, RootFrom::Segment,
-                "Limb roots from the segments and body offsets, or from the root inputs.");
+                "Limb roots from the segments and body offsets, or from the root inputs.")
+        .choice("blend", &N::blendUnit_, kBlendUnits, BlendUnit::Frames,
+                "Blend after replacing another swivel node measured in frames or time.")
+        .integer("blend_frames", &N::blendFrames_, 5, {0, 240}, {},
+                 "Blend from the replaced swivel node's last outputs, in frames (mode frames).")
+        .scalar("blend_ms", &N::blendMs_, 100.0, {0.0, 2000.0}, "ms",
+                "Blend from the replaced swivel node's last outputs, in milliseconds (mode ms).");
 }
 
 } // namespace

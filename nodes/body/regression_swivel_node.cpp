@@ -17,7 +17,14 @@
 // frame of a run are the calibration pose. No formula for a state: UA 0 (the
 // calibration swivel) and a problem report. Parameters: `source` paper (the
 // built-in Table 3 preset) or file (a regression JSON, `file`).
+//
+// Swaps: a new set (another `file` or `source`: the set's signature changes) blends
+// from the last output into its formulas as a formula switch does; so does a node
+// that replaces a body.pole_swivel (or any SwivelEstimator) under the same id
+// (adoptForeignState), from that node's last outputs. Either way the blend is this
+// node's (blend_frames or blend_ms).
 #include "body_nodes.h"
+#include "swivel_estimator.h"
 
 #include "body/regression.h"
 #include "graph/node_spec.h"
@@ -36,13 +43,11 @@ constexpr int kMaxLabels = 8;
 
 enum class Source { Paper, File };
 constexpr EnumName<Source> kSources[] = {{Source::Paper, "paper"}, {Source::File, "file"}};
-enum class BlendUnit { Frames, Ms };
-constexpr EnumName<BlendUnit> kBlendUnits[] = {{BlendUnit::Frames, "frames"}, {BlendUnit::Ms, "ms"}};
-
 struct LimbState {
     int choice = 0;
     bool started = false;
-    double output = 0, offset = 0, remaining = 0;
+    double output = 0;
+    SwivelBlend blend;
 };
 struct RegressionState {
     bool calibrated = false;
@@ -50,7 +55,7 @@ struct RegressionState {
     std::array<LimbState, body::kLimbCount> limbs{};
 };
 
-class RegressionSwivelNode final : public SpecNode<RegressionSwivelNode, RegressionState> {
+class RegressionSwivelNode final : public SpecNode<RegressionSwivelNode, RegressionState>, public SwivelEstimator {
 public:
     struct In { enum { upperState, upperTravel, lowerState, lowerTravel, shoulder, waist, tool }; };
     struct Out { enum { leftArm, rightArm, leftLeg, rightLeg, upperBlend, lowerBlend }; };
@@ -63,6 +68,29 @@ public:
             for (LimbState& s : state_.limbs)
                 s.choice = -1;   // a new set: blend from the last output into its formulas
     }
+
+    void adoptForeignState(Node& previous) override
+    {
+        const auto* other = dynamic_cast<const SwivelEstimator*>(&previous);
+        if (!other || !other->hasSwivels())
+            return;
+        const std::array<double, 4> last = other->lastSwivels();
+        for (int limb = 0; limb < body::kLimbCount; ++limb) {
+            LimbState& s = state_.limbs[size_t(limb)];
+            s.output = last[size_t(limb)];   // blend from it into this set's formulas
+            s.started = true;
+            s.choice = -1;
+        }
+    }
+
+    std::array<double, 4> lastSwivels() const noexcept override
+    {
+        std::array<double, 4> out{};
+        for (int limb = 0; limb < body::kLimbCount; ++limb)
+            out[size_t(limb)] = state_.limbs[size_t(limb)].output;
+        return out;
+    }
+    bool hasSwivels() const noexcept override { return state_.limbs[0].started; }
 
     void process(const FrameContext& f, const PortIO& io) override
     {
@@ -98,18 +126,14 @@ public:
                 target = s.output;
                 missing = true;
             }
+            const double total = byTime_ ? blendSeconds_ : blendFrames_;
             if (id != s.choice) {
-                if (s.choice != 0 || s.started) {   // not the very first frame: blend
-                    s.offset = s.output - target;
-                    s.remaining = byTime_ ? blendSeconds_ : blendFrames_;
-                }
+                if (s.choice != 0 || s.started)   // not the very first frame: blend
+                    s.blend.start(s.output, target, total);
                 s.choice = id;
             }
-            const double total = byTime_ ? blendSeconds_ : blendFrames_;
-            const double w = (total > 0 && s.remaining > 0) ? s.remaining / total : 0.0;
-            s.output = target + s.offset * w;
-            if (s.remaining > 0)
-                s.remaining = std::max(0.0, s.remaining - (byTime_ ? f.dt : 1.0));
+            double w = 0.0;
+            s.output = s.blend.apply(target, total, byTime_ ? f.dt : 1.0, &w);
             s.started = true;
             progress[upper ? 0 : 1] = std::min(progress[upper ? 0 : 1], 1.0 - w);
             io.output<Scalar>(Out::leftArm + limb) = s.output;
