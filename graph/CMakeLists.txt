@@ -12,6 +12,7 @@ add_library(kg_graph SHARED
   document_commands.h document_commands.cpp
   editor_layout.h
   graph_file.h graph_file.cpp
+  graph_fragment.h graph_fragment.cpp
   probe.h probe.cpp
   plan.h plan.cpp
   graph_snapshot.h graph_snapshot.cpp

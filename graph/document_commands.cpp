@@ -100,6 +100,32 @@ void ReplaceNodeCommand::install(const NodeRecord& record, const QList<std::pair
         doc_.applyInsertProbe(probe, index);
 }
 
+PasteNodesCommand::PasteNodesCommand(GraphDocument& doc, QList<NodeRecord> nodes, QList<Link> links,
+                                     QHash<NodeId, QPointF> positions)
+    : doc_(doc), nodes_(std::move(nodes)), links_(std::move(links)), positions_(std::move(positions))
+{
+    setText(nodes_.size() == 1 ? QStringLiteral("Paste 1 node") : QStringLiteral("Paste %1 nodes").arg(nodes_.size()));
+}
+
+void PasteNodesCommand::redo()
+{
+    for (const NodeRecord& r : nodes_) {
+        doc_.applyInsertNode(r);
+        if (positions_.contains(r.id))
+            doc_.applySetPosition(r.id, positions_.value(r.id));
+    }
+    for (const Link& l : links_)
+        doc_.applyInsertLink(l);
+}
+
+void PasteNodesCommand::undo()
+{
+    for (auto it = links_.rbegin(); it != links_.rend(); ++it)
+        doc_.applyRemoveLink(*it);
+    for (auto it = nodes_.rbegin(); it != nodes_.rend(); ++it)
+        doc_.applyRemoveNode(it->id);   // drops the position
+}
+
 ConnectCommand::ConnectCommand(GraphDocument& doc, Link link) : doc_(doc), link_(std::move(link))
 {
     setText(QStringLiteral("Connect %1 to %2")

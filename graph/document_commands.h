@@ -66,6 +66,21 @@ private:
     QList<std::pair<int, ProbeRef>> newProbes_;          // the kept ones, at their indices after redo
 };
 
+// Adds nodes (ids free in the document), their positions and links among them in
+// one step ("Paste N nodes"); undo removes all of them. The caller checked the links.
+class PasteNodesCommand : public QUndoCommand {
+public:
+    PasteNodesCommand(GraphDocument& doc, QList<NodeRecord> nodes, QList<Link> links, QHash<NodeId, QPointF> positions);
+    void redo() override;
+    void undo() override;
+
+private:
+    GraphDocument& doc_;
+    QList<NodeRecord> nodes_;
+    QList<Link> links_;
+    QHash<NodeId, QPointF> positions_;
+};
+
 class ConnectCommand : public QUndoCommand {
 public:
     ConnectCommand(GraphDocument& doc, Link link);

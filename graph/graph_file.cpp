@@ -32,7 +32,10 @@ namespace {
 
 class Loader {
 public:
-    Loader(const QString& file, GraphDocument& doc) : file_(file), doc_(doc) {}
+    Loader(const QString& file, GraphDocument& doc, const GraphReadOptions& options)
+        : file_(file), doc_(doc), options_(options)
+    {
+    }
 
     GraphLoadResult run(const QByteArray& json)
     {
@@ -47,7 +50,12 @@ public:
             error("$", QStringLiteral("expected a JSON object"));
             return finish();
         }
-        const QJsonObject root = jd.object();
+        return run(jd.object());
+    }
+
+    GraphLoadResult run(const QJsonObject& root)
+    {
+        doc_.clear();
         if (root.value("format").toString() != QLatin1String("kinegraph-graph")) {
             error("$.format", QStringLiteral("expected \"kinegraph-graph\"; this is not a Kinegraph graph file"));
             return finish();
@@ -144,6 +152,10 @@ private:
             }
             names.insert(r.name);
             const NodeTypeInfo* t = doc_.registry().find(r.type);
+            if (!t && options_.refuseUnknownTypes) {
+                error(path + ".type", QStringLiteral("unknown node type '%1' (is its plugin loaded?)").arg(r.type));
+                continue;
+            }
             if (!t)
                 warning(path + ".type", QStringLiteral("unknown node type '%1' (is its plugin loaded?); node kept, graph "
                                                        "will not run until the type is available")
@@ -361,6 +373,7 @@ private:
 
     QString file_;
     GraphDocument& doc_;
+    GraphReadOptions options_;
     GraphLoadResult result_;
 };
 
@@ -368,7 +381,13 @@ private:
 
 GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc)
 {
-    return Loader(fileName, doc).run(json);
+    return Loader(fileName, doc, {}).run(json);
+}
+
+GraphLoadResult loadGraphFromObject(const QJsonObject& root, const QString& fileName, GraphDocument& doc,
+                                    const GraphReadOptions& options)
+{
+    return Loader(fileName, doc, options).run(root);
 }
 
 GraphLoadResult loadGraph(const QString& path, GraphDocument& doc)
@@ -386,10 +405,16 @@ GraphLoadResult loadGraph(const QString& path, GraphDocument& doc)
     return r;
 }
 
-QByteArray graphToJson(const GraphDocument& doc)
+QJsonObject graphToJsonObject(const GraphDocument& doc, const QList<NodeId>& which, GraphParts parts)
 {
+    QList<NodeId> ids;
+    for (NodeId id : which)
+        if (doc.node(id) && !ids.contains(id))
+            ids << id;
+    std::sort(ids.begin(), ids.end());
+    const QSet<NodeId> chosen(ids.begin(), ids.end());
     QJsonArray nodes;
-    for (NodeId id : doc.nodeIds()) {
+    for (NodeId id : ids) {
         const NodeRecord* r = doc.node(id);
         const NodeTypeInfo* t = doc.typeOf(id);
         QJsonObject params;
@@ -410,30 +435,39 @@ QByteArray graphToJson(const GraphDocument& doc)
     }
     QJsonArray links;
     for (const Link& l : doc.links())
-        links.append(QJsonObject{{"from", QJsonObject{{"node", l.fromNode}, {"port", l.fromPort}}},
-                                 {"to", QJsonObject{{"node", l.toNode}, {"port", l.toPort}}}});
+        if (chosen.contains(l.fromNode) && chosen.contains(l.toNode))
+            links.append(QJsonObject{{"from", QJsonObject{{"node", l.fromNode}, {"port", l.fromPort}}},
+                                     {"to", QJsonObject{{"node", l.toNode}, {"port", l.toPort}}}});
     QJsonObject positions;
-    for (NodeId id : doc.nodeIds())
+    for (NodeId id : ids)
         if (doc.hasPosition(id)) {
             const QPointF p = doc.position(id);
             positions[QString::number(id)] = QJsonArray{p.x(), p.y()};
         }
-    QJsonArray comments;
-    for (const LayoutComment& c : doc.comments())
-        comments.append(QJsonObject{{"text", c.text},
-                                    {"rect", QJsonArray{c.rect.x(), c.rect.y(), c.rect.width(), c.rect.height()}}});
-    QJsonArray probes;
-    for (const ProbeRef& pr : doc.probes())
-        probes.append(QJsonObject{{"node", pr.node}, {"port", pr.port}});
-    QJsonObject layoutJson{{"nodes", positions}, {"comments", comments}};
-    if (!probes.isEmpty())
-        layoutJson["probes"] = probes;
-    const QJsonObject root{{"format", "kinegraph-graph"},
-                           {"version", kGraphFormatVersion},
-                           {"nodes", nodes},
-                           {"links", links},
-                           {"layout", layoutJson}};
-    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+    QJsonObject layoutJson{{"nodes", positions}};
+    if (parts == GraphParts::WholeDocument) {
+        QJsonArray comments;
+        for (const LayoutComment& c : doc.comments())
+            comments.append(QJsonObject{{"text", c.text},
+                                        {"rect", QJsonArray{c.rect.x(), c.rect.y(), c.rect.width(), c.rect.height()}}});
+        layoutJson["comments"] = comments;
+        QJsonArray probes;
+        for (const ProbeRef& pr : doc.probes())
+            if (chosen.contains(pr.node))
+                probes.append(QJsonObject{{"node", pr.node}, {"port", pr.port}});
+        if (!probes.isEmpty())
+            layoutJson["probes"] = probes;
+    }
+    return QJsonObject{{"format", "kinegraph-graph"},
+                       {"version", kGraphFormatVersion},
+                       {"nodes", nodes},
+                       {"links", links},
+                       {"layout", layoutJson}};
+}
+
+QByteArray graphToJson(const GraphDocument& doc)
+{
+    return QJsonDocument(graphToJsonObject(doc, doc.nodeIds(), GraphParts::WholeDocument)).toJson(QJsonDocument::Indented);
 }
 
 bool saveGraph(const QString& path, GraphDocument& doc, QString* error)

@@ -34,6 +34,7 @@
 #include "graph_document.h"
 
 #include <QByteArray>
+#include <QJsonObject>
 #include <QStringList>
 
 namespace kg {
@@ -60,6 +61,22 @@ GraphLoadResult loadGraph(const QString& path, GraphDocument& doc);
 GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc);
 
 QByteArray graphToJson(const GraphDocument& doc);
+
+// ---- the pieces graph files and graph fragments (graph_fragment.h) share ----------
+// Writing: the graph-file object of the nodes `which` names (those doc has, in
+// ascending id order), the links with both ends among them and their positions.
+// WholeDocument adds the comments and the probes on those nodes (what a file saves);
+// NodesOnly leaves both out (a fragment). graphToJson(doc) is the whole document's.
+enum class GraphParts { WholeDocument, NodesOnly };
+QJsonObject graphToJsonObject(const GraphDocument& doc, const QList<NodeId>& which, GraphParts parts);
+
+// Reading: as loadGraphFromJson, from a parsed object. With refuseUnknownTypes a
+// node of an unregistered type is an error ($.nodes[i].type) instead of a warning.
+struct GraphReadOptions {
+    bool refuseUnknownTypes = false;
+};
+GraphLoadResult loadGraphFromObject(const QJsonObject& root, const QString& fileName, GraphDocument& doc,
+                                    const GraphReadOptions& options = {});
 // Writes atomically; on failure the old file is untouched, doc is unchanged and *error
 // names the file. On success the file's folder becomes doc's base directory and doc's
 // undo stack is marked clean (saved).
