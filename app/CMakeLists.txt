@@ -11,3 +11,8 @@ target_link_libraries(kinegraph-cli PRIVATE kg_cli kg_warnings)
 # kinegraph-synth: writes the synthetic performer's takes as take files.
 add_executable(kinegraph-synth synth_main.cpp)
 target_link_libraries(kinegraph-synth PRIVATE kg_synthetic kg_warnings)
+
+# kinegraph: the editor (ui/); main() only.
+add_executable(kinegraph kinegraph/main.cpp)
+target_link_libraries(kinegraph PRIVATE kg_ui kg_cli kg_warnings)
+target_compile_definitions(kinegraph PRIVATE KG_EXAMPLES_DIR="${CMAKE_SOURCE_DIR}/examples/graphs")

@@ -19,3 +19,8 @@ target_compile_definitions(kinegraph-bench-pipeline PRIVATE KG_BENCH_BUILD_TYPE=
 add_executable(kinegraph-bench-edit edit_bench.cpp)
 target_link_libraries(kinegraph-bench-edit PRIVATE kg_nodes kg_warnings)
 target_compile_definitions(kinegraph-bench-edit PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# kinegraph-bench-editor: the canvas on a generated 500-node graph (offscreen platform).
+add_executable(kinegraph-bench-editor editor_bench.cpp)
+target_link_libraries(kinegraph-bench-editor PRIVATE kg_ui kg_warnings)
+target_compile_definitions(kinegraph-bench-editor PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")

@@ -81,6 +81,7 @@ public:
 
     const NodeRegistry& registry() const { return registry_; }
     QUndoStack* undoStack() { return &undo_; }
+    const QUndoStack* undoStack() const { return &undo_; }
 
     // ---- undoable edits --------------------------------------------------------
     // Returns the new node's id, or kInvalidNode (and *error) for an unknown type or

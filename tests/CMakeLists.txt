@@ -30,3 +30,7 @@ foreach(cli_suite tst_cli tst_cli_eval tst_cli_fit)
     add_dependencies(${cli_suite} kinegraph-cli)
   endif()
 endforeach()
+# The editor's real-time drag test measures late frames: give it the machine alone.
+if(TARGET tst_ui_shell)
+  set_tests_properties(tst_ui_shell PROPERTIES RUN_SERIAL TRUE)
+endif()

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine (needs root or sudo), builds Kinegraph (Release) and
-# runs the main job: until the editor exists, a headless run of the sword pipeline
-# (three virtual trackers from CMU 02_07 in, the whole skeleton out) that prints a
-# summary, writes the reconstructed animation to build/example.bvh and the
-# predicted swivel of each limb and the two state machines' states to
-# build/example-probes.csv.
-# Usage: tools/run-example.sh [GRAPH] [extra kinegraph-cli run options]
+# runs the main job on the sword pipeline (three virtual trackers from CMU 02_07 in,
+# the whole skeleton out):
+#  - with a display ($DISPLAY or $WAYLAND_DISPLAY set): the editor, `kinegraph`,
+#    opened on the graph and playing its take;
+#  - without one (or with KINEGRAPH_HEADLESS=1): a headless run that prints a
+#    summary, writes the reconstructed animation to build/example.bvh and the
+#    predicted swivel of each limb and the two state machines' states to
+#    build/example-probes.csv.
+# Usage: tools/run-example.sh [GRAPH] [extra kinegraph / kinegraph-cli run options]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 graph="${1:-examples/graphs/sword-fitted.kgraph}"
@@ -13,6 +16,10 @@ shift || true
 
 bash tools/setup-debian.sh
 cmake --preset release >/dev/null
+if [ -z "${KINEGRAPH_HEADLESS:-}" ] && { [ -n "${DISPLAY:-}" ] || [ -n "${WAYLAND_DISPLAY:-}" ]; }; then
+  cmake --build --preset release -j "$(nproc)" --target kinegraph
+  exec build/release/app/kinegraph "$graph" "$@"
+fi
 cmake --build --preset release -j "$(nproc)" --target kinegraph-cli
 if [ "$graph" = examples/graphs/sword-fitted.kgraph ] && [ $# -eq 0 ]; then
   set -- --frames 1126 --bvh-out build/example.bvh \

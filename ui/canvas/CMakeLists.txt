@@ -1,1 +1,12 @@
-target_sources(kg_ui PRIVATE type_colors.h type_colors.cpp)
+# ui/canvas: the node canvas (scene, items, view, Tab palette, palette panel).
+target_sources(kg_ui PRIVATE
+  type_colors.h type_colors.cpp
+  node_geometry.h node_geometry.cpp
+  node_item.h node_item.cpp
+  wire_item.h wire_item.cpp
+  comment_item.h comment_item.cpp
+  graph_scene.h graph_scene.cpp
+  node_palette.h node_palette.cpp
+  graph_view.h graph_view.cpp
+  palette_panel.h palette_panel.cpp
+  clipboard.cpp replace_menu.cpp)

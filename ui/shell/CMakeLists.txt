@@ -1,1 +1,6 @@
-# ui/shell sources (kg_ui).
+# ui/shell: the main window, docks, files, autosave, transport, problems.
+target_sources(kg_ui PRIVATE
+  autosave.h autosave.cpp
+  problems_panel.h problems_panel.cpp
+  transport.h transport.cpp
+  main_window.h main_window.cpp)

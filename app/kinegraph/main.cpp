@@ -1,0 +1,92 @@
+// kinegraph: the editor. `kinegraph [FILE.kgraph]`; with no file it opens the sword
+// example and plays its bundled take, so a first-time user sees the pipeline run.
+// Options: --rate HZ (graph rate, default 60), --no-play, --screenshot PNG (render the
+// window to PNG after --after-ms milliseconds, default 3000, and quit: docs and CI).
+#include "app/cli_common.h"
+#include "graph/node_registry.h"
+#include "ui/shell/main_window.h"
+#include "ui/shell/transport.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+#include <QTimer>
+
+#include <cstdio>
+
+int main(int argc, char** argv)
+{
+    QApplication app(argc, argv);
+    QApplication::setApplicationName(QStringLiteral("kinegraph"));
+    QApplication::setOrganizationName(QStringLiteral("Kinegraph"));
+    QApplication::setApplicationVersion(QStringLiteral(KINEGRAPH_VERSION));
+    QApplication::setStyle(QStringLiteral("Fusion"));
+    QPalette dark;
+    dark.setColor(QPalette::Window, QColor(0x2a, 0x2b, 0x2f));
+    dark.setColor(QPalette::WindowText, QColor(0xdd, 0xdf, 0xe4));
+    dark.setColor(QPalette::Base, QColor(0x22, 0x23, 0x26));
+    dark.setColor(QPalette::AlternateBase, QColor(0x2a, 0x2b, 0x2f));
+    dark.setColor(QPalette::Text, QColor(0xdd, 0xdf, 0xe4));
+    dark.setColor(QPalette::Button, QColor(0x33, 0x35, 0x3a));
+    dark.setColor(QPalette::ButtonText, QColor(0xdd, 0xdf, 0xe4));
+    dark.setColor(QPalette::Highlight, QColor(0xd9, 0x8a, 0x2b));
+    dark.setColor(QPalette::HighlightedText, Qt::black);
+    dark.setColor(QPalette::ToolTipBase, QColor(0x22, 0x23, 0x26));
+    dark.setColor(QPalette::ToolTipText, QColor(0xdd, 0xdf, 0xe4));
+    dark.setColor(QPalette::PlaceholderText, QColor(0x80, 0x84, 0x8c));
+    QApplication::setPalette(dark);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(QStringLiteral("Kinegraph editor: wire, run and change a capture pipeline."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("Graph to open (.kgraph)."), QStringLiteral("[FILE]"));
+    const QCommandLineOption rate(QStringLiteral("rate"), QStringLiteral("Graph rate in Hz (default 60)."), QStringLiteral("HZ"), QStringLiteral("60"));
+    const QCommandLineOption noPlay(QStringLiteral("no-play"), QStringLiteral("Do not start playing."));
+    const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Render the window to PNG and quit."), QStringLiteral("PNG"));
+    const QCommandLineOption after(QStringLiteral("after-ms"), QStringLiteral("Delay before --screenshot (default 3000)."), QStringLiteral("MS"), QStringLiteral("3000"));
+    parser.addOptions({rate, noPlay, shot, after});
+    parser.process(app);
+
+    kg::NodeRegistry registry;
+    kg::cli::setUpRegistry(registry, {});
+
+    kg::ui::EditorOptions options;
+    options.rate = parser.value(rate).toDouble();
+    if (!(options.rate > 0 && options.rate <= 10000)) {
+        std::fprintf(stderr, "kinegraph: --rate %s: expected a rate in Hz in (0, 10000]\n", qPrintable(parser.value(rate)));
+        return 2;
+    }
+    options.examplesDir = qEnvironmentVariable("KINEGRAPH_EXAMPLES", QStringLiteral(KG_EXAMPLES_DIR));
+    if (parser.isSet(shot)) {
+        // A screenshot run never asks and never touches the user's settings or recoveries.
+        options.settingsFile = QDir::temp().filePath(QStringLiteral("kinegraph-screenshot-settings.ini"));
+        options.recoveryDir = QDir::temp().filePath(QStringLiteral("kinegraph-screenshot-recovery"));
+        options.askSaveChanges = [](const QString&) { return QMessageBox::Discard; };
+        options.askRestore = [](const kg::ui::Recovery&) { return false; };
+        options.showError = [](const QString&, const QString& message) { std::fprintf(stderr, "kinegraph: %s\n", qPrintable(message)); };
+    }
+
+    kg::ui::MainWindow window(registry, options);
+    window.show();
+    const bool restored = !parser.isSet(shot) && window.offerRecovery();
+    if (!restored) {
+        const QStringList files = parser.positionalArguments();
+        const QString file = files.isEmpty() ? QDir(options.examplesDir).filePath(QStringLiteral("sword-fitted.kgraph")) : files.first();
+        if (!window.openFile(file) && !files.isEmpty())
+            std::fprintf(stderr, "kinegraph: cannot open %s\n", qPrintable(file));
+    }
+    if (!parser.isSet(noPlay))
+        QTimer::singleShot(0, &window, [&window] { window.transport()->play(); });
+
+    if (parser.isSet(shot)) {
+        const QString png = parser.value(shot);
+        QTimer::singleShot(parser.value(after).toInt(), &window, [&window, png] {
+            const bool ok = window.grab().save(png);
+            std::fprintf(ok ? stdout : stderr, ok ? "kinegraph: wrote %s\n" : "kinegraph: cannot write %s\n", qPrintable(png));
+            QApplication::exit(ok ? 0 : 1);
+        });
+    }
+    return app.exec();
+}

@@ -1,0 +1,402 @@
+// The editor's main window (ui/shell): files (open, save, revert, recent, examples;
+// unsaved changes asked about; a file that does not load keeps the user's work),
+// autosave recovery after the editor is killed, the transport (step, seek, play,
+// pause, stop) on the real-time scheduler, node drags while the sword graph runs at
+// 240 Hz without a dropped frame, and Replace-with while a take plays. Offscreen.
+//
+// The recovery test runs this executable again as a child editor
+// (--autosave-child DIR) and kills it with SIGKILL once it has autosaved.
+#include "graph/graph_file.h"
+#include "graph/graph_runtime.h"
+#include "graph/node_registry.h"
+#include "nodes/builtin_library.h"
+#include "ui/canvas/graph_scene.h"
+#include "ui/canvas/graph_view.h"
+#include "ui/inspector/inspector.h"
+#include "ui/shell/main_window.h"
+#include "ui/shell/transport.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QMenuBar>
+#include <QProcess>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace kg;
+using namespace kg::ui;
+
+namespace {
+
+QString examplesDir() { return QStringLiteral(KG_SOURCE_DIR "/examples/graphs"); }
+QString example(const QString& name) { return examplesDir() + QLatin1Char('/') + name; }
+
+QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// "line N: <saved> vs <example>" for the first line that differs.
+QString firstDifference(const QByteArray& a, const QByteArray& b)
+{
+    const QList<QByteArray> la = a.split('\n'), lb = b.split('\n');
+    for (qsizetype i = 0; i < std::max(la.size(), lb.size()); ++i)
+        if (la.value(i) != lb.value(i))
+            return QStringLiteral("line %1: %2 vs %3").arg(i + 1).arg(QString::fromUtf8(la.value(i)), QString::fromUtf8(lb.value(i)));
+    return {};
+}
+
+// What a test answers to the window's questions, and what it was asked.
+struct Answers {
+    QMessageBox::StandardButton save = QMessageBox::Discard;
+    bool restore = true;
+    QStringList questions, errors;
+};
+
+EditorOptions optionsIn(const QString& dir, Answers& answers, double rate = 60.0)
+{
+    EditorOptions o;
+    o.settingsFile = dir + QStringLiteral("/settings.ini");
+    o.recoveryDir = dir + QStringLiteral("/recovery");
+    o.examplesDir = examplesDir();
+    o.rate = rate;
+    o.statusIntervalMs = 50;
+    o.askSaveChanges = [&answers](const QString& q) {
+        answers.questions << q;
+        return answers.save;
+    };
+    o.askRestore = [&answers](const Recovery& r) {
+        answers.questions << r.source;
+        return answers.restore;
+    };
+    o.showError = [&answers](const QString&, const QString& m) { answers.errors << m; };
+    return o;
+}
+
+} // namespace
+
+class TestUiShell : public QObject {
+    Q_OBJECT
+    NodeRegistry registry_;
+
+private slots:
+    void initTestCase() { nodes::registerBuiltinNodes(registry_); }
+
+    void titleShowsFileAndUnsavedMarker()
+    {
+        QTemporaryDir dir;
+        Answers answers;
+        MainWindow w(registry_, optionsIn(dir.path(), answers));
+        QVERIFY(w.openFile(example("sword-fitted.kgraph")));
+        QVERIFY(w.windowTitle().contains("sword-fitted.kgraph"));
+        QVERIFY(!w.isWindowModified());
+        QVERIFY(w.document().renameNode(w.document().findNode("grip"), "hands"));
+        QVERIFY(w.isWindowModified());
+        w.document().undoStack()->undo();
+        QVERIFY(!w.isWindowModified());
+        // Selecting one node shows it in the inspector.
+        w.scene()->selectNodes({w.document().findNode("swivel")});
+        QCOMPARE(w.inspector()->node(), w.document().findNode("swivel"));
+        w.scene()->clearSelection();
+        QCOMPARE(w.inspector()->node(), kInvalidNode);
+    }
+
+    void openSaveReopenIsByteIdenticalForEveryExample()
+    {
+        QTemporaryDir dir;
+        Answers answers;
+        MainWindow w(registry_, optionsIn(dir.path(), answers));
+        const QStringList examples = QDir(examplesDir()).entryList({"*.kgraph"}, QDir::Files);
+        QVERIFY(examples.size() >= 9);
+        for (const QString& name : examples) {
+            QVERIFY2(w.openFile(example(name)), qPrintable(name));
+            const QString a = dir.filePath("a-" + name), b = dir.filePath("b-" + name);
+            QVERIFY(w.saveAs(a));
+            QVERIFY(!w.isWindowModified());
+            QVERIFY(w.openFile(a));
+            QVERIFY(w.saveAs(b));
+            QVERIFY2(readAll(a) == readAll(b), qPrintable(name));
+            QVERIFY2(readAll(a) == readAll(example(name)), qPrintable(name + ": the saved file differs from the example at " + firstDifference(readAll(a), readAll(example(name)))));
+        }
+        QVERIFY(answers.questions.isEmpty());   // nothing was ever unsaved
+    }
+
+    void unsavedChangesAreAskedAbout()
+    {
+        QTemporaryDir dir;
+        Answers answers;
+        MainWindow w(registry_, optionsIn(dir.path(), answers));
+        QVERIFY(w.openFile(example("sword-fitted.kgraph")));
+        QVERIFY(w.document().renameNode(w.document().findNode("grip"), "hands"));
+        answers.save = QMessageBox::Cancel;
+        QVERIFY(!w.openFile(example("golf.kgraph")));
+        QCOMPARE(answers.questions.size(), 1);
+        QVERIFY(w.document().findNode("hands") != kInvalidNode);   // kept
+        QVERIFY(w.currentFile().endsWith("sword-fitted.kgraph"));
+        answers.save = QMessageBox::Discard;
+        QVERIFY(w.revert());
+        QVERIFY(w.document().findNode("grip") != kInvalidNode);
+        QVERIFY(!w.isWindowModified());
+        // Save As writes the edit; the title follows the new file.
+        QVERIFY(w.document().renameNode(w.document().findNode("grip"), "hands"));
+        QVERIFY(w.saveAs(dir.filePath("mine.kgraph")));
+        QVERIFY(w.windowTitle().contains("mine.kgraph"));
+        GraphDocument reread(registry_);
+        QVERIFY(loadGraph(dir.filePath("mine.kgraph"), reread).ok);
+        QVERIFY(reread.findNode("hands") != kInvalidNode);
+        w.newGraph();
+        QVERIFY(w.document().nodeIds().isEmpty());
+        QVERIFY(w.windowTitle().contains("untitled"));
+    }
+
+    void aFileThatDoesNotLoadKeepsTheWork()
+    {
+        QTemporaryDir dir;
+        Answers answers;
+        MainWindow w(registry_, optionsIn(dir.path(), answers));
+        QVERIFY(w.openFile(example("sword-fitted.kgraph")));
+        QVERIFY(w.document().renameNode(w.document().findNode("grip"), "hands"));
+        const QByteArray before = graphToJson(w.document());
+        QFile bad(dir.filePath("broken.kgraph"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write(R"({"format": "kinegraph-graph", "version": 1, "nodes": [{"id": 1, "type": 5}]})");
+        bad.close();
+        answers.save = QMessageBox::Discard;
+        QVERIFY(!w.openFile(bad.fileName()));
+        QCOMPARE(answers.errors.size(), 1);
+        QVERIFY2(answers.errors[0].contains("broken.kgraph") && answers.errors[0].contains("$.nodes[0]"), qPrintable(answers.errors[0]));
+        QCOMPARE(graphToJson(w.document()), before);
+        QVERIFY(w.isWindowModified());
+        QVERIFY(w.currentFile().endsWith("sword-fitted.kgraph"));
+    }
+
+    void recentFilesAndExamplesMenu()
+    {
+        QTemporaryDir dir;
+        Answers answers;
+        {
+            MainWindow w(registry_, optionsIn(dir.path(), answers));
+            QVERIFY(w.openFile(example("golf.kgraph")));
+            QVERIFY(w.openFile(example("sword.kgraph")));
+            w.close();
+        }
+        MainWindow again(registry_, optionsIn(dir.path(), answers));
+        const QStringList recent = again.recentFiles();
+        QVERIFY(recent.size() >= 2);
+        QVERIFY(recent[0].endsWith("/sword.kgraph"));
+        QVERIFY(recent[1].endsWith("/golf.kgraph"));
+        QMenu* examples = nullptr;
+        for (QMenu* m : again.menuBar()->findChildren<QMenu*>())
+            if (m->title() == "&Examples")
+                examples = m;
+        QVERIFY(examples);
+        QCOMPARE(int(examples->actions().size()), int(QDir(examplesDir()).entryList({"*.kgraph"}, QDir::Files).size()));
+    }
+
+    void autosaveRecoveryAfterTheEditorIsKilled()
+    {
+        QTemporaryDir dir;
+        const QString recovery = dir.filePath("recovery");
+        for (bool restore : {true, false}) {
+            QProcess child;
+            child.setProgram(QCoreApplication::applicationFilePath());
+            child.setArguments({"--autosave-child", dir.path()});
+            child.start();
+            QVERIFY(child.waitForStarted());
+            child.setReadChannel(QProcess::StandardOutput);
+            QVERIFY2(child.waitForReadyRead(60000), "the child editor never autosaved");
+            QVERIFY(child.readAllStandardOutput().contains("READY"));
+            child.kill();   // SIGKILL: no destructor, no clean exit
+            QVERIFY(child.waitForFinished(10000));
+            const QList<Recovery> pending = Autosave::pending(recovery);
+            QCOMPARE(pending.size(), 1);
+            QVERIFY(pending[0].source.endsWith("sword-fitted.kgraph"));
+
+            Answers answers;
+            answers.restore = restore;
+            MainWindow w(registry_, optionsIn(dir.path(), answers));
+            QCOMPARE(w.offerRecovery(), restore);
+            QCOMPARE(answers.questions.size(), 1);
+            if (restore) {
+                QVERIFY(w.document().findNode("hands") != kInvalidNode);   // the child's unsaved edit
+                QVERIFY(w.isWindowModified());
+                QVERIFY(w.currentFile().endsWith("sword-fitted.kgraph"));
+                // Relative take and body paths resolve against the original's folder.
+                QVERIFY(w.runtime()->sync());
+                // Saving ends the recovery.
+                QVERIFY(w.saveAs(dir.filePath("recovered.kgraph")));
+                QVERIFY(Autosave::pending(recovery).isEmpty());
+            } else {
+                QVERIFY(w.document().nodeIds().isEmpty());
+                QVERIFY(Autosave::pending(recovery).isEmpty());   // declining removes it
+                QVERIFY(QDir(recovery).entryList(QDir::Files).isEmpty());
+            }
+        }
+    }
+
+    void transportStepsSeeksPlaysAndStops()
+    {
+        QTemporaryDir dir;
+        Answers answers;
+        MainWindow w(registry_, optionsIn(dir.path(), answers, 240.0));
+        QVERIFY(w.openFile(example("sword-fitted.kgraph")));
+        Transport* t = w.transport();
+        t->step();
+        QVERIFY(t->running());
+        QVERIFY(!t->playing());
+        QTRY_COMPARE(t->time(), 1.0 / 240.0);   // the first frame at 0, the step one frame on
+        t->step();
+        QTRY_COMPARE(t->time(), 2.0 / 240.0);
+        t->seek(2.0);
+        QTRY_COMPARE(t->time(), 2.0);
+        QTRY_VERIFY(t->duration() > 5.0);   // the take's length, from the running plan
+        t->play();
+        QTRY_VERIFY(t->time() > 2.2);
+        t->pause();
+        QTest::qWait(50);
+        const double paused = t->time();
+        QTest::qWait(150);
+        QCOMPARE(t->time(), paused);
+        t->stop();
+        QVERIFY(!t->running());
+        QVERIFY(w.statusText().contains("240 Hz"));
+    }
+
+    // While the sword graph runs in real time at 240 Hz, drag nodes on the canvas
+    // continuously for 5 s: no frame is late by a period (dropped).
+    void draggingNodesWhileRunningDropsNoFrame()
+    {
+        QTemporaryDir dir;
+        Answers answers;
+        MainWindow w(registry_, optionsIn(dir.path(), answers, 240.0));
+        w.resize(1400, 900);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(w.openFile(example("sword-fitted.kgraph")));
+        w.transport()->play();
+        QTRY_VERIFY(w.transport()->time() > 0.2);
+        GraphView* view = w.view();
+        const NodeId grip = w.document().findNode("grip");
+        const std::uint64_t lateBefore = w.transport()->lateFrames();
+        const double t0 = w.transport()->time();
+        QElapsedTimer timer;
+        timer.start();
+        int drags = 0;
+        while (timer.elapsed() < 5000) {
+            const QPoint header = view->mapFromScene(w.document().position(grip) + QPointF(30, 10));
+            QTest::mousePress(view->viewport(), Qt::LeftButton, {}, header);
+            for (int i = 1; i <= 20; ++i) {
+                QTest::mouseMove(view->viewport(), header + QPoint(i * 3, (i % 5) * 2));
+                QCoreApplication::processEvents();
+            }
+            QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, header + QPoint(60, 8));
+            ++drags;
+        }
+        const double ran = w.transport()->time() - t0;
+        w.transport()->stop();
+        QVERIFY(drags > 10);
+        QVERIFY2(ran > 4.0, qPrintable(QString("graph time advanced %1 s in 5 s").arg(ran)));
+        QCOMPARE(w.transport()->lateFrames() - lateBefore, std::uint64_t(0));
+        qInfo("%d drags in 5 s; graph time %.2f s", drags, ran);
+    }
+
+    // Replace the regression swivel with the pole swivel and back while the take
+    // plays in real time: no probed frame lost or repeated, and the swivel changes
+    // at the switches no faster than the blend allows.
+    void replaceWithWhileATakePlays()
+    {
+        QTemporaryDir dir;
+        Answers answers;
+        MainWindow w(registry_, optionsIn(dir.path(), answers, 240.0));
+        QVERIFY(w.openFile(example("sword-fitted.kgraph")));
+        GraphDocument& doc = w.document();
+        const NodeId swivel = doc.findNode("swivel");
+        QVERIFY(doc.replacementTypes(swivel).contains("body.pole_swivel"));
+        QVERIFY(doc.addProbe(swivel, "left_arm"));
+        QVERIFY(w.runtime()->sync());
+        w.transport()->play();
+        QTRY_VERIFY(w.transport()->time() > 1.0);
+        QVERIFY(doc.replaceNode(swivel, "body.pole_swivel"));
+        QCOMPARE(doc.node(swivel)->type, QString("body.pole_swivel"));
+        QTRY_VERIFY(w.transport()->time() > 2.0);
+        doc.undoStack()->undo();   // back to the regression
+        QCOMPARE(doc.node(swivel)->type, QString("body.regression_swivel"));
+        QTRY_VERIFY(w.transport()->time() > 3.0);
+        w.transport()->pause();
+        QTest::qWait(50);
+        w.runtime()->drainProbes();
+        const ProbeHistory* h = w.runtime()->history(swivel, "left_arm");
+        QVERIFY(h);
+        QVERIFY(h->size() > 600);
+        double maxStep = 0;
+        for (std::size_t i = 1; i < h->size(); ++i) {
+            QCOMPARE(h->frame(i), h->frame(i - 1) + 1);   // none lost, none repeated
+            maxStep = std::max(maxStep, std::abs(h->values(i)[0] - h->values(i - 1)[0]));
+        }
+        // The same two estimators offline, unblended: their largest per-frame change
+        // and their largest disagreement bound what the blend lets through.
+        double natural = 0, disagreement = 0;
+        {
+            GraphDocument a(registry_), b(registry_);
+            QVERIFY(loadGraph(example("sword-fitted.kgraph"), a).ok);
+            QVERIFY(loadGraph(example("sword-fitted.kgraph"), b).ok);
+            QVERIFY(b.replaceNode(b.findNode("swivel"), "body.pole_swivel"));
+            GraphRuntime ra(a, 240.0), rb(b, 240.0);
+            auto pa = ra.addProbe(a.findNode("swivel"), "left_arm", 1 << 12);
+            auto pb = rb.addProbe(b.findNode("swivel"), "left_arm", 1 << 12);
+            QVERIFY(ra.sync() && rb.sync());
+            ra.scheduler().runOffline(960, 240.0, [&](std::int64_t) { ra.drainProbes(); });
+            rb.scheduler().runOffline(960, 240.0, [&](std::int64_t) { rb.drainProbes(); });
+            const ProbeHistory* ha = ra.history(a.findNode("swivel"), "left_arm");
+            const ProbeHistory* hb = rb.history(b.findNode("swivel"), "left_arm");
+            QCOMPARE(ha->size(), hb->size());
+            for (std::size_t i = 1; i < ha->size(); ++i) {
+                natural = std::max({natural, std::abs(ha->values(i)[0] - ha->values(i - 1)[0]),
+                                    std::abs(hb->values(i)[0] - hb->values(i - 1)[0])});
+                disagreement = std::max(disagreement, std::abs(ha->values(i)[0] - hb->values(i)[0]));
+            }
+        }
+        const double blendFrames = 5.0;
+        qInfo("largest step %.3f deg; unblended: natural %.3f, disagreement %.3f", maxStep, natural, disagreement);
+        QVERIFY2(maxStep <= natural + disagreement / blendFrames + 1e-6,
+                 qPrintable(QString("a step of %1 deg at a swap").arg(maxStep)));
+    }
+};
+
+// The child editor of autosaveRecoveryAfterTheEditorIsKilled: opens the sword
+// example, makes an unsaved edit, autosaves, says READY and waits to be killed.
+static int autosaveChild(const QString& dir)
+{
+    NodeRegistry registry;
+    nodes::registerBuiltinNodes(registry);
+    EditorOptions o;
+    o.settingsFile = dir + QStringLiteral("/child-settings.ini");
+    o.recoveryDir = dir + QStringLiteral("/recovery");
+    o.examplesDir = examplesDir();
+    o.autosaveMs = 100;
+    o.askSaveChanges = [](const QString&) { return QMessageBox::Discard; };
+    MainWindow w(registry, o);
+    if (!w.openFile(example("sword-fitted.kgraph")) || !w.document().renameNode(w.document().findNode("grip"), "hands"))
+        return 3;
+    QObject::connect(w.autosave(), &Autosave::autosaved, &w, [] {
+        std::printf("READY\n");
+        std::fflush(stdout);
+    });
+    return QApplication::exec();
+}
+
+int main(int argc, char** argv)
+{
+    QApplication app(argc, argv);
+    if (argc == 3 && QByteArray(argv[1]) == "--autosave-child")
+        return autosaveChild(QString::fromLocal8Bit(argv[2]));
+    TestUiShell test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "tst_ui_shell.moc"

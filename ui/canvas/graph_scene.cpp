@@ -1,0 +1,746 @@
+#include "graph_scene.h"
+
+#include "comment_item.h"
+#include "type_colors.h"
+#include "wire_item.h"
+
+#include "graph/node_registry.h"
+#include "graph/value_types.h"
+
+#include <QGraphicsSceneMouseEvent>
+#include <QPainter>
+
+#include <cmath>
+
+namespace kg::ui {
+namespace {
+
+auto wireKey(const Link& l) { return std::make_tuple(l.fromNode, l.fromPort, l.toNode, l.toPort); }
+
+QString typeNameOf(TypeId id)
+{
+    const TypeInfo* t = TypeTable::instance().find(id);
+    return t ? t->name : QString();
+}
+
+QList<PortDecl> declsOf(const std::vector<PortSpec>& ports)
+{
+    QList<PortDecl> out;
+    for (const PortSpec& p : ports)
+        out.append({p.name, typeNameOf(p.type), p.description});
+    return out;
+}
+
+// A message bubble: text on a dark rounded box.
+class MessageItem : public QGraphicsItem {
+public:
+    explicit MessageItem(QString text) : text_(std::move(text))
+    {
+        QFont f;
+        f.setPointSizeF(9.0);
+        font_ = f;
+        const QFontMetricsF fm(font_);
+        rect_ = fm.boundingRect(QRectF(0, 0, 420, 1e6), Qt::TextWordWrap, text_).adjusted(-8, -6, 8, 6);
+        rect_.moveTopLeft(QPointF(12, 12));
+        setZValue(100.0);
+    }
+    QRectF boundingRect() const override { return rect_; }
+    void paint(QPainter* p, const QStyleOptionGraphicsItem*, QWidget*) override
+    {
+        p->setRenderHint(QPainter::Antialiasing, true);
+        p->setPen(QPen(QColor(0xe5, 0x48, 0x48), 1.5));
+        p->setBrush(QColor(0x22, 0x23, 0x26, 235));
+        p->drawRoundedRect(rect_, 5, 5);
+        p->setFont(font_);
+        p->setPen(QColor(0xf2, 0xf2, 0xf2));
+        p->drawText(rect_.adjusted(8, 6, -8, -6), Qt::TextWordWrap, text_);
+    }
+
+private:
+    QString text_;
+    QFont font_;
+    QRectF rect_;
+};
+
+} // namespace
+
+GraphScene::GraphScene(GraphDocument& doc, QObject* parent) : QGraphicsScene(parent), doc_(doc)
+{
+    qRegisterMetaType<kg::ui::PortRef>();
+    setSceneRect(-20000, -20000, 40000, 40000);
+    setItemIndexMethod(QGraphicsScene::BspTreeIndex);
+    messageTimer_.setSingleShot(true);
+    QObject::connect(&messageTimer_, &QTimer::timeout, this, [this] {
+        delete message_;
+        message_ = nullptr;
+    });
+    QObject::connect(&doc_, &GraphDocument::nodeAdded, this, [this](NodeId id) {
+        addNodeItem(id);
+        placeUnpositioned();
+    });
+    QObject::connect(&doc_, &GraphDocument::nodeRemoved, this, &GraphScene::removeNodeItem);
+    QObject::connect(&doc_, &GraphDocument::nodeRenamed, this, &GraphScene::refreshNodeItem);
+    QObject::connect(&doc_, &GraphDocument::bypassChanged, this, [this](NodeId id) {
+        if (NodeItem* item = nodeItem(id))
+            if (const NodeRecord* r = doc_.node(id))
+                item->setBypassed(r->bypassed);
+    });
+    QObject::connect(&doc_, &GraphDocument::linkAdded, this, [this](const Link& l) {
+        addWire(l);
+        // A node of unknown type shows the ports its links use.
+        for (NodeId id : {l.fromNode, l.toNode})
+            if (!doc_.typeOf(id))
+                refreshNodeItem(id);
+    });
+    QObject::connect(&doc_, &GraphDocument::linkRemoved, this, &GraphScene::removeWire);
+    QObject::connect(&doc_, &GraphDocument::nodeMoved, this, [this](NodeId id) {
+        NodeItem* item = nodeItem(id);
+        if (item && doc_.hasPosition(id) && item->pos() != doc_.position(id))
+            item->setPos(doc_.position(id));
+    });
+    QObject::connect(&doc_, &GraphDocument::commentAdded, this, &GraphScene::rebuildComments);
+    QObject::connect(&doc_, &GraphDocument::commentChanged, this, &GraphScene::rebuildComments);
+    QObject::connect(&doc_, &GraphDocument::commentRemoved, this, &GraphScene::rebuildComments);
+    QObject::connect(&doc_, &GraphDocument::probeAdded, this, [this](NodeId id, const QString&) { refreshProbes(id); });
+    QObject::connect(&doc_, &GraphDocument::probeRemoved, this, [this](NodeId id, const QString&) { refreshProbes(id); });
+    build();
+}
+
+GraphScene::~GraphScene()
+{
+    // The base class deletes the items: first stop listening, forget them and send no
+    // signal (selectionChanged) to owners that may be half destroyed themselves.
+    QObject::disconnect(&doc_, nullptr, this, nullptr);
+    blockSignals(true);
+    nodes_.clear();
+    wires_.clear();
+    comments_.clear();
+    dragWire_ = nullptr;
+    message_ = nullptr;
+}
+
+void GraphScene::build()
+{
+    for (NodeId id : doc_.nodeIds())
+        addNodeItem(id);
+    for (const Link& l : doc_.links())
+        addWire(l);
+    placeUnpositioned();
+    rebuildComments();
+}
+
+NodeItem* GraphScene::nodeItem(NodeId id) const
+{
+    const auto it = nodes_.find(id);
+    return it == nodes_.end() ? nullptr : it->second;
+}
+
+WireItem* GraphScene::wireItem(const Link& link) const
+{
+    const auto it = wires_.find(wireKey(link));
+    return it == wires_.end() ? nullptr : it->second;
+}
+
+CommentItem* GraphScene::commentItem(int index) const { return index >= 0 && index < comments_.size() ? comments_[index] : nullptr; }
+
+static NodeGeometry geometryOf(const GraphDocument& doc, NodeId id, QString* subtitle, QColor* header)
+{
+    const NodeRecord* r = doc.node(id);
+    const NodeTypeInfo* t = doc.typeOf(id);
+    if (t) {
+        *subtitle = t->displayName.isEmpty() ? t->typeName : t->displayName;
+        *header = categoryColor(t->category);
+        return layoutNode(r->name, *subtitle, declsOf(t->inputs), declsOf(t->outputs));
+    }
+    // Unknown type (plugin not loaded): the ports its links and probes name.
+    QList<PortDecl> ins, outs;
+    QSet<QString> seenIn, seenOut;
+    for (const Link& l : doc.links()) {
+        if (l.toNode == id && !seenIn.contains(l.toPort)) {
+            seenIn.insert(l.toPort);
+            ins.append({l.toPort, {}, {}});
+        }
+        if (l.fromNode == id && !seenOut.contains(l.fromPort)) {
+            seenOut.insert(l.fromPort);
+            outs.append({l.fromPort, {}, {}});
+        }
+    }
+    *subtitle = r->type;
+    *header = QColor(0x5a, 0x4a, 0x2a);
+    return layoutNode(r->name, *subtitle, ins, outs);
+}
+
+void GraphScene::addNodeItem(NodeId id)
+{
+    const NodeRecord* r = doc_.node(id);
+    if (!r || nodes_.count(id))
+        return;
+    QString subtitle;
+    QColor header;
+    NodeGeometry g = geometryOf(doc_, id, &subtitle, &header);
+    auto* item = new NodeItem(id, std::move(g), r->name, subtitle, header);
+    item->setBypassed(r->bypassed);
+    if (!doc_.typeOf(id))
+        item->setUnknownType(QStringLiteral("unknown type %1: its plugin is not loaded; kept as saved").arg(r->type));
+    nodes_[id] = item;
+    addItem(item);
+    if (doc_.hasPosition(id))
+        item->setPos(doc_.position(id));
+    else
+        item->setData(0, true);   // placed by the scene, not the document
+    refreshProbes(id);
+    applyStatus(item);
+}
+
+void GraphScene::removeNodeItem(NodeId id)
+{
+    // Links go first through linkRemoved; remove any left so no wire dangles.
+    for (auto it = wires_.begin(); it != wires_.end();) {
+        const Link& l = it->second->link();
+        if (l.fromNode == id || l.toNode == id) {
+            delete it->second;
+            it = wires_.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    const auto it = nodes_.find(id);
+    if (it == nodes_.end())
+        return;
+    delete it->second;
+    nodes_.erase(it);
+}
+
+void GraphScene::refreshNodeItem(NodeId id)
+{
+    NodeItem* item = nodeItem(id);
+    const NodeRecord* r = doc_.node(id);
+    if (!item || !r)
+        return;
+    QString subtitle;
+    QColor header;
+    item->setGeometry(geometryOf(doc_, id, &subtitle, &header), r->name);
+    updateWiresOf(id);
+}
+
+void GraphScene::addWire(const Link& link)
+{
+    if (wires_.count(wireKey(link)))
+        return;
+    QString type;
+    if (const NodeTypeInfo* t = doc_.typeOf(link.fromNode))
+        if (const int i = t->outputIndex(link.fromPort); i >= 0)
+            type = typeNameOf(t->outputs[size_t(i)].type);
+    auto* w = new WireItem(link, type.isEmpty() ? QColor(0x90, 0x90, 0x90) : typeColor(type));
+    wires_[wireKey(link)] = w;
+    addItem(w);
+    updateWire(w);
+}
+
+void GraphScene::removeWire(const Link& link)
+{
+    const auto it = wires_.find(wireKey(link));
+    if (it == wires_.end())
+        return;
+    delete it->second;
+    wires_.erase(it);
+}
+
+void GraphScene::updateWire(WireItem* wire)
+{
+    const Link& l = wire->link();
+    NodeItem* from = nodeItem(l.fromNode);
+    NodeItem* to = nodeItem(l.toNode);
+    if (!from || !to)
+        return;
+    wire->setEnds(from->portScenePos(PortSide::Output, l.fromPort), to->portScenePos(PortSide::Input, l.toPort));
+}
+
+void GraphScene::updateWiresOf(NodeId id)
+{
+    for (auto& [key, wire] : wires_)
+        if (std::get<0>(key) == id || std::get<2>(key) == id)
+            updateWire(wire);
+}
+
+void GraphScene::nodeItemMoved(NodeItem* item) { updateWiresOf(item->id()); }
+
+void GraphScene::rebuildComments()
+{
+    for (CommentItem* c : comments_)
+        delete c;
+    comments_.clear();
+    const QList<LayoutComment>& list = doc_.comments();
+    for (int i = 0; i < list.size(); ++i) {
+        auto* c = new CommentItem(i, list[i]);
+        comments_.append(c);
+        addItem(c);
+    }
+}
+
+void GraphScene::refreshProbes(NodeId id)
+{
+    NodeItem* item = nodeItem(id);
+    if (!item)
+        return;
+    QSet<QString> ports;
+    for (const ProbeRef& p : doc_.probes())
+        if (p.node == id)
+            ports.insert(p.port);
+    item->setProbedOutputs(ports);
+}
+
+void GraphScene::placeUnpositioned()
+{
+    // Nodes without a saved position: columns by depth along the links (sources left),
+    // rows in id order, right of everything the document places.
+    QList<NodeId> pending;
+    for (auto& [id, item] : nodes_)
+        if (!doc_.hasPosition(id) && item->data(0).toBool())
+            pending.append(id);
+    if (pending.isEmpty())
+        return;
+    QHash<NodeId, int> depth;
+    for (int pass = 0; pass < int(pending.size()); ++pass) {
+        bool changed = false;
+        for (const Link& l : doc_.links()) {
+            const int d = depth.value(l.fromNode, 0) + 1;
+            if (d > depth.value(l.toNode, 0) && d <= int(pending.size())) {
+                depth[l.toNode] = d;
+                changed = true;
+            }
+        }
+        if (!changed)
+            break;
+    }
+    double left = 0, top = 0;
+    bool any = false;
+    for (auto& [id, item] : nodes_)
+        if (doc_.hasPosition(id)) {
+            const QRectF r = item->sceneBoundingRect();
+            left = any ? std::max(left, r.right() + 60) : r.right() + 60;
+            top = any ? std::min(top, r.top()) : r.top();
+            any = true;
+        }
+    QHash<int, double> columnY;
+    for (NodeId id : pending) {
+        NodeItem* item = nodes_[id];
+        const int d = depth.value(id, 0);
+        const double y = columnY.value(d, top);
+        item->setPos(left + d * 240.0, y);
+        columnY[d] = y + item->geometry().size.height() + 40.0;
+        item->setData(0, false);
+    }
+}
+
+// ---- selection ------------------------------------------------------------------------
+
+QList<NodeId> GraphScene::selectedNodes() const
+{
+    QList<NodeId> out;
+    for (const auto& [id, item] : nodes_)
+        if (item->isSelected())
+            out.append(id);
+    return out;
+}
+
+QList<Link> GraphScene::selectedLinks() const
+{
+    QList<Link> out;
+    for (const auto& [key, wire] : wires_)
+        if (wire->isSelected())
+            out.append(wire->link());
+    return out;
+}
+
+QList<int> GraphScene::selectedComments() const
+{
+    QList<int> out;
+    for (CommentItem* c : comments_)
+        if (c->isSelected())
+            out.append(c->index());
+    return out;
+}
+
+void GraphScene::selectNodes(const QList<NodeId>& ids)
+{
+    clearSelection();
+    for (NodeId id : ids)
+        if (NodeItem* item = nodeItem(id))
+            item->setSelected(true);
+}
+
+QRectF GraphScene::nodesRect(const QList<NodeId>& ids) const
+{
+    QRectF r;
+    for (NodeId id : ids)
+        if (NodeItem* item = nodeItem(id))
+            r = r.united(item->sceneBoundingRect());
+    return r;
+}
+
+// ---- edits ----------------------------------------------------------------------------
+
+NodeId GraphScene::addNodeAt(const QString& type, const QPointF& scenePos, QString* error)
+{
+    const NodeTypeInfo* info = doc_.registry().find(type);
+    if (!info) {
+        const QString why = QStringLiteral("unknown node type %1").arg(type);
+        showMessage(why, scenePos);
+        if (error)
+            *error = why;
+        return kInvalidNode;
+    }
+    QUndoStack* undo = doc_.undoStack();
+    undo->beginMacro(QStringLiteral("Add %1").arg(info->displayName));
+    const NodeId id = doc_.addNode(type, {}, error);   // cannot fail: known type, generated name
+    doc_.moveNodes({{id, scenePos}});
+    undo->endMacro();
+    selectNodes({id});
+    return id;
+}
+
+NodeId GraphScene::addNodeConnected(const QString& type, const QPointF& scenePos, const PortRef& pending)
+{
+    const QString wanted = portTypeName(pending);
+    const NodeTypeInfo* info = doc_.registry().find(type);
+    if (!info || !pending.valid())
+        return addNodeAt(type, scenePos);
+    QString port;
+    const auto& ports = pending.side == PortSide::Output ? info->inputs : info->outputs;
+    for (const PortSpec& p : ports)
+        if (typeNameOf(p.type) == wanted) {
+            port = p.name;
+            break;
+        }
+    QUndoStack* undo = doc_.undoStack();
+    undo->beginMacro(QStringLiteral("Add %1 and connect").arg(info->displayName));
+    QString why;
+    const NodeId id = doc_.addNode(type, {}, &why);   // cannot fail: known type, generated name
+    doc_.moveNodes({{id, scenePos}});
+    if (!port.isEmpty()) {
+        const Link link = pending.side == PortSide::Output ? Link{pending.node, pending.port, id, port}
+                                                           : Link{id, port, pending.node, pending.port};
+        const ConnectCheck c = doc_.connectPorts(link);
+        if (!c.ok())
+            why = c.message;
+    }
+    undo->endMacro();
+    if (!why.isEmpty())
+        showMessage(why, scenePos);   // the node stays; the wire was refused
+    selectNodes({id});
+    return id;
+}
+
+bool GraphScene::deleteSelection()
+{
+    const QList<NodeId> nodes = selectedNodes();
+    const QList<Link> links = selectedLinks();
+    QList<int> comments = selectedComments();
+    if (nodes.isEmpty() && links.isEmpty() && comments.isEmpty())
+        return false;
+    QUndoStack* undo = doc_.undoStack();
+    undo->beginMacro(QStringLiteral("Delete %1 item(s)").arg(nodes.size() + links.size() + comments.size()));
+    for (const Link& l : links)
+        doc_.disconnectPorts(l);
+    for (NodeId id : nodes)
+        doc_.removeNode(id);
+    std::sort(comments.begin(), comments.end(), std::greater<int>());
+    for (int c : comments)
+        doc_.removeComment(c);
+    undo->endMacro();
+    return true;
+}
+
+bool GraphScene::toggleBypassSelection()
+{
+    const QList<NodeId> nodes = selectedNodes();
+    if (nodes.isEmpty())
+        return false;
+    // As in Houdini: all bypassed -> all on; otherwise all bypassed.
+    bool allBypassed = true;
+    for (NodeId id : nodes)
+        allBypassed = allBypassed && doc_.node(id)->bypassed;
+    QUndoStack* undo = doc_.undoStack();
+    undo->beginMacro(allBypassed ? QStringLiteral("Un-bypass") : QStringLiteral("Bypass"));
+    for (NodeId id : nodes)
+        doc_.setBypassed(id, !allBypassed);
+    undo->endMacro();
+    return true;
+}
+
+bool GraphScene::connect(const PortRef& a, const PortRef& b, const QPointF& where)
+{
+    if (!a.valid() || !b.valid())
+        return false;
+    if (a.side == b.side) {
+        showMessage(QStringLiteral("%1 and %2 are both %3s: connect an output to an input")
+                        .arg(doc_.describePort(a.node, a.port), doc_.describePort(b.node, b.port),
+                             a.side == PortSide::Input ? QStringLiteral("input") : QStringLiteral("output")),
+                    where);
+        return false;
+    }
+    const PortRef& out = a.side == PortSide::Output ? a : b;
+    const PortRef& in = a.side == PortSide::Output ? b : a;
+    const ConnectCheck c = doc_.connectPorts(Link{out.node, out.port, in.node, in.port});
+    if (!c.ok()) {
+        showMessage(c.message, where);
+        return false;
+    }
+    return true;
+}
+
+int GraphScene::addCommentAroundSelection(const QString& text, const QPointF& scenePos)
+{
+    QRectF r = nodesRect(selectedNodes());
+    r = r.isNull() ? QRectF(scenePos, QSizeF(300, 160)) : r.adjusted(-30, -60, 30, 30);
+    return doc_.addComment(LayoutComment{text, r});
+}
+
+// ---- wire drags ---------------------------------------------------------------------------
+
+QString GraphScene::portTypeName(const PortRef& port) const
+{
+    const NodeTypeInfo* t = doc_.typeOf(port.node);
+    if (!t)
+        return {};
+    if (port.side == PortSide::Input) {
+        const int i = t->inputIndex(port.port);
+        return i < 0 ? QString() : typeNameOf(t->inputs[size_t(i)].type);
+    }
+    const int o = t->outputIndex(port.port);
+    return o < 0 ? QString() : typeNameOf(t->outputs[size_t(o)].type);
+}
+
+void GraphScene::beginWireDrag(const PortRef& from, const QPointF& scenePos)
+{
+    delete dragWire_;
+    dragFrom_ = from;
+    dragPickedUp_ = false;
+    if (from.side == PortSide::Input) {
+        // Pressing a driven input picks its wire up, as in Blender and Houdini.
+        for (const Link& l : doc_.links())
+            if (l.toNode == from.node && l.toPort == from.port) {
+                dragPickedUp_ = true;
+                pickedUp_ = l;
+                dragFrom_ = PortRef{l.fromNode, PortSide::Output, l.fromPort};
+                if (WireItem* w = wireItem(l))
+                    w->setVisible(false);
+                break;
+            }
+    }
+    const QString type = portTypeName(dragFrom_);
+    dragWire_ = new WireItem(Link{}, type.isEmpty() ? QColor(0xc0, 0xc0, 0xc0) : typeColor(type));
+    dragWire_->setFlag(QGraphicsItem::ItemIsSelectable, false);
+    dragWire_->setZValue(50.0);
+    addItem(dragWire_);
+    updateWireDrag(scenePos);
+}
+
+void GraphScene::updateWireDrag(const QPointF& scenePos)
+{
+    if (!dragWire_)
+        return;
+    NodeItem* item = nodeItem(dragFrom_.node);
+    if (!item)
+        return;
+    const QPointF anchor = item->portScenePos(dragFrom_.side, dragFrom_.port);
+    if (dragFrom_.side == PortSide::Output)
+        dragWire_->setEnds(anchor, scenePos);
+    else
+        dragWire_->setEnds(scenePos, anchor);
+}
+
+PortRef GraphScene::dropTarget(const PortRef& from, const QPointF& scenePos) const
+{
+    for (QGraphicsItem* it : items(QRectF(scenePos - QPointF(8, 8), QSizeF(16, 16)))) {
+        if (it->type() != NodeItem::Type)
+            continue;
+        auto* node = static_cast<NodeItem*>(it);
+        if (const PortRef p = node->portAt(scenePos); p.valid())
+            return p;
+        if (!node->sceneBoundingRect().contains(scenePos) || node->id() == from.node)
+            continue;
+        // On the body: the first port of the other side with the same type that is free.
+        const QString want = portTypeName(from);
+        const QList<PortRow>& rows = from.side == PortSide::Output ? node->geometry().inputs : node->geometry().outputs;
+        for (const PortRow& row : rows) {
+            if (row.typeName != want)
+                continue;
+            const PortRef candidate{node->id(), from.side == PortSide::Output ? PortSide::Input : PortSide::Output, row.name};
+            bool driven = false;
+            if (candidate.side == PortSide::Input)
+                for (const Link& l : doc_.links())
+                    driven = driven || (l.toNode == candidate.node && l.toPort == candidate.port);
+            if (!driven)
+                return candidate;
+        }
+        return {};
+    }
+    return {};
+}
+
+void GraphScene::endWireDrag(const QPointF& scenePos)
+{
+    if (!dragWire_)
+        return;
+    delete dragWire_;
+    dragWire_ = nullptr;
+    const PortRef target = dropTarget(dragFrom_, scenePos);
+    const bool overItem = target.valid() || !items(scenePos).isEmpty();
+    if (dragPickedUp_) {
+        if (WireItem* w = wireItem(pickedUp_))
+            w->setVisible(true);
+        dragPickedUp_ = false;
+        if (target.valid() && target.side == PortSide::Input && target.node == pickedUp_.toNode && target.port == pickedUp_.toPort)
+            return;   // put back where it was
+        if (!target.valid()) {
+            if (!overItem)
+                doc_.disconnectPorts(pickedUp_);   // dropped on empty canvas: the wire is removed
+            return;
+        }
+        if (target.side != PortSide::Input) {
+            showMessage(QStringLiteral("%1 is an output: drop the wire on an input").arg(doc_.describePort(target.node, target.port)), scenePos);
+            return;
+        }
+        const Link moved{pickedUp_.fromNode, pickedUp_.fromPort, target.node, target.port};
+        const ConnectCheck c = doc_.canConnect(moved);
+        if (!c.ok()) {
+            showMessage(c.message, scenePos);
+            return;
+        }
+        QUndoStack* undo = doc_.undoStack();
+        undo->beginMacro(QStringLiteral("Move wire"));
+        doc_.disconnectPorts(pickedUp_);
+        doc_.connectPorts(moved);
+        undo->endMacro();
+        return;
+    }
+    if (target.valid()) {
+        connect(dragFrom_, target, scenePos);
+        return;
+    }
+    if (!overItem)
+        emit wireDroppedOnEmpty(dragFrom_, scenePos);
+}
+
+// ---- moves ------------------------------------------------------------------------------
+
+QHash<NodeId, QPointF> GraphScene::nodesInside(const QRectF& sceneRect) const
+{
+    QHash<NodeId, QPointF> out;
+    for (const auto& [id, item] : nodes_)
+        if (sceneRect.contains(QRectF(item->pos(), item->geometry().size)))
+            out.insert(id, item->pos());
+    return out;
+}
+
+void GraphScene::moveNodeItems(const QHash<NodeId, QPointF>& start, const QPointF& delta)
+{
+    for (auto it = start.cbegin(); it != start.cend(); ++it)
+        if (NodeItem* item = nodeItem(it.key()))
+            item->setPos(it.value() + delta);
+}
+
+void GraphScene::commitCommentDrag(int index, const LayoutComment& comment, const QHash<NodeId, QPointF>& nodes)
+{
+    QUndoStack* undo = doc_.undoStack();
+    undo->beginMacro(QStringLiteral("Move comment"));
+    if (!nodes.isEmpty())
+        doc_.moveNodes(nodes);
+    doc_.setComment(index, comment);
+    undo->endMacro();
+}
+
+void GraphScene::commitNodeMoves()
+{
+    QHash<NodeId, QPointF> moved;
+    for (const auto& [id, item] : nodes_)
+        if (item->isSelected() && (!doc_.hasPosition(id) || doc_.position(id) != item->pos()))
+            moved.insert(id, item->pos());
+    if (!moved.isEmpty())
+        doc_.moveNodes(moved);
+}
+
+void GraphScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event)
+{
+    QGraphicsScene::mouseReleaseEvent(event);
+    if (event->button() == Qt::LeftButton)
+        commitNodeMoves();
+}
+
+// ---- status ----------------------------------------------------------------------------
+
+void GraphScene::applyStatus(NodeItem* item)
+{
+    const NodeStatus* s = status_ ? status_->find(item->id()) : nullptr;
+    item->setProblem(s ? s->problem : QString());
+    item->setCookNs(s ? s->meanCookNs : 0, showCook_);
+    const auto e = compileErrors_.constFind(item->id());
+    if (e != compileErrors_.cend())
+        item->setCompileError(e->first, e->second);
+    else
+        item->setCompileError({}, {});
+}
+
+void GraphScene::setStatus(const std::shared_ptr<const NodeStatusSnapshot>& status)
+{
+    status_ = status;
+    for (auto& [id, item] : nodes_)
+        applyStatus(item);
+}
+
+void GraphScene::setCompileErrors(const QList<CompileError>& errors)
+{
+    compileErrors_.clear();
+    for (const CompileError& e : errors) {
+        if (e.node == kInvalidNode)
+            continue;
+        auto& entry = compileErrors_[e.node];
+        entry.first = entry.first.isEmpty() ? e.message : entry.first + QLatin1Char('\n') + e.message;
+        if (!e.port.isEmpty())
+            entry.second.insert(e.port);
+    }
+    for (auto& [id, item] : nodes_)
+        applyStatus(item);
+}
+
+void GraphScene::setShowCookTimes(bool show)
+{
+    showCook_ = show;
+    for (auto& [id, item] : nodes_)
+        applyStatus(item);
+}
+
+void GraphScene::showMessage(const QString& text, const QPointF& scenePos)
+{
+    lastMessage_ = text;
+    delete message_;
+    message_ = new MessageItem(text);
+    message_->setPos(scenePos);
+    addItem(message_);
+    messageTimer_.start(4000);
+    emit messageShown(text);
+}
+
+void GraphScene::drawBackground(QPainter* painter, const QRectF& rect)
+{
+    painter->fillRect(rect, QColor(0x1f, 0x20, 0x23));
+    const double scale = painter->worldTransform().m11();
+    double step = 20.0;
+    while (step * scale < 8.0)
+        step *= 5.0;
+    QVector<QLineF> minor, major;
+    const double left = std::floor(rect.left() / step) * step;
+    const double top = std::floor(rect.top() / step) * step;
+    for (double x = left; x < rect.right(); x += step)
+        (std::fmod(std::abs(x), step * 5.0) < 0.5 ? major : minor).append(QLineF(x, rect.top(), x, rect.bottom()));
+    for (double y = top; y < rect.bottom(); y += step)
+        (std::fmod(std::abs(y), step * 5.0) < 0.5 ? major : minor).append(QLineF(rect.left(), y, rect.right(), y));
+    painter->setPen(QPen(QColor(0x27, 0x29, 0x2d), 0));
+    painter->drawLines(minor);
+    painter->setPen(QPen(QColor(0x30, 0x32, 0x37), 0));
+    painter->drawLines(major);
+}
+
+} // namespace kg::ui

@@ -1,0 +1,112 @@
+// The canvas's view: zoom to the cursor (wheel), pan (middle mouse, or Space + drag),
+// frame all (Home) and frame selected (F), the Tab palette at the cursor, and the
+// editing keys of a DCC node editor: Delete, B (bypass), F2 (rename in place),
+// Ctrl+C / Ctrl+X / Ctrl+V / Ctrl+D (copy, cut, paste, duplicate: a graph fragment
+// on the clipboard). Dropping a wire on empty canvas opens the palette filtered to
+// node types with a compatible port and connects the one chosen. Node types dragged
+// from the palette panel are dropped as new nodes.
+//
+// Every edit goes through the scene to the document's undo stack. The actions are
+// QActions the main window puts in its menus, so menu and key do the same thing.
+//
+// Thread: GUI thread. The scene must outlive the view.
+#pragma once
+
+#include "graph_scene.h"
+#include "node_palette.h"
+
+#include <QGraphicsView>
+
+class QLineEdit;
+class QMenu;
+
+namespace kg::ui {
+
+inline constexpr const char* kNodeTypeMimeType = "application/x-kinegraph-node-type";
+
+class GraphView : public QGraphicsView {
+    Q_OBJECT
+public:
+    explicit GraphView(GraphScene* scene, QWidget* parent = nullptr);
+
+    GraphScene* graphScene() const { return scene_; }
+    NodePalette* palette() const { return palette_; }
+
+    // Opens the Tab palette with its top-left at a viewport position; the chosen type
+    // is added there (and wired to `pending` when given).
+    void openPalette(const QPoint& viewportPos, const PortRef& pending = {});
+    void frameAll();
+    void frameSelected();
+    void zoomBy(double factor, const QPoint& viewportAnchor);
+    double zoom() const;
+    // Starts the in-place name editor on a node (F2); Enter commits, Escape cancels.
+    void beginRename(NodeId id);
+    QLineEdit* renameEditor() const { return renameEditor_; }
+
+    // Clipboard (graph fragments).
+    bool copySelection();
+    bool cutSelection();
+    QList<NodeId> paste();        // at the cursor (or offset from the copied place)
+    QList<NodeId> duplicateSelection();
+
+    QAction* deleteAction() const { return delete_; }
+    QAction* bypassAction() const { return bypass_; }
+    QAction* renameAction() const { return rename_; }
+    QAction* copyAction() const { return copy_; }
+    QAction* cutAction() const { return cut_; }
+    QAction* pasteAction() const { return paste_; }
+    QAction* duplicateAction() const { return duplicate_; }
+    QAction* frameAllAction() const { return frameAll_; }
+    QAction* frameSelectedAction() const { return frameSelected_; }
+    QAction* commentAction() const { return comment_; }
+
+signals:
+    // The user asked to replace a node (context menu); the shell offers the types.
+    void nodeDoubleClicked(kg::NodeId id);
+
+protected:
+    bool event(QEvent* event) override;
+    bool eventFilter(QObject* watched, QEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void keyReleaseEvent(QKeyEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void contextMenuEvent(QContextMenuEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dragMoveEvent(QDragMoveEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    QAction* makeAction(const QString& text, const QKeySequence& key, void (GraphView::*slot)());
+    void actDelete();
+    void actBypass();
+    void actRename();
+    void actCopy();
+    void actCut();
+    void actPaste();
+    void actDuplicate();
+    void actComment();
+    void fitRect(const QRectF& rect);
+    QPoint cursorViewportPos() const;
+    void commitRename();
+    // The Replace-with submenu of a node (ui/canvas/replace_menu.cpp).
+    void addReplaceMenu(QMenu& menu, NodeId id);
+
+    GraphScene* scene_;
+    NodePalette* palette_;
+    PortRef pendingPort_;
+    QPointF pendingScenePos_;
+    bool spaceHeld_ = false;
+    bool panning_ = false;
+    QPoint panLast_;
+    QLineEdit* renameEditor_ = nullptr;
+    NodeId renaming_ = kInvalidNode;
+    QPointF lastPasteOrigin_;
+    int pasteCount_ = 0;
+    QAction *delete_, *bypass_, *rename_, *copy_, *cut_, *paste_, *duplicate_, *frameAll_, *frameSelected_, *comment_;
+};
+
+} // namespace kg::ui

@@ -1,0 +1,95 @@
+// The box of one document node on the canvas: header in its category's colour,
+// the name, the type, typed ports, and what the running graph says of it (problem
+// badge and text, compile errors on the node or a port, bypass, cook time).
+//
+// A NodeItem shows; it never edits. Its position follows the document (GraphScene
+// sets it from nodeMoved); a drag moves it visually and the scene turns the drag's
+// end into one GraphDocument::moveNodes command. Pressing a port starts a wire drag
+// in the scene instead of a move.
+//
+// Thread: GUI thread. Owned by its GraphScene.
+#pragma once
+
+#include "node_geometry.h"
+
+#include "graph/node.h"
+
+#include <QColor>
+#include <QGraphicsItem>
+#include <QHash>
+#include <QSet>
+
+namespace kg::ui {
+
+class GraphScene;
+
+enum class PortSide { Input, Output };
+
+struct PortRef {
+    NodeId node = kInvalidNode;
+    PortSide side = PortSide::Output;
+    QString port;
+    bool valid() const { return node != kInvalidNode; }
+};
+
+class NodeItem : public QGraphicsItem {
+public:
+    enum { Type = UserType + 1 };
+    NodeItem(NodeId id, NodeGeometry geometry, QString title, QString subtitle, QColor header);
+
+    int type() const override { return Type; }
+    QRectF boundingRect() const override;
+    QPainterPath shape() const override;
+    void paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget) override;
+
+    NodeId id() const { return id_; }
+    const NodeGeometry& geometry() const { return geometry_; }
+    void setGeometry(NodeGeometry geometry, QString title);
+
+    // Scene position of a port's circle; the node's centre when there is no such port.
+    QPointF portScenePos(PortSide side, const QString& port) const;
+    int portIndex(PortSide side, const QString& port) const;
+    // The port under a scene position (within grabbing distance), or an invalid ref.
+    PortRef portAt(const QPointF& scenePos) const;
+
+    // What the running graph says. Each repaints only when it changes.
+    void setBypassed(bool bypassed);
+    void setUnknownType(const QString& warning);   // empty: the type is registered
+    void setProblem(const QString& problem);        // run-time problem(); empty: none
+    void setCompileError(const QString& message, const QSet<QString>& ports);
+    void setCookNs(std::uint32_t ns, bool show);
+    void setProbedOutputs(const QSet<QString>& ports);
+
+    bool bypassed() const { return bypassed_; }
+    QString problem() const { return problem_; }
+    QString compileError() const { return compileError_; }
+    QString unknownTypeWarning() const { return unknownType_; }
+    // The text under the box: compile error, then problem, then the unknown-type warning.
+    QString badgeText() const;
+
+protected:
+    QVariant itemChange(GraphicsItemChange change, const QVariant& value) override;
+    void hoverMoveEvent(QGraphicsSceneHoverEvent* event) override;
+    void mousePressEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseMoveEvent(QGraphicsSceneMouseEvent* event) override;
+    void mouseReleaseEvent(QGraphicsSceneMouseEvent* event) override;
+
+private:
+    GraphScene* graphScene() const;
+    void relayoutBadge();
+    QString portToolTip(const PortRow& row, PortSide side) const;
+
+    NodeId id_;
+    NodeGeometry geometry_;
+    QString title_, subtitle_;
+    QColor header_;
+    bool bypassed_ = false;
+    QString unknownType_, problem_, compileError_;
+    QSet<QString> errorPorts_, probed_;
+    std::uint32_t cookNs_ = 0;
+    bool showCook_ = false;
+    double badgeHeight_ = 0;   // height of the wrapped badge text under the box
+    bool wireDrag_ = false;
+};
+
+} // namespace kg::ui

@@ -1,0 +1,175 @@
+#include "node_palette.h"
+
+#include "type_colors.h"
+
+#include "graph/node_registry.h"
+#include "graph/value_types.h"
+
+#include <QKeyEvent>
+#include <QLabel>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QVBoxLayout>
+
+#include <algorithm>
+
+namespace kg::ui {
+namespace {
+
+bool hasPort(const NodeTypeInfo& t, const PortFilter& f)
+{
+    for (const PortSpec& p : f.wantInput ? t.inputs : t.outputs) {
+        const TypeInfo* ti = TypeTable::instance().find(p.type);
+        if (ti && ti->name == f.typeName)
+            return true;
+    }
+    return false;
+}
+
+} // namespace
+
+QStringList matchNodeTypes(const NodeRegistry& registry, const QString& query, const PortFilter& filter)
+{
+    const QStringList words = query.simplified().split(QLatin1Char(' '), Qt::SkipEmptyParts);
+    struct Hit {
+        int rank;
+        QString type;
+    };
+    std::vector<Hit> hits;
+    for (const QString& name : registry.typeNames()) {
+        const NodeTypeInfo* t = registry.find(name);
+        if (!t || (filter.active() && !hasPort(*t, filter)))
+            continue;
+        int rank = 0;
+        bool all = true;
+        for (const QString& w : words) {
+            const bool inName = t->typeName.contains(w, Qt::CaseInsensitive) || t->displayName.contains(w, Qt::CaseInsensitive);
+            const bool inRest = t->category.contains(w, Qt::CaseInsensitive) || t->description.contains(w, Qt::CaseInsensitive);
+            if (!inName && !inRest) {
+                all = false;
+                break;
+            }
+            const bool prefix = t->displayName.startsWith(w, Qt::CaseInsensitive)
+                || t->typeName.section(QLatin1Char('.'), -1).startsWith(w, Qt::CaseInsensitive);
+            rank += prefix ? 0 : inName ? 1 : 3;
+        }
+        if (all)
+            hits.push_back({rank, name});
+    }
+    std::stable_sort(hits.begin(), hits.end(), [](const Hit& a, const Hit& b) { return a.rank < b.rank; });
+    QStringList out;
+    for (const Hit& h : hits)
+        out << h.type;
+    return out;
+}
+
+NodePalette::NodePalette(const NodeRegistry& registry, QWidget* parent)
+    : QFrame(parent, Qt::Popup), registry_(registry), search_(new QLineEdit(this)), list_(new QListWidget(this))
+{
+    setFrameShape(QFrame::StyledPanel);
+    setObjectName(QStringLiteral("nodePalette"));
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(4, 4, 4, 4);
+    layout->setSpacing(3);
+    search_->setPlaceholderText(tr("Search nodes…"));
+    search_->setClearButtonEnabled(true);
+    layout->addWidget(search_);
+    layout->addWidget(list_);
+    list_->setUniformItemSizes(true);
+    resize(340, 360);
+    search_->installEventFilter(this);
+    QObject::connect(search_, &QLineEdit::textChanged, this, &NodePalette::refill);
+    QObject::connect(list_, &QListWidget::itemActivated, this, [this] { choose(); });
+    QObject::connect(list_, &QListWidget::itemClicked, this, [this] { choose(); });
+}
+
+void NodePalette::popup(const QPoint& globalPos, const PortFilter& filter)
+{
+    filter_ = filter;
+    chosen_ = false;
+    search_->clear();
+    refill();
+    move(globalPos);
+    show();
+    raise();
+    activateWindow();
+    search_->setFocus(Qt::PopupFocusReason);
+}
+
+void NodePalette::setQuery(const QString& text) { search_->setText(text); }
+
+void NodePalette::refill()
+{
+    list_->clear();
+    for (const QString& name : matchNodeTypes(registry_, search_->text(), filter_)) {
+        const NodeTypeInfo* t = registry_.find(name);
+        auto* item = new QListWidgetItem(QStringLiteral("%1    %2").arg(t->displayName, t->category), list_);
+        item->setData(Qt::UserRole, name);
+        item->setToolTip(QStringLiteral("<b>%1</b><br>%2").arg(name, t->description.toHtmlEscaped()));
+        item->setForeground(QColor(0xe0, 0xe2, 0xe6));
+        QPixmap swatch(10, 10);
+        swatch.fill(categoryColor(t->category));
+        item->setIcon(QIcon(swatch));
+    }
+    if (list_->count() > 0)
+        list_->setCurrentRow(0);
+}
+
+QStringList NodePalette::listedTypes() const
+{
+    QStringList out;
+    for (int i = 0; i < list_->count(); ++i)
+        out << list_->item(i)->data(Qt::UserRole).toString();
+    return out;
+}
+
+QString NodePalette::currentType() const
+{
+    const QListWidgetItem* item = list_->currentItem();
+    return item ? item->data(Qt::UserRole).toString() : QString();
+}
+
+void NodePalette::choose()
+{
+    const QString type = currentType();
+    if (type.isEmpty())
+        return;
+    chosen_ = true;
+    hide();
+    emit typeChosen(type);
+}
+
+bool NodePalette::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == search_ && event->type() == QEvent::KeyPress) {
+        auto* key = static_cast<QKeyEvent*>(event);
+        const int row = list_->currentRow();
+        switch (key->key()) {
+        case Qt::Key_Down:
+            list_->setCurrentRow(std::min(row + 1, list_->count() - 1));
+            return true;
+        case Qt::Key_Up:
+            list_->setCurrentRow(std::max(row - 1, 0));
+            return true;
+        case Qt::Key_Return:
+        case Qt::Key_Enter:
+            choose();
+            return true;
+        case Qt::Key_Escape:
+            hide();
+            return true;
+        default:
+            break;
+        }
+    }
+    return QFrame::eventFilter(watched, event);
+}
+
+void NodePalette::hideEvent(QHideEvent* event)
+{
+    QFrame::hideEvent(event);
+    if (!chosen_)
+        emit dismissed();
+}
+
+} // namespace kg::ui

@@ -1,0 +1,466 @@
+#include "main_window.h"
+
+#include "problems_panel.h"
+#include "transport.h"
+
+#include "graph/graph_file.h"
+#include "graph/graph_runtime.h"
+#include "graph/node_registry.h"
+#include "ui/canvas/graph_scene.h"
+#include "ui/canvas/graph_view.h"
+#include "ui/canvas/palette_panel.h"
+#include "ui/inspector/inspector.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDir>
+#include <QDockWidget>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QSettings>
+#include <QStatusBar>
+#include <QToolBar>
+
+namespace kg::ui {
+namespace {
+
+constexpr int kMaxRecent = 10;
+
+} // namespace
+
+MainWindow::MainWindow(const NodeRegistry& registry, EditorOptions options, QWidget* parent)
+    : QMainWindow(parent), registry_(registry), options_(std::move(options)), doc_(registry)
+{
+    setObjectName(QStringLiteral("kinegraphMainWindow"));
+    if (options_.settingsFile.isEmpty())
+        settings_ = std::make_unique<QSettings>(QStringLiteral("Kinegraph"), QStringLiteral("kinegraph"));
+    else
+        settings_ = std::make_unique<QSettings>(options_.settingsFile, QSettings::IniFormat);
+    autosave_ = std::make_unique<Autosave>(doc_, options_.recoveryDir.isEmpty() ? Autosave::defaultDirectory() : options_.recoveryDir);
+    autosave_->setIntervalMs(options_.autosaveMs);
+
+    scene_ = new GraphScene(doc_, this);
+    view_ = new GraphView(scene_, this);
+    setCentralWidget(view_);
+    transport_ = new Transport(this);
+    buildDocks();
+    makeRuntime(options_.rate);
+    buildMenus();
+
+    statusLabel_ = new QLabel(this);
+    statusLabel_->setObjectName(QStringLiteral("statusLabel"));
+    statusBar()->addPermanentWidget(statusLabel_);
+
+    QObject::connect(doc_.undoStack(), &QUndoStack::cleanChanged, this, &MainWindow::updateTitle);
+    QObject::connect(doc_.undoStack(), &QUndoStack::indexChanged, this, &MainWindow::updateTitle);
+    QObject::connect(scene_, &QGraphicsScene::selectionChanged, this, &MainWindow::selectionChanged);
+    QObject::connect(scene_, &GraphScene::messageShown, problems_, &ProblemsPanel::log);
+    QObject::connect(autosave_.get(), &Autosave::failed, problems_, &ProblemsPanel::log);
+
+    resize(1500, 920);
+    restoreGeometry(settings().value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(settings().value(QStringLiteral("window/state")).toByteArray());
+    updateTitle();
+    updateStatusBar();
+}
+
+MainWindow::~MainWindow()
+{
+    transport_->setRuntime(nullptr);   // stop the run before the runtime goes
+}
+
+QSettings& MainWindow::settings() { return *settings_; }
+
+void MainWindow::error(const QString& title, const QString& message)
+{
+    problems_->log(message);
+    if (options_.showError)
+        options_.showError(title, message);
+    else
+        QMessageBox::warning(this, title, message);
+}
+
+// ---- building ---------------------------------------------------------------------------------
+
+void MainWindow::buildDocks()
+{
+    auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
+        auto* d = new QDockWidget(title, this);
+        d->setObjectName(name);
+        d->setWidget(w);
+        addDockWidget(area, d);
+        return d;
+    };
+    palette_ = new PalettePanel(registry_, this);
+    dock(tr("Palette"), QStringLiteral("paletteDock"), palette_, Qt::LeftDockWidgetArea);
+    QObject::connect(palette_, &PalettePanel::typeActivated, this, [this](const QString& type) {
+        scene_->addNodeAt(type, view_->mapToScene(view_->viewport()->rect().center()));
+    });
+    inspector_ = new Inspector(doc_, this);
+    dock(tr("Inspector"), QStringLiteral("inspectorDock"), inspector_, Qt::RightDockWidgetArea);
+    problems_ = new ProblemsPanel(doc_, this);
+    dock(tr("Problems and Log"), QStringLiteral("problemsDock"), problems_, Qt::BottomDockWidgetArea);
+    QObject::connect(problems_, &ProblemsPanel::nodeActivated, this, [this](NodeId id) {
+        scene_->selectNodes({id});
+        view_->frameSelected();
+    });
+    auto* bar = new QToolBar(tr("Transport"), this);
+    bar->setObjectName(QStringLiteral("transportToolBar"));
+    transportBar_ = new TransportBar(*transport_, bar);
+    bar->addWidget(transportBar_);
+    addToolBar(Qt::TopToolBarArea, bar);
+}
+
+void MainWindow::makeRuntime(double rate)
+{
+    transport_->setRuntime(nullptr);
+    runtime_ = std::make_unique<GraphRuntime>(doc_, rate);
+    runtime_->setStatusInterval(options_.statusIntervalMs);
+    inspector_->setRuntime(runtime_.get());
+    QObject::connect(runtime_.get(), &GraphRuntime::compileFailed, this, [this](const QList<CompileError>& errors) {
+        scene_->setCompileErrors(errors);
+        problems_->setCompileErrors(errors);
+    });
+    QObject::connect(runtime_.get(), &GraphRuntime::compiled, this, [this] {
+        scene_->setCompileErrors({});
+        problems_->setCompileErrors({});
+    });
+    QObject::connect(runtime_.get(), &GraphRuntime::statusChanged, this, [this] {
+        scene_->setStatus(runtime_->status());
+        problems_->setStatus(runtime_->status());
+        transportBar_->refresh();
+        updateStatusBar();
+    });
+    transport_->setRuntime(runtime_.get());
+    runtime_->requestCompile();
+}
+
+void MainWindow::setRate(double rate)
+{
+    if (runtime_ && runtime_->rate() == rate)
+        return;
+    makeRuntime(rate);
+    updateStatusBar();
+}
+
+void MainWindow::buildMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newGraph);
+    file->addAction(tr("&Open…"), QKeySequence::Open, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Open graph"), QFileInfo(path_).absolutePath(),
+                                                          tr("Kinegraph graphs (*.kgraph);;All files (*)"));
+        if (!path.isEmpty())
+            openFile(path);
+    });
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    examplesMenu_ = file->addMenu(tr("&Examples"));
+    file->addSeparator();
+    file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save graph"), path_, tr("Kinegraph graphs (*.kgraph)"));
+        if (!path.isEmpty())
+            saveAs(path.endsWith(QLatin1String(".kgraph")) ? path : path + QStringLiteral(".kgraph"));
+    });
+    file->addAction(tr("Re&vert"), this, &MainWindow::revert);
+    file->addSeparator();
+    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    refillRecentMenu();
+    refillExamplesMenu();
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = doc_.undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Z));
+    QAction* redo = doc_.undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts({QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_Z), QKeySequence(Qt::CTRL | Qt::Key_Y)});
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    for (QAction* a : {view_->cutAction(), view_->copyAction(), view_->pasteAction(), view_->duplicateAction(),
+                       view_->deleteAction()})
+        edit->addAction(a);
+    edit->addSeparator();
+    for (QAction* a : {view_->renameAction(), view_->bypassAction(), view_->commentAction()})
+        edit->addAction(a);
+
+    QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
+    viewMenu->addAction(view_->frameAllAction());
+    viewMenu->addAction(view_->frameSelectedAction());
+    QAction* cook = viewMenu->addAction(tr("Show &Cook Times"));
+    cook->setCheckable(true);
+    cook->setObjectName(QStringLiteral("showCookTimes"));
+    QObject::connect(cook, &QAction::toggled, scene_, &GraphScene::setShowCookTimes);
+    viewMenu->addSeparator();
+    for (QDockWidget* d : findChildren<QDockWidget*>())
+        viewMenu->addAction(d->toggleViewAction());
+
+    QMenu* run = menuBar()->addMenu(tr("&Run"));
+    QAction* play = run->addAction(tr("&Play / Pause"), transport_, &Transport::togglePlay);
+    play->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Space));
+    run->addAction(tr("&Stop"), transport_, &Transport::stop);
+    QAction* step = run->addAction(tr("Step &Frame"), transport_, &Transport::step);
+    step->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_Right));
+    QMenu* rates = run->addMenu(tr("Graph &Rate"));
+    for (double r : {30.0, 60.0, 120.0, 240.0}) {
+        QAction* a = rates->addAction(QStringLiteral("%1 Hz").arg(r), this, [this, r] { setRate(r); });
+        a->setCheckable(true);
+        a->setChecked(r == options_.rate);
+        QObject::connect(rates, &QMenu::aboutToShow, a, [this, a, r] { a->setChecked(runtime_ && runtime_->rate() == r); });
+    }
+}
+
+// ---- status -------------------------------------------------------------------------------------
+
+QString MainWindow::statusText() const
+{
+    if (!runtime_)
+        return {};
+    const auto status = runtime_->status();
+    int problems = 0;
+    if (status)
+        for (const NodeStatus& s : status->nodes)
+            problems += s.problem.isEmpty() ? 0 : 1;
+    problems += int(runtime_->lastErrors().size());
+    const double lastMs = status ? status->lastFrameNs / 1e6 : 0.0;
+    const double maxMs = status ? status->maxFrameNs / 1e6 : 0.0;
+    return tr("%1 Hz   frame %2 ms (max %3)   dropped %4   %5 problem(s)")
+        .arg(runtime_->rate(), 0, 'f', 0)
+        .arg(lastMs, 0, 'f', 3)
+        .arg(maxMs, 0, 'f', 3)
+        .arg(status ? status->lateFrames : 0)
+        .arg(problems);
+}
+
+void MainWindow::updateStatusBar()
+{
+    if (statusLabel_)
+        statusLabel_->setText(statusText());
+}
+
+void MainWindow::selectionChanged()
+{
+    const QList<NodeId> sel = scene_->selectedNodes();
+    inspector_->setNode(sel.size() == 1 ? sel.first() : kInvalidNode);
+}
+
+// ---- files ---------------------------------------------------------------------------------------
+
+bool MainWindow::isDirty() const { return restoredUnsaved_ || !doc_.undoStack()->isClean(); }
+
+void MainWindow::updateTitle()
+{
+    const QString name = path_.isEmpty() ? tr("untitled.kgraph") : QFileInfo(path_).fileName();
+    setWindowTitle(QStringLiteral("%1[*] — Kinegraph").arg(name));
+    setWindowModified(isDirty());
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!isDirty())
+        return true;
+    const QString question = tr("%1 has unsaved changes. Save them?")
+                                 .arg(path_.isEmpty() ? tr("The new graph") : QFileInfo(path_).fileName());
+    const QMessageBox::StandardButton answer = options_.askSaveChanges
+        ? options_.askSaveChanges(question)
+        : QMessageBox::question(this, tr("Unsaved changes"), question,
+                                QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Cancel)
+        return false;
+    if (answer == QMessageBox::Save)
+        return save();
+    return true;
+}
+
+void MainWindow::setCurrentFile(const QString& path)
+{
+    path_ = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
+    autosave_->setSourcePath(path_);
+    if (!path_.isEmpty())
+        addRecent(path_);
+    updateTitle();
+}
+
+void MainWindow::newGraph()
+{
+    if (!maybeSave())
+        return;
+    transport_->stop();
+    doc_.clear();
+    doc_.setBaseDirectory({});
+    restoredUnsaved_ = false;
+    autosave_->clear();
+    if (!adopted_.graphFile.isEmpty())
+        Autosave::discard(adopted_);
+    adopted_ = {};
+    setCurrentFile({});
+}
+
+bool MainWindow::loadInto(const QString& path, const QString& sourcePath)
+{
+    // Validate in a scratch document: a file that does not load leaves the user's
+    // graph as it was.
+    {
+        GraphDocument scratch(registry_);
+        const GraphLoadResult check = loadGraph(path, scratch);
+        if (!check.ok) {
+            error(tr("Cannot open"), check.errorText());
+            return false;
+        }
+    }
+    transport_->stop();
+    const GraphLoadResult r = loadGraph(path, doc_);
+    for (const GraphFileIssue& w : r.warnings)
+        problems_->log(w.text());
+    if (!sourcePath.isEmpty())
+        doc_.setBaseDirectory(QFileInfo(sourcePath).absolutePath());
+    problems_->log(tr("opened %1").arg(sourcePath.isEmpty() ? path : sourcePath));
+    view_->frameAll();
+    runtime_->requestCompile();
+    return r.ok;
+}
+
+bool MainWindow::openFile(const QString& path)
+{
+    if (!maybeSave())
+        return false;
+    if (!loadInto(path, path))
+        return false;
+    restoredUnsaved_ = false;
+    autosave_->clear();
+    if (!adopted_.graphFile.isEmpty())
+        Autosave::discard(adopted_);
+    adopted_ = {};
+    setCurrentFile(path);
+    return true;
+}
+
+bool MainWindow::save()
+{
+    if (path_.isEmpty()) {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save graph"), {}, tr("Kinegraph graphs (*.kgraph)"));
+        return !path.isEmpty() && saveAs(path);
+    }
+    return saveAs(path_);
+}
+
+bool MainWindow::saveAs(const QString& path)
+{
+    QString why;
+    if (!saveGraph(path, doc_, &why)) {
+        error(tr("Cannot save"), why);
+        return false;
+    }
+    restoredUnsaved_ = false;
+    autosave_->clear();
+    if (!adopted_.graphFile.isEmpty())
+        Autosave::discard(adopted_);
+    adopted_ = {};
+    problems_->log(tr("saved %1").arg(path));
+    setCurrentFile(path);
+    return true;
+}
+
+bool MainWindow::revert()
+{
+    if (path_.isEmpty() || !isDirty())
+        return false;
+    const QMessageBox::StandardButton answer = options_.askSaveChanges
+        ? options_.askSaveChanges(tr("Discard your changes and reload %1?").arg(QFileInfo(path_).fileName()))
+        : QMessageBox::question(this, tr("Revert"), tr("Discard your changes and reload %1?").arg(QFileInfo(path_).fileName()),
+                                QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    if (answer != QMessageBox::Discard)
+        return false;
+    if (!loadInto(path_, path_))
+        return false;
+    restoredUnsaved_ = false;
+    autosave_->clear();
+    updateTitle();
+    return true;
+}
+
+bool MainWindow::offerRecovery()
+{
+    const QList<Recovery> found = Autosave::pending(autosave_->directory());
+    for (const Recovery& r : found) {
+        const bool restore = options_.askRestore
+            ? options_.askRestore(r)
+            : QMessageBox::question(this, tr("Recover unsaved work"),
+                                    tr("Kinegraph did not close normally. Restore the unsaved changes to %1 from %2?")
+                                        .arg(r.source.isEmpty() ? tr("a new graph") : r.source,
+                                             QLocale().toString(r.savedAt.toLocalTime(), QLocale::ShortFormat)),
+                                    QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes)
+                == QMessageBox::Yes;
+        if (!restore) {
+            Autosave::discard(r);
+            continue;
+        }
+        if (!loadInto(r.graphFile, r.source)) {
+            Autosave::discard(r);
+            continue;
+        }
+        adopted_ = r;   // kept until saved or discarded: a second crash offers it again
+        restoredUnsaved_ = true;
+        path_ = r.source;
+        autosave_->setSourcePath(path_);
+        updateTitle();
+        // The others (older) are not offered in the same start.
+        return true;
+    }
+    return false;
+}
+
+QStringList MainWindow::recentFiles() const { return settings_->value(QStringLiteral("files/recent")).toStringList(); }
+
+void MainWindow::addRecent(const QString& path)
+{
+    QStringList list = recentFiles();
+    list.removeAll(path);
+    list.prepend(path);
+    while (list.size() > kMaxRecent)
+        list.removeLast();
+    settings().setValue(QStringLiteral("files/recent"), list);
+    refillRecentMenu();
+}
+
+void MainWindow::refillRecentMenu()
+{
+    if (!recentMenu_)
+        return;
+    recentMenu_->clear();
+    for (const QString& path : recentFiles())
+        recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] { openFile(path); })->setToolTip(path);
+    recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+void MainWindow::refillExamplesMenu()
+{
+    examplesMenu_->clear();
+    const QDir dir(options_.examplesDir);
+    for (const QFileInfo& fi : dir.entryInfoList({QStringLiteral("*.kgraph")}, QDir::Files, QDir::Name))
+        examplesMenu_->addAction(fi.completeBaseName(), this, [this, path = fi.absoluteFilePath()] { openFile(path); })
+            ->setToolTip(fi.absoluteFilePath());
+    examplesMenu_->setEnabled(!examplesMenu_->isEmpty());
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    if (!maybeSave()) {
+        event->ignore();
+        return;
+    }
+    settings().setValue(QStringLiteral("window/geometry"), saveGeometry());
+    settings().setValue(QStringLiteral("window/state"), saveState());
+    settings().sync();
+    transport_->stop();
+    // Saved or discarded: nothing is left to recover.
+    autosave_->clear();
+    if (!adopted_.graphFile.isEmpty())
+        Autosave::discard(adopted_);
+    adopted_ = {};
+    event->accept();
+}
+
+} // namespace kg::ui

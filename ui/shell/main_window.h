@@ -1,0 +1,130 @@
+// The editor's main window: the canvas in the centre; palette, inspector and
+// problems as docks (room for the viewport and scope docks); File / Edit / View / Run
+// menus; the transport bar; a status bar with the graph rate, last and max frame
+// time, dropped (late) frames and the number of node problems.
+//
+// One window edits one GraphDocument for its whole life: opening a file validates it
+// in a scratch document first, so a file that does not load leaves the user's work as
+// it was. A GraphRuntime keeps the running plan in step with every edit (compiles off
+// the GUI thread; a graph that does not compile keeps the last good plan running and
+// its errors show on the nodes and in the problems panel). Dock layout, window
+// geometry and recent files persist in QSettings. Autosave (ui/shell/autosave.h)
+// writes a recovery file every 30 s while there are unsaved changes.
+//
+// Thread: GUI thread. The registry must outlive the window.
+#pragma once
+
+#include "autosave.h"
+
+#include "graph/graph_document.h"
+
+#include <QMainWindow>
+#include <QMessageBox>
+
+#include <functional>
+#include <memory>
+
+class QLabel;
+class QMenu;
+class QSettings;
+
+namespace kg {
+class GraphRuntime;
+class NodeRegistry;
+} // namespace kg
+
+namespace kg::ui {
+
+class GraphScene;
+class GraphView;
+class Inspector;
+class PalettePanel;
+class ProblemsPanel;
+class Transport;
+class TransportBar;
+
+struct EditorOptions {
+    QString settingsFile;      // empty: the user's settings (QSettings "Kinegraph", "kinegraph")
+    QString recoveryDir;       // empty: Autosave::defaultDirectory()
+    QString examplesDir;       // the Examples menu lists its *.kgraph
+    int autosaveMs = 30000;
+    double rate = 60.0;        // graph rate of the run (Hz)
+    int statusIntervalMs = 100;
+    // Questions to the user; unset: a message box. Tests answer them.
+    std::function<QMessageBox::StandardButton(const QString& question)> askSaveChanges;
+    std::function<bool(const Recovery& recovery)> askRestore;
+    std::function<void(const QString& title, const QString& message)> showError;
+};
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    MainWindow(const NodeRegistry& registry, EditorOptions options = {}, QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    GraphDocument& document() { return doc_; }
+    GraphRuntime* runtime() const { return runtime_.get(); }
+    GraphScene* scene() const { return scene_; }
+    GraphView* view() const { return view_; }
+    Inspector* inspector() const { return inspector_; }
+    ProblemsPanel* problems() const { return problems_; }
+    Transport* transport() const { return transport_; }
+    Autosave* autosave() const { return autosave_.get(); }
+    QString currentFile() const { return path_; }
+    bool isDirty() const;
+    QString statusText() const;   // what the status bar shows
+
+    // ---- files (each asks about unsaved changes where it would lose them) ---------------
+    void newGraph();
+    bool openFile(const QString& path);
+    bool save();
+    bool saveAs(const QString& path);
+    bool revert();
+    QStringList recentFiles() const;
+    // Offers each recovery left by a crashed editor (newest first); true when one was
+    // restored. Declining removes it.
+    bool offerRecovery();
+    // Runs with the graph rate `rate` (Hz): a new runtime, the transport stopped.
+    void setRate(double rate);
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void buildMenus();
+    void buildDocks();
+    void makeRuntime(double rate);
+    bool maybeSave();   // false: the user cancelled
+    bool loadInto(const QString& path, const QString& sourcePath);
+    void setCurrentFile(const QString& path);
+    void addRecent(const QString& path);
+    void refillRecentMenu();
+    void refillExamplesMenu();
+    void updateTitle();
+    void updateStatusBar();
+    void selectionChanged();
+    void error(const QString& title, const QString& message);
+    QSettings& settings();
+
+    const NodeRegistry& registry_;
+    EditorOptions options_;
+    std::unique_ptr<QSettings> settings_;
+    GraphDocument doc_;
+    std::unique_ptr<GraphRuntime> runtime_;
+    std::unique_ptr<Autosave> autosave_;
+    GraphScene* scene_ = nullptr;
+    GraphView* view_ = nullptr;
+    Inspector* inspector_ = nullptr;
+    PalettePanel* palette_ = nullptr;
+    ProblemsPanel* problems_ = nullptr;
+    Transport* transport_ = nullptr;
+    TransportBar* transportBar_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    QMenu* examplesMenu_ = nullptr;
+    QLabel* statusLabel_ = nullptr;
+    QString path_;
+    bool restoredUnsaved_ = false;   // restored from a recovery: unsaved though the stack is clean
+    Recovery adopted_;               // the recovery restored, removed once saved or discarded
+};
+
+} // namespace kg::ui

@@ -1,0 +1,93 @@
+// The transport: play / pause / stop / step / seek / speed / loop for one
+// GraphRuntime's scheduler, and the bar of controls for it.
+//
+// Transport (the controller) starts the scheduler's real-time thread with a
+// TransportClock and then only talks to that clock (atomics: it never blocks the
+// scheduler and never waits for it). Graph time advances exactly 1/rate per frame;
+// speed scales the wall-clock pacing only. Stop ends the run (the next play starts
+// at time 0 with every node reset, as a fresh run); pause keeps the run and its node
+// state. A seek is taken at the next frame boundary (source.take follows the frame
+// time), and while paused one frame is cooked at the new time so the views update.
+//
+// Thread: GUI thread. The TransportClock pointer is valid while the scheduler runs
+// (the scheduler owns it); Transport drops it whenever it stops the scheduler.
+#pragma once
+
+#include <QWidget>
+
+#include <memory>
+
+class QComboBox;
+class QLabel;
+class QSlider;
+class QToolButton;
+
+namespace kg {
+class GraphRuntime;
+class TransportClock;
+} // namespace kg
+
+namespace kg::ui {
+
+class Transport : public QObject {
+    Q_OBJECT
+public:
+    explicit Transport(QObject* parent = nullptr);
+    ~Transport() override;
+
+    // Stops the previous runtime's run. nullptr: no runtime (all controls do nothing).
+    void setRuntime(GraphRuntime* runtime);
+    GraphRuntime* runtime() const { return runtime_; }
+
+    void play();
+    void pause();
+    void togglePlay();
+    void stop();
+    void step();
+    void seek(double seconds);
+    void setSpeed(double speed);
+    void setLoop(bool loop);
+
+    bool running() const;    // the scheduler thread runs (playing or paused)
+    bool playing() const;
+    double speed() const { return speed_; }
+    bool loop() const { return loop_; }
+    double time() const;     // graph time of the last cooked frame (s); 0 when stopped
+    // Length of the sources' material (s), from the running plan's status; -1 unknown.
+    double duration() const;
+    std::uint64_t lateFrames() const;
+
+signals:
+    void stateChanged();
+
+private:
+    bool ensureRunning(bool startPaused);
+    void applyLoop();
+
+    GraphRuntime* runtime_ = nullptr;
+    TransportClock* clock_ = nullptr;   // owned by the running scheduler
+    double speed_ = 1.0;
+    bool loop_ = true;
+};
+
+// The controls: play/pause, stop, step, loop, speed, a time slider that scrubs, and
+// the time / frame readout. Updated from the runtime's status ticks.
+class TransportBar : public QWidget {
+    Q_OBJECT
+public:
+    explicit TransportBar(Transport& transport, QWidget* parent = nullptr);
+
+    void refresh();   // from the transport's state (call on status ticks)
+    QToolButton* playButton() const { return play_; }
+    QSlider* timeSlider() const { return slider_; }
+
+private:
+    Transport& transport_;
+    QToolButton *play_, *stop_, *step_, *loop_;
+    QComboBox* speed_;
+    QSlider* slider_;
+    QLabel* time_;
+    bool scrubbing_ = false;
+};
+
+} // namespace kg::ui
