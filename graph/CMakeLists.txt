@@ -27,6 +27,7 @@ add_library(kg_graph SHARED
   spsc_queue.h
   triple_buffer.h
   frame_clock.h frame_clock.cpp
+  transport_clock.h transport_clock.cpp
   scheduler.h scheduler.cpp
   graph_runtime.h graph_runtime.cpp
   probe_csv.h probe_csv.cpp

@@ -27,6 +27,8 @@ bool FixedRateClock::waitForFrame(FrameContext& frame, const std::atomic<bool>& 
     while (!stop.load(std::memory_order_relaxed)) {
         const auto now = steady_clock::now();
         if (now >= due) {
+            if (now - due > duration<double>(1.0 / rate_))
+                late_.fetch_add(1, std::memory_order_relaxed);
             frame.time = duration<double>(now - start_).count();
             return true;
         }

@@ -2,7 +2,11 @@
 //
 // waitForFrame() runs on the scheduler thread: it blocks until the next frame is due
 // and fills in the frame's time, or returns false when `stop` is set (after wake()).
-// wake() may be called from any thread.
+// wake() and lateFrames() may be called from any thread.
+//
+// Late ("dropped") frames: a pacing clock counts a frame as late when it begins more
+// than one frame period after it was due (the graph took too long, or the thread
+// was not scheduled); the frame is still cooked (a take's clock is the frame count).
 #pragma once
 
 #include "node.h"
@@ -10,6 +14,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdint>
 
 namespace kg {
 
@@ -20,22 +25,28 @@ public:
     // `frame.frame` is already set to the frame to wait for; fill time and dt.
     virtual bool waitForFrame(FrameContext& frame, const std::atomic<bool>& stop) = 0;
     virtual void wake() {}
+    // Frames begun more than one period after they were due, since the clock was made.
+    // 0 for clocks that do not pace (a source's clock, a free-running one).
+    virtual std::uint64_t lateFrames() const { return 0; }
 };
 
-// Ticks at a fixed rate against steady_clock; a late frame is cooked at once and the
-// schedule is not shifted (frames are not skipped: a take's clock is the frame count).
-// With freeRunning, frames follow each other without waiting (stress tests, batch).
+// Ticks at a fixed rate against steady_clock; a late frame is cooked at once (and
+// counted, lateFrames()) and the schedule is not shifted (frames are not skipped: a
+// take's clock is the frame count). With freeRunning, frames follow each other
+// without waiting (stress tests, batch) and none is late.
 class FixedRateClock : public FrameClock {
 public:
     explicit FixedRateClock(double rate, bool freeRunning = false);
     double rate() const override { return rate_; }
     bool waitForFrame(FrameContext& frame, const std::atomic<bool>& stop) override;
+    std::uint64_t lateFrames() const override { return late_.load(std::memory_order_relaxed); }
 
 private:
     double rate_;
     bool freeRunning_;
     bool started_ = false;
     std::chrono::steady_clock::time_point start_;
+    std::atomic<std::uint64_t> late_{0};
 };
 
 // Driven by a source: each tick(time) from the source's thread lets one frame run,

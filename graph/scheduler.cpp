@@ -34,6 +34,7 @@ bool Scheduler::start(std::unique_ptr<FrameClock> clock)
         return false;
     clock_ = std::move(clock);
     stop_.store(false);
+    lateFrames_.store(clock_->lateFrames(), std::memory_order_relaxed);
     thread_ = std::thread(&Scheduler::threadMain, this, clock_.get());
     return true;
 }
@@ -45,6 +46,7 @@ void Scheduler::stop()
     stop_.store(true);
     clock_->wake();
     thread_.join();
+    lateFrames_.store(0, std::memory_order_relaxed);
     clock_.reset();
     collectRetired();
 }
@@ -93,6 +95,7 @@ void Scheduler::threadMain(FrameClock* clock)
         ctx.frame = f;
         if (!clock->waitForFrame(ctx, stop_))
             break;
+        lateFrames_.store(clock->lateFrames(), std::memory_order_relaxed);
         cookFrame(ctx);
     }
 }

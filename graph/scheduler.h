@@ -16,7 +16,8 @@
 //    thread never allocates, frees, locks or logs.
 //  - A plan returned by currentPlan() stays alive until the control thread's next
 //    collectRetired() (or submit/stop/destruction, which collect too).
-//  - Statistics (frames, swaps, frame times) are atomics, readable from any thread.
+//  - Statistics (frames, swaps, frame times, late frames) are atomics, readable from
+//    any thread.
 #pragma once
 
 #include "frame_clock.h"
@@ -43,6 +44,9 @@ public:
     bool start(std::unique_ptr<FrameClock> clock);
     void stop();
     bool running() const { return thread_.joinable(); }
+    // The clock pacing the real-time run (e.g. a TransportClock to control), owned by
+    // the scheduler from start() to stop(); nullptr when not running. Control thread.
+    FrameClock* clock() const { return clock_.get(); }
     // Runs `frames` frames on this thread (refused while real-time runs: returns -1).
     // afterFrame(frame), if set, is called after each frame (e.g. to drain probes).
     std::int64_t runOffline(std::int64_t frames, double rate,
@@ -60,6 +64,9 @@ public:
     std::uint64_t planSwaps() const { return swaps_.load(std::memory_order_relaxed); }
     std::uint32_t lastFrameNs() const { return lastFrameNs_.load(std::memory_order_relaxed); }
     std::uint32_t maxFrameNs() const { return maxFrameNs_.load(std::memory_order_relaxed); }
+    // The running clock's late ("dropped") frames (FrameClock::lateFrames), copied by
+    // the scheduler thread after each frame it waited for; 0 when not running.
+    std::uint64_t lateFrames() const { return lateFrames_.load(std::memory_order_relaxed); }
 
 private:
     void beginRun() noexcept;                           // thread that runs the frames
@@ -80,6 +87,7 @@ private:
     std::atomic<std::uint64_t> swaps_{0};
     std::atomic<std::uint32_t> lastFrameNs_{0};
     std::atomic<std::uint32_t> maxFrameNs_{0};
+    std::atomic<std::uint64_t> lateFrames_{0};   // the clock's, mirrored: readers never touch the clock
 };
 
 } // namespace kg

@@ -4,7 +4,10 @@
 // edit that re-configures the node does not read the file again, and `file` may name
 // a take a runner put in memory ("memory:..."). At frame time t the node
 // outputs, for each tracker port, the last sample whose take time is <= start + t
-// (a forward cursor: offline runs are exact and allocation-free). Past the end it
+// (a forward cursor: playing on costs O(1) a frame, offline runs are exact and
+// allocation-free; a jump -- time going back, a loop, or forward by kScanFrames
+// frames or more, as a transport's seek does -- finds the frame by binary search,
+// O(log n), with the same result a fresh run at that time gives). Past the end it
 // holds the last frame (or loops with `loop`) and `finished` is 1. A port whose
 // tracker the take does not have outputs invalid samples. The cursor is carried
 // across plan swaps.
@@ -14,6 +17,7 @@
 #include "graph/node_spec.h"
 #include "graph/resource_cache.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace kg::nodes {
@@ -25,6 +29,8 @@ const char* kPorts[] = {"shoulder",      "waist",          "tool",      "left_el
                         "right_ankle",   "left_shoulder",  "right_shoulder", "left_hip", "right_hip"};
 constexpr int kPortCount = 15;
 constexpr int kTakeFrame = kPortCount, kFinished = kPortCount + 1;
+// The cursor steps forward fewer than this many frames; a longer jump is a search.
+constexpr int kScanFrames = 4;
 
 struct CursorState {
     int cursor = 0;
@@ -52,9 +58,14 @@ public:
         else if (t0 + t > take_->times.back())
             finished = true;
         const double want = t0 + t + 1e-9;
-        if (cursor >= n || take_->times[size_t(cursor)] > want)
-            cursor = 0;   // looped (or time went back): search from the start
-        while (cursor + 1 < n && take_->times[size_t(cursor + 1)] <= want)
+        const std::vector<double>& times = take_->times;
+        if (cursor < 0 || cursor >= n || times[size_t(cursor)] > want
+            || (cursor + kScanFrames < n && times[size_t(cursor + kScanFrames)] <= want)) {
+            // Looped, or a seek: the last frame at or before `want` (frame 0 if none).
+            const auto after = std::upper_bound(times.begin(), times.end(), want);
+            cursor = std::max(0, int(after - times.begin()) - 1);
+        }
+        while (cursor + 1 < n && times[size_t(cursor + 1)] <= want)
             ++cursor;
         for (int i = 0; i < kPortCount; ++i) {
             TrackerSample& out = io.output<TrackerSample>(i);
