@@ -188,6 +188,9 @@ void GraphRuntime::refreshStatus()
     auto s = std::make_shared<NodeStatusSnapshot>();
     s->planSwaps = scheduler_.planSwaps();
     s->framesCooked = scheduler_.framesCooked();
+    s->lastFrameNs = scheduler_.lastFrameNs();
+    s->maxFrameNs = scheduler_.maxFrameNs();
+    s->lateFrames = scheduler_.lateFrames();
     // currentPlan() stays alive until this thread's next collectRetired().
     if (const Plan* plan = scheduler_.currentPlan()) {
         readPlanStatus(*plan, *s);

@@ -14,9 +14,10 @@
 // lastErrors() says why the new one was refused.
 //
 // Node status for the UI: refreshStatus() (or a timer, setStatusInterval, which also
-// drains the probes) reads the running plan and the probe histories into a
-// NodeStatusSnapshot that readers hold by shared_ptr for as long as they like; no
-// reader ever touches a plan pointer.
+// drains the probes) reads the running plan (node status, source duration), the
+// scheduler's statistics (frames, frame times, late frames) and the probe histories
+// into a NodeStatusSnapshot that readers hold by shared_ptr for as long as they
+// like; no reader ever touches a plan pointer.
 #pragma once
 
 #include "compile_worker.h"

@@ -16,7 +16,9 @@ void readPlanStatus(const Plan& plan, NodeStatusSnapshot& out)
 {
     out.nodes.clear();
     out.nodes.reserve(plan.opCount());
+    out.sourceDuration = -1.0;
     for (std::size_t i = 0; i < plan.opCount(); ++i) {
+        out.sourceDuration = std::max(out.sourceDuration, plan.node(i).sourceDuration());
         NodeStatus s;
         s.id = plan.opInfo(i).id;
         s.inPlan = true;

@@ -40,12 +40,23 @@ struct NodeStatus {
 struct NodeStatusSnapshot {
     std::uint64_t planSwaps = 0;        // how many plans the scheduler had taken when read
     std::int64_t framesCooked = 0;
+    // The running plan's natural length in seconds: the largest Node::sourceDuration()
+    // of its nodes (a take's length), -1 when none plays anything finite (or no plan).
+    double sourceDuration = -1.0;
+    // The scheduler's frame times (whole plan, ns): the last frame's, and the largest
+    // since the run started (Scheduler::lastFrameNs, maxFrameNs).
+    std::uint32_t lastFrameNs = 0;
+    std::uint32_t maxFrameNs = 0;
+    // Frames its clock counted late (dropped) in the current real-time run
+    // (Scheduler::lateFrames); 0 when not running.
+    std::uint64_t lateFrames = 0;
     std::vector<NodeStatus> nodes;      // ascending id
 
     const NodeStatus* find(NodeId id) const;
 };
 
-// Control thread, with `plan` alive. Fills one entry per op of the plan.
+// Control thread, with `plan` alive. Fills one entry per op of the plan, and
+// sourceDuration.
 void readPlanStatus(const Plan& plan, NodeStatusSnapshot& out);
 // Adds an entry (bypassed, not in plan) for each node bypassed in the graph last
 // submitted to the scheduler.
