@@ -5,8 +5,8 @@
 // a take a runner put in memory ("memory:..."). At frame time t the node
 // outputs, for each tracker port, the last sample whose take time is <= start + t
 // (a forward cursor: playing on costs O(1) a frame, offline runs are exact and
-// allocation-free; a jump -- time going back, a loop, or forward by more than
-// kScanFrames frames, as a transport's seek does -- finds the frame by binary search,
+// allocation-free; a jump -- time going back, a loop, or forward by kScanFrames
+// frames or more, as a transport's seek does -- finds the frame by binary search,
 // O(log n), with the same result a fresh run at that time gives). Past the end it
 // holds the last frame (or loops with `loop`) and `finished` is 1. A port whose
 // tracker the take does not have outputs invalid samples. The cursor is carried
@@ -29,7 +29,7 @@ const char* kPorts[] = {"shoulder",      "waist",          "tool",      "left_el
                         "right_ankle",   "left_shoulder",  "right_shoulder", "left_hip", "right_hip"};
 constexpr int kPortCount = 15;
 constexpr int kTakeFrame = kPortCount, kFinished = kPortCount + 1;
-// The cursor steps forward at most this many frames; a longer jump is a search.
+// The cursor steps forward fewer than this many frames; a longer jump is a search.
 constexpr int kScanFrames = 4;
 
 struct CursorState {
