@@ -17,7 +17,15 @@ GraphRuntime::GraphRuntime(GraphDocument& doc, double rate, QObject* parent)
     });
     connect(&doc_, &GraphDocument::changed, this, &GraphRuntime::scheduleCompile);
     connect(&doc_, &GraphDocument::probeAdded, this, &GraphRuntime::syncProbes);
-    connect(&doc_, &GraphDocument::probeRemoved, this, &GraphRuntime::syncProbes);
+    // A removal is taken a moment later (queued; before any compile): an edit that
+    // removes and re-adds a probe in one step (replacing the node, undo of a removal)
+    // keeps its ring and history, so a scope's trace goes on through the swap.
+    connect(&doc_, &GraphDocument::probeRemoved, this, [this] {
+        if (probeSyncQueued_)
+            return;
+        probeSyncQueued_ = true;
+        QMetaObject::invokeMethod(this, [this] { flushProbeSync(); }, Qt::QueuedConnection);
+    });
     syncProbes();
     connect(&statusTimer_, &QTimer::timeout, this, [this] {
         drainProbes();
@@ -57,6 +65,8 @@ bool GraphRuntime::removeProbe(const std::shared_ptr<ProbeRing>& r)
 
 const GraphRuntime::Tap* GraphRuntime::findTap(NodeId node, const QString& port) const
 {
+    if (probeSyncQueued_ && !doc_.hasProbe(node, port))
+        return nullptr;   // removed; its tap goes at the queued sync
     for (const Tap& t : taps_)
         if (t.node == node && t.port == port)
             return &t;
@@ -81,8 +91,17 @@ void GraphRuntime::drainProbes()
         t.history->drainFrom(*t.ring);
 }
 
+void GraphRuntime::flushProbeSync()
+{
+    if (probeSyncQueued_) {
+        probeSyncQueued_ = false;
+        syncProbes();
+    }
+}
+
 void GraphRuntime::syncProbes()
 {
+    probeSyncQueued_ = false;
     std::vector<Tap> next;
     for (const ProbeRef& p : doc_.probes()) {
         const NodeTypeInfo* type = doc_.typeOf(p.node);
@@ -124,6 +143,7 @@ void GraphRuntime::scheduleCompile()
 void GraphRuntime::requestCompile()
 {
     compileQueued_ = false;
+    flushProbeSync();
     scheduler_.collectRetired();
     GraphSnapshot now = GraphSnapshot::of(doc_, &probes_, PrepareContext{rate_});
     if (haveSubmitted_ && now.samePlanAs(submitted_)) {
@@ -143,6 +163,7 @@ void GraphRuntime::requestCompile()
 bool GraphRuntime::sync()
 {
     compileQueued_ = false;
+    flushProbeSync();
     scheduler_.collectRetired();
     ++generation_;     // a worker compile in flight is overtaken
     inFlight_ = false;

@@ -97,6 +97,7 @@ private:
     void scheduleCompile();
     void takeResult(std::uint64_t generation, CompileResult result);
     void syncProbes();   // rings and histories for exactly the document's probes
+    void flushProbeSync();   // a queued sync after a probe removal, now
     struct Tap {
         NodeId node = kInvalidNode;
         QString port;
@@ -111,6 +112,7 @@ private:
     ProbeSet probes_;                  // the same rings, as the compiler reads them
     std::size_t historyCapacity_ = 1 << 16;
     std::size_t nextRingCapacity_ = 0; // addProbe's capacity for the ring it makes
+    bool probeSyncQueued_ = false;     // a probe was removed; taps not yet synced
     Scheduler scheduler_;
     std::unique_ptr<CompileWorker> worker_;
     GraphSnapshot submitted_;          // what the last submitted plan was built from

@@ -138,6 +138,45 @@ private slots:
         QCOMPARE(runtime.scheduler().planSwaps(), std::uint64_t(runtime.compiles()));
     }
 
+    // Replacing a node keeps the probes on the outputs it keeps: the same ring and the
+    // same history go on through the swap (a scope's trace does not restart); an
+    // undone removal of a probed node keeps them too. A probe removed for good has
+    // no ring once the document says so.
+    void probesSurviveAReplace()
+    {
+        GraphDocument doc(registry_);
+        QVERIFY(test::buildGraph(doc, "c=time.clock m=math.muladd", {"c.time->m.a"}));
+        const NodeId m = doc.findNode("m");
+        GraphRuntime runtime(doc, 100.0);
+        QVERIFY(runtime.addProbe(m, "out"));
+        QVERIFY(runtime.sync());
+        const auto ring = runtime.ring(m, "out");
+        QVERIFY(ring);
+        runtime.scheduler().runOffline(10, 100.0, [&](std::int64_t) { runtime.drainProbes(); });
+        QCOMPARE(runtime.history(m, "out")->size(), std::size_t(10));
+        QVERIFY(doc.replacementTypes(m).contains("math.scalar"));
+        QVERIFY(doc.replaceNode(m, "math.scalar"));
+        QCOMPARE(runtime.ring(m, "out"), ring);
+        QVERIFY(runtime.sync());
+        QCOMPARE(runtime.ring(m, "out"), ring);
+        runtime.scheduler().runOffline(10, 100.0, [&](std::int64_t) { runtime.drainProbes(); });
+        QCOMPARE(runtime.history(m, "out")->size(), std::size_t(20));
+        // Removed and the removal undone: still the same tap.
+        QVERIFY(doc.removeNode(m));
+        QVERIFY(!runtime.ring(m, "out"));   // the document no longer lists it
+        doc.undoStack()->undo();
+        QVERIFY(runtime.sync());
+        QCOMPARE(runtime.ring(m, "out"), ring);
+        QCOMPARE(runtime.history(m, "out")->size(), std::size_t(20));
+        // Removed for good: gone at the next compile.
+        QVERIFY(doc.removeProbe(m, "out"));
+        QVERIFY(!runtime.ring(m, "out"));
+        QVERIFY(runtime.sync());
+        QVERIFY(!runtime.history(m, "out"));
+        runtime.scheduler().runOffline(1, 100.0);   // the new plan is taken at a frame boundary
+        QCOMPARE(runtime.scheduler().currentPlan()->tapCount(), 0u);
+    }
+
     void runtimeKeepsLastGoodPlanOnBadEdit()
     {
         GraphDocument doc(registry_);
