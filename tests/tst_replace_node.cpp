@@ -274,11 +274,15 @@ private slots:
         rt.drainProbes();
         const ProbeHistory* h = rt.history(k, "out");
         QVERIFY(h);
-        QCOMPARE(h->size(), 5u);
+        // The kept probe's history goes on through the swap: 5 samples of the muladd
+        // (a * 2), then 5 of the new type (a * 0.5). Each offline run starts at frame 0.
+        QCOMPARE(h->size(), 10u);
         const Plan* plan = rt.scheduler().currentPlan();
         QCOMPARE(plan->opInfo(std::size_t(plan->opIndexOf(k))).type, QString("test.narrow"));
-        for (std::size_t i = 0; i < h->size(); ++i)
-            QCOMPARE(h->values(i)[0], (double(i) / 100.0) * 0.5);
+        for (std::size_t i = 0; i < 5; ++i) {
+            QCOMPARE(h->values(i)[0], (double(i) / 100.0) * 2.0);
+            QCOMPARE(h->values(i + 5)[0], (double(i) / 100.0) * 0.5);
+        }
     }
 };
 

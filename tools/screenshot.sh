@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Renders the editor with the sword example playing to docs/images/editor.png, under
 # Xvfb (no display needed). Sets up Debian packages and builds kinegraph (release).
-# Usage: tools/screenshot.sh [OUT.png] [GRAPH]
+# Usage: tools/screenshot.sh [OUT.png] [GRAPH]   (KINEGRAPH_PRESET=ci reuses the CI build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-docs/images/editor.png}"
@@ -10,9 +10,10 @@ graph="${2:-examples/graphs/sword-fitted.kgraph}"
 bash tools/setup-debian.sh
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/runtime-$(id -u)}"
 mkdir -p "$XDG_RUNTIME_DIR" && chmod 0700 "$XDG_RUNTIME_DIR"
-cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)" --target kinegraph
+preset="${KINEGRAPH_PRESET:-release}"
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset" -j "$(nproc)" --target kinegraph
 mkdir -p "$(dirname "$out")"
 # xcb under Xvfb: the same platform and fonts a desktop user gets.
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
-  build/release/app/kinegraph "$graph" --rate 120 --screenshot "$out" --after-ms 4000
+  "build/$preset/app/kinegraph" "$graph" --rate 120 --select swivel --screenshot "$out" --after-ms 4000

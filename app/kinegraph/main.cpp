@@ -1,9 +1,11 @@
 // kinegraph: the editor. `kinegraph [FILE.kgraph]`; with no file it opens the sword
 // example and plays its bundled take, so a first-time user sees the pipeline run.
 // Options: --rate HZ (graph rate, default 60), --no-play, --screenshot PNG (render the
-// window to PNG after --after-ms milliseconds, default 3000, and quit: docs and CI).
+// window to PNG after --after-ms milliseconds, default 3000, and quit: docs and CI),
+// --select NAME (select a node: the inspector shows it).
 #include "app/cli_common.h"
 #include "graph/node_registry.h"
+#include "ui/canvas/graph_scene.h"
 #include "ui/shell/main_window.h"
 #include "ui/shell/transport.h"
 
@@ -46,7 +48,8 @@ int main(int argc, char** argv)
     const QCommandLineOption noPlay(QStringLiteral("no-play"), QStringLiteral("Do not start playing."));
     const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Render the window to PNG and quit."), QStringLiteral("PNG"));
     const QCommandLineOption after(QStringLiteral("after-ms"), QStringLiteral("Delay before --screenshot (default 3000)."), QStringLiteral("MS"), QStringLiteral("3000"));
-    parser.addOptions({rate, noPlay, shot, after});
+    const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Select the node of this name (shown in the inspector)."), QStringLiteral("NAME"));
+    parser.addOptions({rate, noPlay, shot, after, select});
     parser.process(app);
 
     kg::NodeRegistry registry;
@@ -76,6 +79,13 @@ int main(int argc, char** argv)
         const QString file = files.isEmpty() ? QDir(options.examplesDir).filePath(QStringLiteral("sword-fitted.kgraph")) : files.first();
         if (!window.openFile(file) && !files.isEmpty())
             std::fprintf(stderr, "kinegraph: cannot open %s\n", qPrintable(file));
+    }
+    if (parser.isSet(select)) {
+        const kg::NodeId id = window.document().findNode(parser.value(select));
+        if (id == kg::kInvalidNode)
+            std::fprintf(stderr, "kinegraph: --select %s: no such node\n", qPrintable(parser.value(select)));
+        else
+            window.scene()->selectNodes({id});
     }
     if (!parser.isSet(noPlay))
         QTimer::singleShot(0, &window, [&window] { window.transport()->play(); });

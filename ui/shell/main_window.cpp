@@ -102,11 +102,15 @@ void MainWindow::buildDocks()
     inspector_ = new Inspector(doc_, this);
     dock(tr("Inspector"), QStringLiteral("inspectorDock"), inspector_, Qt::RightDockWidgetArea);
     problems_ = new ProblemsPanel(doc_, this);
-    dock(tr("Problems and Log"), QStringLiteral("problemsDock"), problems_, Qt::BottomDockWidgetArea);
+    QDockWidget* problemsDock = dock(tr("Problems and Log"), QStringLiteral("problemsDock"), problems_, Qt::BottomDockWidgetArea);
     QObject::connect(problems_, &ProblemsPanel::nodeActivated, this, [this](NodeId id) {
         scene_->selectNodes({id});
         view_->frameSelected();
     });
+    // First-run sizes; a saved layout (restoreState) replaces them.
+    resizeDocks({problemsDock}, {130}, Qt::Vertical);
+    resizeDocks({findChild<QDockWidget*>(QStringLiteral("paletteDock")), findChild<QDockWidget*>(QStringLiteral("inspectorDock"))},
+                {230, 330}, Qt::Horizontal);
     auto* bar = new QToolBar(tr("Transport"), this);
     bar->setObjectName(QStringLiteral("transportToolBar"));
     transportBar_ = new TransportBar(*transport_, bar);
