@@ -12,8 +12,8 @@ PKGS=(
   libeigen3-dev
   # USB trackers (Polhemus Liberty/Patriot/G4)
   libusb-1.0-0-dev
-  # GL tests without a display
-  libgl1-mesa-dri xvfb xauth
+  # GL tests without a display; a font for the editor's text on a minimal system
+  libgl1-mesa-dri xvfb xauth fonts-dejavu-core
   # the BVH acceptance test: Blender's own importer reads what we write (tst_blender_import)
   blender
 )

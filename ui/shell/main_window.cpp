@@ -22,6 +22,7 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QStatusBar>
+#include <QTimer>
 #include <QToolBar>
 
 namespace kg::ui {
@@ -107,10 +108,17 @@ void MainWindow::buildDocks()
         scene_->selectNodes({id});
         view_->frameSelected();
     });
-    // First-run sizes; a saved layout (restoreState) replaces them.
-    resizeDocks({problemsDock}, {130}, Qt::Vertical);
-    resizeDocks({findChild<QDockWidget*>(QStringLiteral("paletteDock")), findChild<QDockWidget*>(QStringLiteral("inspectorDock"))},
-                {230, 330}, Qt::Horizontal);
+    // First-run sizes, once the window has its size (a saved layout replaces them),
+    // and the graph framed in the canvas as it is then.
+    QTimer::singleShot(0, this, [this, problemsDock] {
+        if (settings().value(QStringLiteral("window/state")).isNull()) {
+            resizeDocks({problemsDock}, {130}, Qt::Vertical);
+            resizeDocks({findChild<QDockWidget*>(QStringLiteral("paletteDock")),
+                         findChild<QDockWidget*>(QStringLiteral("inspectorDock"))},
+                        {230, 340}, Qt::Horizontal);
+        }
+        view_->frameAll();
+    });
     auto* bar = new QToolBar(tr("Transport"), this);
     bar->setObjectName(QStringLiteral("transportToolBar"));
     transportBar_ = new TransportBar(*transport_, bar);
