@@ -149,7 +149,10 @@ void GraphRuntime::requestCompile()
     if (haveSubmitted_ && now.samePlanAs(submitted_)) {
         ++generation_;     // a compile in flight (of an edit since undone) must not land
         inFlight_ = false;
-        errors_.clear();   // what runs is what the document says: nothing is wrong
+        if (!errors_.isEmpty()) {
+            errors_.clear();   // what runs is what the document says: nothing is wrong
+            emit upToDate();
+        }
         return;
     }
     if (inFlight_ && now.samePlanAs(requested_))
@@ -169,7 +172,10 @@ bool GraphRuntime::sync()
     inFlight_ = false;
     requested_ = GraphSnapshot::of(doc_, &probes_, PrepareContext{rate_});
     if (haveSubmitted_ && requested_.samePlanAs(submitted_)) {
-        errors_.clear();
+        if (!errors_.isEmpty()) {
+            errors_.clear();
+            emit upToDate();
+        }
         return true;
     }
     takeResult(generation_, worker_->compileNow(requested_));

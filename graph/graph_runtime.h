@@ -91,6 +91,9 @@ public:
 signals:
     void compiled();
     void compileFailed(const QList<kg::CompileError>& errors);
+    // The document is back to the graph that runs (an edit that failed was undone):
+    // nothing was compiled, and lastErrors() is now empty.
+    void upToDate();
     void statusChanged();
 
 private:

@@ -15,6 +15,7 @@
 
 #include <QApplication>
 #include <QClipboard>
+#include <QMimeData>
 #include <QLineEdit>
 #include <QTest>
 
@@ -419,6 +420,26 @@ private slots:
         doc.undoStack()->undo();
         QCOMPARE(scene.wireCount(), int(doc.links().size()));
         QVERIFY(scene.nodeItem(swivel)->geometry().outputs.size() >= 6);   // the regression's outputs again
+    }
+
+    void paletteTypesDropOntoTheCanvas()
+    {
+        GraphDocument doc(registry_);
+        Canvas c(doc);
+        QVERIFY(QTest::qWaitForWindowExposed(&c.view));
+        QMimeData mime;
+        mime.setData(kNodeTypeMimeType, "body.two_bone_ik");
+        const QPoint at = c.at({300, 200});
+        QDragEnterEvent enter(at, Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(c.view.viewport(), &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(at), Qt::CopyAction, &mime, Qt::LeftButton, {});
+        QApplication::sendEvent(c.view.viewport(), &drop);
+        QCOMPARE(int(doc.nodeIds().size()), 1);
+        const NodeId id = doc.nodeIds().first();
+        QCOMPARE(doc.node(id)->type, QString("body.two_bone_ik"));
+        QCOMPARE(doc.position(id), QPointF(300, 200));
+        QCOMPARE(doc.undoStack()->count(), 1);
     }
 
     void rubberBandSelects()

@@ -14,6 +14,7 @@
 #include "ui/canvas/graph_view.h"
 #include "ui/inspector/inspector.h"
 #include "ui/shell/main_window.h"
+#include "ui/shell/problems_panel.h"
 #include "ui/shell/transport.h"
 
 #include <QApplication>
@@ -173,6 +174,29 @@ private slots:
         QCOMPARE(graphToJson(w.document()), before);
         QVERIFY(w.isWindowModified());
         QVERIFY(w.currentFile().endsWith("sword-fitted.kgraph"));
+    }
+
+    // An edit that does not compile: the last good plan keeps running, and the error
+    // shows on the node (and in the problems panel) until the edit is undone.
+    void aGraphThatDoesNotCompileKeepsRunning()
+    {
+        QTemporaryDir dir;
+        Answers answers;
+        MainWindow w(registry_, optionsIn(dir.path(), answers, 120.0));
+        QVERIFY(w.openFile(example("sword-fitted.kgraph")));
+        QVERIFY(w.runtime()->sync());
+        w.transport()->play();
+        QTRY_VERIFY(w.transport()->time() > 0.2);
+        const NodeId take = w.document().findNode("take");
+        QVERIFY(w.document().setParam(take, "file", "no-such-take.csv"));
+        QTRY_VERIFY(!w.scene()->nodeItem(take)->compileError().isEmpty());
+        QVERIFY2(w.scene()->nodeItem(take)->compileError().contains("no-such-take.csv"), qPrintable(w.scene()->nodeItem(take)->compileError()));
+        QVERIFY(w.problems()->lines().join('\n').contains("no-such-take.csv"));
+        const double before = w.transport()->time();
+        QTRY_VERIFY(w.transport()->time() > before + 0.2);   // still running
+        w.document().undoStack()->undo();
+        QTRY_VERIFY(w.scene()->nodeItem(take)->compileError().isEmpty());
+        w.transport()->stop();
     }
 
     void recentFilesAndExamplesMenu()

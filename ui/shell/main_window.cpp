@@ -136,10 +136,11 @@ void MainWindow::makeRuntime(double rate)
         scene_->setCompileErrors(errors);
         problems_->setCompileErrors(errors);
     });
-    QObject::connect(runtime_.get(), &GraphRuntime::compiled, this, [this] {
-        scene_->setCompileErrors({});
-        problems_->setCompileErrors({});
-    });
+    for (auto signal : {&GraphRuntime::compiled, &GraphRuntime::upToDate})
+        QObject::connect(runtime_.get(), signal, this, [this] {
+            scene_->setCompileErrors({});
+            problems_->setCompileErrors({});
+        });
     QObject::connect(runtime_.get(), &GraphRuntime::statusChanged, this, [this] {
         scene_->setStatus(runtime_->status());
         problems_->setStatus(runtime_->status());
