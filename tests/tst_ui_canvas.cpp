@@ -455,6 +455,13 @@ private slots:
         QVERIFY(QTest::qWaitForWindowExposed(&c.view));
         c.drag(c.at({-60, -60}), c.at({260, 260}));
         QCOMPARE(c.scene.selectedNodes(), (QList<NodeId>{a, b}));
+        // Shift+click adds, Ctrl+click toggles, a plain click selects one.
+        QTest::mouseClick(c.view.viewport(), Qt::LeftButton, Qt::ShiftModifier, c.at({940, 510}));
+        QCOMPARE(c.scene.selectedNodes(), (QList<NodeId>{a, b, far}));
+        QTest::mouseClick(c.view.viewport(), Qt::LeftButton, Qt::ControlModifier, c.at({40, 10}));
+        QCOMPARE(c.scene.selectedNodes(), (QList<NodeId>{b, far}));
+        QTest::mouseClick(c.view.viewport(), Qt::LeftButton, {}, c.at({40, 10}));
+        QCOMPARE(c.scene.selectedNodes(), (QList<NodeId>{a}));
     }
 
     void commentBoxCarriesItsNodes()

@@ -312,6 +312,15 @@ void NodeItem::mousePressEvent(QGraphicsSceneMouseEvent* event)
                 return;
             }
         }
+        if (event->modifiers() & Qt::ShiftModifier) {
+            // Shift adds to the selection (Ctrl toggles: Qt's own); the press still
+            // starts a drag of everything selected.
+            setSelected(true);
+            shiftPress_ = true;
+            event->setModifiers(event->modifiers() & ~Qt::ShiftModifier);
+            QGraphicsItem::mousePressEvent(event);
+            return;
+        }
     }
     QGraphicsItem::mousePressEvent(event);
 }
@@ -333,6 +342,15 @@ void NodeItem::mouseReleaseEvent(QGraphicsSceneMouseEvent* event)
         if (GraphScene* s = graphScene())
             s->endWireDrag(event->scenePos());
         return;
+    }
+    if (shiftPress_) {
+        shiftPress_ = false;
+        // A shift-click keeps the rest of the selection (Qt's release would select
+        // this item alone); a shift-drag moved them all, nothing more to do.
+        if (event->scenePos() == event->buttonDownScenePos(Qt::LeftButton)) {
+            event->accept();
+            return;
+        }
     }
     QGraphicsItem::mouseReleaseEvent(event);
 }

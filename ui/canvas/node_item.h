@@ -90,6 +90,7 @@ private:
     bool showCook_ = false;
     double badgeHeight_ = 0;   // height of the wrapped badge text under the box
     bool wireDrag_ = false;
+    bool shiftPress_ = false;   // the press added this node to the selection (Shift)
 };
 
 } // namespace kg::ui
