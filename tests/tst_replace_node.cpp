@@ -171,14 +171,15 @@ private slots:
         QCOMPARE(doc.undoStack()->count(), steps);
         QCOMPARE(graphToJson(doc), before);
 
-        // The example graph's regression node takes the yaw states, which a pole
-        // swivel has no inputs for: the refusal names the first such wire.
+        // The example graph's regression node takes the yaw states, which an IK node
+        // has no inputs for: the refusal names the first such wire. (Another swivel
+        // estimator has them all: swivel_estimator.h, tst_swivel_interface.)
         GraphDocument sword(registry_);
         QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph", sword).ok);
         const NodeId swivel = sword.findNode("swivel");
-        QVERIFY(!sword.replacementTypes(swivel).contains("body.pole_swivel"));
-        QVERIFY(!sword.replaceNode(swivel, "body.pole_swivel", &why));
-        QVERIFY2(why.contains("swivel.upper_state"), qPrintable(why));
+        QVERIFY(!sword.replacementTypes(swivel).contains("body.two_bone_ik"));
+        QVERIFY(!sword.replaceNode(swivel, "body.two_bone_ik", &why));
+        QVERIFY2(why.contains("swivel.upper_state") && why.contains("no input 'upper_state'"), qPrintable(why));
     }
 
     // Probes on an output the new type has (same value type) stay at their place in

@@ -105,15 +105,6 @@ bool wireRegression(GraphDocument& doc, NodeId node)
         && connect(doc, "lower_state", "travel", node, "lower_travel") && connect(doc, "tool", "segment", node, "tool");
 }
 
-// Disconnects every link into `node` whose input the other estimator lacks.
-void unwireInputs(GraphDocument& doc, NodeId node, const QStringList& inputs)
-{
-    const QList<Link> links = doc.links();
-    for (const Link& l : links)
-        if (l.toNode == node && inputs.contains(l.toPort))
-            QVERIFY(doc.disconnectPorts(l));
-}
-
 // Checks the blend at a swap on frame k: `out` is the swapped node, `ref` the new
 // estimator's own value (a node of the new kind that never blends); the check of
 // "settled" runs to `frames`. *largest: the largest |offset| at the swap.
@@ -157,9 +148,10 @@ class TestSwivelHandover : public QObject {
 private slots:
     void initTestCase() { test::registerTestNodes(registry_); }
 
-    // The swap: the regression node's state and tool inputs unwired (a pole swivel
-    // has none), the node replaced, the pole's inputs wired, all between frames
-    // k - 1 and k; a reference pole swivel added at the same time gives its own value.
+    // The swap: the node replaced (the estimators share one port interface, so every
+    // wire stays), the pole's inputs wired, all between frames k - 1 and k; a
+    // reference pole swivel added at the same time gives its own value. The pole's
+    // upper_blend and lower_blend show the hand-over's progress.
     void regressionToPoleBlends()
     {
         GraphDocument doc(registry_);
@@ -176,12 +168,15 @@ private slots:
             rec.afterFrame(f);
             if (f != k - 1)
                 return;
-            unwireInputs(doc, swivel, {"upper_state", "upper_travel", "lower_state", "lower_travel", "tool"});
             QVERIFY(doc.replacementTypes(swivel).contains("body.pole_swivel"));
             QString why;
             QVERIFY2(doc.replaceNode(swivel, "body.pole_swivel", &why), qPrintable(why));
             QCOMPARE(doc.paramValue(swivel, "blend_frames").toInt(), blend);   // the default
             QVERIFY(wirePole(doc, swivel));
+            for (const QString& port : {QStringLiteral("upper_blend"), QStringLiteral("lower_blend")}) {
+                QVERIFY(doc.addProbe(swivel, port));
+                rec.watch(port, swivel, port);
+            }
             const NodeId ref = doc.addNode("body.pole_swivel", "ref");
             QVERIFY(wireSegments(doc, ref) && wirePole(doc, ref));
             probeSwivels(doc, rec, "ref", ref);
@@ -189,6 +184,11 @@ private slots:
         });
         QVERIFY(swapped);
         QCOMPARE(doc.node(swivel)->type, QString("body.pole_swivel"));
+        for (int j = 0; j <= blend; ++j) {
+            QCOMPARE(rec.at("upper_blend", k + j), double(j) / blend);
+            QCOMPARE(rec.at("lower_blend", k + j), double(j) / blend);
+        }
+        QCOMPARE(rec.at("upper_blend", frames - 1), 1.0);
         double offset = 0.0;
         checkBlend(rec, k, blend, frames, &offset);
         if (QTest::currentTestFailed())
@@ -207,8 +207,7 @@ private slots:
         GraphDocument doc(registry_);
         QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph", doc).ok);
         const NodeId swivel = doc.findNode("swivel");
-        // Start as a pole swivel (the regression settings are dropped).
-        unwireInputs(doc, swivel, {"upper_state", "upper_travel", "lower_state", "lower_travel", "tool"});
+        // Start as a pole swivel (the regression settings are dropped, the wires kept).
         QVERIFY(doc.replaceNode(swivel, "body.pole_swivel"));
         QVERIFY(!doc.node(swivel)->params.contains("file"));
         QVERIFY(wirePole(doc, swivel));
@@ -223,13 +222,11 @@ private slots:
             rec.afterFrame(f);
             if (f != k - 1)
                 return;
-            unwireInputs(doc, swivel, {"left_hand", "right_hand", "left_foot", "right_foot", "body"});
             QString why;
             QVERIFY2(doc.replaceNode(swivel, "body.regression_swivel", &why), qPrintable(why));
             QVERIFY(doc.setParam(swivel, "source", "file"));
             QVERIFY(doc.setParam(swivel, "file", "../regressions/sword.json"));
             QVERIFY(doc.setParam(swivel, "blend_frames", blend));
-            QVERIFY(wireRegression(doc, swivel));
             for (const QString& port : {QStringLiteral("upper_blend"), QStringLiteral("lower_blend")}) {
                 QVERIFY(doc.addProbe(swivel, port));
                 rec.watch(port, swivel, port);

@@ -20,6 +20,15 @@
 // root_from = input (as body.two_bone_ik). State (foot headings, last targets, last
 // UA) is carried across plan swaps.
 //
+// Ports: the swivel estimators' interface (swivel_estimator.h: SwivelIn, SwivelOut).
+// Reads the shoulder and waist segments, the effector targets (left_hand ..
+// right_foot), body, and the limb roots (left_shoulder .. right_hip, with
+// root_from = input only); upper_state, upper_travel, lower_state, lower_travel and
+// tool are accepted unread, so this node can replace a body.regression_swivel (and
+// back) with every wire kept. upper_blend / lower_blend: the progress of the
+// hand-over blend below (the arms' and the legs' slowest, 0..1), 1 when settled,
+// and always 1 when this node replaced nothing.
+//
 // Replacing another swivel estimator (a body.regression_swivel swapped for this node
 // under the same id, GraphDocument::replaceNode): the first frame's outputs start a
 // blend from that node's last outputs, exactly as body.regression_swivel blends a
@@ -61,10 +70,8 @@ struct PoleState {
 class PoleSwivelNode final : public SpecNode<PoleSwivelNode, PoleState>, public SwivelEstimator {
 public:
     // Limb-indexed ports follow body::Limb order (left arm, right arm, left leg, right leg).
-    struct In {
-        enum { shoulder, waist, leftHand, rightHand, leftFoot, rightFoot, body, leftShoulder, rightShoulder, leftHip, rightHip };
-    };
-    struct Out { enum { leftArm, rightArm, leftLeg, rightLeg }; };
+    using In = SwivelIn;
+    using Out = SwivelOut;
     static NodeSpec<PoleSwivelNode> spec();
 
     void adoptForeignState(Node& previous) override
@@ -99,6 +106,7 @@ public:
             state_.lastFoot[size_t(s)] = foot;
         }
         state_.initialised = true;
+        double progress[2] = {1.0, 1.0};   // arms, legs
         for (int l = 0; l < body::kLimbCount; ++l) {
             const body::Limb limb = body::Limb(l);
             const bool arm = body::isArm(limb);
@@ -126,9 +134,13 @@ public:
             SwivelBlend& blend = state_.blend[size_t(l)];
             if (state_.blendPending)
                 blend.start(state_.blendFrom[size_t(l)], state_.ua[size_t(l)], blendLength_);
-            state_.output[size_t(l)] = blend.apply(state_.ua[size_t(l)], blendLength_, byTime_ ? f.dt : 1.0);
+            double w = 0.0;
+            state_.output[size_t(l)] = blend.apply(state_.ua[size_t(l)], blendLength_, byTime_ ? f.dt : 1.0, &w);
+            progress[arm ? 0 : 1] = std::min(progress[arm ? 0 : 1], 1.0 - w);
             io.output<Scalar>(Out::leftArm + l) = state_.output[size_t(l)];
         }
+        io.output<Scalar>(Out::upperBlend) = progress[0];
+        io.output<Scalar>(Out::lowerBlend) = progress[1];
         state_.blendPending = false;
     }
 
@@ -153,24 +165,12 @@ private:
 NodeSpec<PoleSwivelNode> PoleSwivelNode::spec()
 {
     using N = PoleSwivelNode;
-    return NodeSpec<N>("body.pole_swivel", "Pole Swivel", "Body",
-                       "Geometric UA, no fitting: knees toward a direction between the foot's heading (the pelvis heading "
-                       "when the foot was placed) and the pelvis's forward axis; elbows hanging down, tilted outward.")
-        .in<Transform>(In::shoulder, "shoulder", "Shoulder (chest) segment.")
-        .in<Transform>(In::waist, "waist", "Waist segment.")
-        .in<Vec3>(In::leftHand, "left_hand", "Left arm effector target, world metres.")
-        .in<Vec3>(In::rightHand, "right_hand")
-        .in<Vec3>(In::leftFoot, "left_foot", "Left leg effector target (planted ankle).")
-        .in<Vec3>(In::rightFoot, "right_foot")
-        .in<body::BodyDimensions>(In::body, "body")
-        .in<Vec3>(In::leftShoulder, "left_shoulder", "Limb roots, used with root_from = input.")
-        .in<Vec3>(In::rightShoulder, "right_shoulder")
-        .in<Vec3>(In::leftHip, "left_hip")
-        .in<Vec3>(In::rightHip, "right_hip")
-        .out<Scalar>(Out::leftArm, "left_arm", "UA, degrees.")
-        .out<Scalar>(Out::rightArm, "right_arm")
-        .out<Scalar>(Out::leftLeg, "left_leg")
-        .out<Scalar>(Out::rightLeg, "right_leg")
+    NodeSpec<N> spec("body.pole_swivel", "Pole Swivel", "Body",
+                     "Geometric UA, no fitting: knees toward a direction between the foot's heading (the pelvis heading "
+                     "when the foot was placed) and the pelvis's forward axis; elbows hanging down, tilted outward.");
+    declareSwivelPorts(spec, {In::shoulder, In::waist, In::leftHand, In::rightHand, In::leftFoot, In::rightFoot, In::body,
+                              In::leftShoulder, In::rightShoulder, In::leftHip, In::rightHip});
+    return spec
         .scalar("foot_weight", &N::footWeight_, 0.5, {0.0, 1.0}, {}, "Knee pole: weight of the foot's heading (rest: pelvis).")
         .scalar("toe_out", &N::toeOutDeg_, 0.0, {-45.0, 45.0}, "deg", "Foot heading turned outward from the pelvis's.")
         .scalar("step_speed", &N::stepSpeed_, 0.25, {0.0, 10.0}, "m/s", "A foot target faster than this is stepping.")

@@ -18,6 +18,12 @@
 // calibration swivel) and a problem report. Parameters: `source` paper (the
 // built-in Table 3 preset) or file (a regression JSON, `file`).
 //
+// Ports: the swivel estimators' interface (swivel_estimator.h: SwivelIn, SwivelOut).
+// Reads upper_state, upper_travel, lower_state, lower_travel and the shoulder,
+// waist and tool segments; the effector targets, body and limb roots are accepted
+// unread, so a body.pole_swivel (which reads them) can replace this node and back
+// with every wire kept.
+//
 // Swaps: a new set (another `file` or `source`: the set's signature changes) blends
 // from the last output into its formulas as a formula switch does; so does a node
 // that replaces a body.pole_swivel (or any SwivelEstimator) under the same id
@@ -57,8 +63,8 @@ struct RegressionState {
 
 class RegressionSwivelNode final : public SpecNode<RegressionSwivelNode, RegressionState>, public SwivelEstimator {
 public:
-    struct In { enum { upperState, upperTravel, lowerState, lowerTravel, shoulder, waist, tool }; };
-    struct Out { enum { leftArm, rightArm, leftLeg, rightLeg, upperBlend, lowerBlend }; };
+    using In = SwivelIn;
+    using Out = SwivelOut;
     static NodeSpec<RegressionSwivelNode> spec();
 
     void adoptState(Node& previous) override
@@ -234,22 +240,12 @@ private:
 NodeSpec<RegressionSwivelNode> RegressionSwivelNode::spec()
 {
     using N = RegressionSwivelNode;
-    return NodeSpec<N>("body.regression_swivel", "Regression Up-Vector", "Body",
-                       "Each limb's UA from the regression set's formula for the current state and travel; formula "
-                       "switches blended over 5 frames (paper) or a time in ms.")
-        .in<State>(In::upperState, "upper_state", "Arms' state (shoulder yaw).")
-        .in<Scalar>(In::upperTravel, "upper_travel", "0/1/2 any/toward side/toward front.")
-        .in<State>(In::lowerState, "lower_state", "Legs' state (waist yaw).")
-        .in<Scalar>(In::lowerTravel, "lower_travel")
-        .in<Transform>(In::shoulder, "shoulder", "Shoulder (chest) segment.")
-        .in<Transform>(In::waist, "waist", "Waist segment.")
-        .in<Transform>(In::tool, "tool", "Tool segment.")
-        .out<Scalar>(Out::leftArm, "left_arm", "UA, degrees.")
-        .out<Scalar>(Out::rightArm, "right_arm")
-        .out<Scalar>(Out::leftLeg, "left_leg")
-        .out<Scalar>(Out::rightLeg, "right_leg")
-        .out<Scalar>(Out::upperBlend, "upper_blend", "Blend progress of the arms, 0..1 (1: settled).")
-        .out<Scalar>(Out::lowerBlend, "lower_blend")
+    NodeSpec<N> spec("body.regression_swivel", "Regression Up-Vector", "Body",
+                     "Each limb's UA from the regression set's formula for the current state and travel; formula "
+                     "switches blended over 5 frames (paper) or a time in ms.");
+    declareSwivelPorts(spec, {In::upperState, In::upperTravel, In::lowerState, In::lowerTravel, In::shoulder, In::waist,
+                              In::tool});
+    return spec
         .choice("source", &N::source_, kSources, Source::Paper, "The paper's Table 3 preset, or a set from `file`.")
         .file("file", &N::path_, "Regression set JSON (examples/regressions/*.json) when source = file.")
         .choice("blend", &N::blendUnit_, kBlendUnits, BlendUnit::Frames, "Blend measured in frames (paper) or time.")
