@@ -11,5 +11,6 @@ int nodesCommand(const QStringList& args);
 int convertCommand(const QStringList& args);
 int evalCommand(const QStringList& args);
 int fitCommand(const QStringList& args);
+int formatCommand(const QStringList& args);
 
 } // namespace kg::cli

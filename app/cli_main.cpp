@@ -1,4 +1,4 @@
-// kinegraph-cli: headless runs of graphs. Commands: run, nodes, convert, eval, fit.
+// kinegraph-cli: headless runs of graphs. Commands: run, nodes, convert, eval, fit, format.
 #include "cli_commands.h"
 #include "cli_common.h"
 
@@ -18,6 +18,8 @@ const char* kUsage =
     "  eval GRAPH    run a pipeline graph on virtual trackers and compare with the mocap\n"
     "  fit           fit a sport's swivel regression set from takes or mocap (with a report),\n"
     "                or any CSV column against others (fit --csv)\n"
+    "  format FILES  rewrite graph files in the canonical form the editor saves\n"
+    "                (--check: list the files that are not, write nothing)\n"
     "\n"
     "Run 'kinegraph-cli <command> --help' for a command's options.\n";
 
@@ -54,6 +56,8 @@ int main(int argc, char** argv)
             return kg::cli::evalCommand(args);
         if (command == "fit")
             return kg::cli::fitCommand(args);
+        if (command == "format")
+            return kg::cli::formatCommand(args);
         throw kg::cli::CliError{QStringLiteral("unknown command '%1' (try --help)").arg(command), 2};
     } catch (const kg::cli::CliError& e) {
         kg::cli::printErr(QStringLiteral("kinegraph-cli: %1").arg(e.message));

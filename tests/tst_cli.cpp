@@ -1,6 +1,11 @@
 // kinegraph-cli, run as a separate process: help texts, probe CSV output of `run`
-// (layout, timing, determinism, overrides) and the one-line errors of every misuse.
+// (layout, timing, determinism, overrides), `format` and the one-line errors of
+// every misuse.
 #include "support/cli_process.h"
+
+#include "graph/graph_file.h"
+#include "graph/node_registry.h"
+#include "nodes/builtin_library.h"
 
 #include <QDir>
 #include <QFile>
@@ -76,6 +81,8 @@ private slots:
     void rateChangesTimes();
     void setOverridesParameter();
     void savedProbesAreTappedAndAMissingOneIsSkipped();
+    void formatWritesWhatTheEditorSaves();
+    void formatWritesNothingWhenAFileDoesNotLoad();
     void errors_data();
     void errors();
 
@@ -135,6 +142,7 @@ void TestCli::helpTexts_data()
                                 << QStringList{"--frames", "--rate", "--set", "NODE.PARAM=VALUE", "--probe",
                                                "--probe-out", "--plugins", "--dump-plan", "--quiet", "graph"};
     QTest::newRow("nodes --help") << QStringList{"nodes", "--help"} << QStringList{"--plugins", "--verbose"};
+    QTest::newRow("format --help") << QStringList{"format", "--help"} << QStringList{"--check", "--plugins", "FILE.kgraph"};
 }
 
 void TestCli::helpTexts()
@@ -261,6 +269,72 @@ void TestCli::savedProbesAreTappedAndAMissingOneIsSkipped()
     QCOMPARE(f.readLine().trimmed(), QByteArray("frame,time,channels.ry,turn.value"));
 }
 
+// format rewrites a file that is not in the canonical form with the bytes the
+// editor saves for it (graphToJson of the loaded graph), leaves a canonical one
+// alone, and lists what it rewrote; --check lists the same, writes nothing and
+// exits 1, then 0 once all are canonical.
+void TestCli::formatWritesWhatTheEditorSaves()
+{
+    NodeRegistry registry;
+    nodes::registerBuiltinNodes(registry);
+    GraphDocument doc(registry);
+    QVERIFY(loadGraph(tracker_, doc).ok);
+    const QByteArray canonical = graphToJson(doc);
+    // The same graph written compactly (another form of the same JSON), and canonically.
+    const QString loose = tmp_.filePath("loose.kgraph"), tidy = tmp_.filePath("tidy.kgraph");
+    const QByteArray compact = QJsonDocument::fromJson(readAll(tracker_)).toJson(QJsonDocument::Compact);
+    QVERIFY(compact != canonical);
+    for (const auto& [path, bytes] : {std::pair{loose, compact}, std::pair{tidy, canonical}}) {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(bytes);
+    }
+
+    CliResult r = runCli({"format", "--check", loose, tidy});
+    QCOMPARE(r.exitCode, 1);
+    QCOMPARE(r.out, (loose + "\n").toUtf8());
+    QVERIFY2(r.err.isEmpty(), r.err.constData());
+    QCOMPARE(readAll(loose), compact);   // --check writes nothing
+    QCOMPARE(readAll(tidy), canonical);
+
+    r = runCli({"format", loose, tidy});
+    QVERIFY2(r.exitCode == 0, r.err.constData());
+    QCOMPARE(r.out, (loose + "\n").toUtf8());
+    QCOMPARE(readAll(loose), canonical);
+    QCOMPARE(readAll(tidy), canonical);
+
+    r = runCli({"format", "--check", loose, tidy});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.out.isEmpty());
+    // And the editor's open-and-save of the formatted file changes no byte.
+    GraphDocument again(registry);
+    QVERIFY(loadGraph(loose, again).ok);
+    QCOMPARE(graphToJson(again), readAll(loose));
+}
+
+// A file that does not load stops format before anything is written, with the
+// loader's message on one line.
+void TestCli::formatWritesNothingWhenAFileDoesNotLoad()
+{
+    const QString loose = tmp_.filePath("loose-too.kgraph");
+    const QByteArray compact = QJsonDocument::fromJson(readAll(tracker_)).toJson(QJsonDocument::Compact);
+    {
+        QFile f(loose);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(compact);
+    }
+    for (const QStringList& order : {QStringList{loose, badParam_}, QStringList{badParam_, loose}}) {
+        const CliResult r = runCli(QStringList{"format"} + order);
+        QCOMPARE(r.exitCode, 1);
+        QVERIFY(r.out.isEmpty());
+        QVERIFY2(r.err.count('\n') == 1, r.err.constData());
+        QVERIFY2(r.err.contains(badParam_.toUtf8()) && r.err.contains("$.nodes[0].params.phase")
+                     && r.err.contains("nothing written"),
+                 r.err.constData());
+        QCOMPARE(readAll(loose), compact);
+    }
+}
+
 void TestCli::errors_data()
 {
     QTest::addColumn<QStringList>("args");
@@ -301,6 +375,10 @@ void TestCli::errors_data()
     QTest::newRow("--rate -5") << QStringList{"run", tracker_, "--rate", "-5"} << 2 << QStringList{"--rate", "-5"};
     QTest::newRow("unknown option") << QStringList{"run", tracker_, "--bogus"} << 2 << QStringList{"bogus"};
     QTest::newRow("run without graph") << QStringList{"run"} << 2 << QStringList{"GRAPH"};
+    QTest::newRow("format without files") << QStringList{"format"} << 2 << QStringList{"format", "FILE.kgraph"};
+    QTest::newRow("format missing file") << QStringList{"format", missing} << 1 << QStringList{missing, "cannot open"};
+    QTest::newRow("format --check corrupt graph") << QStringList{"format", "--check", badJson_} << 1
+                                                  << QStringList{badJson_, "line 4", "not valid JSON", "nothing written"};
     QTest::newRow("unknown command") << QStringList{"frobnicate"} << 2 << QStringList{"frobnicate", "--help"};
 }
 
