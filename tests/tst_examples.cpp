@@ -5,6 +5,7 @@
 #include "support/test_nodes.h"
 
 #include <QDir>
+#include <QFile>
 #include <QTest>
 
 #include <cmath>
@@ -60,10 +61,14 @@ private slots:
         for (std::size_t i = 0; i < plan->opCount(); ++i)
             QVERIFY2(!plan->node(i).problem(),
                      qPrintable(plan->opInfo(i).name + ": " + QString::fromLatin1(plan->node(i).problem())));
-        // Saving and reloading changes nothing.
+        // Saving and reloading changes nothing, and the file is in the canonical form
+        // (what the editor saves; kinegraph-cli format writes it).
         GraphDocument again(registry_);
         QVERIFY(loadGraphFromJson(graphToJson(doc), path, again).ok);
         QCOMPARE(graphToJson(again), graphToJson(doc));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY2(file.readAll() == graphToJson(doc), "not canonical: run kinegraph-cli format on it");
     }
 
     void turningTrackerChannelsRoundTrip()

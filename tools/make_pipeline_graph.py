@@ -11,6 +11,8 @@ trackers, against the grip point / planted foot as kinegraph-cli fit does: the
 targets), the regression variables (body.regression_inputs), and saved probes on
 the targets, the set's prediction (the fit), the variables and the states.
 Paths are relative to the graph's folder (Kinegraph resolves file parameters so).
+The file is written in the canonical form the editor saves (graphToJson, as
+`kinegraph-cli format` writes it), so opening and saving it changes nothing.
 The example graphs in examples/graphs/ were written with it; edit them in the
 editor or by hand as you like afterwards.
 """
@@ -104,6 +106,26 @@ if a.training:
 comments = [{"text": a.comment, "rect": [-20, -220, 1500, 60]}] if a.comment else []
 doc = {"format": "kinegraph-graph", "version": 1, "nodes": nodes, "links": links,
        "layout": {"nodes": pos, "comments": comments, **({"probes": probes} if probes else {})}}
-with open(a.out, "w") as f:
-    json.dump(doc, f, indent=2)
-    f.write("\n")
+
+def qt_json(v, level=0):
+    """v as Qt's QJsonDocument::Indented writes it (graphToJson): 4 spaces a level,
+    object keys sorted, an empty array or object over two lines, integral numbers
+    without a fraction, text as UTF-8 with only quotes, backslashes and control
+    characters escaped."""
+    pad, inner = "    " * level, "    " * (level + 1)
+    if isinstance(v, dict):
+        items = [inner + json.dumps(k, ensure_ascii=False) + ": " + qt_json(v[k], level + 1) for k in sorted(v)]
+        return "{\n" + "".join(i + ",\n" for i in items[:-1]) + (items[-1] + "\n" if items else "") + pad + "}"
+    if isinstance(v, (list, tuple)):
+        items = [inner + qt_json(x, level + 1) for x in v]
+        return "[\n" + "".join(i + ",\n" for i in items[:-1]) + (items[-1] + "\n" if items else "") + pad + "]"
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float) and v.is_integer() and abs(v) < 2**53:
+        return str(int(v))
+    if isinstance(v, (int, float)):
+        return repr(v)
+    return json.dumps(v, ensure_ascii=False)
+
+with open(a.out, "w", encoding="utf-8") as f:
+    f.write(qt_json(doc) + "\n")
