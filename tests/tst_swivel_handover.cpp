@@ -73,36 +73,23 @@ void probeSwivels(GraphDocument& doc, Recorder& rec, const QString& prefix, Node
     }
 }
 
-bool connect(GraphDocument& doc, const QString& from, const QString& fromPort, NodeId to, const QString& toPort)
+// Wires `to` from whatever drives `like`'s inputs, input for input: the swivel
+// estimators share one port interface (nodes/body/swivel_estimator.h), and in
+// sword-fitted.kgraph the swivel node's states, segments, effector targets and body
+// are all wired.
+bool wireLike(GraphDocument& doc, NodeId to, NodeId like)
 {
-    const ConnectCheck c = doc.connectPorts({doc.findNode(from), fromPort, to, toPort});
-    if (!c.ok())
-        qWarning("%s", qPrintable(c.message));
-    return c.ok();
-}
-
-// The estimators share the shoulder and waist inputs; a replaced node keeps those
-// wires and gets its own others.
-bool wireSegments(GraphDocument& doc, NodeId node)
-{
-    return connect(doc, "shoulder", "segment", node, "shoulder") && connect(doc, "waist", "segment", node, "waist");
-}
-
-// A pole swivel's own inputs in sword-fitted.kgraph (grip, feet, performer).
-bool wirePole(GraphDocument& doc, NodeId pole)
-{
-    return connect(doc, "grip", "left_hand", pole, "left_hand") && connect(doc, "grip", "right_hand", pole, "right_hand")
-        && connect(doc, "feet", "left_foot", pole, "left_foot") && connect(doc, "feet", "right_foot", pole, "right_foot")
-        && connect(doc, "performer", "body", pole, "body");
-}
-
-// A regression swivel's own inputs in sword-fitted.kgraph (yaw states, tool).
-bool wireRegression(GraphDocument& doc, NodeId node)
-{
-    return connect(doc, "upper_state", "state", node, "upper_state")
-        && connect(doc, "upper_state", "travel", node, "upper_travel")
-        && connect(doc, "lower_state", "state", node, "lower_state")
-        && connect(doc, "lower_state", "travel", node, "lower_travel") && connect(doc, "tool", "segment", node, "tool");
+    const QList<Link> links = doc.links();
+    for (const Link& l : links) {
+        if (l.toNode != like)
+            continue;
+        const ConnectCheck c = doc.connectPorts({l.fromNode, l.fromPort, to, l.toPort});
+        if (!c.ok()) {
+            qWarning("%s", qPrintable(c.message));
+            return false;
+        }
+    }
+    return true;
 }
 
 // Checks the blend at a swap on frame k: `out` is the swapped node, `ref` the new
@@ -148,10 +135,11 @@ class TestSwivelHandover : public QObject {
 private slots:
     void initTestCase() { test::registerTestNodes(registry_); }
 
-    // The swap: the node replaced (the estimators share one port interface, so every
-    // wire stays), the pole's inputs wired, all between frames k - 1 and k; a
-    // reference pole swivel added at the same time gives its own value. The pole's
-    // upper_blend and lower_blend show the hand-over's progress.
+    // The swap: the node replaced between frames k - 1 and k (the estimators share
+    // one port interface, and the example wires what the pole reads, so every wire
+    // stays and nothing else changes); a reference pole swivel added at the same time
+    // gives its own value. The pole's upper_blend and lower_blend show the
+    // hand-over's progress.
     void regressionToPoleBlends()
     {
         GraphDocument doc(registry_);
@@ -172,13 +160,12 @@ private slots:
             QString why;
             QVERIFY2(doc.replaceNode(swivel, "body.pole_swivel", &why), qPrintable(why));
             QCOMPARE(doc.paramValue(swivel, "blend_frames").toInt(), blend);   // the default
-            QVERIFY(wirePole(doc, swivel));
             for (const QString& port : {QStringLiteral("upper_blend"), QStringLiteral("lower_blend")}) {
                 QVERIFY(doc.addProbe(swivel, port));
                 rec.watch(port, swivel, port);
             }
             const NodeId ref = doc.addNode("body.pole_swivel", "ref");
-            QVERIFY(wireSegments(doc, ref) && wirePole(doc, ref));
+            QVERIFY(wireLike(doc, ref, swivel));
             probeSwivels(doc, rec, "ref", ref);
             swapped = rt.sync();
         });
@@ -210,7 +197,6 @@ private slots:
         // Start as a pole swivel (the regression settings are dropped, the wires kept).
         QVERIFY(doc.replaceNode(swivel, "body.pole_swivel"));
         QVERIFY(!doc.node(swivel)->params.contains("file"));
-        QVERIFY(wirePole(doc, swivel));
         constexpr std::int64_t frames = 400, k = 300;
         constexpr int blend = 8;
         GraphRuntime rt(doc, kRate);
@@ -232,7 +218,7 @@ private slots:
                 rec.watch(port, swivel, port);
             }
             const NodeId ref = doc.addNode("body.regression_swivel", "ref");
-            QVERIFY(wireSegments(doc, ref) && wireRegression(doc, ref));
+            QVERIFY(wireLike(doc, ref, swivel));
             QVERIFY(doc.setParam(ref, "source", "file"));
             QVERIFY(doc.setParam(ref, "file", "../regressions/sword.json"));
             QVERIFY(doc.setParam(ref, "blend_frames", 0));
@@ -262,7 +248,7 @@ private slots:
         QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph", doc).ok);
         const NodeId swivel = doc.findNode("swivel");
         const NodeId ref = doc.addNode("body.regression_swivel", "ref");
-        QVERIFY(wireSegments(doc, ref) && wireRegression(doc, ref));
+        QVERIFY(wireLike(doc, ref, swivel));
         QVERIFY(doc.setParam(ref, "source", "file"));
         QVERIFY(doc.setParam(ref, "file", "../regressions/bat.json"));
         QVERIFY(doc.setParam(ref, "blend_frames", 0));

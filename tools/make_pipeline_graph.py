@@ -11,6 +11,9 @@ trackers, against the grip point / planted foot as kinegraph-cli fit does: the
 targets), the regression variables (body.regression_inputs), and saved probes on
 the targets, the set's prediction (the fit), the variables and the states.
 Paths are relative to the graph's folder (Kinegraph resolves file parameters so).
+The swivel node gets the IK's effector targets and the body besides its states
+and segments: every swivel estimator has the same ports (body.pole_swivel reads
+those), so the editor's Replace with... swaps them with all wires kept.
 The file is written in the canonical form the editor saves (graphToJson, as
 `kinegraph-cli format` writes it), so opening and saving it changes nothing.
 The example graphs in examples/graphs/ were written with it; edit them in the
@@ -64,6 +67,12 @@ link(upper, "state", sw, "upper_state"); link(upper, "travel", sw, "upper_travel
 link(lower, "state", sw, "lower_state"); link(lower, "travel", sw, "lower_travel")
 for s in ["shoulder", "waist", "tool"]:
     link(seg[s], "segment", sw, s)
+# The IK's targets and the body (below), which the other swivel estimators read.
+for t in ["left_hand", "right_hand"]:
+    link(grip, t, sw, t)
+for t in ["left_foot", "right_foot"]:
+    link(feet, t, sw, t)
+link(body, "body", sw, "body")
 ik = {}
 for i, limb in enumerate(["left_arm", "right_arm", "left_leg", "right_leg"]):
     ik[limb] = node("ik_" + limb, "body.two_bone_ik", 960, i * 120, limb=limb)
