@@ -73,45 +73,23 @@ void probeSwivels(GraphDocument& doc, Recorder& rec, const QString& prefix, Node
     }
 }
 
-bool connect(GraphDocument& doc, const QString& from, const QString& fromPort, NodeId to, const QString& toPort)
-{
-    const ConnectCheck c = doc.connectPorts({doc.findNode(from), fromPort, to, toPort});
-    if (!c.ok())
-        qWarning("%s", qPrintable(c.message));
-    return c.ok();
-}
-
-// The estimators share the shoulder and waist inputs; a replaced node keeps those
-// wires and gets its own others.
-bool wireSegments(GraphDocument& doc, NodeId node)
-{
-    return connect(doc, "shoulder", "segment", node, "shoulder") && connect(doc, "waist", "segment", node, "waist");
-}
-
-// A pole swivel's own inputs in sword-fitted.kgraph (grip, feet, performer).
-bool wirePole(GraphDocument& doc, NodeId pole)
-{
-    return connect(doc, "grip", "left_hand", pole, "left_hand") && connect(doc, "grip", "right_hand", pole, "right_hand")
-        && connect(doc, "feet", "left_foot", pole, "left_foot") && connect(doc, "feet", "right_foot", pole, "right_foot")
-        && connect(doc, "performer", "body", pole, "body");
-}
-
-// A regression swivel's own inputs in sword-fitted.kgraph (yaw states, tool).
-bool wireRegression(GraphDocument& doc, NodeId node)
-{
-    return connect(doc, "upper_state", "state", node, "upper_state")
-        && connect(doc, "upper_state", "travel", node, "upper_travel")
-        && connect(doc, "lower_state", "state", node, "lower_state")
-        && connect(doc, "lower_state", "travel", node, "lower_travel") && connect(doc, "tool", "segment", node, "tool");
-}
-
-// Disconnects every link into `node` whose input the other estimator lacks.
-void unwireInputs(GraphDocument& doc, NodeId node, const QStringList& inputs)
+// Wires `to` from whatever drives `like`'s inputs, input for input: the swivel
+// estimators share one port interface (nodes/body/swivel_estimator.h), and in
+// sword-fitted.kgraph the swivel node's states, segments, effector targets and body
+// are all wired.
+bool wireLike(GraphDocument& doc, NodeId to, NodeId like)
 {
     const QList<Link> links = doc.links();
-    for (const Link& l : links)
-        if (l.toNode == node && inputs.contains(l.toPort))
-            QVERIFY(doc.disconnectPorts(l));
+    for (const Link& l : links) {
+        if (l.toNode != like)
+            continue;
+        const ConnectCheck c = doc.connectPorts({l.fromNode, l.fromPort, to, l.toPort});
+        if (!c.ok()) {
+            qWarning("%s", qPrintable(c.message));
+            return false;
+        }
+    }
+    return true;
 }
 
 // Checks the blend at a swap on frame k: `out` is the swapped node, `ref` the new
@@ -157,9 +135,11 @@ class TestSwivelHandover : public QObject {
 private slots:
     void initTestCase() { test::registerTestNodes(registry_); }
 
-    // The swap: the regression node's state and tool inputs unwired (a pole swivel
-    // has none), the node replaced, the pole's inputs wired, all between frames
-    // k - 1 and k; a reference pole swivel added at the same time gives its own value.
+    // The swap: the node replaced between frames k - 1 and k (the estimators share
+    // one port interface, and the example wires what the pole reads, so every wire
+    // stays and nothing else changes); a reference pole swivel added at the same time
+    // gives its own value. The pole's upper_blend and lower_blend show the
+    // hand-over's progress.
     void regressionToPoleBlends()
     {
         GraphDocument doc(registry_);
@@ -176,19 +156,26 @@ private slots:
             rec.afterFrame(f);
             if (f != k - 1)
                 return;
-            unwireInputs(doc, swivel, {"upper_state", "upper_travel", "lower_state", "lower_travel", "tool"});
             QVERIFY(doc.replacementTypes(swivel).contains("body.pole_swivel"));
             QString why;
             QVERIFY2(doc.replaceNode(swivel, "body.pole_swivel", &why), qPrintable(why));
             QCOMPARE(doc.paramValue(swivel, "blend_frames").toInt(), blend);   // the default
-            QVERIFY(wirePole(doc, swivel));
+            for (const QString& port : {QStringLiteral("upper_blend"), QStringLiteral("lower_blend")}) {
+                QVERIFY(doc.addProbe(swivel, port));
+                rec.watch(port, swivel, port);
+            }
             const NodeId ref = doc.addNode("body.pole_swivel", "ref");
-            QVERIFY(wireSegments(doc, ref) && wirePole(doc, ref));
+            QVERIFY(wireLike(doc, ref, swivel));
             probeSwivels(doc, rec, "ref", ref);
             swapped = rt.sync();
         });
         QVERIFY(swapped);
         QCOMPARE(doc.node(swivel)->type, QString("body.pole_swivel"));
+        for (int j = 0; j <= blend; ++j) {
+            QCOMPARE(rec.at("upper_blend", k + j), double(j) / blend);
+            QCOMPARE(rec.at("lower_blend", k + j), double(j) / blend);
+        }
+        QCOMPARE(rec.at("upper_blend", frames - 1), 1.0);
         double offset = 0.0;
         checkBlend(rec, k, blend, frames, &offset);
         if (QTest::currentTestFailed())
@@ -207,11 +194,9 @@ private slots:
         GraphDocument doc(registry_);
         QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph", doc).ok);
         const NodeId swivel = doc.findNode("swivel");
-        // Start as a pole swivel (the regression settings are dropped).
-        unwireInputs(doc, swivel, {"upper_state", "upper_travel", "lower_state", "lower_travel", "tool"});
+        // Start as a pole swivel (the regression settings are dropped, the wires kept).
         QVERIFY(doc.replaceNode(swivel, "body.pole_swivel"));
         QVERIFY(!doc.node(swivel)->params.contains("file"));
-        QVERIFY(wirePole(doc, swivel));
         constexpr std::int64_t frames = 400, k = 300;
         constexpr int blend = 8;
         GraphRuntime rt(doc, kRate);
@@ -223,19 +208,17 @@ private slots:
             rec.afterFrame(f);
             if (f != k - 1)
                 return;
-            unwireInputs(doc, swivel, {"left_hand", "right_hand", "left_foot", "right_foot", "body"});
             QString why;
             QVERIFY2(doc.replaceNode(swivel, "body.regression_swivel", &why), qPrintable(why));
             QVERIFY(doc.setParam(swivel, "source", "file"));
             QVERIFY(doc.setParam(swivel, "file", "../regressions/sword.json"));
             QVERIFY(doc.setParam(swivel, "blend_frames", blend));
-            QVERIFY(wireRegression(doc, swivel));
             for (const QString& port : {QStringLiteral("upper_blend"), QStringLiteral("lower_blend")}) {
                 QVERIFY(doc.addProbe(swivel, port));
                 rec.watch(port, swivel, port);
             }
             const NodeId ref = doc.addNode("body.regression_swivel", "ref");
-            QVERIFY(wireSegments(doc, ref) && wireRegression(doc, ref));
+            QVERIFY(wireLike(doc, ref, swivel));
             QVERIFY(doc.setParam(ref, "source", "file"));
             QVERIFY(doc.setParam(ref, "file", "../regressions/sword.json"));
             QVERIFY(doc.setParam(ref, "blend_frames", 0));
@@ -265,7 +248,7 @@ private slots:
         QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph", doc).ok);
         const NodeId swivel = doc.findNode("swivel");
         const NodeId ref = doc.addNode("body.regression_swivel", "ref");
-        QVERIFY(wireSegments(doc, ref) && wireRegression(doc, ref));
+        QVERIFY(wireLike(doc, ref, swivel));
         QVERIFY(doc.setParam(ref, "source", "file"));
         QVERIFY(doc.setParam(ref, "file", "../regressions/bat.json"));
         QVERIFY(doc.setParam(ref, "blend_frames", 0));

@@ -11,6 +11,11 @@ trackers, against the grip point / planted foot as kinegraph-cli fit does: the
 targets), the regression variables (body.regression_inputs), and saved probes on
 the targets, the set's prediction (the fit), the variables and the states.
 Paths are relative to the graph's folder (Kinegraph resolves file parameters so).
+The swivel node gets the IK's effector targets and the body besides its states
+and segments: every swivel estimator has the same ports (body.pole_swivel reads
+those), so the editor's Replace with... swaps them with all wires kept.
+The file is written in the canonical form the editor saves (graphToJson, as
+`kinegraph-cli format` writes it), so opening and saving it changes nothing.
 The example graphs in examples/graphs/ were written with it; edit them in the
 editor or by hand as you like afterwards.
 """
@@ -62,6 +67,12 @@ link(upper, "state", sw, "upper_state"); link(upper, "travel", sw, "upper_travel
 link(lower, "state", sw, "lower_state"); link(lower, "travel", sw, "lower_travel")
 for s in ["shoulder", "waist", "tool"]:
     link(seg[s], "segment", sw, s)
+# The IK's targets and the body (below), which the other swivel estimators read.
+for t in ["left_hand", "right_hand"]:
+    link(grip, t, sw, t)
+for t in ["left_foot", "right_foot"]:
+    link(feet, t, sw, t)
+link(body, "body", sw, "body")
 ik = {}
 for i, limb in enumerate(["left_arm", "right_arm", "left_leg", "right_leg"]):
     ik[limb] = node("ik_" + limb, "body.two_bone_ik", 960, i * 120, limb=limb)
@@ -104,6 +115,26 @@ if a.training:
 comments = [{"text": a.comment, "rect": [-20, -220, 1500, 60]}] if a.comment else []
 doc = {"format": "kinegraph-graph", "version": 1, "nodes": nodes, "links": links,
        "layout": {"nodes": pos, "comments": comments, **({"probes": probes} if probes else {})}}
-with open(a.out, "w") as f:
-    json.dump(doc, f, indent=2)
-    f.write("\n")
+
+def qt_json(v, level=0):
+    """v as Qt's QJsonDocument::Indented writes it (graphToJson): 4 spaces a level,
+    object keys sorted, an empty array or object over two lines, integral numbers
+    without a fraction, text as UTF-8 with only quotes, backslashes and control
+    characters escaped."""
+    pad, inner = "    " * level, "    " * (level + 1)
+    if isinstance(v, dict):
+        items = [inner + json.dumps(k, ensure_ascii=False) + ": " + qt_json(v[k], level + 1) for k in sorted(v)]
+        return "{\n" + "".join(i + ",\n" for i in items[:-1]) + (items[-1] + "\n" if items else "") + pad + "}"
+    if isinstance(v, (list, tuple)):
+        items = [inner + qt_json(x, level + 1) for x in v]
+        return "[\n" + "".join(i + ",\n" for i in items[:-1]) + (items[-1] + "\n" if items else "") + pad + "]"
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float) and v.is_integer() and abs(v) < 2**53:
+        return str(int(v))
+    if isinstance(v, (int, float)):
+        return repr(v)
+    return json.dumps(v, ensure_ascii=False)
+
+with open(a.out, "w", encoding="utf-8") as f:
+    f.write(qt_json(doc) + "\n")
