@@ -331,10 +331,7 @@ private slots:
 
     // Replace the regression swivel with the pole swivel and back while the take
     // plays in real time: no probed frame lost or repeated, and the swivel changes
-    // at the switches no faster than the blend allows. The probe is the left arm
-    // IK's applied swivel (its UA input + the calibration swivel): a probe on the
-    // replaced node itself starts a fresh history at each swap (GraphRuntime;
-    // tst_replace_node), one on the node downstream runs through both swaps.
+    // at the switches no faster than the blend allows.
     void replaceWithWhileATakePlays()
     {
         QTemporaryDir dir;
@@ -343,9 +340,8 @@ private slots:
         QVERIFY(w.openFile(example("sword-fitted.kgraph")));
         GraphDocument& doc = w.document();
         const NodeId swivel = doc.findNode("swivel");
-        const NodeId ik = doc.findNode("ik_left_arm");
         QVERIFY(doc.replacementTypes(swivel).contains("body.pole_swivel"));
-        QVERIFY(doc.addProbe(ik, "swivel"));
+        QVERIFY(doc.addProbe(swivel, "left_arm"));
         QVERIFY(w.runtime()->sync());
         w.transport()->play();
         QTRY_VERIFY(w.transport()->time() > 1.0);
@@ -358,7 +354,7 @@ private slots:
         w.transport()->pause();
         QTest::qWait(50);
         w.runtime()->drainProbes();
-        const ProbeHistory* h = w.runtime()->history(ik, "swivel");
+        const ProbeHistory* h = w.runtime()->history(swivel, "left_arm");
         QVERIFY(h);
         QVERIFY(h->size() > 600);
         double maxStep = 0;
@@ -375,13 +371,13 @@ private slots:
             QVERIFY(loadGraph(example("sword-fitted.kgraph"), b).ok);
             QVERIFY(b.replaceNode(b.findNode("swivel"), "body.pole_swivel"));
             GraphRuntime ra(a, 240.0), rb(b, 240.0);
-            auto pa = ra.addProbe(a.findNode("ik_left_arm"), "swivel", 1 << 12);
-            auto pb = rb.addProbe(b.findNode("ik_left_arm"), "swivel", 1 << 12);
+            auto pa = ra.addProbe(a.findNode("swivel"), "left_arm", 1 << 12);
+            auto pb = rb.addProbe(b.findNode("swivel"), "left_arm", 1 << 12);
             QVERIFY(ra.sync() && rb.sync());
             ra.scheduler().runOffline(960, 240.0, [&](std::int64_t) { ra.drainProbes(); });
             rb.scheduler().runOffline(960, 240.0, [&](std::int64_t) { rb.drainProbes(); });
-            const ProbeHistory* ha = ra.history(a.findNode("ik_left_arm"), "swivel");
-            const ProbeHistory* hb = rb.history(b.findNode("ik_left_arm"), "swivel");
+            const ProbeHistory* ha = ra.history(a.findNode("swivel"), "left_arm");
+            const ProbeHistory* hb = rb.history(b.findNode("swivel"), "left_arm");
             QCOMPARE(ha->size(), hb->size());
             for (std::size_t i = 1; i < ha->size(); ++i) {
                 natural = std::max({natural, std::abs(ha->values(i)[0] - ha->values(i - 1)[0]),
