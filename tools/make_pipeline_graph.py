@@ -16,7 +16,8 @@ and segments: every swivel estimator has the same ports (body.pole_swivel reads
 those), so the editor's Replace with... swaps them with all wires kept.
 The file is written in the canonical form the editor saves (graphToJson, as
 `kinegraph-cli format` writes it), so opening and saving it changes nothing.
-The example graphs in examples/graphs/ were written with it; edit them in the
+The example graphs in examples/graphs/ were written with it, then spaced with
+tools/pack_layout.py (no two boxes overlap in the editor); edit them in the
 editor or by hand as you like afterwards.
 """
 import argparse, json

@@ -117,7 +117,8 @@ void MainWindow::buildDocks()
                          findChild<QDockWidget*>(QStringLiteral("inspectorDock"))},
                         {230, 340}, Qt::Horizontal);
         }
-        view_->frameAll();
+        // Once the docks have their sizes (the next pass of the event loop).
+        QTimer::singleShot(0, view_, [this] { view_->frameAll(); });
     });
     auto* bar = new QToolBar(tr("Transport"), this);
     bar->setObjectName(QStringLiteral("transportToolBar"));
