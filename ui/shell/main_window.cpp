@@ -262,6 +262,15 @@ void MainWindow::selectionChanged()
 
 // ---- files ---------------------------------------------------------------------------------------
 
+void MainWindow::forgetRecovery()
+{
+    restoredUnsaved_ = false;
+    autosave_->clear();
+    if (!adopted_.graphFile.isEmpty())
+        Autosave::discard(adopted_);
+    adopted_ = {};
+}
+
 bool MainWindow::isDirty() const { return restoredUnsaved_ || !doc_.undoStack()->isClean(); }
 
 void MainWindow::updateTitle()
@@ -304,11 +313,7 @@ void MainWindow::newGraph()
     transport_->stop();
     doc_.clear();
     doc_.setBaseDirectory({});
-    restoredUnsaved_ = false;
-    autosave_->clear();
-    if (!adopted_.graphFile.isEmpty())
-        Autosave::discard(adopted_);
-    adopted_ = {};
+    forgetRecovery();
     setCurrentFile({});
 }
 
@@ -342,11 +347,7 @@ bool MainWindow::openFile(const QString& path)
         return false;
     if (!loadInto(path, path))
         return false;
-    restoredUnsaved_ = false;
-    autosave_->clear();
-    if (!adopted_.graphFile.isEmpty())
-        Autosave::discard(adopted_);
-    adopted_ = {};
+    forgetRecovery();
     setCurrentFile(path);
     return true;
 }
@@ -367,11 +368,7 @@ bool MainWindow::saveAs(const QString& path)
         error(tr("Cannot save"), why);
         return false;
     }
-    restoredUnsaved_ = false;
-    autosave_->clear();
-    if (!adopted_.graphFile.isEmpty())
-        Autosave::discard(adopted_);
-    adopted_ = {};
+    forgetRecovery();
     problems_->log(tr("saved %1").arg(path));
     setCurrentFile(path);
     return true;
@@ -389,8 +386,7 @@ bool MainWindow::revert()
         return false;
     if (!loadInto(path_, path_))
         return false;
-    restoredUnsaved_ = false;
-    autosave_->clear();
+    forgetRecovery();
     updateTitle();
     return true;
 }
@@ -469,11 +465,7 @@ void MainWindow::closeEvent(QCloseEvent* event)
     settings().setValue(QStringLiteral("window/state"), saveState());
     settings().sync();
     transport_->stop();
-    // Saved or discarded: nothing is left to recover.
-    autosave_->clear();
-    if (!adopted_.graphFile.isEmpty())
-        Autosave::discard(adopted_);
-    adopted_ = {};
+    forgetRecovery();   // saved or discarded: nothing is left to recover
     event->accept();
 }
 

@@ -95,6 +95,9 @@ private:
     void buildDocks();
     void makeRuntime(double rate);
     bool maybeSave();   // false: the user cancelled
+    // The work is saved, reverted or discarded: no recovery file of ours, and the one
+    // restored at start (if any) is removed.
+    void forgetRecovery();
     bool loadInto(const QString& path, const QString& sourcePath);
     void setCurrentFile(const QString& path);
     void addRecent(const QString& path);
