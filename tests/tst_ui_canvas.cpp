@@ -516,6 +516,17 @@ private slots:
         c.view.zoomBy(1.5, anchor);
         QCOMPARE(c.view.zoom(), 1.5);
         QVERIFY((c.view.mapToScene(anchor) - under).manhattanLength() < 2.0);   // zoom to the cursor
+        // Middle-mouse drag and Space + drag pan the view by what the mouse moved.
+        const QPointF centre = c.view.mapToScene(c.view.viewport()->rect().center());
+        c.drag(QPoint(400, 300), QPoint(500, 360), Qt::MiddleButton);
+        const QPointF panned = c.view.mapToScene(c.view.viewport()->rect().center());
+        QVERIFY(std::abs((centre - panned).x() - 100.0 / c.view.zoom()) < 2.0);
+        QVERIFY(std::abs((centre - panned).y() - 60.0 / c.view.zoom()) < 2.0);
+        QTest::keyPress(&c.view, Qt::Key_Space);
+        c.drag(QPoint(500, 360), QPoint(400, 300));
+        QTest::keyRelease(&c.view, Qt::Key_Space);
+        QVERIFY((c.view.mapToScene(c.view.viewport()->rect().center()) - centre).manhattanLength() < 3.0);
+        QVERIFY(c.scene.selectedNodes().isEmpty());   // a pan is not a rubber band
         QTest::keyClick(&c.view, Qt::Key_Home);
         const QRectF visible = c.view.mapToScene(c.view.viewport()->rect()).boundingRect();
         for (NodeId id : doc.nodeIds())
