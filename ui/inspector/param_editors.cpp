@@ -59,6 +59,8 @@ void setupDoubleSpin(QDoubleSpinBox* spin, double min, double max, int decimals,
     if (!unit.isEmpty())
         spin->setSuffix(QStringLiteral(" ") + unit);
     spin->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    // Room for a usual value and its unit beside a slider (the unit was cut off).
+    spin->setMinimumWidth(spin->fontMetrics().horizontalAdvance(QStringLiteral("-0000.00") + spin->suffix()) + 34);
 }
 
 // Shows x in a spin box, widening an open range to hold it. No signals.
