@@ -1,5 +1,6 @@
 #include "cli_common.h"
 
+#include "graph/graph_file.h"
 #include "graph/plugin_loader.h"
 #include "nodes/builtin_library.h"
 
@@ -9,6 +10,19 @@
 #include <unistd.h>
 
 namespace kg::cli {
+
+void loadGraphOrThrow(const QString& path, GraphDocument& doc, const QString& context)
+{
+    const GraphLoadResult load = loadGraph(path, doc);
+    for (const GraphFileIssue& w : load.warnings)
+        printErr(QStringLiteral("kinegraph-cli: warning: %1").arg(w.text()));
+    if (load.ok)
+        return;
+    QString msg = load.errors.first().text();
+    if (load.errors.size() > 1)
+        msg += QStringLiteral(" (and %1 more errors)").arg(load.errors.size() - 1);
+    throw CliError{context.isEmpty() ? msg : context + msg};
+}
 
 void printErr(const QString& line)
 {

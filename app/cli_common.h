@@ -1,6 +1,7 @@
 // Shared pieces of kinegraph-cli's commands. Control (main) thread only.
 #pragma once
 
+#include "graph/graph_document.h"
 #include "graph/node_registry.h"
 
 #include <QStringList>
@@ -23,6 +24,11 @@ void setUpRegistry(NodeRegistry& registry, const QStringList& extraDirs);
 std::pair<QString, QString> splitDotted(const QString& text, const QString& what);
 
 void printErr(const QString& line);
+
+// Loads a graph file into doc, printing its warnings to stderr; on failure throws
+// CliError with the first error (file and JSON path) and how many more there were,
+// prefixed by `context` when given ("format: ...").
+void loadGraphOrThrow(const QString& path, GraphDocument& doc, const QString& context = {});
 bool stderrIsTerminal();
 
 } // namespace kg::cli

@@ -52,14 +52,11 @@ int formatCommand(const QStringList& args)
     std::vector<Graph> stale;   // the files whose bytes are not the canonical ones
     for (const QString& path : paths) {
         auto doc = std::make_unique<GraphDocument>(registry);
-        const GraphLoadResult load = loadGraph(path, *doc);
-        for (const GraphFileIssue& w : load.warnings)
-            printErr(QStringLiteral("kinegraph-cli: warning: %1").arg(w.text()));
-        if (!load.ok) {
-            QString msg = load.errors.first().text();
-            if (load.errors.size() > 1)
-                msg += QStringLiteral(" (and %1 more errors)").arg(load.errors.size() - 1);
-            throw CliError{QStringLiteral("format: %1 (nothing written)").arg(msg)};
+        try {
+            loadGraphOrThrow(path, *doc, QStringLiteral("format: "));
+        } catch (CliError& e) {
+            e.message += QStringLiteral(" (nothing written)");
+            throw;
         }
         QFile f(path);
         if (!f.open(QIODevice::ReadOnly))   // it loaded a moment ago

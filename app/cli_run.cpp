@@ -148,15 +148,7 @@ int runCommand(const QStringList& args)
     setUpRegistry(registry, p.values("plugins"));
     GraphDocument doc(registry);
     const QString path = p.positionalArguments().first();
-    const GraphLoadResult load = loadGraph(path, doc);
-    for (const GraphFileIssue& w : load.warnings)
-        printErr(QStringLiteral("kinegraph-cli: warning: %1").arg(w.text()));
-    if (!load.ok) {
-        QString msg = load.errors.first().text();
-        if (load.errors.size() > 1)
-            msg += QStringLiteral(" (and %1 more errors)").arg(load.errors.size() - 1);
-        throw CliError{msg};
-    }
+    loadGraphOrThrow(path, doc);
     applySets(doc, p.values("set"));
 
     // Ring capacity covers a full drain interval with room to spare.

@@ -5,7 +5,7 @@ target_sources(kg_ui PRIVATE
   node_item.h node_item.cpp
   wire_item.h wire_item.cpp
   comment_item.h comment_item.cpp
-  graph_scene.h graph_scene.cpp
+  graph_scene.h graph_scene.cpp graph_scene_edits.cpp
   node_palette.h node_palette.cpp
   graph_view.h graph_view.cpp
   palette_panel.h palette_panel.cpp

@@ -19,6 +19,12 @@ int rowAt(const QList<PortRow>& rows, const QPointF& pos)
 
 } // namespace
 
+QString valueTypeName(TypeId id)
+{
+    const TypeInfo* t = TypeTable::instance().find(id);
+    return t ? t->name : QString();
+}
+
 int NodeGeometry::inputAt(const QPointF& pos) const { return rowAt(inputs, pos); }
 int NodeGeometry::outputAt(const QPointF& pos) const { return rowAt(outputs, pos); }
 

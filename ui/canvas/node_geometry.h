@@ -7,6 +7,8 @@
 // Thread: GUI thread (uses QFontMetrics of the application font).
 #pragma once
 
+#include "graph/value_types.h"
+
 #include <QFont>
 #include <QList>
 #include <QPointF>
@@ -45,6 +47,9 @@ struct NodeGeometry {
     static QFont titleFont();
     static QFont labelFont();
 };
+
+// The name of a value type ("Scalar", "Transform", ...); empty for an unknown id.
+QString valueTypeName(TypeId id);
 
 struct PortDecl {
     QString name, typeName, description;

@@ -1,5 +1,6 @@
 #include "node_palette.h"
 
+#include "node_geometry.h"
 #include "type_colors.h"
 
 #include "graph/node_registry.h"
@@ -18,11 +19,9 @@ namespace {
 
 bool hasPort(const NodeTypeInfo& t, const PortFilter& f)
 {
-    for (const PortSpec& p : f.wantInput ? t.inputs : t.outputs) {
-        const TypeInfo* ti = TypeTable::instance().find(p.type);
-        if (ti && ti->name == f.typeName)
+    for (const PortSpec& p : f.wantInput ? t.inputs : t.outputs)
+        if (valueTypeName(p.type) == f.typeName)
             return true;
-    }
     return false;
 }
 

@@ -319,22 +319,22 @@ void MainWindow::newGraph()
 
 bool MainWindow::loadInto(const QString& path, const QString& sourcePath)
 {
-    // Validate in a scratch document: a file that does not load leaves the user's
-    // graph as it was.
-    {
-        GraphDocument scratch(registry_);
-        const GraphLoadResult check = loadGraph(path, scratch);
-        if (!check.ok) {
-            error(tr("Cannot open"), check.errorText());
-            return false;
-        }
+    // Load into a scratch document: a file that does not load leaves the user's
+    // graph as it was. What loaded then moves into the document as it was read
+    // (the graph file round-trips exactly), so the file is read once.
+    GraphDocument scratch(registry_);
+    const GraphLoadResult check = loadGraph(path, scratch);
+    if (!check.ok) {
+        error(tr("Cannot open"), check.errorText());
+        return false;
     }
-    transport_->stop();
-    const GraphLoadResult r = loadGraph(path, doc_);
-    for (const GraphFileIssue& w : r.warnings)
+    for (const GraphFileIssue& w : check.warnings)
         problems_->log(w.text());
-    if (!sourcePath.isEmpty())
-        doc_.setBaseDirectory(QFileInfo(sourcePath).absolutePath());
+    transport_->stop();
+    const GraphLoadResult r = loadGraphFromJson(graphToJson(scratch), path, doc_);
+    // Relative file parameters resolve against the graph's own folder (a new graph's
+    // recovery: the working directory, as before the crash).
+    doc_.setBaseDirectory(sourcePath.isEmpty() ? QString() : QFileInfo(sourcePath).absolutePath());
     problems_->log(tr("opened %1").arg(sourcePath.isEmpty() ? path : sourcePath));
     view_->frameAll();
     runtime_->requestCompile();
