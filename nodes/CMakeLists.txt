@@ -23,7 +23,9 @@ add_library(kg_nodes STATIC
   body/pole_swivel_node.cpp
   body/pose_channel.h body/pose_channel.cpp
   body/pose_assembler_node.cpp
+  body/view_frame.h
   body/skeleton_render_node.cpp
+  body/truth_pose_node.cpp
   body/bvh_writer_node.cpp
   body/regression_inputs_node.cpp
   body/swing_phase_node.cpp

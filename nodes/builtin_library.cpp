@@ -15,7 +15,8 @@ void BuiltinNodeLibrary::registerNodes(NodeRegistry& registry)
             registry.add(std::move(t));
     for (auto make : {nodes::performerNodeType, nodes::segmentNodeType, nodes::toolGripNodeType, nodes::footLockNodeType,
                       nodes::twoBoneIkNodeType, nodes::swivelMeasureNodeType, nodes::yawStateNodeType,
-                      nodes::regressionSwivelNodeType, nodes::poseAssemblerNodeType, nodes::skeletonRenderNodeType, nodes::bvhWriterNodeType, nodes::regressionInputsNodeType,
+                      nodes::regressionSwivelNodeType, nodes::poseAssemblerNodeType, nodes::skeletonRenderNodeType,
+                      nodes::truthPoseNodeType, nodes::bvhWriterNodeType, nodes::regressionInputsNodeType,
                       nodes::poleSwivelNodeType,
                       nodes::takeSourceNodeType, nodes::trackerSplitNodeType, nodes::swingPhaseNodeType})
         registry.add(make());

@@ -9,6 +9,7 @@
 #include "take/take.h"
 #include "graph/triple_buffer.h"
 #include "nodes/body/pose_channel.h"
+#include "nodes/body/view_frame.h"
 #include "nodes/builtin_library.h"
 #include "support/node_harness.h"
 
@@ -382,11 +383,78 @@ private slots:
         p.joints[1].position = Vec3(1, 2, 3);
         h.in<Pose>(0) = p;
         h.run();
-        Pose got;
+        nodes::ViewFrame got;
         QVERIFY(channel->readLatest(&got));
-        QCOMPARE(got.jointCount, 3);
-        QCOMPARE(got.joints[1].position, Vec3(1, 2, 3));
+        QCOMPARE(got.pose.jointCount, 3);
+        QCOMPARE(got.pose.joints[1].position, Vec3(1, 2, 3));
+        QCOMPARE(got.ghost.jointCount, 0);
+        for (bool reached : got.reached)
+            QVERIFY(reached);   // unconnected *_reached: the parameter (1) stands in, nothing flagged
+        QVERIFY(!got.trackerValid[0] && !got.planted[0]);
         QVERIFY(!channel->readLatest(&got));   // nothing new
+    }
+
+    void renderCarriesTrackersFeetFlagsAndStates()
+    {
+        auto channel = nodes::poseChannel("tst_pipeline_nodes_view");
+        Harness h(r_, "body.skeleton_render", {{"channel", "tst_pipeline_nodes_view"}});
+        const NodeTypeInfo& info = h.info();
+        TrackerSample tool;
+        tool.valid = true;
+        tool.pose.position = Vec3(0.1, 1.2, 0.3);
+        h.in<TrackerSample>(info.inputIndex("tool_tracker")) = tool;
+        h.in<Scalar>(info.inputIndex("right_planted")) = 1.0;
+        h.in<Vec3>(info.inputIndex("left_leg_target")) = Vec3(0.2, 0.1, 0.4);
+        h.in<Scalar>(info.inputIndex("left_leg_reached")) = 0.0;
+        State upper;
+        upper.value = 1;
+        upper.setLabel("left");
+        h.in<State>(info.inputIndex("upper_state")) = upper;
+        h.run();
+        nodes::ViewFrame got;
+        QVERIFY(channel->readLatest(&got));
+        QVERIFY(got.trackerValid[nodes::ViewFrame::Tool]);
+        QVERIFY(!got.trackerValid[nodes::ViewFrame::Shoulder]);
+        QCOMPARE(got.trackers[nodes::ViewFrame::Tool].position, Vec3(0.1, 1.2, 0.3));
+        QVERIFY(got.planted[nodes::ViewFrame::RightFoot] && !got.planted[nodes::ViewFrame::LeftFoot]);
+        QVERIFY(!got.reached[size_t(body::Limb::LeftLeg)]);
+        QVERIFY(got.reached[size_t(body::Limb::LeftArm)]);
+        QCOMPARE(got.targets[size_t(body::Limb::LeftLeg)], Vec3(0.2, 0.1, 0.4));
+        QCOMPARE(QString::fromLatin1(got.upperState.label.data()), QStringLiteral("left"));
+        QCOMPARE(got.lowerState.label[0], '\0');
+    }
+
+    void truthPoseTakesTheJointTrackers()
+    {
+        Harness h(r_, "body.truth_pose");
+        const NodeTypeInfo& info = h.info();
+        body::BodyDimensions b;
+        h.in<body::BodyDimensions>(info.inputIndex("body")) = b;
+        Transform chest{Vec3(0, 1.4, 0), Quat::Identity()};
+        h.in<Transform>(info.inputIndex("chest")) = chest;
+        h.in<Transform>(info.inputIndex("waist")) = Transform{Vec3(0, 1.0, 0), Quat::Identity()};
+        h.in<Transform>(info.inputIndex("tool")) = Transform{Vec3(0, 1.1, 0.3), Quat::Identity()};
+        h.run();
+        QCOMPARE(h.out<Pose>(0).jointCount, 0);   // no joint tracker yet: nothing stale is drawn
+        QCOMPARE(h.out<Scalar>(1), 0.0);
+        for (int j = 0; j < body::kJointCount; ++j) {
+            const body::Joint joint = body::Joint(j);
+            const int port = info.inputIndex(QLatin1String(body::jointName(joint)));
+            if (port < 0 || info.inputs[size_t(port)].type != typeId<TrackerSample>())
+                continue;
+            TrackerSample s;
+            s.valid = true;
+            s.pose.position = Vec3(0.01 * j, 1.0 + 0.02 * j, 0.1);
+            h.in<TrackerSample>(port) = s;
+        }
+        h.run();
+        const Pose& p = h.out<Pose>(0);
+        QCOMPARE(p.jointCount, body::kJointCount);
+        QCOMPARE(h.out<Scalar>(1), 1.0);
+        const int elbow = body::idx(body::Joint::LeftElbow);
+        QCOMPARE(p.joints[size_t(elbow)].position, Vec3(0.01 * elbow, 1.0 + 0.02 * elbow, 0.1));
+        QCOMPARE(p.joints[size_t(body::idx(body::Joint::Head))].position, chest.apply(b.head_cs));
+        QVERIFY(p.joints[size_t(body::idx(body::Joint::ToolTip))].position.isApprox(Vec3(0, 1.1 + b.toolLength, 0.3), 1e-12));
     }
 
     void takePlayerPlaysHoldsAndLoops()

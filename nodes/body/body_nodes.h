@@ -22,5 +22,6 @@ NodeTypeInfo takeSourceNodeType();       // source.take (nodes/sources/)
 NodeTypeInfo trackerSplitNodeType();     // tracker.split (nodes/sources/)
 NodeTypeInfo poleSwivelNodeType();       // body.pole_swivel
 NodeTypeInfo swingPhaseNodeType();       // body.swing_phase
+NodeTypeInfo truthPoseNodeType();        // body.truth_pose
 
 } // namespace kg::nodes

@@ -1,13 +1,15 @@
-// Named pose channels: where skeleton-render nodes publish the latest pose and
-// viewers (the editor's viewport, tests, the CLI) read it, through a lock-free
-// triple buffer. A channel lives as long as anyone holds it: render nodes take it in
-// configure() (control thread), so it survives plan swaps, and readers keep theirs.
+// Named pose channels: where skeleton-render nodes publish the latest ViewFrame
+// (view_frame.h: pose, truth, trackers, feet, IK flags, states) and viewers (the
+// editor's viewport, tests, the CLI) read it, through a lock-free triple buffer. A
+// channel lives as long as anyone holds it: render nodes take it in configure()
+// (control thread), so it survives plan swaps, and readers keep theirs.
 // Thread: channel() takes a mutex (control thread, configure time only); the buffer
-// itself is one writer (scheduler thread) and one reader.
+// itself is one writer (scheduler thread) and one reader: several viewers of one
+// channel share one reader (ui/viewport/channel_reader.h).
 #pragma once
 
 #include "graph/triple_buffer.h"
-#include "graph/value_types.h"
+#include "view_frame.h"
 
 #include <QString>
 
@@ -15,7 +17,7 @@
 
 namespace kg::nodes {
 
-using PoseChannel = TripleBuffer<Pose>;
+using PoseChannel = TripleBuffer<ViewFrame>;
 
 std::shared_ptr<PoseChannel> poseChannel(const QString& name);
 

@@ -59,6 +59,7 @@ public:
         node_->process(f, io);
     }
     Node& node() { return *node_; }
+    const NodeTypeInfo& info() const { return *info_; }
     bool configured() const { return ok_; }
 
 private:
