@@ -12,7 +12,7 @@ set(KG_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address (ASan+
 option(KG_BUILD_TESTS "Build the QtTest suites" ON)
 option(KG_BUILD_BENCH "Build the benchmarks" ON)
 
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets ShaderTools Test)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 set(CMAKE_AUTOMOC ON)

@@ -5,8 +5,9 @@ add_library(kg_cli STATIC cli_common.h cli_common.cpp cli_commands.h cli_run.cpp
 target_link_libraries(kg_cli PUBLIC kg_nodes kg_capture kg_fitting PRIVATE kg_warnings)
 target_compile_definitions(kg_cli PUBLIC KINEGRAPH_VERSION="${PROJECT_VERSION}")
 
-add_executable(kinegraph-cli cli_main.cpp)
-target_link_libraries(kinegraph-cli PRIVATE kg_cli kg_warnings)
+# render needs QtGui and the viewport renderer; the other commands are QtCore only.
+add_executable(kinegraph-cli cli_main.cpp cli_render.cpp)
+target_link_libraries(kinegraph-cli PRIVATE kg_cli kg_viewport kg_warnings)
 
 # kinegraph-synth: writes the synthetic performer's takes as take files.
 add_executable(kinegraph-synth synth_main.cpp)

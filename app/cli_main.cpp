@@ -1,10 +1,13 @@
-// kinegraph-cli: headless runs of graphs. Commands: run, nodes, convert, eval, fit, format.
+// kinegraph-cli: headless runs of graphs. Commands: run, nodes, convert, eval, fit, format, render.
 #include "cli_commands.h"
 #include "cli_common.h"
 
-#include <QCoreApplication>
+#include <QGuiApplication>
+
+#include <memory>
 
 #include <cstdio>
+#include <string_view>
 
 namespace {
 
@@ -20,6 +23,8 @@ const char* kUsage =
     "                or any CSV column against others (fit --csv)\n"
     "  format FILES  rewrite graph files in the canonical form the editor saves\n"
     "                (--check: list the files that are not, write nothing)\n"
+    "  render GRAPH  run a graph and render frames of its skeleton to PNG (needs OpenGL:\n"
+    "                a display, or xvfb-run)\n"
     "\n"
     "Run 'kinegraph-cli <command> --help' for a command's options.\n";
 
@@ -27,7 +32,14 @@ const char* kUsage =
 
 int main(int argc, char** argv)
 {
-    QCoreApplication app(argc, argv);
+    // render draws with OpenGL and QtGui: it alone gets a QGuiApplication (on the
+    // offscreen platform unless QT_QPA_PLATFORM says otherwise; GL still needs an X
+    // display there). Every other command stays a QtCore program.
+    const bool gui = argc > 1 && std::string_view(argv[1]) == "render";
+    if (gui && qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM"))
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    std::unique_ptr<QCoreApplication> appPtr(gui ? new QGuiApplication(argc, argv) : new QCoreApplication(argc, argv));
+    QCoreApplication& app = *appPtr;
     QCoreApplication::setApplicationName("kinegraph-cli");
     QCoreApplication::setApplicationVersion(KINEGRAPH_VERSION);
     QStringList args = app.arguments();
@@ -58,6 +70,8 @@ int main(int argc, char** argv)
             return kg::cli::fitCommand(args);
         if (command == "format")
             return kg::cli::formatCommand(args);
+        if (command == "render")
+            return kg::cli::renderCommand(args);
         throw kg::cli::CliError{QStringLiteral("unknown command '%1' (try --help)").arg(command), 2};
     } catch (const kg::cli::CliError& e) {
         kg::cli::printErr(QStringLiteral("kinegraph-cli: %1").arg(e.message));
