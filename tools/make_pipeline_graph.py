@@ -2,7 +2,9 @@
 """Writes a complete paper pipeline graph (.kgraph) for a take.
 
 Usage: tools/make_pipeline_graph.py OUT.kgraph --take REL.csv [--body REL.json]
-       [--regressions REL.json | --paper] [--golf] [--training] [--bvh REL.bvh] [--comment TEXT]
+       [--regressions REL.json | --paper] [--golf] [--training] [--truth] [--bvh REL.bvh] [--comment TEXT]
+--truth adds body.truth_pose on the take's joint trackers, drawn by the viewport as
+the translucent ghost (converted mocap takes have them; the synthetic golf swing not).
 --bvh adds a body.bvh_writer on the pose, disabled: enable it with
 --set bvh.enabled=true (and --set bvh.file=OUT.bvh) to record the run.
 --training adds what a fitting session watches (a take with elbow and knee
@@ -31,6 +33,7 @@ ap.add_argument("--golf", action="store_true", help="swing-phase (acceleration) 
 ap.add_argument("--training", action="store_true", help="add fitting targets, variables and probes")
 ap.add_argument("--bvh", default="", help="add a disabled body.bvh_writer writing this file")
 ap.add_argument("--comment", default="")
+ap.add_argument("--truth", action="store_true", help="add body.truth_pose (the viewport's ghost): the take has all joint trackers")
 a = ap.parse_args()
 
 nodes, links, pos = [], [], {}
@@ -88,6 +91,27 @@ for limb, (m, e) in {"left_arm": ("left_elbow", "left_wrist"), "right_arm": ("ri
     link(ik[limb], "mid", pose, m); link(ik[limb], "end", pose, e)
 link(body, "body", pose, "body")
 render = node("render", "body.skeleton_render", 1440, 120); link(pose, "pose", render, "pose")
+# What the viewport draws besides the pose: trackers, planted feet, IK targets and
+# their reached flags, the states; and the mocap truth (the ghost) when the take has
+# joint trackers on every joint (converted mocap; not the synthetic golf swing).
+for t in ["shoulder", "waist", "tool"]:
+    link(take, t, render, t + "_tracker")
+link(feet, "left_planted", render, "left_planted"); link(feet, "right_planted", render, "right_planted")
+for limb, (src, port) in {"left_arm": (grip, "left_hand"), "right_arm": (grip, "right_hand"),
+                          "left_leg": (feet, "left_foot"), "right_leg": (feet, "right_foot")}.items():
+    link(src, port, render, limb + "_target"); link(ik[limb], "reached", render, limb + "_reached")
+if a.golf:
+    link(upper, "state", render, "phase")
+else:
+    link(upper, "state", render, "upper_state"); link(lower, "state", render, "lower_state")
+if a.truth:
+    truth = node("truth", "body.truth_pose", 1200, 540)
+    link(seg["waist"], "segment", truth, "waist"); link(seg["shoulder"], "segment", truth, "chest")
+    link(seg["tool"], "segment", truth, "tool"); link(body, "body", truth, "body")
+    for j in ["left_shoulder", "left_elbow", "left_wrist", "right_shoulder", "right_elbow", "right_wrist",
+              "left_hip", "left_knee", "left_ankle", "right_hip", "right_knee", "right_ankle"]:
+        link(take, j, truth, j)
+    link(truth, "pose", render, "ghost")
 if a.bvh:
     bvh = node("bvh", "body.bvh_writer", 1440, 240, file=a.bvh, enabled=False)
     link(pose, "pose", bvh, "pose"); link(body, "body", bvh, "body")
