@@ -24,3 +24,10 @@ target_compile_definitions(kinegraph-bench-edit PRIVATE KG_BENCH_BUILD_TYPE="${C
 add_executable(kinegraph-bench-editor editor_bench.cpp)
 target_link_libraries(kinegraph-bench-editor PRIVATE kg_ui kg_warnings)
 target_compile_definitions(kinegraph-bench-editor PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# kinegraph-bench-viewport: CPU time of one viewport frame of the sword example (GL
+# offscreen under xvfb-run, else the Null backend).
+add_executable(kinegraph-bench-viewport viewport_bench.cpp)
+target_link_libraries(kinegraph-bench-viewport PRIVATE kg_viewport kg_cli kg_warnings)
+target_compile_definitions(kinegraph-bench-viewport PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -93,7 +93,7 @@ int main(int argc, char** argv)
     if (parser.isSet(shot)) {
         const QString png = parser.value(shot);
         QTimer::singleShot(parser.value(after).toInt(), &window, [&window, png] {
-            const bool ok = window.grab().save(png);
+            const bool ok = window.screenshot().save(png);
             std::fprintf(ok ? stdout : stderr, ok ? "kinegraph: wrote %s\n" : "kinegraph: cannot write %s\n", qPrintable(png));
             QApplication::exit(ok ? 0 : 1);
         });

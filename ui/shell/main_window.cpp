@@ -3,6 +3,8 @@
 #include "problems_panel.h"
 #include "transport.h"
 
+#include "ui/viewport/viewport_panel.h"
+
 #include "graph/graph_file.h"
 #include "graph/graph_runtime.h"
 #include "graph/node_registry.h"
@@ -22,6 +24,7 @@
 #include <QMenuBar>
 #include <QSettings>
 #include <QStatusBar>
+#include <QPainter>
 #include <QTimer>
 #include <QToolBar>
 
@@ -86,6 +89,34 @@ void MainWindow::error(const QString& title, const QString& message)
 
 // ---- building ---------------------------------------------------------------------------------
 
+QImage MainWindow::screenshot()
+{
+    QImage image = grab().toImage();
+    QPainter p(&image);
+    for (ViewportPanel* v : viewports_)
+        if (v->isVisible() && v->window() == this)   // docked here (floating ones are their own windows)
+            p.drawImage(v->mapTo(this, QPoint(0, 0)), v->snapshot());
+    return image;
+}
+
+QDockWidget* MainWindow::addViewport()
+{
+    const int n = int(viewports_.size());
+    auto* panel = new ViewportPanel(doc_, this);
+    viewports_.push_back(panel);
+    auto* d = new QDockWidget(n == 0 ? tr("Viewport") : tr("Viewport %1").arg(n + 1), this);
+    d->setObjectName(n == 0 ? QStringLiteral("viewportDock") : QStringLiteral("viewportDock%1").arg(n + 1));
+    d->setWidget(panel);
+    addDockWidget(Qt::RightDockWidgetArea, d);
+    if (n > 0) {   // a later one floats beside the window until the user docks it
+        d->setAttribute(Qt::WA_DeleteOnClose);
+        QObject::connect(d, &QObject::destroyed, this, [this, panel] { viewports_.removeOne(panel); });
+        d->setFloating(true);
+        d->resize(520, 420);
+    }
+    return d;
+}
+
 void MainWindow::buildDocks()
 {
     auto dock = [this](const QString& title, const QString& name, QWidget* w, Qt::DockWidgetArea area) {
@@ -102,6 +133,8 @@ void MainWindow::buildDocks()
     });
     inspector_ = new Inspector(doc_, this);
     dock(tr("Inspector"), QStringLiteral("inspectorDock"), inspector_, Qt::RightDockWidgetArea);
+    QDockWidget* viewportDock = addViewport();
+    splitDockWidget(viewportDock, findChild<QDockWidget*>(QStringLiteral("inspectorDock")), Qt::Vertical);
     problems_ = new ProblemsPanel(doc_, this);
     QDockWidget* problemsDock = dock(tr("Problems and Log"), QStringLiteral("problemsDock"), problems_, Qt::BottomDockWidgetArea);
     QObject::connect(problems_, &ProblemsPanel::nodeActivated, this, [this](NodeId id) {
@@ -115,7 +148,8 @@ void MainWindow::buildDocks()
             resizeDocks({problemsDock}, {130}, Qt::Vertical);
             resizeDocks({findChild<QDockWidget*>(QStringLiteral("paletteDock")),
                          findChild<QDockWidget*>(QStringLiteral("inspectorDock"))},
-                        {230, 340}, Qt::Horizontal);
+                        {230, 420}, Qt::Horizontal);
+            resizeDocks({findChild<QDockWidget*>(QStringLiteral("viewportDock"))}, {height() / 2}, Qt::Vertical);
         }
         // Once the docks have their sizes (the next pass of the event loop).
         QTimer::singleShot(0, view_, [this] { view_->frameAll(); });
@@ -208,6 +242,9 @@ void MainWindow::buildMenus()
     cook->setObjectName(QStringLiteral("showCookTimes"));
     QObject::connect(cook, &QAction::toggled, scene_, &GraphScene::setShowCookTimes);
     viewMenu->addSeparator();
+    QAction* newViewport = viewMenu->addAction(tr("New &Viewport"), this, [this] { addViewport(); });
+    newViewport->setObjectName(QStringLiteral("newViewport"));
+    newViewport->setToolTip(tr("Another 3D view (of the same or another pose channel)"));
     for (QDockWidget* d : findChildren<QDockWidget*>())
         viewMenu->addAction(d->toggleViewAction());
 

@@ -1,5 +1,5 @@
 // The editor's main window: the canvas in the centre; palette, inspector and
-// problems as docks (room for the viewport and scope docks); File / Edit / View / Run
+// problems and the 3D viewport as docks (View > New Viewport adds more); File / Edit / View / Run
 // menus; the transport bar; a status bar with the graph rate, last and max frame
 // time, dropped (late) frames and the number of node problems.
 //
@@ -24,6 +24,7 @@
 #include <functional>
 #include <memory>
 
+class QDockWidget;
 class QLabel;
 class QMenu;
 class QSettings;
@@ -42,6 +43,7 @@ class PalettePanel;
 class ProblemsPanel;
 class Transport;
 class TransportBar;
+class ViewportPanel;
 
 struct EditorOptions {
     QString settingsFile;      // empty: the user's settings (QSettings "Kinegraph", "kinegraph")
@@ -61,6 +63,10 @@ class MainWindow : public QMainWindow {
 public:
     MainWindow(const NodeRegistry& registry, EditorOptions options = {}, QWidget* parent = nullptr);
     ~MainWindow() override;
+    // The viewport panels, the docked one first.
+    const QList<ViewportPanel*>& viewports() const { return viewports_; }
+    // The window as the user sees it, the viewports' GL frames included (docs, tests).
+    QImage screenshot();
 
     GraphDocument& document() { return doc_; }
     GraphRuntime* runtime() const { return runtime_.get(); }
@@ -93,6 +99,7 @@ protected:
 private:
     void buildMenus();
     void buildDocks();
+    QDockWidget* addViewport();   // the first is docked; later ones (View > New Viewport) float
     void makeRuntime(double rate);
     bool maybeSave();   // false: the user cancelled
     // The work is saved, reverted or discarded: no recovery file of ours, and the one
@@ -118,6 +125,7 @@ private:
     GraphScene* scene_ = nullptr;
     GraphView* view_ = nullptr;
     Inspector* inspector_ = nullptr;
+    QList<ViewportPanel*> viewports_;
     PalettePanel* palette_ = nullptr;
     ProblemsPanel* problems_ = nullptr;
     Transport* transport_ = nullptr;

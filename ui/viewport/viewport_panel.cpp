@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QOffscreenSurface>
 #include <QOpenGLContext>
+#include <QPainter>
 #include <QToolButton>
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -121,6 +122,17 @@ ViewportPanel::ViewportPanel(const GraphDocument& doc, QWidget* parent) : QWidge
     }
     QObject::connect(&doc_, &GraphDocument::changed, this, &ViewportPanel::refreshChannels);
     refreshChannels();
+}
+
+QImage ViewportPanel::snapshot()
+{
+    QImage image = grab().toImage();
+    if (window_ && container_->isVisible()) {
+        const QImage frame = window_->grabFrame();
+        QPainter p(&image);
+        p.drawImage(QRect(container_->mapTo(this, QPoint(0, 0)), container_->size()), frame);
+    }
+    return image;
 }
 
 QString ViewportPanel::message() const { return message_->isVisible() || !window_ ? message_->text() : QString(); }

@@ -32,6 +32,10 @@ public:
 
     // Null when OpenGL is not available (message() says why).
     ViewportWindow* viewport() const { return window_; }
+    QWidget* viewContainer() const { return container_; }   // null without OpenGL
+    // The panel as it looks, with the viewport's last frame read back into its place
+    // (QWidget::grab() cannot see the native GL window).
+    QImage snapshot();
     QString message() const;
     QStringList channels() const;
     QString channel() const;

@@ -176,11 +176,16 @@ void ViewportWindow::renderFrame(QRhiResourceUpdateBatch* afterPass)
             followAnchor_ = waist;
             followAnchored_ = true;
         }
-        const QStringList lines = hudLines(reader_->latest(), scene_, reader_->name());
-        if (lines != hudLines_) {
-            hudLines_ = lines;
-            hud_ = paintHud(lines, devicePixelRatio());
-        }
+        pendingHud_ = hudLines(reader_->latest(), scene_, reader_->name());
+    }
+    // The HUD image at most every kHudIntervalMs (its text changes every frame while
+    // playing, faster than anyone reads it; painting it costs ~70 us); a change still
+    // pending shows on a later display frame.
+    if (pendingHud_ != hudLines_ && (!hudClock_.isValid() || hudClock_.elapsed() >= kHudIntervalMs)) {
+        hudLines_ = pendingHud_;
+        hud_ = paintHud(hudLines_, devicePixelRatio());
+        hudClock_.start();
+        dirty_ = true;
     }
     if (fresh || dirty_ || afterPass) {
         if (swapChain_->currentPixelSize() != swapChain_->surfacePixelSize())

@@ -5,7 +5,8 @@
 //
 // Each display frame: poll the channel (ChannelReader, shared with other viewports
 // of the channel), rebuild the scene when a new frame came, follow the performer if
-// asked, repaint the HUD image only when its text changed, record and present.
+// asked, repaint the HUD image when its text changed (at most 10 times a second),
+// record and present.
 // Mouse: left drag orbits, middle drag (or Shift + left) pans, wheel zooms, double
 // click frames the performer; hovering a joint reports its error against the ghost.
 // Keys: F frame, 1 front, 3 side, 7 top (Blender's numpad views), L follow.
@@ -20,6 +21,7 @@
 #include "skeleton_renderer.h"
 #include "skeleton_scene.h"
 
+#include <QElapsedTimer>
 #include <QImage>
 #include <QStringList>
 #include <QWindow>
@@ -90,7 +92,10 @@ private:
     OrbitCamera camera_;
     std::shared_ptr<ChannelReader> reader_;
     std::uint64_t sceneSequence_ = ~std::uint64_t(0);
-    QStringList hudLines_;
+    static constexpr int kHudIntervalMs = 100;
+    QStringList hudLines_;          // shown
+    QStringList pendingHud_;        // of the latest frame
+    QElapsedTimer hudClock_;
     QImage hud_;
     QString initError_;
     bool initTried_ = false;
