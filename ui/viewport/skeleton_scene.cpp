@@ -112,7 +112,7 @@ void SkeletonScene::addSkeleton(Layer layer, const Pose& pose, bool ghost)
             continue;
         const QColor c = ghost ? kGhost : boneColour(j);
         const bool head = j == Joint::Head;
-        addSphere(layer, at(j), head ? 0.095f : (j == Joint::Waist || j == Joint::Chest ? 0.05f : 0.04f), c);
+        addSphere(layer, at(j), head ? 0.085f : (j == Joint::Waist || j == Joint::Chest ? 0.05f : 0.04f), c);
         const Joint parent = body::parentOf(j);
         if (parent != Joint::Count && body::idx(parent) < n)
             addCylinder(layer, at(parent), at(j), head ? 0.035f : 0.03f, c);
