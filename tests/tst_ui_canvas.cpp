@@ -84,7 +84,7 @@ private slots:
         GraphDocument doc(registry_);
         QVERIFY(loadGraph(examplePath("sword-fitted.kgraph"), doc).ok);
         GraphScene scene(doc);
-        QCOMPARE(int(doc.nodeIds().size()), 16);
+        QCOMPARE(int(doc.nodeIds().size()), 17);   // the pipeline, and body.truth_pose for the ghost
         for (NodeId id : doc.nodeIds()) {
             QVERIFY(scene.nodeItem(id));
             QCOMPARE(scene.nodeItem(id)->pos(), doc.position(id));

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Renders the editor with the sword example playing to docs/images/editor.png, under
-# Xvfb (no display needed). Sets up Debian packages and builds kinegraph (release).
+# Renders, under Xvfb (no display needed), the editor with the sword example playing
+# to docs/images/editor.png and the viewport's image of the sword take with its
+# truth ghost (kinegraph-cli render, frame 620) to docs/images/viewport.png. Sets up
+# Debian packages and builds kinegraph and kinegraph-cli (release).
 # Usage: tools/screenshot.sh [OUT.png] [GRAPH]   (KINEGRAPH_PRESET=ci reuses the CI build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,8 +14,14 @@ export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/runtime-$(id -u)}"
 mkdir -p "$XDG_RUNTIME_DIR" && chmod 0700 "$XDG_RUNTIME_DIR"
 preset="${KINEGRAPH_PRESET:-release}"
 cmake --preset "$preset" >/dev/null
-cmake --build --preset "$preset" -j "$(nproc)" --target kinegraph
+cmake --build --preset "$preset" -j "$(nproc)" --target kinegraph kinegraph-cli
 mkdir -p "$(dirname "$out")"
 # xcb under Xvfb: the same platform and fonts a desktop user gets.
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
   "build/$preset/app/kinegraph" "$graph" --rate 120 --select swivel --screenshot "$out" --after-ms 4000
+
+frames="$(mktemp -d)"
+xvfb-run -a "build/$preset/app/kinegraph-cli" render examples/graphs/sword-fitted.kgraph \
+  --frames 620:620 --size 1100x760 --out "$frames"
+mv "$frames/frame_000620.png" docs/images/viewport.png
+rmdir "$frames"

@@ -51,7 +51,7 @@ QStringList hudLines(const nodes::ViewFrame& frame, const SkeletonScene& scene, 
 QImage paintHud(const QStringList& lines, qreal scale)
 {
     QFont font = QFontDatabase::systemFont(QFontDatabase::FixedFont);
-    font.setPointSizeF(9.5);
+    font.setPointSizeF(8.5);
     const QFontMetrics fm(font);
     int width = 0;
     for (const QString& l : lines)
