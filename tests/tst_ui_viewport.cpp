@@ -332,6 +332,63 @@ private slots:
         QTRY_VERIFY(a.channels().contains(QStringLiteral("other")));
     }
 
+    void liveViewportCameraAnswersMouseAndKeys()
+    {
+        if (!haveDisplay())
+            QSKIP("OpenGL needs an X display (run under xvfb-run)");
+        NodeRegistry registry;
+        nodes::registerBuiltinNodes(registry);
+        GraphDocument doc(registry);
+        ui::ViewportPanel panel(doc);
+        QVERIFY2(panel.viewport(), qPrintable(panel.message()));
+        panel.resize(400, 320);
+        panel.show();
+        ui::ViewportWindow* w = panel.viewport();
+        QTRY_VERIFY_WITH_TIMEOUT(w->isReady() || !w->initError().isEmpty(), 10000);
+        QVERIFY2(w->isReady(), qPrintable(w->initError()));
+        auto send = [w](QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons,
+                        Qt::KeyboardModifiers mods = {}) {
+            QMouseEvent e(type, pos, w->mapToGlobal(pos.toPoint()), button, buttons, mods);
+            QCoreApplication::sendEvent(w, &e);
+        };
+        // Left drag orbits: yaw changes, the target stays.
+        const float yaw = w->camera().yaw();
+        const QVector3D target = w->camera().target();
+        send(QEvent::MouseButtonPress, {100, 100}, Qt::LeftButton, Qt::LeftButton);
+        send(QEvent::MouseMove, {150, 100}, Qt::NoButton, Qt::LeftButton);
+        send(QEvent::MouseButtonRelease, {150, 100}, Qt::LeftButton, Qt::NoButton);
+        QVERIFY(std::abs(w->camera().yaw() - (yaw - 20.0f)) < 1e-3f);
+        QCOMPARE(w->camera().target(), target);
+        // Middle drag pans: the target moves, the angles stay.
+        send(QEvent::MouseButtonPress, {100, 100}, Qt::MiddleButton, Qt::MiddleButton);
+        send(QEvent::MouseMove, {100, 140}, Qt::NoButton, Qt::MiddleButton);
+        send(QEvent::MouseButtonRelease, {100, 140}, Qt::MiddleButton, Qt::NoButton);
+        QVERIFY(w->camera().target().y() > target.y());
+        // The wheel zooms in.
+        const float d = w->camera().distance();
+        QWheelEvent wheel({100, 100}, w->mapToGlobal(QPoint(100, 100)), {}, {0, 120}, Qt::NoButton, {}, Qt::NoScrollPhase, false);
+        QCoreApplication::sendEvent(w, &wheel);
+        QVERIFY(w->camera().distance() < d);
+        // 7: the top view; L: follow.
+        QKeyEvent seven(QEvent::KeyPress, Qt::Key_7, {});
+        QCoreApplication::sendEvent(w, &seven);
+        QCOMPARE(w->camera().pitch(), 89.0f);
+        QKeyEvent follow(QEvent::KeyPress, Qt::Key_L, {});
+        QCoreApplication::sendEvent(w, &follow);
+        QVERIFY(w->follow());
+        // Following: the target moves with the waist (over the floor, not in height).
+        auto channel = nodes::poseChannel(QStringLiteral("main"));
+        ViewFrame v = restFrame();
+        channel->publish(v);
+        QTRY_VERIFY_WITH_TIMEOUT(w->scene().hasPose(), 10000);
+        const QVector3D before = w->camera().target();
+        for (Transform& j : v.pose.joints)
+            j.position += Vec3(0.5, 0.2, 0);
+        channel->publish(v);
+        QTRY_VERIFY_WITH_TIMEOUT(std::abs(w->camera().target().x() - before.x() - 0.5f) < 1e-4f, 10000);
+        QCOMPARE(w->camera().target().y(), before.y());
+    }
+
     void withoutGlThePanelSaysSo()
     {
         // A child process with no display: the panel shows the message and makes no window.
