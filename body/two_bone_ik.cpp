@@ -77,6 +77,17 @@ Quat boneRotation(const Vec3& dir_ws, const Vec3& hinge_ws, const Vec3& restHing
     return Quat(cur * rest.transpose()).normalized();
 }
 
+void setTrunkPose(Pose& pose, const Transform& waist, const Transform& chest, const Vec3& head, const Transform& tool,
+                  double toolLength)
+{
+    pose.jointCount = kJointCount;
+    pose.joints[size_t(idx(Joint::Waist))] = waist;
+    pose.joints[size_t(idx(Joint::Chest))] = chest;
+    pose.joints[size_t(idx(Joint::Head))] = Transform{head, chest.rotation};
+    pose.joints[size_t(idx(Joint::Tool))] = tool;
+    pose.joints[size_t(idx(Joint::ToolTip))] = Transform{tool.apply(Vec3(0, toolLength, 0)), tool.rotation};
+}
+
 void setLimbPose(Pose& pose, Limb limb, const Transform& segment, const Vec3& root, const Vec3& mid, const Vec3& end)
 {
     const LimbJoints j = limbJoints(limb);

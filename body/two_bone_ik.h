@@ -50,5 +50,11 @@ Quat boneRotation(const Vec3& dir_ws, const Vec3& hinge_ws, const Vec3& restHing
 // rest hinge; the end joint takes the lower bone's rotation. The one definition of
 // a limb's bone rotations: body.pose and the mocap truth (virtual capture) use it.
 void setLimbPose(Pose& pose, Limb limb, const Transform& segment, const Vec3& root, const Vec3& mid, const Vec3& end);
+// Sets jointCount and the trunk and tool joints: waist and chest as given, the head
+// at `head` with the chest's rotation, the tool, and its tip `toolLength` along the
+// tool's +y with the tool's rotation. With setLimbPose the one way a Pose is made
+// from segments (body.pose, body.truth_pose, the virtual capture's truth).
+void setTrunkPose(Pose& pose, const Transform& waist, const Transform& chest, const Vec3& head, const Transform& tool,
+                  double toolLength);
 
 } // namespace kg::body

@@ -93,12 +93,7 @@ Pose truthPose(const mocap::BodyPose& b, const Transform& waist, const Transform
                double toolLength)
 {
     Pose pose;
-    pose.jointCount = body::kJointCount;
-    pose.joints[size_t(idx(Joint::Waist))] = waist;
-    pose.joints[size_t(idx(Joint::Chest))] = chest;
-    pose.joints[size_t(idx(Joint::Head))] = Transform{b.position(BodyJoint::Head), chest.rotation};
-    pose.joints[size_t(idx(Joint::Tool))] = tool;
-    pose.joints[size_t(idx(Joint::ToolTip))] = Transform{tool.apply(Vec3(0, toolLength, 0)), tool.rotation};
+    body::setTrunkPose(pose, waist, chest, b.position(BodyJoint::Head), tool, toolLength);
     for (const LimbMap& l : kLimbs)
         body::setLimbPose(pose, l.limb, body::isArm(l.limb) ? chest : waist, b.position(l.root), b.position(l.mid),
                           b.position(l.end));

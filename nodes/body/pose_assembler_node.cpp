@@ -14,8 +14,6 @@
 namespace kg::nodes {
 namespace {
 
-using body::Joint;
-using body::idx;
 
 class PoseAssemblerNode final : public SpecNode<PoseAssemblerNode> {
 public:
@@ -32,13 +30,7 @@ public:
         const Transform& tool = io.input<Transform>(In::tool);
         const auto& b = io.input<body::BodyDimensions>(In::body);
         Pose& pose = io.output<Pose>(0);
-        pose.jointCount = body::kJointCount;
-        auto set = [&](Joint j, const Vec3& p, const Quat& q) { pose.joints[size_t(idx(j))] = Transform{p, q}; };
-        set(Joint::Waist, waist.position, waist.rotation);
-        set(Joint::Chest, chest.position, chest.rotation);
-        set(Joint::Head, chest.apply(b.head_cs), chest.rotation);
-        set(Joint::Tool, tool.position, tool.rotation);
-        set(Joint::ToolTip, tool.apply(Vec3(0, b.toolLength, 0)), tool.rotation);
+        body::setTrunkPose(pose, waist, chest, chest.apply(b.head_cs), tool, b.toolLength);
         for (int l = 0; l < body::kLimbCount; ++l) {
             const body::Limb limb = body::Limb(l);
             const Transform& seg = body::isArm(limb) ? chest : waist;
