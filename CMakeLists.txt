@@ -37,6 +37,7 @@ endif()
 # Plugins built by this tree land here so tests and the apps find them.
 set(KG_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 
+add_subdirectory(io)
 add_subdirectory(graph)
 add_subdirectory(fitting)
 add_subdirectory(body)

@@ -14,6 +14,7 @@
 
 #include "graph/graph_document.h"
 #include "graph/graph_file.h"
+#include "io/bounded_file.h"
 
 #include <QCommandLineParser>
 #include <QFile>
@@ -58,10 +59,11 @@ int formatCommand(const QStringList& args)
             e.message += QStringLiteral(" (nothing written)");
             throw;
         }
-        QFile f(path);
-        if (!f.open(QIODevice::ReadOnly))   // it loaded a moment ago
-            throw CliError{QStringLiteral("format: %1: cannot read: %2 (nothing written)").arg(path, f.errorString())};
-        if (f.readAll() != graphToJson(*doc))
+        QByteArray bytes;
+        QString why;
+        if (!io::readBoundedFile(path, io::FileKind::Graph, &bytes, &why))   // it loaded a moment ago
+            throw CliError{QStringLiteral("format: %1 (nothing written)").arg(why)};
+        if (bytes != graphToJson(*doc))
             stale.push_back({path, std::move(doc)});
     }
     for (Graph& g : stale) {

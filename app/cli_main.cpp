@@ -2,6 +2,8 @@
 #include "cli_commands.h"
 #include "cli_common.h"
 
+#include "io/bounded_file.h"
+
 #include <QGuiApplication>
 
 #include <memory>
@@ -25,6 +27,9 @@ const char* kUsage =
     "                (--check: list the files that are not, write nothing)\n"
     "  render GRAPH  run a graph and render frames of its skeleton to PNG (needs OpenGL:\n"
     "                a display, or xvfb-run)\n"
+    "\n"
+    "Any command: --max-input-mb N raises the size cap of recordings (takes, BVH, AMC,\n"
+    "CSV tables; default 1024 MiB, or KINEGRAPH_MAX_INPUT_MB).\n"
     "\n"
     "Run 'kinegraph-cli <command> --help' for a command's options.\n";
 
@@ -54,6 +59,20 @@ int main(int argc, char** argv)
     if (args[1] == "--version") {
         std::printf("kinegraph-cli %s\n", KINEGRAPH_VERSION);
         return 0;
+    }
+    // --max-input-mb N, anywhere: the size cap of recordings (takes, BVH, AMC, CSV).
+    for (qsizetype i = 1; i < args.size(); ++i) {
+        if (args[i] != QLatin1String("--max-input-mb"))
+            continue;
+        bool ok = false;
+        const qint64 mb = args.value(i + 1).toLongLong(&ok);
+        if (!ok || mb <= 0 || mb > (qint64(1) << 20)) {
+            kg::cli::printErr(QStringLiteral("kinegraph-cli: --max-input-mb '%1' is not a size in MiB (1 to 1048576)").arg(args.value(i + 1)));
+            return 2;
+        }
+        kg::io::setRecordingCap(mb * 1024 * 1024);
+        args.remove(i, 2);
+        break;
     }
     const QString command = args[1];
     args.removeAt(1);

@@ -16,4 +16,4 @@ add_library(kg_fitting STATIC
   fit_figures.h fit_figures.cpp
 )
 target_include_directories(kg_fitting PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(kg_fitting PUBLIC Qt6::Core Eigen3::Eigen PRIVATE kg_warnings)
+target_link_libraries(kg_fitting PUBLIC Qt6::Core Eigen3::Eigen kg_io PRIVATE kg_warnings)

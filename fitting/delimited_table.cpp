@@ -1,5 +1,7 @@
 #include "delimited_table.h"
 
+#include "io/bounded_file.h"
+
 #include <QFile>
 
 #include <cmath>
@@ -169,12 +171,10 @@ bool parseNumericColumns(const QByteArray& bytes, const QString& fileName, const
 
 bool readNumericColumns(const QString& path, const QStringList& wanted, NumericColumns* out, QString* error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot read: %2").arg(path, f.errorString());
+    QByteArray bytes;
+    if (!io::readBoundedFile(path, io::FileKind::Recording, &bytes, error))
         return false;
-    }
-    return parseNumericColumns(f.readAll(), path, wanted, out, error);
+    return parseNumericColumns(bytes, path, wanted, out, error);
 }
 
 } // namespace kg::fitting

@@ -1,5 +1,7 @@
 #include "strd_file.h"
 
+#include "io/bounded_file.h"
+
 #include <QFile>
 #include <QFileInfo>
 #include <QRegularExpression>
@@ -51,12 +53,10 @@ int StrdDataset::polynomialDegree() const
 
 bool readStrdFile(const QString& path, StrdDataset* out, QString* error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot read: %2").arg(path, f.errorString());
+    QByteArray bytes;
+    if (!io::readBoundedFile(path, io::FileKind::Reference, &bytes, error))
         return false;
-    }
-    QString text = QString::fromLatin1(f.readAll());
+    QString text = QString::fromLatin1(bytes);
     text.remove(QLatin1Char('\r'));
     Reader r{path, text.split(QLatin1Char('\n')), error};
     const int last = int(r.lines.size());

@@ -36,5 +36,7 @@ target_include_directories(kg_graph PUBLIC ${CMAKE_SOURCE_DIR})
 # Qt6::Gui for exactly one thing: QUndoStack/QUndoCommand, which Qt 6 moved from
 # QtWidgets to QtGui. Nothing else of QtGui is used here and no QGuiApplication is
 # needed (the CLI runs on QCoreApplication).
-target_link_libraries(kg_graph PUBLIC Qt6::Core Qt6::Gui Eigen3::Eigen PRIVATE kg_warnings)
+# kg_io privately: the shared engine reads graph files only (fixed cap); the static
+# libraries that read recordings link their own kg_io, whose recording cap main() sets.
+target_link_libraries(kg_graph PUBLIC Qt6::Core Qt6::Gui Eigen3::Eigen PRIVATE kg_io kg_warnings)
 set_target_properties(kg_graph PROPERTIES OUTPUT_NAME kinegraph-graph)

@@ -1,5 +1,7 @@
 #include "graph_file.h"
 
+#include "io/bounded_file.h"
+
 #include "json_file.h"
 
 #include "node_registry.h"
@@ -392,14 +394,15 @@ GraphLoadResult loadGraphFromObject(const QJsonObject& root, const QString& file
 
 GraphLoadResult loadGraph(const QString& path, GraphDocument& doc)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
+    QByteArray bytes;
+    QString why;
+    if (!io::readBoundedFile(path, io::FileKind::Graph, &bytes, &why)) {
         doc.clear();
         GraphLoadResult r;
-        r.errors.append({path, "$", QStringLiteral("cannot open: %1").arg(f.errorString())});
+        r.errors.append({path, "$", why.mid(path.size() + 2)});   // the error names the file itself
         return r;
     }
-    GraphLoadResult r = loadGraphFromJson(f.readAll(), path, doc);
+    GraphLoadResult r = loadGraphFromJson(bytes, path, doc);
     if (r.ok)
         doc.setBaseDirectory(QFileInfo(path).absolutePath());
     return r;

@@ -1,5 +1,7 @@
 #include "json_file.h"
 
+#include "io/bounded_file.h"
+
 #include <QFile>
 #include <QJsonParseError>
 
@@ -32,14 +34,11 @@ bool parseJson(const QByteArray& json, QJsonDocument* out, QString* error)
 
 bool readJsonFile(const QString& path, QJsonDocument* out, QString* error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        if (error)
-            *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
+    QByteArray bytes;
+    if (!io::readBoundedFile(path, io::FileKind::Json, &bytes, error))
         return false;
-    }
     QString why;
-    if (!parseJson(f.readAll(), out, &why)) {
+    if (!parseJson(bytes, out, &why)) {
         if (error)
             *error = QStringLiteral("%1: %2").arg(path, why);
         return false;

@@ -14,4 +14,4 @@ add_library(kg_mocap STATIC
   rig_binding.h rig_binding.cpp
   data_dir.h data_dir.cpp
 )
-target_link_libraries(kg_mocap PUBLIC kg_graph Qt6::Core Eigen3::Eigen PRIVATE kg_warnings)
+target_link_libraries(kg_mocap PUBLIC kg_graph kg_io Qt6::Core Eigen3::Eigen PRIVATE kg_warnings)

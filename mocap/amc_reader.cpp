@@ -153,7 +153,7 @@ std::optional<MotionClip> readAmcText(const QByteArray& text, const QString& fil
 std::optional<MotionClip> readAmcFile(const QString& path, const AsfSkeleton& skeleton, QString* error,
                                       const AmcReadOptions& options)
 {
-    const std::optional<QByteArray> text = scan::readFile(path, error);
+    const std::optional<QByteArray> text = scan::readFile(path, io::FileKind::Recording, error);
     if (!text)
         return std::nullopt;
     return readAmcText(*text, path, skeleton, error, options);

@@ -474,7 +474,7 @@ std::optional<AsfSkeleton> readAsfText(const QByteArray& text, const QString& fi
 
 std::optional<AsfSkeleton> readAsfFile(const QString& path, QString* error)
 {
-    const std::optional<QByteArray> text = scan::readFile(path, error);
+    const std::optional<QByteArray> text = scan::readFile(path, io::FileKind::Skeleton, error);
     if (!text)
         return std::nullopt;
     return readAsfText(*text, path, error);

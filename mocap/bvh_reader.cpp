@@ -411,7 +411,7 @@ std::optional<MotionClip> readBvhText(const QByteArray& text, const QString& fil
 
 std::optional<MotionClip> readBvhFile(const QString& path, QString* error, const BvhReadOptions& options)
 {
-    const std::optional<QByteArray> text = scan::readFile(path, error);
+    const std::optional<QByteArray> text = scan::readFile(path, io::FileKind::Recording, error);
     if (!text)
         return std::nullopt;
     return readBvhText(*text, path, error, options);

@@ -1,5 +1,7 @@
 #include "skeleton_mapping.h"
 
+#include "io/bounded_file.h"
+
 #include "graph/json_file.h"
 
 #include <QFile>
@@ -136,13 +138,10 @@ std::optional<RigMapping> rigMappingFromJson(const QByteArray& json, const QStri
 
 std::optional<RigMapping> loadRigMapping(const QString& path, QString* error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        if (error)
-            *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
+    QByteArray bytes;
+    if (!io::readBoundedFile(path, io::FileKind::Json, &bytes, error))
         return std::nullopt;
-    }
-    return rigMappingFromJson(f.readAll(), path, error);
+    return rigMappingFromJson(bytes, path, error);
 }
 
 QByteArray rigMappingToJson(const RigMapping& mapping)

@@ -1,5 +1,7 @@
 #include "text_scan.h"
 
+#include "io/bounded_file.h"
+
 #include <QFile>
 
 #include <charconv>
@@ -93,15 +95,12 @@ QString quoted(std::string_view token)
     return QStringLiteral("'%1'").arg(qs(token));
 }
 
-std::optional<QByteArray> readFile(const QString& path, QString* error)
+std::optional<QByteArray> readFile(const QString& path, io::FileKind kind, QString* error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        if (error)
-            *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
+    QByteArray bytes;
+    if (!io::readBoundedFile(path, kind, &bytes, error))
         return std::nullopt;
-    }
-    return f.readAll();
+    return bytes;
 }
 
 } // namespace kg::mocap::scan

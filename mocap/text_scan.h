@@ -10,6 +10,8 @@
 // nothing here escapes the library.
 #pragma once
 
+#include "io/bounded_file.h"
+
 #include <QByteArray>
 #include <QString>
 
@@ -43,6 +45,7 @@ QString qs(std::string_view s);   // UTF-8 bytes -> QString, for messages and na
 QString quoted(std::string_view token);
 
 // Reads a whole file; on failure *error names the file and the reason.
-std::optional<QByteArray> readFile(const QString& path, QString* error);
+// The file through io::readBoundedFile (regular files within the kind's cap).
+std::optional<QByteArray> readFile(const QString& path, io::FileKind kind, QString* error);
 
 } // namespace kg::mocap::scan

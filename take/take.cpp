@@ -1,5 +1,7 @@
 #include "take.h"
 
+#include "io/bounded_file.h"
+
 #include <QFile>
 #include <QRegularExpression>
 #include <QSaveFile>
@@ -159,12 +161,10 @@ Take canonicalTake(const Take& take)
 
 bool loadTake(const QString& path, Take* out, QString* error)
 {
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        *error = QStringLiteral("%1: cannot open: %2").arg(path, f.errorString());
+    QByteArray bytes;
+    if (!io::readBoundedFile(path, io::FileKind::Recording, &bytes, error))
         return false;
-    }
-    return parseTake(f.readAll(), path, out, error);
+    return parseTake(bytes, path, out, error);
 }
 
 QByteArray takeToCsv(const Take& take)

@@ -1,0 +1,129 @@
+#include "bounded_file.h"
+
+#include <QFile>
+#include <QFileInfo>
+
+#include <atomic>
+
+namespace kg::io {
+namespace {
+
+constexpr std::int64_t kMiB = 1024 * 1024;
+std::atomic<std::int64_t> recordingCap{0};   // 0: not set yet
+
+const char* kindName(FileKind kind)
+{
+    switch (kind) {
+    case FileKind::Graph: return "graph";
+    case FileKind::Json: return "JSON";
+    case FileKind::Skeleton: return "skeleton";
+    case FileKind::Reference: return "reference data";
+    case FileKind::Recording: return "recording (take, BVH, AMC, CSV)";
+    }
+    return "input";
+}
+
+} // namespace
+
+std::int64_t capBytes(FileKind kind)
+{
+    switch (kind) {
+    case FileKind::Graph: return 64 * kMiB;
+    case FileKind::Json:
+    case FileKind::Skeleton:
+    case FileKind::Reference: return 16 * kMiB;
+    case FileKind::Recording: {
+        std::int64_t cap = recordingCap.load(std::memory_order_relaxed);
+        if (cap <= 0) {
+            bool ok = false;
+            const qint64 mb = qEnvironmentVariable("KINEGRAPH_MAX_INPUT_MB").toLongLong(&ok);
+            cap = ok && mb > 0 && mb < (std::int64_t(1) << 40) ? mb * kMiB : 1024 * kMiB;
+            recordingCap.store(cap, std::memory_order_relaxed);
+        }
+        return cap;
+    }
+    }
+    return 16 * kMiB;
+}
+
+void setRecordingCap(std::int64_t bytes)
+{
+    if (bytes > 0)
+        recordingCap.store(bytes, std::memory_order_relaxed);
+}
+
+QString capText(FileKind kind) { return QStringLiteral("%1 MiB").arg(capBytes(kind) / kMiB); }
+
+bool readBoundedFile(const QString& path, FileKind kind, QByteArray* out, QString* error)
+{
+    auto fail = [&](const QString& why) {
+        if (error)
+            *error = QStringLiteral("%1: %2").arg(path, why);
+        return false;
+    };
+    if (path.isEmpty())
+        return fail(QStringLiteral("no file name given"));
+    const QFileInfo info(path);   // follows symbolic links: a link to /dev/zero is a device
+    if (!info.exists())
+        return fail(QStringLiteral("cannot open: No such file or directory"));
+    if (info.isDir())
+        return fail(QStringLiteral("is a folder, not a file"));
+    if (!info.isFile())
+        return fail(QStringLiteral("not a regular file (a device, FIFO or socket): refused"));
+    const std::int64_t cap = capBytes(kind);
+    auto tooBig = [&](std::int64_t size) {
+        QString why = QStringLiteral("larger than the %1 limit for %2 files (%3 MiB)")
+                          .arg(capText(kind), QLatin1String(kindName(kind)))
+                          .arg(double(size) / double(kMiB), 0, 'f', 1);
+        if (kind == FileKind::Recording)
+            why += QStringLiteral("; raise it with --max-input-mb N or KINEGRAPH_MAX_INPUT_MB");
+        return fail(why);
+    };
+    if (info.size() > cap)
+        return tooBig(info.size());
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return fail(QStringLiteral("cannot open: %1").arg(f.errorString()));
+    QByteArray bytes = f.read(cap + 1);   // a file growing while read stops at the cap too
+    if (bytes.size() > cap)
+        return tooBig(bytes.size());
+    if (f.error() != QFileDevice::NoError)
+        return fail(QStringLiteral("read error: %1").arg(f.errorString()));
+    *out = std::move(bytes);
+    return true;
+}
+
+QString quoteInput(const QString& text, int maxChars)
+{
+    QString q;
+    const qsizetype n = std::min<qsizetype>(text.size(), maxChars);
+    q.reserve(n + 16);
+    for (qsizetype i = 0; i < n; ++i) {
+        const QChar c = text[i];
+        if (c == u'\n')
+            q += QLatin1String("\\n");
+        else if (c == u'\r')
+            q += QLatin1String("\\r");
+        else if (c == u'\t')
+            q += QLatin1String("\\t");
+        else if (c.unicode() < 0x20 || c.unicode() == 0x7f)
+            q += QStringLiteral("\\x%1").arg(c.unicode(), 2, 16, QLatin1Char('0'));
+        else
+            q += c;
+    }
+    if (text.size() > maxChars)
+        q += QStringLiteral("... (%1 characters)").arg(text.size());
+    return q;
+}
+
+QString quoteInput(const QByteArray& bytes, int maxChars)
+{
+    // Decode only what is shown (plus a little for multi-byte characters).
+    const QString head = QString::fromUtf8(bytes.left(qsizetype(maxChars) * 4));
+    QString q = quoteInput(head.left(maxChars), maxChars);
+    if (bytes.size() > maxChars && head.size() >= maxChars)
+        q += QStringLiteral("... (%1 bytes)").arg(bytes.size());
+    return q;
+}
+
+} // namespace kg::io
