@@ -305,7 +305,7 @@ void TestFitting::delimitedTableErrors()
     QVERIFY(why.startsWith("d.csv:2:1: column 'a'"));
     QVERIFY(!parseNumericColumns("\n\n", "d.csv", {"a"}, &c, &why));
     QVERIFY(!readNumericColumns("/nonexistent.csv", {"a"}, &c, &why));
-    QVERIFY(why.startsWith("/nonexistent.csv: cannot read"));
+    QVERIFY2(why.startsWith("/nonexistent.csv: cannot open"), qPrintable(why));   // io::readBoundedFile
 }
 
 void TestFitting::markdownTable()

@@ -48,7 +48,7 @@ void TestNistStrd::readerErrors()
     StrdDataset d;
     QString why;
     QVERIFY(!readStrdFile(QStringLiteral("/nonexistent/x.dat"), &d, &why));
-    QVERIFY(why.startsWith("/nonexistent/x.dat: cannot read"));
+    QVERIFY2(why.startsWith("/nonexistent/x.dat: cannot open"), qPrintable(why));   // io::readBoundedFile
 
     // A bad data cell is named by file and line.
     REQUIRE_NIST_DATA();
