@@ -24,3 +24,11 @@ target_compile_definitions(kinegraph-bench-edit PRIVATE KG_BENCH_BUILD_TYPE="${C
 add_executable(kinegraph-bench-editor editor_bench.cpp)
 target_link_libraries(kinegraph-bench-editor PRIVATE kg_ui kg_warnings)
 target_compile_definitions(kinegraph-bench-editor PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+
+# kinegraph-bench-scopes (comparison build): a live 8-trace scope drawn with Qt Charts
+# and with QCustomPlot, to choose the plotting library of ui/scopes.
+find_package(Qt6 REQUIRED COMPONENTS Charts PrintSupport)
+find_package(QCustomPlotQt6 REQUIRED)
+add_executable(kinegraph-bench-scopes scope_bench.cpp)
+target_link_libraries(kinegraph-bench-scopes PRIVATE Qt6::Widgets Qt6::Charts QCustomPlotQt6::QCustomPlotQt6 kg_warnings)
+target_compile_definitions(kinegraph-bench-scopes PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
