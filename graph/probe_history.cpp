@@ -1,6 +1,7 @@
 #include "probe_history.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace kg {
 
@@ -12,6 +13,28 @@ ProbeHistory::ProbeHistory(TypeId type, std::size_t capacity) : type_(type), cap
     }
     stride_ = 2 + std::size_t(columns_);
     data_.assign(capacity_ * stride_, 0.0);
+    isState_ = type == typeId<State>();
+    if (isState_)
+        stateLabels_.reserve(kMaxStateLabels);
+}
+
+void ProbeHistory::noteStateLabel(const State& s)
+{
+    for (State& known : stateLabels_)
+        if (known.value == s.value) {
+            known.label = s.label;
+            return;
+        }
+    if (stateLabels_.size() < kMaxStateLabels)
+        stateLabels_.push_back(s);
+}
+
+QString ProbeHistory::stateLabel(int value) const
+{
+    for (const State& known : stateLabels_)
+        if (known.value == value)
+            return QString::fromUtf8(known.label.data(), qsizetype(strnlen(known.label.data(), known.label.size())));
+    return {};
 }
 
 std::size_t ProbeHistory::drainFrom(ProbeRing& ring)
@@ -27,6 +50,8 @@ std::size_t ProbeHistory::drainFrom(ProbeRing& ring)
         r[1] = time;
         if (toColumns_)
             toColumns_(value, r + 2);
+        if (isState_)
+            noteStateLabel(*static_cast<const State*>(value));
         ++size_;
     });
 }
@@ -36,6 +61,7 @@ void ProbeHistory::clear()
     start_ = 0;
     size_ = 0;
     discarded_ = 0;
+    stateLabels_.clear();
 }
 
 } // namespace kg

@@ -3,6 +3,8 @@
 // the node status. Bounded: past `capacity` samples the oldest are discarded and
 // counted (a scope shows the latest; a take of up to `capacity` frames is kept
 // whole). Storage is allocated once, in the constructor.
+// A State probe also keeps the label each state value carried (the numbers alone
+// lose it), for up to kMaxStateLabels distinct values.
 // Thread: control thread only (the ring's one consumer).
 #pragma once
 
@@ -31,7 +33,13 @@ public:
     const double* values(std::size_t i) const { return record(i) + 2; }
     std::uint64_t discarded() const { return discarded_; }   // oldest samples pushed out by newer ones
 
+    // State probes: the label value `value` carried last; empty when the history never
+    // saw it (or holds another type, or past kMaxStateLabels distinct values).
+    static constexpr std::size_t kMaxStateLabels = 16;
+    QString stateLabel(int value) const;
+
 private:
+    void noteStateLabel(const State& s);
     const double* record(std::size_t i) const { return data_.data() + ((start_ + i) % capacity_) * stride_; }
     double* slot(std::size_t i) { return data_.data() + ((start_ + i) % capacity_) * stride_; }
 
@@ -44,6 +52,8 @@ private:
     std::size_t size_ = 0;
     std::uint64_t discarded_ = 0;
     void (*toColumns_)(const void*, double*) = nullptr;
+    bool isState_ = false;
+    std::vector<State> stateLabels_;   // reserved to kMaxStateLabels when isState_
 };
 
 } // namespace kg
