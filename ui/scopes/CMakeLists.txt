@@ -1,0 +1,9 @@
+# ui/scopes: live probe scopes (model, QCustomPlot widget, dock panel).
+target_sources(kg_ui PRIVATE
+  scope_channels.h scope_channels.cpp
+  scope_model.h scope_model.cpp
+  scope_palette.h scope_palette.cpp
+  state_lane.h state_lane.cpp
+  scope_cursor.h scope_cursor.cpp
+  scope_widget.h scope_widget.cpp
+  scope_panel.h scope_panel.cpp)

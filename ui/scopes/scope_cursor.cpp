@@ -1,0 +1,34 @@
+#include "scope_cursor.h"
+
+#include "scope_palette.h"
+
+namespace kg::ui {
+
+ScopeCursor::ScopeCursor(QCustomPlot* plot, QCPAxisRect* traces, QCPAxis* timeAxis)
+    : QCPLayerable(plot), traces_(traces), timeAxis_(timeAxis)
+{
+    plot->addLayer(QStringLiteral("cursor"), plot->layer(QStringLiteral("overlay")), QCustomPlot::limBelow);
+    QCPLayer* layer = plot->layer(QStringLiteral("cursor"));
+    layer->setMode(QCPLayer::lmBuffered);
+    setLayer(layer);
+}
+
+void ScopeCursor::redraw() { layer()->replot(); }
+
+void ScopeCursor::applyDefaultAntialiasingHint(QCPPainter* painter) const { painter->setAntialiasing(false); }
+
+QRect ScopeCursor::clipRect() const { return lanes_ ? traces_->rect().united(lanes_->rect()) : traces_->rect(); }
+
+void ScopeCursor::draw(QCPPainter* painter)
+{
+    if (!frame_)
+        return;
+    const QRect area = clipRect();
+    const double x = timeAxis_->coordToPixel(double(*frame_));
+    if (x < area.left() || x > area.right())
+        return;
+    painter->setPen(QPen(scope_palette::cursor(), 1.0));
+    painter->drawLine(QPointF(x, area.top()), QPointF(x, area.bottom()));
+}
+
+} // namespace kg::ui

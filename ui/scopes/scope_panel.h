@@ -1,0 +1,85 @@
+// The scope dock: one or more scopes as tabs ("New Scope" adds one), each with the
+// list of the document's probes it shows beside its ScopeWidget.
+//
+// The document's probe list is the one probe model: a probe the document gains goes
+// to the current scope (or to the scope showInScope() named); a probe it loses leaves
+// every scope. "Remove from Scope" only hides a probe in that scope; "Remove Probe"
+// removes it from the document (one undo step), after which the runtime drops the tap
+// by a plan swap and the stream keeps running. "Export CSV…" writes the scope's buffer
+// (the probe histories) in the format of `kinegraph-cli run --probe-out`, its probes
+// in the scope's order.
+//
+// Data: on GraphRuntime::statusChanged (the runtime drains the probe rings into its
+// histories just before) the panel points every scope at the current histories and
+// redraws the current one. A probe whose type cannot be drawn is refused with a
+// message (message(), and lastMessage()).
+//
+// Thread: GUI thread. The document must outlive the panel; the runtime is watched
+// (it may be replaced or destroyed at any time; call setRuntime with the new one).
+#pragma once
+
+#include "graph/graph_document.h"
+
+#include <QPointer>
+#include <QWidget>
+
+class QTabWidget;
+
+namespace kg {
+class GraphRuntime;
+}
+
+namespace kg::ui {
+
+class ScopeWidget;
+class ScopePage;
+
+class ScopePanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit ScopePanel(GraphDocument& doc, QWidget* parent = nullptr);
+    ~ScopePanel() override;
+
+    // nullptr: no data (the scopes keep their probes). The scopes start over.
+    void setRuntime(GraphRuntime* runtime);
+    GraphRuntime* runtime() const;
+
+    int scopeCount() const;
+    ScopeWidget* scope(int index) const;
+    int currentIndex() const;
+    void setCurrentIndex(int index);
+    ScopeWidget* newScope();   // appended, and made current
+
+    // Shows a port in the current scope; probes it in the document first when it is
+    // not (one undo step). False with *error when the port cannot be probed or its
+    // type cannot be drawn.
+    bool showInScope(NodeId node, const QString& port, QString* error = nullptr);
+    bool removeFromScope(int scope, const ProbeRef& ref);
+    // The probes of a scope, in its order.
+    QList<ProbeRef> probesOf(int scope) const;
+    bool exportCsv(int scope, const QString& path, QString* error = nullptr);
+
+    void refresh();
+    QString lastMessage() const { return lastMessage_; }
+
+signals:
+    void message(const QString& text);   // for the problems log
+
+private:
+    void probeAdded(NodeId node, const QString& port);
+    void probeRemoved(NodeId node, const QString& port);
+    void nodeRenamed(NodeId node);
+    bool addToScope(int scope, const ProbeRef& ref, QString* error);
+    void say(const QString& text);
+    ScopePage* page(int index) const;
+    void pointAtHistories(ScopeWidget* scope);
+
+    GraphDocument& doc_;
+    QPointer<GraphRuntime> runtime_;
+    QMetaObject::Connection statusConnection_;
+    QTabWidget* tabs_ = nullptr;
+    int scopesMade_ = 0;
+    QString lastMessage_;
+};
+
+} // namespace kg::ui

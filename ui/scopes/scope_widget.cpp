@@ -1,0 +1,384 @@
+#include "scope_widget.h"
+
+#include "scope_cursor.h"
+#include "scope_palette.h"
+#include "state_lane.h"
+
+#include <qcustomplot.h>
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace kg::ui {
+namespace {
+
+void styleAxis(QCPAxis* a)
+{
+    const QPen pen(scope_palette::axis());
+    a->setBasePen(pen);
+    a->setTickPen(pen);
+    a->setSubTickPen(pen);
+    a->setTickLabelColor(scope_palette::text());
+    a->setLabelColor(scope_palette::text());
+    a->grid()->setPen(QPen(scope_palette::grid(), 0, Qt::DotLine));
+    a->grid()->setZeroLinePen(QPen(scope_palette::axis(), 0));
+}
+
+QDoubleSpinBox* spinBox(double lo, double hi, int decimals, QWidget* parent)
+{
+    auto* s = new QDoubleSpinBox(parent);
+    s->setRange(lo, hi);
+    s->setDecimals(decimals);
+    s->setKeyboardTracking(false);
+    return s;
+}
+
+} // namespace
+
+ScopeWidget::ScopeWidget(QWidget* parent) : QWidget(parent)
+{
+    plot_ = new QCustomPlot(this);
+    plot_->setObjectName(QStringLiteral("scopePlot"));
+    plot_->setMinimumHeight(160);
+    plot_->setBackground(QBrush(scope_palette::background()));
+    traceRect_ = plot_->axisRect();
+    traceRect_->setBackground(QBrush(scope_palette::plotArea()));
+    margins_ = new QCPMarginGroup(plot_);
+    traceRect_->setMarginGroup(QCP::msLeft | QCP::msRight, margins_);
+    styleAxis(plot_->xAxis);
+    styleAxis(plot_->yAxis);
+    plot_->xAxis->setLabel(tr("frame"));
+    plot_->legend->setVisible(true);
+    plot_->legend->setBrush(QBrush(QColor(0, 0, 0, 150)));
+    plot_->legend->setBorderPen(QPen(scope_palette::grid()));
+    plot_->legend->setTextColor(scope_palette::text());
+    traceRect_->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    // One polyline per trace, not a line per segment (kinegraph-bench-scopes: 14 ms
+    // instead of 70 for 8 x 2400 points).
+    plot_->setPlottingHint(QCP::phFastPolylines, true);
+    cursorLine_ = new ScopeCursor(plot_, traceRect_, plot_->xAxis);
+    QObject::connect(plot_, &QCustomPlot::mousePress, this, &ScopeWidget::mousePressed);
+    QObject::connect(plot_, &QCustomPlot::mouseMove, this, &ScopeWidget::mouseMoved);
+    QObject::connect(plot_, &QCustomPlot::mouseRelease, this, &ScopeWidget::mouseReleased);
+    QObject::connect(plot_, &QCustomPlot::mouseWheel, this, &ScopeWidget::wheelTurned);
+
+    pause_ = new QToolButton(this);
+    pause_->setObjectName(QStringLiteral("pauseButton"));
+    pause_->setText(tr("Pause"));
+    pause_->setCheckable(true);
+    pause_->setToolTip(tr("Freeze the time window (data keeps arriving); off: follow the latest frame"));
+    QObject::connect(pause_, &QToolButton::toggled, this, &ScopeWidget::setPaused);
+    windowSeconds_ = spinBox(0.1, 3600.0, 1, this);
+    windowSeconds_->setObjectName(QStringLiteral("windowSeconds"));
+    windowSeconds_->setSuffix(tr(" s"));
+    windowSeconds_->setToolTip(tr("Length of the time window (wheel over the plot zooms)"));
+    QObject::connect(windowSeconds_, &QDoubleSpinBox::valueChanged, this, [this](double s) {
+        model_.setWindowFrames(std::llround(s * rate_));
+        updateAxes();
+        replot();
+    });
+    autoY_ = new QCheckBox(tr("Auto Y"), this);
+    autoY_->setObjectName(QStringLiteral("autoY"));
+    autoY_->setChecked(true);
+    yMin_ = spinBox(-1e9, 1e9, 3, this);
+    yMax_ = spinBox(-1e9, 1e9, 3, this);
+    yMin_->setObjectName(QStringLiteral("yMin"));
+    yMax_->setObjectName(QStringLiteral("yMax"));
+    auto applyFixed = [this] {
+        if (!autoY_->isChecked()) {
+            model_.setFixedRange(yMin_->value(), yMax_->value());
+            updateAxes();
+            replot();
+        }
+    };
+    QObject::connect(yMin_, &QDoubleSpinBox::valueChanged, this, applyFixed);
+    QObject::connect(yMax_, &QDoubleSpinBox::valueChanged, this, applyFixed);
+    QObject::connect(autoY_, &QCheckBox::toggled, this, [this, applyFixed](bool on) {
+        model_.setAutoRange(on);   // turned off: fixed at the spin boxes, the auto range shown last
+        yMin_->setEnabled(!on);
+        yMax_->setEnabled(!on);
+        applyFixed();
+        updateAxes();
+        replot();
+    });
+    yMin_->setEnabled(false);
+    yMax_->setEnabled(false);
+
+    readout_ = new QLabel(this);
+    readout_->setObjectName(QStringLiteral("cursorReadout"));
+    readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    overrun_ = new QLabel(this);
+    overrun_->setObjectName(QStringLiteral("overrunLabel"));
+    overrun_->setStyleSheet(QStringLiteral("color: #f2a054"));
+    overrun_->setWordWrap(true);
+    overrun_->hide();
+
+    auto* controls = new QHBoxLayout;
+    controls->addWidget(pause_);
+    controls->addWidget(new QLabel(tr("Window"), this));
+    controls->addWidget(windowSeconds_);
+    controls->addSpacing(12);
+    controls->addWidget(autoY_);
+    controls->addWidget(yMin_);
+    controls->addWidget(new QLabel(tr("to"), this));
+    controls->addWidget(yMax_);
+    controls->addStretch(1);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addLayout(controls);
+    layout->addWidget(plot_, 1);
+    layout->addWidget(readout_);
+    layout->addWidget(overrun_);
+    updateControls();
+    readout_->setText(cursorText());
+}
+
+ScopeWidget::~ScopeWidget() = default;
+
+void ScopeWidget::setFrameRate(double hz)
+{
+    if (hz > 0 && std::isfinite(hz)) {
+        rate_ = hz;
+        updateControls();
+    }
+}
+
+// ---- probes and data --------------------------------------------------------------------
+
+void ScopeWidget::probesChanged()
+{
+    plot_->clearGraphs();
+    mirrors_.assign(model_.probes().size(), Mirror{});
+    const std::vector<ScopeTrace>& traces = model_.traces();
+    for (std::size_t t = 0; t < traces.size(); ++t) {
+        QCPGraph* g = plot_->addGraph(plot_->xAxis, plot_->yAxis);
+        g->setName(traces[t].unit.isEmpty() ? traces[t].name : QStringLiteral("%1 (%2)").arg(traces[t].name, traces[t].unit));
+        g->setPen(QPen(scope_palette::trace(int(t)), 1.5));
+        mirrors_[size_t(traces[t].probe)].graphs.push_back(g);
+    }
+    syncLanes();
+    refresh();
+}
+
+void ScopeWidget::resetData()
+{
+    for (Mirror& m : mirrors_) {
+        for (QCPGraph* g : m.graphs)
+            g->data()->clear();
+        m.history = nullptr;
+        m.lastFrame.reset();
+    }
+}
+
+void ScopeWidget::refresh()
+{
+    for (std::size_t p = 0; p < mirrors_.size() && p < model_.probes().size(); ++p)
+        copyNewSamples(int(p), mirrors_[p]);
+    updateAxes();
+    readout_->setText(cursorText());
+    const QString overrun = overrunText();
+    overrun_->setText(overrun);
+    overrun_->setVisible(!overrun.isEmpty());
+    replot();
+}
+
+void ScopeWidget::copyNewSamples(int probe, Mirror& m)
+{
+    const ProbeHistory* h = model_.probes()[size_t(probe)].history;
+    const bool wentBack = h && h->size() > 0 && m.lastFrame && h->frame(h->size() - 1) < *m.lastFrame;
+    if (h != m.history || wentBack) {   // another history, or one started over: copy it whole
+        for (QCPGraph* g : m.graphs)
+            g->data()->clear();
+        m.history = h;
+        m.lastFrame.reset();
+    }
+    if (!h || h->size() == 0)
+        return;
+    const std::size_t from = m.lastFrame ? ScopeModel::lowerBound(*h, *m.lastFrame + 1) : 0;
+    m.lastFrame = h->frame(h->size() - 1);
+    if (m.graphs.empty())
+        return;
+    const double oldest = double(h->frame(0));
+    for (QCPGraph* g : m.graphs)
+        g->data()->removeBefore(oldest);   // what the history discarded
+    const std::size_t n = h->size() - from;
+    if (n == 0)
+        return;
+    const std::size_t channels = m.graphs.size();
+    sample_.resize(channels);
+    keys_.resize(qsizetype(n));
+    values_.resize(qsizetype(n * channels));
+    for (std::size_t i = 0; i < n; ++i) {
+        keys_[qsizetype(i)] = double(h->frame(from + i));
+        model_.sampleValues(probe, from + i, sample_.data());
+        for (std::size_t c = 0; c < channels; ++c)
+            values_[qsizetype(c * n + i)] = sample_[c];
+    }
+    for (std::size_t c = 0; c < channels; ++c)
+        m.graphs[c]->addData(keys_, values_.mid(qsizetype(c * n), qsizetype(n)), true);
+}
+
+int ScopeWidget::plottedSamples(int trace) const
+{
+    const int count = plot_->graphCount();
+    return trace >= 0 && trace < count ? plot_->graph(trace)->dataCount() : 0;
+}
+
+// ---- drawing ------------------------------------------------------------------------------
+
+void ScopeWidget::syncLanes()
+{
+    const int lanes = int(model_.stateProbes().size());
+    if (lanes > 0 && !laneRect_) {
+        plot_->plotLayout()->insertRow(0);
+        laneRect_ = new QCPAxisRect(plot_, false);
+        plot_->plotLayout()->addElement(0, 0, laneRect_);
+        laneRect_->setMarginGroup(QCP::msLeft | QCP::msRight, margins_);
+        laneRect_->setAutoMargins(QCP::msLeft | QCP::msRight);
+        laneRect_->setMargins(QMargins(0, 6, 0, 0));
+        lane_ = new StateLane(plot_, laneRect_, plot_->xAxis, model_);
+        cursorLine_->setLaneRect(laneRect_);
+    } else if (lanes == 0 && laneRect_) {
+        cursorLine_->setLaneRect(nullptr);
+        delete lane_;
+        lane_ = nullptr;
+        plot_->plotLayout()->remove(laneRect_);
+        plot_->plotLayout()->simplify();
+        laneRect_ = nullptr;
+    }
+    if (laneRect_) {
+        const int h = lanes * StateLane::kLaneHeight;
+        laneRect_->setMinimumSize(0, h);
+        laneRect_->setMaximumSize(QWIDGETSIZE_MAX, h);
+    }
+}
+
+void ScopeWidget::updateAxes()
+{
+    const FrameRange w = model_.window();
+    plot_->xAxis->setRange(double(w.begin), double(w.end));
+    const auto [lo, hi] = model_.yRange();
+    plot_->yAxis->setRange(lo, hi);
+    if (model_.autoRange()) {   // the range a switch to fixed would start from
+        const QSignalBlocker b1(yMin_), b2(yMax_);
+        yMin_->setValue(lo);
+        yMax_->setValue(hi);
+    }
+    cursorLine_->setFrame(cursor_);
+}
+
+void ScopeWidget::replot() { plot_->replot(); }
+
+QRect ScopeWidget::traceArea() const { return traceRect_->rect().translated(plot_->pos()); }
+
+QRect ScopeWidget::laneArea() const { return laneRect_ ? laneRect_->rect().translated(plot_->pos()) : QRect(); }
+
+QString ScopeWidget::cursorText() const
+{
+    if (!cursor_)
+        return tr("Click the plot for the values at a frame.");
+    const QString text = model_.cursorText(*cursor_);
+    return text.isEmpty() ? tr("frame %1: no samples").arg(*cursor_) : text;
+}
+
+QString ScopeWidget::overrunText() const
+{
+    const QStringList lost = model_.overruns();
+    return lost.isEmpty() ? QString() : tr("Overrun: %1").arg(lost.join(QStringLiteral(" | ")));
+}
+
+// ---- controls and mouse ---------------------------------------------------------------------
+
+void ScopeWidget::setPaused(bool on)
+{
+    if (paused() != on) {
+        model_.setFollowing(!on);
+        emit pausedChanged(on);
+    }
+    updateControls();
+    updateAxes();
+    replot();
+}
+
+void ScopeWidget::setCursorFrame(std::optional<std::int64_t> frame)
+{
+    cursor_ = frame;
+    readout_->setText(cursorText());
+    cursorLine_->setFrame(cursor_);
+    cursorLine_->redraw();   // the traces' layers as they are
+}
+
+void ScopeWidget::updateControls()
+{
+    const QSignalBlocker b1(pause_), b2(windowSeconds_);
+    pause_->setChecked(paused());
+    windowSeconds_->setValue(double(model_.windowFrames()) / rate_);
+}
+
+std::int64_t ScopeWidget::frameAtPixel(double x) const { return std::llround(plot_->xAxis->pixelToCoord(x)); }
+
+void ScopeWidget::mousePressed(QMouseEvent* event)
+{
+    const QPointF pos = event->position();
+    const bool inTraces = traceRect_->rect().contains(pos.toPoint());
+    const bool inLanes = laneRect_ && laneRect_->rect().contains(pos.toPoint());
+    if (!inTraces && !inLanes)
+        return;
+    if (event->button() == Qt::LeftButton) {
+        drag_ = Drag::Cursor;
+        setCursorFrame(frameAtPixel(pos.x()));
+    } else if (event->button() == Qt::RightButton || event->button() == Qt::MiddleButton) {
+        drag_ = Drag::Scroll;
+        dragLastX_ = pos.x();
+    }
+}
+
+void ScopeWidget::mouseMoved(QMouseEvent* event)
+{
+    const double x = event->position().x();
+    if (drag_ == Drag::Cursor) {
+        setCursorFrame(frameAtPixel(x));
+    } else if (drag_ == Drag::Scroll) {
+        const double framesPerPixel = double(model_.windowFrames()) / std::max(1, traceRect_->width());
+        const auto frames = std::int64_t(std::llround((dragLastX_ - x) * framesPerPixel));
+        if (frames != 0) {
+            model_.scrollBy(frames);
+            dragLastX_ -= double(frames) / framesPerPixel;
+            const bool was = pause_->isChecked();
+            updateControls();
+            if (!was)
+                emit pausedChanged(true);
+            updateAxes();
+            replot();
+        }
+    }
+}
+
+void ScopeWidget::mouseReleased(QMouseEvent*) { drag_ = Drag::None; }
+
+void ScopeWidget::wheelTurned(QWheelEvent* event)
+{
+    const bool was = paused();
+    const double steps = (event->angleDelta().y() != 0 ? event->angleDelta().y() : event->angleDelta().x()) / 120.0;
+    if (steps == 0)
+        return;
+    if (event->modifiers() & Qt::ShiftModifier || event->angleDelta().y() == 0)
+        model_.scrollBy(-std::llround(steps * double(model_.windowFrames()) / 10.0));
+    else
+        model_.zoomBy(std::pow(0.8, steps), frameAtPixel(event->position().x()));
+    updateControls();
+    if (!was)
+        emit pausedChanged(true);
+    updateAxes();
+    replot();
+    event->accept();
+}
+
+} // namespace kg::ui

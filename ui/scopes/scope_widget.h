@@ -1,0 +1,115 @@
+// One scope on screen: a ScopeModel drawn with QCustomPlot. The traces (legend: probe
+// label and channel, colours of scope_palette) over the model's time window, the
+// state timelines (state_lane.h) in a lane above them on the same time axis, and a
+// cursor with the values at its frame. Controls: Pause (freeze the window; data keeps
+// arriving), Auto Y or a fixed range, the window length; in the plot, click or drag
+// with the left button places the cursor, the wheel zooms in time about the mouse,
+// Shift + wheel scrolls, right or middle drag scrolls (scrolling or zooming pauses).
+//
+// Data: refresh() copies the samples the histories gained since the last refresh
+// into the plot (the model's sources must be set first; ScopePanel does both on
+// GraphRuntime::statusChanged) and drops what the histories discarded, so the plot
+// holds what the histories hold, at most their cap. resetData() starts the copy over
+// (the runtime was replaced). x is in frames.
+//
+// Thread: GUI thread. Owns its model and plot.
+#pragma once
+
+#include "scope_model.h"
+
+#include <QWidget>
+
+#include <optional>
+
+class QCheckBox;
+class QCustomPlot;
+class QCPAxisRect;
+class QCPGraph;
+class QCPMarginGroup;
+class QDoubleSpinBox;
+class QLabel;
+class QMouseEvent;
+class QToolButton;
+class QWheelEvent;
+
+namespace kg::ui {
+
+class ScopeCursor;
+class StateLane;
+
+class ScopeWidget : public QWidget {
+    Q_OBJECT
+public:
+    explicit ScopeWidget(QWidget* parent = nullptr);
+    ~ScopeWidget() override;
+
+    ScopeModel& model() { return model_; }
+    const ScopeModel& model() const { return model_; }
+
+    // After adding or removing probes of the model: rebuilds the traces and lanes.
+    void probesChanged();
+    void refresh();
+    void resetData();
+
+    // The graph rate (Hz): converts the window length control's seconds to frames.
+    void setFrameRate(double hz);
+    double frameRate() const { return rate_; }
+
+    bool paused() const { return !model_.following(); }
+    void setPaused(bool on);
+    std::optional<std::int64_t> cursorFrame() const { return cursor_; }
+    void setCursorFrame(std::optional<std::int64_t> frame);
+    QString cursorText() const;            // what the readout shows
+    QString overrunText() const;           // the overrun line (empty when none)
+
+    // For tests and the bench: the plot, the traces' pixel area (widget coordinates),
+    // and how many samples trace `trace` has in the plot.
+    QCustomPlot* plot() const { return plot_; }
+    QRect traceArea() const;
+    QRect laneArea() const;                // empty when the scope has no State probe
+    int plottedSamples(int trace) const;
+
+signals:
+    void pausedChanged(bool paused);
+
+private:
+    struct Mirror {                        // what the plot holds of one probe
+        const ProbeHistory* history = nullptr;
+        std::optional<std::int64_t> lastFrame;
+        std::vector<QCPGraph*> graphs;     // one per channel
+    };
+    void syncLanes();
+    void copyNewSamples(int probe, Mirror& m);
+    void updateAxes();
+    void replot();
+    void mousePressed(QMouseEvent* event);
+    void mouseMoved(QMouseEvent* event);
+    void mouseReleased(QMouseEvent* event);
+    void wheelTurned(QWheelEvent* event);
+    std::int64_t frameAtPixel(double x) const;
+    void updateControls();
+
+    ScopeModel model_;
+    std::vector<Mirror> mirrors_;          // per model probe
+    QCustomPlot* plot_ = nullptr;
+    QCPAxisRect* traceRect_ = nullptr;
+    QCPAxisRect* laneRect_ = nullptr;      // only while there are State probes
+    StateLane* lane_ = nullptr;
+    QCPMarginGroup* margins_ = nullptr;
+    ScopeCursor* cursorLine_ = nullptr;
+    QToolButton* pause_ = nullptr;
+    QCheckBox* autoY_ = nullptr;
+    QDoubleSpinBox* yMin_ = nullptr;
+    QDoubleSpinBox* yMax_ = nullptr;
+    QDoubleSpinBox* windowSeconds_ = nullptr;
+    QLabel* readout_ = nullptr;
+    QLabel* overrun_ = nullptr;
+    std::optional<std::int64_t> cursor_;
+    double rate_ = 240.0;
+    enum class Drag { None, Cursor, Scroll } drag_ = Drag::None;
+    double dragLastX_ = 0;
+    QVector<double> keys_, values_;        // reused per copy
+    std::vector<double> sample_;
+};
+
+} // namespace kg::ui
