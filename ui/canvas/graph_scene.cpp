@@ -227,6 +227,7 @@ void GraphScene::addWire(const Link& link)
             type = valueTypeName(t->outputs[size_t(i)].type);
     auto* w = new WireItem(link, type.isEmpty() ? QColor(0x90, 0x90, 0x90) : typeColor(type));
     wires_[wireKey(link)] = w;
+    w->setProbed(doc_.hasProbe(link.fromNode, link.fromPort));
     addItem(w);
     updateWire(w);
 }
@@ -282,6 +283,9 @@ void GraphScene::refreshProbes(NodeId id)
         if (p.node == id)
             ports.insert(p.port);
     item->setProbedOutputs(ports);
+    for (auto& [key, wire] : wires_)
+        if (std::get<0>(key) == id)
+            wire->setProbed(ports.contains(std::get<1>(key)));
 }
 
 void GraphScene::placeUnpositioned()

@@ -358,6 +358,11 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
             });
         }
         probes->setEnabled(!node->geometry().outputs.isEmpty());
+        QMenu* scopes = menu.addMenu(tr("Show in Scope"));
+        for (const PortRow& row : node->geometry().outputs)
+            QObject::connect(scopes->addAction(row.name), &QAction::triggered, this,
+                             [this, id, port = row.name] { emit showInScopeRequested(id, port); });
+        scopes->setEnabled(!node->geometry().outputs.isEmpty());
         addReplaceMenu(menu, id);
         menu.addSeparator();
         menu.addAction(copy_);
@@ -374,6 +379,8 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
             else
                 doc.removeProbe(link.fromNode, link.fromPort);
         });
+        QObject::connect(menu.addAction(tr("Show in Scope")), &QAction::triggered, this,
+                         [this, link] { emit showInScopeRequested(link.fromNode, link.fromPort); });
         QAction* del = menu.addAction(tr("Delete Wire"));
         QObject::connect(del, &QAction::triggered, this, [&doc, link] { doc.disconnectPorts(link); });
     } else {

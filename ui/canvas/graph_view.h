@@ -4,7 +4,8 @@
 // Ctrl+C / Ctrl+X / Ctrl+V / Ctrl+D (copy, cut, paste, duplicate: a graph fragment
 // on the clipboard). Dropping a wire on empty canvas opens the palette filtered to
 // node types with a compatible port and connects the one chosen. Node types dragged
-// from the palette panel are dropped as new nodes.
+// from the palette panel are dropped as new nodes. The node and wire context menus
+// probe an output and ask for it in a scope (showInScopeRequested).
 //
 // Every edit goes through the scene to the document's undo stack. The actions are
 // QActions the main window puts in its menus, so menu and key do the same thing.
@@ -63,6 +64,9 @@ public:
 signals:
     // The user asked to replace a node (context menu); the shell offers the types.
     void nodeDoubleClicked(kg::NodeId id);
+    // "Show in Scope" on a node's output or a wire: the shell's scope panel probes the
+    // port (when it is not) and shows it.
+    void showInScopeRequested(kg::NodeId node, const QString& port);
 
 protected:
     bool event(QEvent* event) override;

@@ -10,6 +10,7 @@
 #include "ui/canvas/graph_view.h"
 #include "ui/canvas/palette_panel.h"
 #include "ui/inspector/inspector.h"
+#include "ui/scopes/scope_panel.h"
 
 #include <QAction>
 #include <QApplication>
@@ -108,11 +109,22 @@ void MainWindow::buildDocks()
         scene_->selectNodes({id});
         view_->frameSelected();
     });
+    scopes_ = new ScopePanel(doc_, this);
+    tabifyDockWidget(problemsDock, dock(tr("Scopes"), QStringLiteral("scopeDock"), scopes_, Qt::BottomDockWidgetArea));
+    problemsDock->raise();
+    QObject::connect(scopes_, &ScopePanel::message, problems_, &ProblemsPanel::log);
+    QObject::connect(view_, &GraphView::showInScopeRequested, this, [this](NodeId node, const QString& port) {
+        QString why;
+        if (scopes_->showInScope(node, port, &why))
+            findChild<QDockWidget*>(QStringLiteral("scopeDock"))->raise();
+        else
+            problems_->log(why);
+    });
     // First-run sizes, once the window has its size (a saved layout replaces them),
     // and the graph framed in the canvas as it is then.
     QTimer::singleShot(0, this, [this, problemsDock] {
         if (settings().value(QStringLiteral("window/state")).isNull()) {
-            resizeDocks({problemsDock}, {130}, Qt::Vertical);
+            resizeDocks({problemsDock}, {220}, Qt::Vertical);   // room for a scope in the tab beside it
             resizeDocks({findChild<QDockWidget*>(QStringLiteral("paletteDock")),
                          findChild<QDockWidget*>(QStringLiteral("inspectorDock"))},
                         {230, 340}, Qt::Horizontal);
@@ -133,6 +145,7 @@ void MainWindow::makeRuntime(double rate)
     runtime_ = std::make_unique<GraphRuntime>(doc_, rate);
     runtime_->setStatusInterval(options_.statusIntervalMs);
     inspector_->setRuntime(runtime_.get());
+    scopes_->setRuntime(runtime_.get());
     QObject::connect(runtime_.get(), &GraphRuntime::compileFailed, this, [this](const QList<CompileError>& errors) {
         scene_->setCompileErrors(errors);
         problems_->setCompileErrors(errors);

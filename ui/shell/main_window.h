@@ -1,5 +1,5 @@
-// The editor's main window: the canvas in the centre; palette, inspector and
-// problems as docks (room for the viewport and scope docks); File / Edit / View / Run
+// The editor's main window: the canvas in the centre; palette, inspector, problems
+// and scopes as docks (room for the viewport dock); File / Edit / View / Run
 // menus; the transport bar; a status bar with the graph rate, last and max frame
 // time, dropped (late) frames and the number of node problems.
 //
@@ -40,6 +40,7 @@ class GraphView;
 class Inspector;
 class PalettePanel;
 class ProblemsPanel;
+class ScopePanel;
 class Transport;
 class TransportBar;
 
@@ -68,6 +69,7 @@ public:
     GraphView* view() const { return view_; }
     Inspector* inspector() const { return inspector_; }
     ProblemsPanel* problems() const { return problems_; }
+    ScopePanel* scopes() const { return scopes_; }
     Transport* transport() const { return transport_; }
     Autosave* autosave() const { return autosave_.get(); }
     QString currentFile() const { return path_; }
@@ -120,6 +122,7 @@ private:
     Inspector* inspector_ = nullptr;
     PalettePanel* palette_ = nullptr;
     ProblemsPanel* problems_ = nullptr;
+    ScopePanel* scopes_ = nullptr;
     Transport* transport_ = nullptr;
     TransportBar* transportBar_ = nullptr;
     QMenu* recentMenu_ = nullptr;
