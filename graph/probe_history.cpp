@@ -41,7 +41,7 @@ std::size_t ProbeHistory::drainFrom(ProbeRing& ring)
 {
     return ring.drain([this](std::int64_t frame, double time, const void* value) {
         if (size_ == capacity_) {
-            start_ = (start_ + 1) % capacity_;
+            start_ = start_ + 1 == capacity_ ? 0 : start_ + 1;
             --size_;
             ++discarded_;
         }

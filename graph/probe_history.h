@@ -40,8 +40,10 @@ public:
 
 private:
     void noteStateLabel(const State& s);
-    const double* record(std::size_t i) const { return data_.data() + ((start_ + i) % capacity_) * stride_; }
-    double* slot(std::size_t i) { return data_.data() + ((start_ + i) % capacity_) * stride_; }
+    // i < capacity_: one compare instead of a division per access.
+    std::size_t wrap(std::size_t i) const { return start_ + i >= capacity_ ? start_ + i - capacity_ : start_ + i; }
+    const double* record(std::size_t i) const { return data_.data() + wrap(i) * stride_; }
+    double* slot(std::size_t i) { return data_.data() + wrap(i) * stride_; }
 
     TypeId type_;
     int columns_ = 0;
