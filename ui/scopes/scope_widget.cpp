@@ -177,10 +177,15 @@ void ScopeWidget::resetData()
     }
 }
 
-void ScopeWidget::refresh()
+void ScopeWidget::takeNewSamples()
 {
     for (std::size_t p = 0; p < mirrors_.size() && p < model_.probes().size(); ++p)
         copyNewSamples(int(p), mirrors_[p]);
+}
+
+void ScopeWidget::refresh()
+{
+    takeNewSamples();
     updateAxes();
     readout_->setText(cursorText());
     const QString overrun = overrunText();
@@ -208,21 +213,38 @@ void ScopeWidget::copyNewSamples(int probe, Mirror& m)
     const double oldest = double(h->frame(0));
     for (QCPGraph* g : m.graphs)
         g->data()->removeBefore(oldest);   // what the history discarded
-    const std::size_t n = h->size() - from;
+    const std::size_t channels = m.graphs.size();
+    const qsizetype n = qsizetype(h->size() - from);
     if (n == 0)
         return;
-    const std::size_t channels = m.graphs.size();
     sample_.resize(channels);
-    keys_.resize(qsizetype(n));
-    values_.resize(qsizetype(n * channels));
-    for (std::size_t i = 0; i < n; ++i) {
-        keys_[qsizetype(i)] = double(h->frame(from + i));
-        model_.sampleValues(probe, from + i, sample_.data());
-        for (std::size_t c = 0; c < channels; ++c)
-            values_[qsizetype(c * n + i)] = sample_[c];
+    if (buffers_.size() < channels)
+        buffers_.resize(channels);
+    out_.resize(channels);
+    for (std::size_t c = 0; c < channels; ++c) {
+        buffers_[c].resize(n);   // capacity kept between copies
+        out_[c] = buffers_[c].data();   // detached once, not per element
     }
-    for (std::size_t c = 0; c < channels; ++c)
-        m.graphs[c]->addData(keys_, values_.mid(qsizetype(c * n), qsizetype(n)), true);
+    for (qsizetype k = 0; k < n; ++k) {
+        const std::size_t i = from + std::size_t(k);
+        const double key = double(h->frame(i));
+        model_.sampleValues(probe, i, sample_.data());
+        for (std::size_t c = 0; c < channels; ++c)
+            out_[c][k] = QCPGraphData(key, sample_[c]);
+    }
+    // In frame order after what the plot holds: appended at the containers' ends. Into
+    // an empty container the first point goes alone: a bulk add would replace its
+    // storage (QCPDataContainer::set) and lose the capacity kept through clear().
+    for (std::size_t c = 0; c < channels; ++c) {
+        QCPGraphDataContainer& d = *m.graphs[c]->data();
+        if (d.isEmpty()) {
+            d.add(buffers_[c].front());
+            if (n > 1)
+                d.add(buffers_[c].mid(1), true);
+        } else {
+            d.add(buffers_[c], true);
+        }
+    }
 }
 
 int ScopeWidget::plottedSamples(int trace) const

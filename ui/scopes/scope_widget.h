@@ -6,26 +6,24 @@
 // with the left button places the cursor, the wheel zooms in time about the mouse,
 // Shift + wheel scrolls, right or middle drag scrolls (scrolling or zooming pauses).
 //
-// Data: refresh() copies the samples the histories gained since the last refresh
-// into the plot (the model's sources must be set first; ScopePanel does both on
-// GraphRuntime::statusChanged) and drops what the histories discarded, so the plot
-// holds what the histories hold, at most their cap. resetData() starts the copy over
-// (the runtime was replaced). x is in frames.
+// Data: takeNewSamples() copies the samples the histories gained since the last copy
+// into the plot (the model's sources must be set first) and drops what the histories
+// discarded, so the plot holds what the histories hold, at most their cap; refresh()
+// does that and redraws (ScopePanel calls it on GraphRuntime::statusChanged).
+// resetData() starts the copy over (the runtime was replaced). x is in frames.
 //
 // Thread: GUI thread. Owns its model and plot.
 #pragma once
 
 #include "scope_model.h"
 
+#include <qcustomplot.h>   // QCPGraphData, held by value
+
 #include <QWidget>
 
 #include <optional>
 
 class QCheckBox;
-class QCustomPlot;
-class QCPAxisRect;
-class QCPGraph;
-class QCPMarginGroup;
 class QDoubleSpinBox;
 class QLabel;
 class QMouseEvent;
@@ -48,6 +46,7 @@ public:
 
     // After adding or removing probes of the model: rebuilds the traces and lanes.
     void probesChanged();
+    void takeNewSamples();
     void refresh();
     void resetData();
 
@@ -108,7 +107,8 @@ private:
     double rate_ = 240.0;
     enum class Drag { None, Cursor, Scroll } drag_ = Drag::None;
     double dragLastX_ = 0;
-    QVector<double> keys_, values_;        // reused per copy
+    std::vector<QVector<QCPGraphData>> buffers_;   // one per channel, reused per copy
+    std::vector<QCPGraphData*> out_;
     std::vector<double> sample_;
 };
 
