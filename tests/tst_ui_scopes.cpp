@@ -26,6 +26,8 @@
 #include <qcustomplot.h>
 
 #include <QApplication>
+#include <QCheckBox>
+#include <QDoubleSpinBox>
 #include <QDockWidget>
 #include <QListWidget>
 #include <QPushButton>
@@ -66,6 +68,29 @@ void feed(ProbeRing& ring, ProbeHistory& history, std::int64_t from, std::int64_
     }
     history.drainFrom(ring);
 }
+
+// Shows w (900 x 400) with one Scalar probe "osc.value" reading `history`.
+void showScalar(ScopeWidget& w, const ProbeHistory& history)
+{
+    w.resize(900, 400);
+    w.show();
+    w.model().addProbe({1, "value"}, "osc.value", typeId<Scalar>());
+    w.probesChanged();
+    w.model().setSource({1, "value"}, &history);
+    w.refresh();
+}
+
+// A 1 Hz sine recorded for 10 s at 240 Hz, shown in a scope.
+struct FedScope {
+    ProbeRing ring{typeId<Scalar>(), 4096};
+    ProbeHistory history{typeId<Scalar>(), 1 << 16};
+    ScopeWidget scope;
+    FedScope()
+    {
+        feed(ring, history, 0, kFrames);
+        showScalar(scope, history);
+    }
+};
 
 // A type without columns, to check that a scope refuses it with a message.
 struct Opaque {
@@ -406,17 +431,9 @@ private slots:
 
     void cursorShowsValuesAtItsFrame()
     {
-        ProbeRing ring(typeId<Scalar>(), 4096);
-        ProbeHistory history(typeId<Scalar>(), 1 << 16);
-        feed(ring, history, 0, kFrames);
-        ScopeWidget w;
-        w.resize(900, 400);
-        w.show();
+        FedScope fed;
+        ScopeWidget& w = fed.scope;
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.model().addProbe({1, "value"}, "osc.value", typeId<Scalar>());
-        w.probesChanged();
-        w.model().setSource({1, "value"}, &history);
-        w.refresh();
         QCOMPARE(w.plottedSamples(0), kFrames);
 
         w.setCursorFrame(60);
@@ -464,17 +481,9 @@ private slots:
 
     void wheelZoomsAndDragScrolls()
     {
-        ProbeRing ring(typeId<Scalar>(), 4096);
-        ProbeHistory history(typeId<Scalar>(), 1 << 16);
-        feed(ring, history, 0, kFrames);
-        ScopeWidget w;
-        w.resize(900, 400);
-        w.show();
+        FedScope fed;
+        ScopeWidget& w = fed.scope;
         QVERIFY(QTest::qWaitForWindowExposed(&w));
-        w.model().addProbe({1, "value"}, "osc.value", typeId<Scalar>());
-        w.probesChanged();
-        w.model().setSource({1, "value"}, &history);
-        w.refresh();
         QCustomPlot* plot = w.plot();
         const QPoint mid = plot->axisRect()->rect().center();
         const double anchor = plot->xAxis->pixelToCoord(mid.x());
@@ -499,6 +508,18 @@ private slots:
 
     void fixedRange()
     {
+        // Auto Y off: fixed at the range shown last, then at the spin boxes.
+        FedScope fed;
+        ScopeWidget& w = fed.scope;
+        const auto shown = w.model().yRange();
+        w.findChild<QCheckBox*>("autoY")->setChecked(false);
+        QVERIFY(!w.model().autoRange());
+        QVERIFY(std::abs(w.model().yRange().first - shown.first) < 1e-3);
+        QVERIFY(std::abs(w.model().yRange().second - shown.second) < 1e-3);
+        w.findChild<QDoubleSpinBox*>("yMax")->setValue(5.0);
+        QCOMPARE(w.model().yRange().second, 5.0);
+        QCOMPARE(w.plot()->yAxis->range().upper, 5.0);
+
         ScopeModel m;
         m.setFixedRange(2.0, -3.0);
         QVERIFY(!m.autoRange());
