@@ -25,10 +25,9 @@ add_executable(kinegraph-bench-editor editor_bench.cpp)
 target_link_libraries(kinegraph-bench-editor PRIVATE kg_ui kg_warnings)
 target_compile_definitions(kinegraph-bench-editor PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
-# kinegraph-bench-scopes (comparison build): a live 8-trace scope drawn with Qt Charts
-# and with QCustomPlot, to choose the plotting library of ui/scopes.
-find_package(Qt6 REQUIRED COMPONENTS Charts PrintSupport)
-find_package(QCustomPlotQt6 REQUIRED)
+# kinegraph-bench-scopes: a scope's redraw with 8 x 2400 points, and the sword pipeline's
+# throughput with 8 probes drained by scopes against none (offscreen platform).
 add_executable(kinegraph-bench-scopes scope_bench.cpp)
-target_link_libraries(kinegraph-bench-scopes PRIVATE Qt6::Widgets Qt6::Charts QCustomPlotQt6::QCustomPlotQt6 kg_warnings)
-target_compile_definitions(kinegraph-bench-scopes PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
+target_link_libraries(kinegraph-bench-scopes PRIVATE kg_ui kg_warnings)
+target_compile_definitions(kinegraph-bench-scopes PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
