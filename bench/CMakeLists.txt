@@ -31,3 +31,10 @@ add_executable(kinegraph-bench-viewport viewport_bench.cpp)
 target_link_libraries(kinegraph-bench-viewport PRIVATE kg_viewport kg_cli kg_warnings)
 target_compile_definitions(kinegraph-bench-viewport PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# kinegraph-bench-scopes: a scope's redraw with 8 x 2400 points, and the sword pipeline's
+# throughput with 8 probes drained by scopes against none (offscreen platform).
+add_executable(kinegraph-bench-scopes scope_bench.cpp)
+target_link_libraries(kinegraph-bench-scopes PRIVATE kg_ui kg_warnings)
+target_compile_definitions(kinegraph-bench-scopes PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,5 +1,5 @@
-// The editor's main window: the canvas in the centre; palette, inspector and
-// problems and the 3D viewport as docks (View > New Viewport adds more); File / Edit / View / Run
+// The editor's main window: the canvas in the centre; palette, inspector, problems,
+// scopes and the 3D viewport as docks (View > New Viewport adds more); File / Edit / View / Run
 // menus; the transport bar; a status bar with the graph rate, last and max frame
 // time, dropped (late) frames and the number of node problems.
 //
@@ -41,6 +41,7 @@ class GraphView;
 class Inspector;
 class PalettePanel;
 class ProblemsPanel;
+class ScopePanel;
 class Transport;
 class TransportBar;
 class ViewportPanel;
@@ -74,6 +75,7 @@ public:
     GraphView* view() const { return view_; }
     Inspector* inspector() const { return inspector_; }
     ProblemsPanel* problems() const { return problems_; }
+    ScopePanel* scopes() const { return scopes_; }
     Transport* transport() const { return transport_; }
     Autosave* autosave() const { return autosave_.get(); }
     QString currentFile() const { return path_; }
@@ -128,6 +130,7 @@ private:
     QList<ViewportPanel*> viewports_;
     PalettePanel* palette_ = nullptr;
     ProblemsPanel* problems_ = nullptr;
+    ScopePanel* scopes_ = nullptr;
     Transport* transport_ = nullptr;
     TransportBar* transportBar_ = nullptr;
     QMenu* recentMenu_ = nullptr;
