@@ -168,6 +168,14 @@ private slots:
         const auto [lo, hi] = m.yRange();
         QVERIFY(lo < -1.0 && lo > -1.2);
         QVERIFY(hi > 1.0 && hi < 1.2);
+        // A window longer than the data starts at its first frame (no frames before
+        // the take on the axis) and fills to the right; a shorter one ends at the newest.
+        m.setWindowFrames(4 * kFrames);
+        QCOMPARE(m.window().begin, 0);
+        QCOMPARE(m.window().end, 4 * kFrames);
+        m.setWindowFrames(kFrames / 2);
+        QCOMPARE(m.window().begin, kFrames - kFrames / 2);
+        QCOMPARE(m.window().end, kFrames);
     }
 
     void modelCountsOverruns()

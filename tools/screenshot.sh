@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Renders, under Xvfb (no display needed), the editor with the sword example playing
 # to docs/images/editor.png and the viewport's image of the sword take with its
-# truth ghost (kinegraph-cli render, frame 620) to docs/images/viewport.png. Sets up
+# truth ghost (kinegraph-cli render, frame 620) to docs/images/viewport.png and the
+# Scopes dock with the swivel node's four UA traces and the two yaw state machines'
+# timelines after 12 s of the take to docs/images/scopes.png. Sets up
 # Debian packages and builds kinegraph and kinegraph-cli (release).
 # Usage: tools/screenshot.sh [OUT.png] [GRAPH]   (KINEGRAPH_PRESET=ci reuses the CI build)
 set -euo pipefail
@@ -25,3 +27,9 @@ xvfb-run -a "build/$preset/app/kinegraph-cli" render examples/graphs/sword-fitte
   --frames 620:620 --size 1100x760 --out "$frames"
 mv "$frames/frame_000620.png" docs/images/viewport.png
 rmdir "$frames"
+
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
+  "build/$preset/app/kinegraph" examples/graphs/sword-fitted.kgraph --rate 120 \
+  --probe swivel.left_arm --probe swivel.right_arm --probe swivel.left_leg --probe swivel.right_leg \
+  --probe upper_state.state --probe lower_state.state \
+  --screenshot docs/images/scopes.png --screenshot-dock scopeDock --after-ms 12000

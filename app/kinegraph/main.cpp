@@ -2,15 +2,19 @@
 // example and plays its bundled take, so a first-time user sees the pipeline run.
 // Options: --rate HZ (graph rate, default 60), --no-play, --screenshot PNG (render the
 // window to PNG after --after-ms milliseconds, default 3000, and quit: docs and CI),
-// --select NAME (select a node: the inspector shows it).
+// --select NAME (select a node: the inspector shows it), --probe NODE.PORT (repeatable:
+// show the port in the current scope), --screenshot-dock NAME (with --screenshot: the
+// dock of that object name alone, floated at 1400 x 620, e.g. scopeDock).
 #include "app/cli_common.h"
 #include "graph/node_registry.h"
 #include "ui/canvas/graph_scene.h"
+#include "ui/scopes/scope_panel.h"
 #include "ui/shell/main_window.h"
 #include "ui/shell/transport.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QDockWidget>
 #include <QDir>
 #include <QFileInfo>
 #include <QTimer>
@@ -49,7 +53,9 @@ int main(int argc, char** argv)
     const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Render the window to PNG and quit."), QStringLiteral("PNG"));
     const QCommandLineOption after(QStringLiteral("after-ms"), QStringLiteral("Delay before --screenshot (default 3000)."), QStringLiteral("MS"), QStringLiteral("3000"));
     const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Select the node of this name (shown in the inspector)."), QStringLiteral("NAME"));
-    parser.addOptions({rate, noPlay, shot, after, select});
+    const QCommandLineOption probe(QStringLiteral("probe"), QStringLiteral("Show NODE.PORT in the current scope (repeatable)."), QStringLiteral("NODE.PORT"));
+    const QCommandLineOption shotDock(QStringLiteral("screenshot-dock"), QStringLiteral("With --screenshot: only this dock (object name), floated."), QStringLiteral("NAME"));
+    parser.addOptions({rate, noPlay, shot, after, select, probe, shotDock});
     parser.process(app);
 
     kg::NodeRegistry registry;
@@ -87,13 +93,32 @@ int main(int argc, char** argv)
         else
             window.scene()->selectNodes({id});
     }
+    for (const QString& p : parser.values(probe)) {
+        const qsizetype dot = p.indexOf('.');
+        const kg::NodeId id = dot > 0 ? window.document().findNode(p.left(dot)) : kg::kInvalidNode;
+        QString why = QStringLiteral("no such node");
+        if (id == kg::kInvalidNode || !window.scopes()->showInScope(id, p.mid(dot + 1), &why))
+            std::fprintf(stderr, "kinegraph: --probe %s: %s\n", qPrintable(p), qPrintable(why));
+    }
+    QDockWidget* dock = nullptr;
+    if (parser.isSet(shotDock)) {
+        dock = window.findChild<QDockWidget*>(parser.value(shotDock));
+        if (!dock) {
+            std::fprintf(stderr, "kinegraph: --screenshot-dock %s: no such dock\n", qPrintable(parser.value(shotDock)));
+            return 2;
+        }
+        dock->setFloating(true);
+        dock->resize(1400, 620);
+        dock->show();
+        dock->raise();
+    }
     if (!parser.isSet(noPlay))
         QTimer::singleShot(0, &window, [&window] { window.transport()->play(); });
 
     if (parser.isSet(shot)) {
         const QString png = parser.value(shot);
-        QTimer::singleShot(parser.value(after).toInt(), &window, [&window, png] {
-            const bool ok = window.screenshot().save(png);
+        QTimer::singleShot(parser.value(after).toInt(), &window, [&window, png, dock] {
+            const bool ok = (dock ? dock->grab().toImage() : window.screenshot()).save(png);
             std::fprintf(ok ? stdout : stderr, ok ? "kinegraph: wrote %s\n" : "kinegraph: cannot write %s\n", qPrintable(png));
             QApplication::exit(ok ? 0 : 1);
         });

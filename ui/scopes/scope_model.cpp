@@ -264,8 +264,13 @@ FrameRange ScopeModel::window() const
     if (!following_)
         return {frozenBegin_, frozenBegin_ + windowFrames_};
     const std::optional<FrameRange> e = extent();
-    const std::int64_t end = e ? e->end : windowFrames_;
-    return {end - windowFrames_, end};
+    if (!e)
+        return {0, windowFrames_};
+    // Less data than the window: it starts at the first sample and fills towards the
+    // right (no empty stretch of frames before the take); then it scrolls with the newest.
+    if (e->end - e->begin < windowFrames_)
+        return {e->begin, e->begin + windowFrames_};
+    return {e->end - windowFrames_, e->end};
 }
 
 void ScopeModel::scrollBy(std::int64_t frames)

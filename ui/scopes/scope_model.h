@@ -97,7 +97,8 @@ public:
     QStringList overruns() const;
 
     // ---- time window (frames) ------------------------------------------------------
-    // Following: the window ends at the newest frame. Frozen: it stays where it is
+    // Following: the window ends at the newest frame (while there is less data than
+    // the window, it starts at the first sample). Frozen: it stays where it is
     // while data keeps arriving (pause). Scrolling or zooming freezes it.
     bool following() const { return following_; }
     void setFollowing(bool on);

@@ -6,6 +6,8 @@
 
 #include <qcustomplot.h>
 
+#include <algorithm>
+
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QHBoxLayout>
@@ -279,6 +281,13 @@ void ScopeWidget::syncLanes()
         const int h = lanes * StateLane::kLaneHeight;
         laneRect_->setMinimumSize(0, h);
         laneRect_->setMaximumSize(QWIDGETSIZE_MAX, h);
+        // A left margin wide enough for the lane names (at most 220 px; longer ones
+        // are elided); the margin group gives the traces the same, so time lines up.
+        const QFontMetrics metrics(plot_->font());
+        int names = 0;
+        for (int probe : model_.stateProbes())
+            names = std::max(names, metrics.horizontalAdvance(model_.probes()[size_t(probe)].label));
+        laneRect_->setMinimumMargins(QMargins(std::min(names + 14, 220), 0, 0, 0));
     }
 }
 

@@ -15,7 +15,7 @@ StateLane::StateLane(QCustomPlot* plot, QCPAxisRect* rect, QCPAxis* timeAxis, co
 
 void StateLane::applyDefaultAntialiasingHint(QCPPainter* painter) const { painter->setAntialiasing(false); }
 
-QRect StateLane::clipRect() const { return rect_->rect(); }
+QRect StateLane::clipRect() const { return rect_->outerRect(); }   // the names sit in the left margin
 
 void StateLane::draw(QCPPainter* painter)
 {
@@ -41,12 +41,12 @@ void StateLane::draw(QCPPainter* painter)
                 painter->drawText(r, Qt::AlignCenter, s.label);
             }
         }
-        // The lane's name, on a plate so the bands do not hide it.
+        // The lane's name in the left margin (a track header, as in a DCC's dope sheet),
+        // right-aligned against the band; ScopeWidget widens the margin to fit it.
         const QString name = model_.probes()[size_t(probe)].label;
-        const QRectF plate(band.left() + 2, band.top() + 1, metrics.horizontalAdvance(name) + 8, band.height() - 2);
-        painter->fillRect(plate, QColor(0, 0, 0, 150));
+        const QRectF header(rect_->outerRect().left() + 2, band.top(), area.left() - rect_->outerRect().left() - 8, band.height());
         painter->setPen(scope_palette::text());
-        painter->drawText(plate, Qt::AlignCenter, name);
+        painter->drawText(header, Qt::AlignRight | Qt::AlignVCenter, metrics.elidedText(name, Qt::ElideLeft, int(header.width())));
     }
 }
 
