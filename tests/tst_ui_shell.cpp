@@ -22,6 +22,7 @@
 #include <QElapsedTimer>
 #include <QMenuBar>
 #include <QProcess>
+#include <QDockWidget>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -304,6 +305,11 @@ private slots:
         Answers answers;
         MainWindow w(registry_, optionsIn(dir.path(), answers, 240.0));
         w.resize(1400, 900);
+        // What this measures is the canvas's cost to the real-time thread. The 3D
+        // viewport would add Mesa's software rasteriser (llvmpipe: every core, under
+        // Xvfb) to both windows of the comparison; on a desktop a GPU draws it. Its dock
+        // is closed, so it is not exposed and draws nothing.
+        w.findChild<QDockWidget*>(QStringLiteral("viewportDock"))->close();
         w.show();
         QVERIFY(QTest::qWaitForWindowExposed(&w));
         QVERIFY(w.openFile(example("sword-fitted.kgraph")));
