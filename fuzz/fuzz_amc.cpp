@@ -5,7 +5,6 @@
 #include "mocap/amc_reader.h"
 #include "mocap/asf_reader.h"
 
-
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     static const auto skeleton = [] {
