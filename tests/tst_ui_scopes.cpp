@@ -644,6 +644,27 @@ private slots:
         QVERIFY(why.contains("nope"));
     }
 
+    void replacingANodeKeepsItsProbesInTheirScopes()
+    {
+        GraphDocument doc(registry_);
+        QVERIFY(loadGraph(example("sword-fitted.kgraph"), doc).ok);
+        ScopePanel panel(doc);
+        const NodeId swivel = doc.findNode("swivel");
+        QVERIFY(doc.addProbe(swivel, "left_arm"));   // into scope 0
+        panel.newScope();
+        QVERIFY(panel.showInScope(swivel, "right_leg"));   // into scope 1, the current one
+        panel.newScope();                                  // scope 2 is current now
+        QString why;
+        QVERIFY2(doc.replaceNode(swivel, QStringLiteral("body.pole_swivel"), &why), qPrintable(why));
+        QCOMPARE(panel.probesOf(0), (QList<ProbeRef>{{swivel, "left_arm"}}));
+        QCOMPARE(panel.probesOf(1), (QList<ProbeRef>{{swivel, "right_leg"}}));
+        QVERIFY(panel.probesOf(2).isEmpty());
+        // And back (undo): still where they were.
+        doc.undoStack()->undo();
+        QCOMPARE(panel.probesOf(1), (QList<ProbeRef>{{swivel, "right_leg"}}));
+        QVERIFY(panel.probesOf(2).isEmpty());
+    }
+
     void editorMarksProbedWiresAndShowsThemInScope()
     {
         QTemporaryDir dir;

@@ -14,6 +14,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QTabWidget>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -208,15 +209,37 @@ QList<ProbeRef> ScopePanel::probesOf(int index) const
 
 void ScopePanel::probeAdded(NodeId node, const QString& port)
 {
-    QString why;
-    if (!addToScope(currentIndex(), {node, port}, &why))
-        say(tr("Scope: %1").arg(why));
+    const ProbeRef ref{node, port};
+    // A probe that comes back in the same edit (Replace With removes and re-adds a
+    // node's probes) returns to the scopes it was in; a new one goes to the current.
+    QList<int> scopes{currentIndex()};
+    for (qsizetype i = 0; i < justRemoved_.size(); ++i)
+        if (justRemoved_[i].first == ref) {
+            scopes = justRemoved_[i].second;
+            justRemoved_.removeAt(i);
+            break;
+        }
+    for (int s : scopes) {
+        QString why;
+        if (s < scopeCount() && !addToScope(s, ref, &why))
+            say(tr("Scope: %1").arg(why));
+    }
 }
 
 void ScopePanel::probeRemoved(NodeId node, const QString& port)
 {
+    const ProbeRef ref{node, port};
+    QList<int> had;
     for (int i = 0; i < scopeCount(); ++i)
-        removeFromScope(i, {node, port});
+        if (scope(i)->model().indexOf(ref) >= 0) {
+            had << i;
+            removeFromScope(i, ref);
+        }
+    if (had.isEmpty())
+        return;
+    if (justRemoved_.isEmpty())   // forgotten once the edit is over (the next event-loop pass)
+        QTimer::singleShot(0, this, [this] { justRemoved_.clear(); });
+    justRemoved_.append({ref, had});
 }
 
 void ScopePanel::nodeRenamed(NodeId node)

@@ -80,6 +80,7 @@ private:
     QTabWidget* tabs_ = nullptr;
     int scopesMade_ = 0;
     QString lastMessage_;
+    QList<QPair<ProbeRef, QList<int>>> justRemoved_;   // probes removed in the edit under way, and their scopes
 };
 
 } // namespace kg::ui
