@@ -1,5 +1,7 @@
 #include "probe.h"
 
+#include <bit>
+
 #include <algorithm>
 #include <new>
 
@@ -11,7 +13,8 @@ std::size_t roundUp(std::size_t n, std::size_t a) { return (n + a - 1) / a * a; 
 } // namespace
 
 ProbeRing::ProbeRing(TypeId type, std::size_t capacity)
-    : type_(type), info_(TypeTable::instance().find(type)), capacity_(std::max<std::size_t>(capacity, 2))
+    : type_(type), info_(TypeTable::instance().find(type)), capacity_(std::bit_ceil(std::max<std::size_t>(capacity, 2))),
+      mask_(capacity_ - 1)
 {
     Q_ASSERT(info_);
     stride_ = kValueOffset + roundUp(info_->size, std::max(kRecordAlign, info_->align));

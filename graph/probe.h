@@ -23,6 +23,8 @@ namespace kg {
 
 class ProbeRing {
 public:
+    // `capacity` is rounded up to a power of two (at least 2): the real-time push
+    // then wraps with a mask, not a division.
     ProbeRing(TypeId type, std::size_t capacity);
     ~ProbeRing();
     ProbeRing(const ProbeRing&) = delete;
@@ -49,12 +51,13 @@ private:
         std::int64_t frame;
         double time;
     };
-    std::byte* record(std::size_t index) const noexcept { return storage_ + (index % capacity_) * stride_; }
+    std::byte* record(std::size_t index) const noexcept { return storage_ + (index & mask_) * stride_; }
     static constexpr std::size_t kValueOffset = 16;
 
     TypeId type_;
     const TypeInfo* info_;
-    std::size_t capacity_;
+    std::size_t capacity_;   // a power of two
+    std::size_t mask_;       // capacity_ - 1
     std::size_t stride_;
     std::byte* storage_;
     alignas(64) std::atomic<std::size_t> head_{0};   // next write, producer-owned
