@@ -1,9 +1,7 @@
 #include "take.h"
 
-#include "io/bounded_file.h"
+#include "io/input_bounds.h"
 
-#include <QFile>
-#include <QRegularExpression>
 #include <QSaveFile>
 
 #include <charconv>
@@ -13,7 +11,6 @@ namespace kg::take {
 
 namespace {
 const char* kSuffixes[] = {"px", "py", "pz", "qw", "qx", "qy", "qz", "valid"};
-constexpr int kColumnsPerTracker = 8;
 
 QString number(double v)
 {
@@ -37,106 +34,6 @@ int Take::addTracker(const QString& name)
     return int(trackers.size() - 1);
 }
 
-bool parseTake(const QByteArray& text, const QString& fileName, Take* out, QString* error)
-{
-    Take take;
-    auto fail = [&](int line, const QString& why) {
-        *error = QStringLiteral("%1:%2: %3").arg(fileName).arg(line).arg(why);
-        return false;
-    };
-    const QList<QByteArray> lines = text.split('\n');
-    int lineNo = 0;
-    bool sawMagic = false, sawHeader = false;
-    static const QRegularExpression validName(QStringLiteral("^[a-z_][a-z0-9_]*$"));
-    for (const QByteArray& raw : lines) {
-        ++lineNo;
-        const QByteArray line = raw.trimmed();
-        if (line.isEmpty())
-            continue;
-        if (!sawHeader && line.startsWith('#')) {
-            const QString meta = QString::fromUtf8(line.mid(1)).trimmed();
-            const QString key = meta.section(' ', 0, 0);
-            const QString value = meta.section(' ', 1).trimmed();
-            if (key == "kinegraph-take") {
-                if (value.toInt() < 1 || value.toInt() > kTakeFormatVersion)
-                    return fail(lineNo, QStringLiteral("take format version '%1' is not one this build reads (1..%2)")
-                                            .arg(value).arg(kTakeFormatVersion));
-                sawMagic = true;
-            } else if (key == "rate") {
-                bool ok = false;
-                take.rate = value.toDouble(&ok);
-                if (!ok || !(take.rate > 0))
-                    return fail(lineNo, QStringLiteral("rate '%1' is not a positive number of Hz").arg(value));
-            } else if (key == "source") {
-                take.source = value;
-            }
-            continue;
-        }
-        if (!sawHeader) {
-            if (!sawMagic)
-                return fail(lineNo, QStringLiteral("not a Kinegraph take (expected '# kinegraph-take 1' first)"));
-            const QStringList cols = QString::fromUtf8(line).split(',');
-            if (cols.isEmpty() || cols[0].trimmed() != "time" || (cols.size() - 1) % kColumnsPerTracker != 0)
-                return fail(lineNo, QStringLiteral("header must be 'time' then 8 columns per tracker (%1 columns given)")
-                                        .arg(cols.size()));
-            for (int t = 0; t < (cols.size() - 1) / kColumnsPerTracker; ++t) {
-                const QString name = cols[1 + t * kColumnsPerTracker].trimmed().section('.', 0, 0);
-                if (!validName.match(name).hasMatch() || take.trackers.contains(name))
-                    return fail(lineNo, QStringLiteral("column %1: bad or duplicate tracker name '%2'")
-                                            .arg(2 + t * kColumnsPerTracker).arg(name));
-                for (int k = 0; k < kColumnsPerTracker; ++k) {
-                    const QString want = name + '.' + kSuffixes[k];
-                    if (cols[1 + t * kColumnsPerTracker + k].trimmed() != want)
-                        return fail(lineNo, QStringLiteral("column %1: expected '%2', found '%3'")
-                                                .arg(2 + t * kColumnsPerTracker + k)
-                                                .arg(want, cols[1 + t * kColumnsPerTracker + k].trimmed()));
-                }
-                take.addTracker(name);
-            }
-            sawHeader = true;
-            continue;
-        }
-        const QList<QByteArray> cells = line.split(',');
-        const int expected = 1 + int(take.trackers.size()) * kColumnsPerTracker;
-        if (cells.size() != expected)
-            return fail(lineNo, QStringLiteral("%1 values, expected %2").arg(cells.size()).arg(expected));
-        std::vector<double> v(static_cast<std::size_t>(expected));
-        for (int c = 0; c < expected; ++c) {
-            const QByteArray cell = cells[c].trimmed();
-            const auto r = std::from_chars(cell.constData(), cell.constData() + cell.size(), v[size_t(c)]);
-            if (r.ec != std::errc() || r.ptr != cell.constData() + cell.size()) {
-                const QString col = c == 0 ? QStringLiteral("time")
-                                           : take.trackers[(c - 1) / kColumnsPerTracker] + '.'
-                                                 + kSuffixes[(c - 1) % kColumnsPerTracker];
-                return fail(lineNo, QStringLiteral("column %1 (%2): '%3' is not a number")
-                                        .arg(c + 1).arg(col, QString::fromUtf8(cell)));
-            }
-        }
-        if (!std::isfinite(v[0]) || (!take.times.empty() && v[0] < take.times.back()))
-            return fail(lineNo, QStringLiteral("column 1 (time): %1 is not finite or goes backwards").arg(v[0]));
-        take.addFrame(v[0]);
-        for (int t = 0; t < take.trackers.size(); ++t) {
-            const double* p = v.data() + 1 + t * kColumnsPerTracker;
-            TrackerSample& s = take.samples[size_t(t)].back();
-            s.timestamp = v[0];
-            s.valid = p[7] != 0.0;
-            s.quality = s.valid ? 1.0f : 0.0f;
-            const Quat q(p[3], p[4], p[5], p[6]);
-            const bool finite = std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]) && q.coeffs().allFinite();
-            if (s.valid && (!finite || q.norm() < 1e-6))
-                return fail(lineNo, QStringLiteral("tracker '%1': a valid sample needs finite values and a non-zero "
-                                                   "quaternion").arg(take.trackers[t]));
-            // Renormalise only what is off unit length, so a load-save cycle is exact.
-            if (s.valid)
-                s.pose = Transform{Vec3(p[0], p[1], p[2]), std::abs(q.norm() - 1.0) > 1e-12 ? q.normalized() : q};
-        }
-    }
-    if (!sawHeader)
-        return fail(lineNo, QStringLiteral("no header line"));
-    *out = std::move(take);
-    return true;
-}
-
 Take canonicalTake(const Take& take)
 {
     Take out = take;
@@ -157,14 +54,6 @@ Take canonicalTake(const Take& take)
             s.timestamp = time;
         }
     return out;
-}
-
-bool loadTake(const QString& path, Take* out, QString* error)
-{
-    QByteArray bytes;
-    if (!io::readBoundedFile(path, io::FileKind::Recording, &bytes, error))
-        return false;
-    return parseTake(bytes, path, out, error);
 }
 
 QByteArray takeToCsv(const Take& take)
@@ -192,8 +81,39 @@ QByteArray takeToCsv(const Take& take)
     return out.toUtf8();
 }
 
+QString takeProblem(const Take& take)
+{
+    if (!std::isfinite(take.rate) || take.rate < io::kMinRateHz || take.rate > io::kMaxRateHz)
+        return QStringLiteral("rate %1 Hz is not from %2 to %3 Hz").arg(take.rate).arg(io::kMinRateHz).arg(io::kMaxRateHz);
+    for (std::size_t f = 0; f < take.times.size(); ++f) {
+        const double t = take.times[f];
+        auto at = [&] { return QStringLiteral("frame %1 (t = %2 s)").arg(f).arg(t); };
+        if (!std::isfinite(t) || std::abs(t) > io::kMaxAbsTimeS || (f > 0 && t < take.times[f - 1]))
+            return QStringLiteral("%1: the time is not finite, beyond +-%2 s or before the previous frame's")
+                .arg(at()).arg(io::kMaxAbsTimeS);
+        for (int k = 0; k < take.trackers.size(); ++k) {
+            const TrackerSample& s = take.samples[size_t(k)][f];
+            if (!s.valid)
+                continue;
+            const Vec3& p = s.pose.position;
+            if (!p.allFinite() || p.cwiseAbs().maxCoeff() > io::kMaxAbsPositionM)
+                return QStringLiteral("%1: tracker '%2': position (%3, %4, %5) is not finite or beyond +-%6 m")
+                    .arg(at(), take.trackers[k]).arg(p.x()).arg(p.y()).arg(p.z()).arg(io::kMaxAbsPositionM);
+            const double n = s.pose.rotation.coeffs().allFinite() ? s.pose.rotation.coeffs().stableNorm() : NAN;
+            if (!(std::abs(n - 1.0) <= io::kUnitQuatTolerance))
+                return QStringLiteral("%1: tracker '%2': rotation quaternion of length %3, not 1")
+                    .arg(at(), take.trackers[k]).arg(n);
+        }
+    }
+    return {};
+}
+
 bool saveTake(const QString& path, const Take& take, QString* error)
 {
+    if (const QString problem = takeProblem(take); !problem.isEmpty()) {
+        *error = QStringLiteral("%1: not written: %2").arg(path, problem);
+        return false;
+    }
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly) || f.write(takeToCsv(take)) < 0 || !f.commit()) {
         *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());

@@ -6,15 +6,27 @@
 //   # source <free text: device, mocap file, generator>
 //   time,shoulder.px,shoulder.py,shoulder.pz,shoulder.qw,shoulder.qx,shoulder.qy,shoulder.qz,shoulder.valid,waist.px,...
 //   0,0.01,1.45,-0.1,1,0,0,0,1,...
-// Lines starting with '#' before the header are metadata ("# key value"); "rate"
-// is the nominal frame rate in Hz. The header is "time" and then, per tracker, the
-// eight columns <name>.px .py .pz (metres, world, y up) .qw .qx .qy .qz (unit
-// quaternion, tracker -> world) .valid (1 or 0). Tracker names are
-// [a-z_][a-z0-9_]*; the pipeline uses shoulder, waist, tool, and fitting also
-// left_elbow, right_elbow, left_knee, right_knee. time is seconds, non-decreasing.
-// An invalid sample (valid = 0) keeps its row; its pose values are ignored.
-// Errors name the file, the line and the column ("take.csv:12: column 5
-// (shoulder.qw): 'abc' is not a number").
+// Lines starting with '#' before the header are metadata ("# key value"); unknown
+// keys are ignored. The header is "time" and then, per tracker, the eight columns
+// <name>.px .py .pz (metres, world, y up) .qw .qx .qy .qz (unit quaternion,
+// tracker -> world) .valid (1 or 0). Tracker names are [a-z_][a-z0-9_]*; the
+// pipeline uses shoulder, waist, tool, and fitting also left_elbow, right_elbow,
+// left_knee, right_knee. Lines end with LF, CRLF or a lone CR; blank lines and
+// blanks around cells are ignored.
+//
+// Rules (bounds in io/input_bounds.h), each refused with the file, the line and the
+// column and the value as written:
+//   "# kinegraph-take 1" comes first; "# rate HZ" is required (no default is
+//   guessed: every take Kinegraph writes has one), once, finite, 0.1 to 100000 Hz;
+//   time is seconds, finite, |t| <= 1e7, non-decreasing;
+//   valid is exactly 0 or 1; an invalid sample (valid = 0) keeps its row and its
+//   pose values are ignored (they may be anything, nan included);
+//   a valid sample's positions are finite, |x| <= 1e4 m, and its quaternion is
+//   within 1e-3 of unit length (| |q| - 1 | <= 1e-3): normalised when off by more
+//   than 1e-12, refused beyond 1e-3 (qw = 1e300 is an error, not a rotation).
+// Errors are one line "FILE:LINE: column N (NAME): what, 'value'" (quoted input is
+// cut at 80 characters), e.g. "take.csv:12: column 5 (shoulder.qw): 'abc' is not a
+// number".
 // Thread: plain data; load and save on the control thread.
 #pragma once
 
@@ -56,9 +68,16 @@ struct Take {
 // with the results a file would give.
 Take canonicalTake(const Take& take);
 
+// Empty when `take` keeps the rules above (what parseTake would accept of its CSV),
+// else the first broken one: "frame F (t = T s): tracker 'NAME': position (x, y, z)
+// is not finite" and the like. saveTake refuses a take that breaks them, so a take
+// Kinegraph writes is one it reads.
+QString takeProblem(const Take& take);
+
 bool loadTake(const QString& path, Take* out, QString* error);
 bool parseTake(const QByteArray& text, const QString& fileName, Take* out, QString* error);
 QByteArray takeToCsv(const Take& take);
-bool saveTake(const QString& path, const Take& take, QString* error);   // atomic
+// Atomic; refuses (writing nothing) a take with a takeProblem: "PATH: not written: PROBLEM".
+bool saveTake(const QString& path, const Take& take, QString* error);
 
 } // namespace kg::take

@@ -2,9 +2,13 @@
 // every parse error naming file, line and column.
 #include "take/take.h"
 
+#include <QDir>
+#include <QFile>
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 using namespace kg;
@@ -102,18 +106,46 @@ private slots:
     {
         QTest::addColumn<QByteArray>("text");
         QTest::addColumn<QString>("expected");
-        const QByteArray head = "# kinegraph-take 1\n# rate 60\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n";
+        const QByteArray magic = "# kinegraph-take 1\n# rate 60\n";
+        const QByteArray head = magic + "time,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n";
         QTest::newRow("no magic") << QByteArray("time,a.px\n") << "take.csv:1: not a Kinegraph take";
+        QTest::newRow("metadata before magic") << QByteArray("# rate 60\n# kinegraph-take 1\n")
+                                               << "take.csv:1: not a Kinegraph take";
         QTest::newRow("newer version") << QByteArray("# kinegraph-take 7\n") << "take.csv:1: take format version '7'";
-        QTest::newRow("bad rate") << QByteArray("# kinegraph-take 1\n# rate fast\n") << "take.csv:2: rate 'fast'";
-        QTest::newRow("header width") << QByteArray("# kinegraph-take 1\ntime,a.px,a.py\n") << "take.csv:2: header must be";
-        QTest::newRow("header name") << QByteArray("# kinegraph-take 1\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.ok\n")
-                                     << "column 9: expected 'a.valid'";
+        QTest::newRow("bad rate") << QByteArray("# kinegraph-take 1\n# rate fast\n")
+                                  << "take.csv:2: rate 'fast' is not a number of Hz from 0.1 to 100000";
+        QTest::newRow("rate inf") << QByteArray("# kinegraph-take 1\n# rate inf\n")
+                                  << "take.csv:2: rate 'inf' is not a number of Hz from 0.1 to 100000";
+        QTest::newRow("rate 1e-300") << QByteArray("# kinegraph-take 1\n# rate 1e-300\n")
+                                     << "take.csv:2: rate '1e-300' is not a number of Hz";
+        QTest::newRow("rate 1e6") << QByteArray("# kinegraph-take 1\n# rate 1e6\n") << "take.csv:2: rate '1e6'";
+        QTest::newRow("second rate") << magic + "# rate 30\n" << "take.csv:3: a second '# rate' line";
+        QTest::newRow("no rate line") << QByteArray("# kinegraph-take 1\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n")
+                                      << "take.csv:2: no '# rate HZ' line before the header";
+        QTest::newRow("header width") << magic + "time,a.px,a.py\n" << "take.csv:3: header must be";
+        QTest::newRow("header name") << magic + "time,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.ok\n"
+                                     << "take.csv:3: column 9: expected 'a.valid', found 'a.ok'";
         QTest::newRow("short row") << head + "0,1,2\n" << "take.csv:4: 3 values, expected 9";
         QTest::newRow("not a number") << head + "0,1,2,3,abc,0,0,0,1\n" << "take.csv:4: column 5 (a.qw): 'abc' is not a number";
-        QTest::newRow("nan in valid sample") << head + "0,nan,0,0,1,0,0,0,1\n" << "take.csv:4: tracker 'a'";
-        QTest::newRow("zero quaternion") << head + "0,0,0,0,0,0,0,0,1\n" << "non-zero quaternion";
-        QTest::newRow("time backwards") << head + "1,0,0,0,1,0,0,0,1\n0.5,0,0,0,1,0,0,0,1\n" << "take.csv:5: column 1 (time)";
+        QTest::newRow("nan in valid sample") << head + "0,nan,0,0,1,0,0,0,1\n"
+                                             << "take.csv:4: column 2 (a.px): 'nan' is not a position within +-10000 m";
+        QTest::newRow("position 1e308") << head + "0,0,1e308,0,1,0,0,0,1\n"
+                                        << "take.csv:4: column 3 (a.py): '1e308' is not a position within +-10000 m";
+        QTest::newRow("zero quaternion") << head + "0,0,0,0,0,0,0,0,1\n"
+                                         << "take.csv:4: columns 5-8 (a.qw..qz): quaternion ('0', '0', '0', '0') has length 0";
+        QTest::newRow("qw 1e300") << head + "0,0,0,0,1e300,0,0,0,1\n"
+                                  << "take.csv:4: columns 5-8 (a.qw..qz): quaternion ('1e300', '0', '0', '0') has length "
+                                     "1e+300, not 1 within 0.001";
+        QTest::newRow("quaternion 1 percent long") << head + "0,0,0,0,1.01,0,0,0,1\n"
+                                                   << "has length 1.01, not 1 within 0.001";
+        QTest::newRow("inf in quaternion") << head + "0,0,0,0,inf,0,0,0,1\n" << "('inf', '0', '0', '0') has length nan";
+        QTest::newRow("valid 0.5") << head + "0,0,0,0,1,0,0,0,0.5\n" << "take.csv:4: column 9 (a.valid): '0.5' is not 0 or 1";
+        QTest::newRow("valid nan") << head + "0,0,0,0,1,0,0,0,nan\n" << "take.csv:4: column 9 (a.valid): 'nan' is not 0 or 1";
+        QTest::newRow("time backwards") << head + "1,0,0,0,1,0,0,0,1\n0.5,0,0,0,1,0,0,0,1\n"
+                                        << "take.csv:5: column 1 (time): '0.5' goes back from the previous frame's 1 s";
+        QTest::newRow("time -1e308") << head + "-1e308,0,0,0,1,0,0,0,1\n"
+                                     << "take.csv:4: column 1 (time): '-1e308' is not a time within +-1e+07 s";
+        QTest::newRow("time inf") << head + "inf,0,0,0,1,0,0,0,1\n" << "take.csv:4: column 1 (time): 'inf' is not a time";
         QTest::newRow("no header") << QByteArray("# kinegraph-take 1\n") << "no header line";
     }
 
@@ -130,7 +162,7 @@ private slots:
 
     void invalidSamplesMayHoldAnything()
     {
-        const QByteArray text = "# kinegraph-take 1\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n"
+        const QByteArray text = "# kinegraph-take 1\n# rate 100\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n"
                                 "0,nan,nan,nan,0,0,0,0,0\n0.01,1,2,3,1,0,0,0,1\n";
         Take t;
         QString why;
@@ -139,7 +171,111 @@ private slots:
         QVERIFY(!t.samples[0][0].valid);
         QVERIFY(t.samples[0][1].valid);
         QCOMPARE(t.samples[0][1].pose.position, Vec3(1, 2, 3));
-        QCOMPARE(t.rate, 120.0);   // default when no rate line
+        QCOMPARE(t.rate, 100.0);
+    }
+
+    // Inside the stated tolerance (| |q| - 1 | <= 1e-3) a quaternion is normalised.
+    void quaternionNearUnitIsNormalised()
+    {
+        const QByteArray text = "# kinegraph-take 1\n# rate 100\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n"
+                                "0,0,0,0,1.0009,0,0,0,1\n0.01,0,0,0,0,0,0.9991,0,1\n";
+        Take t;
+        QString why;
+        QVERIFY2(parseTake(text, "t.csv", &t, &why), qPrintable(why));
+        QCOMPARE(t.samples[0][0].pose.rotation.norm(), 1.0);
+        QCOMPARE(t.samples[0][1].pose.rotation.norm(), 1.0);
+        QCOMPARE(t.samples[0][1].pose.rotation.y(), 1.0);
+    }
+
+    // A lone CR ends a line, as LF and CRLF do: the same take, the same line numbers.
+    void crOnlyAndCrlfLineEndsReadAsLines()
+    {
+        const QByteArray lf = "# kinegraph-take 1\n# rate 50\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n"
+                              "0,1,2,3,1,0,0,0,1\n0.02,4,5,6,1,0,0,0,1\n";
+        for (const char* end : {"\r", "\r\n"}) {
+            QByteArray other = lf;
+            other.replace("\n", end);
+            Take a, b;
+            QString why;
+            QVERIFY2(parseTake(lf, "t.csv", &a, &why), qPrintable(why));
+            QVERIFY2(parseTake(other, "t.csv", &b, &why), qPrintable(why));
+            QCOMPARE(takeToCsv(b), takeToCsv(a));
+            QVERIFY(!parseTake(other + "x", "t.csv", &b, &why));
+            QCOMPARE(why, QString("t.csv:6: 1 values, expected 9"));
+        }
+    }
+
+    // Huge lines give a short message: quoted input is cut at 80 characters.
+    void hugeLinesGiveShortMessages_data()
+    {
+        QTest::addColumn<QByteArray>("text");
+        QTest::addColumn<QString>("expected");
+        const QByteArray junk(2'000'000, 'x');
+        const QByteArray head = "# kinegraph-take 1\n# rate 60\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n";
+        QTest::newRow("2 MB single line") << "# kinegraph-take " + junk << "take.csv:1: take format version 'xxx";
+        QTest::newRow("2 MB rate") << "# kinegraph-take 1\n# rate 1" + junk << "take.csv:2: rate '1xx";
+        QTest::newRow("2 MB column name") << "# kinegraph-take 1\n# rate 60\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a."
+                                                 + junk + "\n"
+                                          << "take.csv:3: column 9: expected 'a.valid', found 'a.xxx";
+        QTest::newRow("2 MB cell") << head + "0,1" + junk + ",0,0,1,0,0,0,1\n" << "take.csv:4: column 2 (a.px): '1xxx";
+        // A CR-only take of ~850 KB whose last row is bad: the message names its line.
+        QByteArray cr = "# kinegraph-take 1\r# rate 60\rtime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\r";
+        int line = 3;
+        for (int f = 0; f < 30000; ++f, ++line)
+            cr += QByteArray::number(f) + ",0.1,1.2,0.3,1,0,0,0,1\r";
+        cr += "30000,0.1,1.2,0.3,1,0,0,0,7\r";
+        QTest::newRow("850 KB CR-only") << cr << QStringLiteral("take.csv:%1: column 9 (a.valid): '7' is not 0 or 1").arg(line + 1);
+    }
+
+    void hugeLinesGiveShortMessages()
+    {
+        QFETCH(QByteArray, text);
+        QFETCH(QString, expected);
+        Take t;
+        QString why;
+        QVERIFY(!parseTake(text, "take.csv", &t, &why));
+        QVERIFY2(why.startsWith(expected), qPrintable(why.left(300)));
+        QVERIFY2(why.size() < 200, qPrintable(QString::number(why.size())));
+        QVERIFY(!why.contains('\n') && !why.contains('\r'));
+    }
+
+    // The shipped takes keep every rule.
+    void exampleTakesLoad()
+    {
+        const QDir dir(KG_SOURCE_DIR "/examples/takes");
+        const QStringList files = dir.entryList({"*.csv"}, QDir::Files);
+        QVERIFY(files.size() >= 4);
+        for (const QString& f : files) {
+            Take t;
+            QString why;
+            QVERIFY2(loadTake(dir.filePath(f), &t, &why), qPrintable(why));
+            QVERIFY(t.frameCount() > 0);
+            QCOMPARE(takeProblem(t), QString());
+        }
+    }
+
+    // A take that would not read back is not written (convert, recorders).
+    void saveRefusesWhatCannotBeRead()
+    {
+        Take t;
+        t.rate = 60;
+        t.addTracker("a");
+        t.addFrame(0);
+        t.samples[0].back() = validSample(Transform{Vec3(0, std::nan(""), 0), Quat::Identity()}, 0);
+        QCOMPARE(takeProblem(t), QString("frame 0 (t = 0 s): tracker 'a': position (0, nan, 0) is not finite or beyond "
+                                         "+-10000 m"));
+        QTemporaryDir dir;
+        QString why;
+        QVERIFY(!saveTake(dir.filePath("t.csv"), t, &why));
+        QVERIFY2(why.endsWith("t.csv: not written: frame 0 (t = 0 s): tracker 'a': position (0, nan, 0) is not finite "
+                              "or beyond +-10000 m"), qPrintable(why));
+        QVERIFY(!QFile::exists(dir.filePath("t.csv")));
+        t.samples[0].back().pose.position = Vec3::Zero();
+        t.rate = std::numeric_limits<double>::infinity();
+        QCOMPARE(takeProblem(t), QString("rate inf Hz is not from 0.1 to 100000 Hz"));
+        t.rate = 60;
+        t.samples[0].back().pose.rotation = Quat(2, 0, 0, 0);
+        QVERIFY(takeProblem(t).contains("rotation quaternion of length 2, not 1"));
     }
 };
 
