@@ -2,9 +2,12 @@
 
 #include "text_scan.h"
 
+#include "io/input_bounds.h"
+
 #include <QHash>
 
 #include <climits>
+#include <cmath>
 #include <numbers>
 
 namespace kg::mocap {
@@ -60,10 +63,10 @@ void parseAmc(const std::vector<std::string_view>& lines, const AsfSkeleton& ske
     auto closeFrame = [&](int line) {
         for (int j : withDof)
             if (seenInFrame[std::size_t(j)] != frames - 1)
-                throw ScanError{line, QStringLiteral("frame %1 (line %2) has no line for bone '%3'")
+                throw ScanError{line, QStringLiteral("frame %1 (line %2) has no line for bone %3")
                                           .arg(expectedNumber - 1)
                                           .arg(frameLine)
-                                          .arg(clip.joints[std::size_t(j)].name)};
+                                          .arg(scan::quotedName(clip.joints[std::size_t(j)].name))};
     };
     for (; i < lines.size(); ++i) {
         scan::splitTokens(lines[i], tok);
@@ -95,24 +98,27 @@ void parseAmc(const std::vector<std::string_view>& lines, const AsfSkeleton& ske
         const int j = it.value();
         const Joint& joint = clip.joints[std::size_t(j)];
         if (joint.channels.empty())
-            throw ScanError{line, QStringLiteral("bone '%1' has no dof in the ASF, but the AMC gives it values").arg(name)};
+            throw ScanError{line, QStringLiteral("bone %1 has no dof in the ASF, but the AMC gives it values").arg(quoted(tok[0]))};
         if (seenInFrame[std::size_t(j)] == frames - 1)
-            throw ScanError{line, QStringLiteral("second line for bone '%1' in frame %2").arg(name).arg(expectedNumber - 1)};
+            throw ScanError{line, QStringLiteral("second line for bone %1 in frame %2").arg(quoted(tok[0])).arg(expectedNumber - 1)};
         seenInFrame[std::size_t(j)] = frames - 1;
         if (tok.size() - 1 != joint.channels.size())
-            throw ScanError{line, QStringLiteral("bone '%1' has %2 value(s), expected %3 (its dof)")
-                                      .arg(name)
+            throw ScanError{line, QStringLiteral("bone %1 has %2 value(s), expected %3 (its dof)")
+                                      .arg(quoted(tok[0]))
                                       .arg(tok.size() - 1)
                                       .arg(joint.channels.size())};
         double* row = clip.values.data() + std::size_t(frames - 1) * channels;
         for (std::size_t c = 0; c < joint.channels.size(); ++c) {
             const std::optional<double> v = scan::parseDouble(tok[c + 1]);
             if (!v)
-                throw ScanError{line, QStringLiteral("expected a number, found %1 (value %2 of bone '%3')")
-                                          .arg(quoted(tok[c + 1]))
-                                          .arg(c + 1)
-                                          .arg(name)};
-            row[std::size_t(joint.firstChannel) + c] = isRotation(joint.channels[c]) ? *v * angleScale : *v;
+                throw ScanError{line, QStringLiteral("expected a number, found %1 (value %2 of bone %3)")
+                                          .arg(quoted(tok[c + 1]), QString::number(c + 1), quoted(tok[0]))};
+            const bool rotation = isRotation(joint.channels[c]);
+            if (std::abs(*v) > (rotation ? io::kMaxAbsAngleDeg : io::kMaxAbsFileLength))
+                throw ScanError{line, QStringLiteral("%1 is beyond %2 (value %3 of bone %4)")
+                                          .arg(quoted(tok[c + 1]), scan::boundText(rotation, !degrees), QString::number(c + 1),
+                                               quoted(tok[0]))};
+            row[std::size_t(joint.firstChannel) + c] = rotation ? *v * angleScale : *v;
         }
     }
     if (frames > 0)
@@ -126,9 +132,10 @@ std::optional<MotionClip> readAmcText(const QByteArray& text, const QString& fil
 {
     MotionClip clip = clipFromAsf(skeleton);
     clip.sourceFile = fileName;
-    if (!(options.frameTime > 0.0)) {
+    if (!(options.frameTime >= io::kMinFrameTimeS && options.frameTime <= io::kMaxFrameTimeS)) {
         if (error)
-            *error = scan::located(fileName, 0, QStringLiteral("frame time %1 s is not positive").arg(options.frameTime));
+            *error = scan::located(fileName, 0, QStringLiteral("frame time %1 s is not %2 to %3 s")
+                                                    .arg(options.frameTime).arg(io::kMinFrameTimeS).arg(io::kMaxFrameTimeS));
         return std::nullopt;
     }
     clip.frameTime = options.frameTime;

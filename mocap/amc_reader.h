@@ -13,8 +13,11 @@
 // clip's frameTime is options.frameTime, 1/120 s by default; a note says so.
 //
 // Result: clipFromAsf(skeleton) with the frames filled in (the FK is C * M * C^-1
-// per bone, see asf_reader.h). Failure: nullopt and *error "FILE:LINE: what was
-// expected, what was found". Thread: no shared state; any thread.
+// per bone, see asf_reader.h). Bounds (io/input_bounds.h): values as written |v| <=
+// 1e5 (file units for translations, degrees or radians for angles); inf and nan
+// are not numbers; options.frameTime 1e-5 .. 10 s. Failure: nullopt and *error
+// "FILE:LINE: what was expected, what was found" (tokens quoted at most 80
+// characters long). Thread: no shared state; any thread.
 #pragma once
 
 #include "asf_reader.h"

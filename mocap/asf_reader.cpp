@@ -2,6 +2,8 @@
 
 #include "text_scan.h"
 
+#include "io/input_bounds.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -12,6 +14,10 @@ namespace {
 using scan::qs;
 using scan::quoted;
 using scan::ScanError;
+
+// :units length, file units per inch: 1e-4 .. 1e4 (one unit from 254 m down to 2.54 um).
+constexpr double kMinLengthUnit = 1e-4;
+constexpr double kMaxLengthUnit = 1e4;
 
 QByteArray lower(std::string_view s)
 {
@@ -114,7 +120,7 @@ public:
             fail(QStringLiteral("no :hierarchy section"), end);
         for (const AsfBone& b : s_.bones)
             if (b.parent == -2)
-                fail(QStringLiteral("bone '%1' (begun on line %2) is not in the :hierarchy").arg(b.name).arg(b.line), end);
+                fail(QStringLiteral("bone %1 (begun on line %2) is not in the :hierarchy").arg(scan::quotedName(b.name)).arg(b.line), end);
         if (!s_.anglesInDegrees)
             toDegrees();
     }
@@ -164,11 +170,19 @@ private:
             fail(QStringLiteral("expected %1, found %2").arg(what, quoted(tok_[i])));
         return *v;
     }
-    Vec3 vec3(const QString& what) const
+    // A number of the current line held to a bound of io/input_bounds.h.
+    double bounded(std::size_t i, const QString& what, bool angle) const
+    {
+        const double v = number(i, what);
+        if (std::abs(v) > (angle ? io::kMaxAbsAngleDeg : io::kMaxAbsFileLength))
+            fail(QStringLiteral("%1 is beyond %2 (%3)").arg(quoted(tok_[i]), scan::boundText(angle, !s_.anglesInDegrees), what));
+        return v;
+    }
+    Vec3 vec3(const QString& what, bool angle) const
     {
         Vec3 v;
         for (int i = 0; i < 3; ++i)
-            v[i] = number(std::size_t(i) + 1, QStringLiteral("3 numbers after %1").arg(what));
+            v[i] = bounded(std::size_t(i) + 1, QStringLiteral("3 numbers after %1").arg(what), angle);
         endOfLine(4);
         return v;
     }
@@ -198,8 +212,9 @@ private:
                 s_.massUnit = number(1, QStringLiteral("the mass unit"));
             } else if (key == "length") {
                 s_.lengthUnit = number(1, QStringLiteral("the length unit (file units per inch)"));
-                if (!(s_.lengthUnit > 0.0))
-                    fail(QStringLiteral("the length unit must be > 0, found %1").arg(s_.lengthUnit));
+                if (!(s_.lengthUnit >= kMinLengthUnit && s_.lengthUnit <= kMaxLengthUnit))
+                    fail(QStringLiteral("the length unit (file units per inch) must be %1 to %2, found %3")
+                             .arg(kMinLengthUnit).arg(kMaxLengthUnit).arg(quoted(tok_[1])));
             } else if (key == "angle") {
                 const QByteArray unit = tok_.size() > 1 ? lower(tok_[1]) : QByteArray();
                 if (unit == "deg" || unit == "degrees")
@@ -210,7 +225,7 @@ private:
                     fail(QStringLiteral("expected 'deg' or 'rad' after angle, found %1")
                              .arg(quoted(tok_.size() > 1 ? tok_[1] : std::string_view())));
             } else {
-                s_.notes << QStringLiteral("unit '%1' (line %2) ignored").arg(qs(tok_[0])).arg(line_);
+                s_.notes << QStringLiteral("unit %1 (line %2) ignored").arg(quoted(tok_[0])).arg(line_);
                 continue;
             }
             endOfLine(2);
@@ -240,9 +255,9 @@ private:
                 s_.rootAxisOrder = order(1, QStringLiteral("the root axis order"));
                 endOfLine(2);
             } else if (key == "position") {
-                s_.rootPosition = vec3(QStringLiteral("position"));
+                s_.rootPosition = vec3(QStringLiteral("position"), false);
             } else if (key == "orientation") {
-                s_.rootOrientationDegrees = vec3(QStringLiteral("orientation"));
+                s_.rootOrientationDegrees = vec3(QStringLiteral("orientation"), true);
             } else {
                 fail(QStringLiteral("expected order, axis, position or orientation in :root, found %1").arg(quoted(tok_[0])));
             }
@@ -269,6 +284,7 @@ private:
         b.line = line_;
         b.parent = -2;   // not yet in the hierarchy
         bool hasName = false, hasDirection = false, hasLength = false, hasLimits = false;
+        int directionLine = 0, lengthLine = 0;
         for (;;) {
             if (!nextLine())
                 fail(QStringLiteral("unexpected end of file: expected 'end' closing the bone begun on line %1").arg(b.line));
@@ -291,23 +307,25 @@ private:
                 hasName = true;
                 endOfLine(2);
             } else if (key == "direction") {
-                b.direction = vec3(QStringLiteral("direction"));
+                b.direction = vec3(QStringLiteral("direction"), false);
                 hasDirection = true;
+                directionLine = line_;
             } else if (key == "length") {
-                b.length = number(1, QStringLiteral("the bone length"));
+                b.length = bounded(1, QStringLiteral("the bone length"), false);
                 if (b.length < 0.0)
-                    fail(QStringLiteral("the bone length must be >= 0, found %1").arg(b.length));
+                    fail(QStringLiteral("the bone length must be > 0, found %1").arg(quoted(tok_[1])));
                 hasLength = true;
+                lengthLine = line_;
                 endOfLine(2);
             } else if (key == "axis") {
                 for (int i = 0; i < 3; ++i)
-                    b.axisDegrees[i] = number(std::size_t(i) + 1, QStringLiteral("3 angles and an order after axis"));
+                    b.axisDegrees[i] = bounded(std::size_t(i) + 1, QStringLiteral("3 angles and an order after axis"), true);
                 if (tok_.size() > 4)
                     b.axisOrder = order(4, QStringLiteral("the axis order"));
                 endOfLine(5);
             } else if (key == "dof") {
                 if (!b.dof.empty())
-                    fail(QStringLiteral("second dof line in bone '%1'").arg(b.name));
+                    fail(QStringLiteral("second dof line in bone %1").arg(scan::quotedName(b.name)));
                 for (std::size_t i = 1; i < tok_.size(); ++i) {
                     const std::optional<Channel> c = dofChannel(tok_[i]);
                     if (!c)
@@ -316,7 +334,7 @@ private:
                                  : QStringLiteral("expected rx ry rz tx ty tz after dof, found %1").arg(quoted(tok_[i])));
                     for (Channel have : b.dof)
                         if (have == *c)
-                            fail(QStringLiteral("%1 twice in the dof of bone '%2'").arg(qs(tok_[i]), b.name));
+                            fail(QStringLiteral("%1 twice in the dof of bone %2").arg(quoted(tok_[i]), scan::quotedName(b.name)));
                     b.dof.push_back(*c);
                 }
             } else if (key == "limits") {
@@ -339,9 +357,18 @@ private:
         if (b.name.compare(QLatin1String("root"), Qt::CaseInsensitive) == 0)
             fail(QStringLiteral("a bone cannot be called 'root'"), endLine);
         if (s_.boneIndex(b.name) >= 0)
-            fail(QStringLiteral("second bone named '%1'").arg(b.name), endLine);
-        if (b.length > 0.0 && std::abs(b.direction.norm() - 1.0) > 1e-3)
-            s_.notes << QStringLiteral("bone '%1': direction length %2, not 1").arg(b.name).arg(b.direction.norm());
+            fail(QStringLiteral("second bone named %1").arg(scan::quotedName(b.name)), endLine);
+        // A bone with no length or no direction has no tip: every limb through it
+        // would fold onto one point (and a virtual capture divide by its length).
+        if (b.length == 0.0)
+            fail(QStringLiteral("bone %1 has length 0: a bone needs a length > 0").arg(scan::quotedName(b.name)), lengthLine);
+        if (b.direction.norm() < io::kMinDirectionLength)
+            fail(QStringLiteral("bone %1 has direction (%2, %3, %4): a bone needs a direction of length > 0")
+                     .arg(scan::quotedName(b.name))
+                     .arg(b.direction.x()).arg(b.direction.y()).arg(b.direction.z()),
+                 directionLine);
+        if (std::abs(b.direction.norm() - 1.0) > 1e-3)
+            s_.notes << QStringLiteral("bone %1: direction length %2, not 1").arg(scan::quotedName(b.name)).arg(b.direction.norm());
         if (!hasLimits)
             b.limits.assign(b.dof.size(), {-INFINITY, INFINITY});
         s_.bones.push_back(std::move(b));
@@ -355,7 +382,7 @@ private:
         for (;;) {
             for (; i < tok_.size(); ++i) {
                 if (v.size() == need)
-                    fail(QStringLiteral("more limits than the %1 dof of bone '%2': %3").arg(b.dof.size()).arg(b.name, quoted(tok_[i])));
+                    fail(QStringLiteral("more limits than the %1 dof of bone %2: %3").arg(b.dof.size()).arg(scan::quotedName(b.name), quoted(tok_[i])));
                 const std::optional<double> x = limitValue(tok_[i]);
                 if (!x)
                     fail(QStringLiteral("expected a limit value (a number or inf), found %1").arg(quoted(tok_[i])));
@@ -364,11 +391,11 @@ private:
             if (v.size() == need)
                 break;
             if (!nextLine())
-                fail(QStringLiteral("unexpected end of file: expected %1 limit pair(s) for bone '%2'").arg(b.dof.size()).arg(b.name));
+                fail(QStringLiteral("unexpected end of file: expected %1 limit pair(s) for bone %2").arg(b.dof.size()).arg(scan::quotedName(b.name)));
             if (!limitValue(tok_[0]))
-                fail(QStringLiteral("expected %1 limit pair(s) for the %1 dof of bone '%2', found %3 value(s) then %4")
+                fail(QStringLiteral("expected %1 limit pair(s) for the %1 dof of bone %2, found %3 value(s) then %4")
                          .arg(b.dof.size())
-                         .arg(b.name)
+                         .arg(scan::quotedName(b.name))
                          .arg(v.size())
                          .arg(quoted(tok_[0])));
             i = 0;
@@ -376,7 +403,7 @@ private:
         b.limits.clear();
         for (std::size_t k = 0; k < b.dof.size(); ++k) {
             if (v[2 * k] > v[2 * k + 1])
-                fail(QStringLiteral("limit %1 of bone '%2': minimum %3 above maximum %4").arg(k).arg(b.name).arg(v[2 * k]).arg(v[2 * k + 1]));
+                fail(QStringLiteral("limit %1 of bone %2: minimum %3 above maximum %4").arg(k).arg(scan::quotedName(b.name)).arg(v[2 * k]).arg(v[2 * k + 1]));
             b.limits.push_back({v[2 * k], v[2 * k + 1]});
         }
     }
@@ -401,7 +428,7 @@ private:
             if (!parentIsRoot && parent < 0)
                 fail(QStringLiteral("unknown bone %1 in the :hierarchy").arg(quoted(tok_[0])));
             if (tok_.size() < 2)
-                fail(QStringLiteral("expected the children of '%1' after it").arg(parentName));
+                fail(QStringLiteral("expected the children of %1 after it").arg(scan::quotedName(parentName)));
             for (std::size_t i = 1; i < tok_.size(); ++i) {
                 const QString childName = qs(tok_[i]);
                 const int child = s_.boneIndex(childName);
@@ -412,11 +439,11 @@ private:
                                       ? QStringLiteral(" (the root has no parent)") : QString()));
                 AsfBone& c = s_.bones[std::size_t(child)];
                 if (c.parent != -2)
-                    fail(QStringLiteral("bone '%1' is given a second parent ('%2')").arg(childName, parentName));
+                    fail(QStringLiteral("bone %1 is given a second parent (%2)").arg(scan::quotedName(childName), scan::quotedName(parentName)));
                 // A cycle: the parent descends from the child.
                 for (int a = parent; a >= 0; a = s_.bones[std::size_t(a)].parent)
                     if (a == child)
-                        fail(QStringLiteral("the :hierarchy makes '%1' its own ancestor").arg(childName));
+                        fail(QStringLiteral("the :hierarchy makes %1 its own ancestor").arg(scan::quotedName(childName)));
                 c.parent = parent;
                 (parentIsRoot ? s_.rootChildren : s_.bones[std::size_t(parent)].children).push_back(child);
             }

@@ -23,7 +23,14 @@
 // order of its rotation; its `orientation` (in its `axis` order) is a constant
 // rotation applied before the motion, its `position` a constant offset.
 //
-// Failure: nullopt and *error "FILE:LINE: what was expected, what was found".
+// Bounds (io/input_bounds.h), each refused with FILE:LINE, the bone and the value as
+// written: a bone's length > 0 and <= 1e5 file units, its direction of length > 0
+// (not 0 0 0) with coordinates |x| <= 1e5; root position |x| <= 1e5 file units;
+// axis and root orientation |a| <= 1e5 (degrees, or radians as :units says);
+// :units length 1e-4 .. 1e4; inf and nan are not numbers (limits may say inf).
+//
+// Failure: nullopt and *error "FILE:LINE: what was expected, what was found"
+// (tokens and names quoted at most 80 characters long).
 // Thread: no shared state; any thread.
 #pragma once
 

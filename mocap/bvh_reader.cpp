@@ -3,7 +3,10 @@
 #include "text_scan.h"
 #include "units.h"
 
+#include "io/input_bounds.h"
+
 #include <climits>
+#include <cmath>
 
 namespace kg::mocap {
 
@@ -119,7 +122,7 @@ private:
         return *v;
     }
 
-    QString jointLabel(int joint) const { return QStringLiteral("'%1'").arg(clip_.joints[std::size_t(joint)].name); }
+    QString jointLabel(int joint) const { return scan::quotedName(clip_.joints[std::size_t(joint)].name); }
 
     // After ROOT / JOINT: the name is the rest of the line, minus a trailing '{'.
     void openJoint(std::string_view keywordToken, int parent)
@@ -148,10 +151,11 @@ private:
     void push(Joint j, int line, bool braceOpened)
     {
         if (!braceOpened) {
-            const std::string_view brace = cur_.take(QStringLiteral("'{' opening %1").arg(j.name));
+            const std::string_view brace = cur_.take(QStringLiteral("'{' opening %1").arg(scan::quotedName(j.name)));
             if (brace != "{")
-                fail(QStringLiteral("expected '{' opening %1 '%2', found %3")
-                         .arg(j.endSite ? QStringLiteral("the End Site of") : QStringLiteral("joint"), j.name, quoted(brace)));
+                fail(QStringLiteral("expected '{' opening %1 %2, found %3")
+                         .arg(j.endSite ? QStringLiteral("the End Site of") : QStringLiteral("joint"), scan::quotedName(j.name),
+                              quoted(brace)));
         }
         clip_.joints.push_back(std::move(j));
         stack_.push_back({int(clip_.joints.size()) - 1, line});
@@ -196,8 +200,12 @@ private:
                     fail(QStringLiteral("second OFFSET in %1").arg(jointLabel(topJoint)));
                 top.hasOffset = true;
                 Vec3 o;
-                for (int i = 0; i < 3; ++i)
+                for (int i = 0; i < 3; ++i) {
                     o[i] = number(QStringLiteral("3 numbers after OFFSET (%1 of %2)").arg(QChar('x' + i)).arg(jointLabel(topJoint)));
+                    if (std::abs(o[i]) > io::kMaxAbsFileLength)
+                        fail(QStringLiteral("OFFSET %1 of %2 is %3, beyond %4")
+                                 .arg(QChar('x' + i), jointLabel(topJoint), QString::number(o[i]), scan::boundText(false)));
+                }
                 clip_.joints[std::size_t(topJoint)].offset = o;
             } else if (keyword(t, "CHANNELS")) {
                 if (inEndSite)
@@ -260,7 +268,7 @@ private:
             cur_.take({});
             for (Channel have : j.channels)
                 if (have == *c)
-                    fail(QStringLiteral("channel %1 listed twice in joint '%2'").arg(bvhChannelName(*c), j.name));
+                    fail(QStringLiteral("channel %1 listed twice in joint %2").arg(bvhChannelName(*c), scan::quotedName(j.name)));
             j.channels.push_back(*c);
         }
         clip_.channelCount += int(*count);
@@ -273,7 +281,7 @@ private:
         if (keyword(t, "Frames")) {
             const std::string_view colon = cur_.take(QStringLiteral("':' after Frames"));
             if (colon != ":")
-                fail(QStringLiteral("expected 'Frames:', found 'Frames %1'").arg(qs(colon)));
+                fail(QStringLiteral("expected 'Frames:', found 'Frames %1'").arg(io::quoteInput(qs(colon))));
         } else if (!keyword(t, "Frames:")) {
             fail(QStringLiteral("expected 'Frames:' after MOTION, found %1").arg(quoted(t)));
         }
@@ -289,13 +297,14 @@ private:
         if (keyword(t, "Time")) {
             const std::string_view colon = cur_.take(QStringLiteral("':' after 'Frame Time'"));
             if (colon != ":")
-                fail(QStringLiteral("expected 'Frame Time:', found 'Frame Time %1'").arg(qs(colon)));
+                fail(QStringLiteral("expected 'Frame Time:', found 'Frame Time %1'").arg(io::quoteInput(qs(colon))));
         } else if (!keyword(t, "Time:")) {
-            fail(QStringLiteral("expected 'Frame Time:', found 'Frame %1'").arg(qs(t)));
+            fail(QStringLiteral("expected 'Frame Time:', found 'Frame %1'").arg(io::quoteInput(qs(t))));
         }
         const double frameTime = number(QStringLiteral("the frame time in seconds after 'Frame Time:'"));
-        if (!(frameTime > 0.0))
-            fail(QStringLiteral("the frame time must be > 0 seconds, found %1").arg(frameTime));
+        if (!(frameTime >= io::kMinFrameTimeS && frameTime <= io::kMaxFrameTimeS))
+            fail(QStringLiteral("the frame time must be %1 to %2 s (%3 to %4 Hz), found %5")
+                     .arg(io::kMinFrameTimeS).arg(io::kMaxFrameTimeS).arg(io::kMaxRateHz).arg(io::kMinRateHz).arg(frameTime));
         clip_.frameTime = frameTime;
         const std::vector<std::string_view> rest = cur_.restOfLine();
         if (!rest.empty())
@@ -304,12 +313,22 @@ private:
         parseFrames(int(*frames), cur_.nextLineIndex());
     }
 
-    QString valueLabel(int index) const
+    // The joint whose channels hold frame value `index` (built once, then O(1)).
+    const Joint& channelOwner(int index)
     {
-        for (const Joint& j : clip_.joints)
-            if (index >= j.firstChannel && index < j.firstChannel + int(j.channels.size()))
-                return QStringLiteral("joint '%1' %2").arg(j.name, bvhChannelName(j.channels[std::size_t(index - j.firstChannel)]));
-        return {};
+        if (owners_.empty()) {
+            owners_.assign(std::size_t(clip_.channelCount), nullptr);
+            for (const Joint& j : clip_.joints)
+                for (std::size_t c = 0; c < j.channels.size(); ++c)
+                    owners_[std::size_t(j.firstChannel) + c] = &j;
+        }
+        return *owners_[std::size_t(index)];
+    }
+
+    QString valueLabel(int index)
+    {
+        const Joint& j = channelOwner(index);
+        return QStringLiteral("joint %1 %2").arg(scan::quotedName(j.name), bvhChannelName(j.channels[std::size_t(index - j.firstChannel)]));
     }
 
     void parseFrames(int frames, std::size_t firstLine)
@@ -346,6 +365,13 @@ private:
                              .arg(read)
                              .arg(valueLabel(v)),
                          line);
+                const Joint& owner = channelOwner(v);
+                const Channel ch = owner.channels[std::size_t(v - owner.firstChannel)];
+                if (std::abs(*x) > (isRotation(ch) ? io::kMaxAbsAngleDeg : io::kMaxAbsFileLength))
+                    fail(QStringLiteral("%1 is beyond %2 (value %3 of frame %4, %5)")
+                             .arg(quoted(tokens[std::size_t(v)]), scan::boundText(isRotation(ch)), QString::number(v),
+                                  QString::number(read), valueLabel(v)),
+                         line);
                 clip_.values.push_back(*x);
             }
             ++read;
@@ -370,6 +396,7 @@ private:
     Cursor cur_;
     MotionClip& clip_;
     std::vector<OpenBlock> stack_;
+    std::vector<const Joint*> owners_;   // per frame value; filled once the hierarchy is read
 };
 
 } // namespace

@@ -9,8 +9,14 @@
 // hold spaces). An End Site becomes a joint named "<parent>_End". More data lines
 // than `Frames:` are ignored with a note; fewer is an error.
 //
+// Bounds (io/input_bounds.h), each refused with FILE:LINE, the joint and the value:
+// Frame Time 1e-5 .. 10 s (the take rates 0.1 .. 100000 Hz); OFFSET coordinates and
+// position channels |x| <= 1e5 file units; rotation channels |a| <= 1e5 degrees;
+// inf, nan and numbers that overflow a double are not numbers.
+//
 // Failure: nullopt, and *error is one line "FILE:LINE: what was expected, what was
-// found" (FILE as passed). Garbled input of any kind gives an error, never a crash:
+// found" (FILE as passed; tokens and names from the file quoted at most 80
+// characters long). Garbled input of any kind gives an error, never a crash:
 // the parser is iterative (no recursion on nesting depth) and allocates no more
 // than the file's size justifies.
 //

@@ -1,8 +1,7 @@
 #include "text_scan.h"
 
 #include "io/bounded_file.h"
-
-#include <QFile>
+#include "io/input_bounds.h"
 
 #include <charconv>
 #include <cmath>
@@ -14,25 +13,6 @@ QString located(const QString& file, int line, const QString& message)
     if (line > 0)
         return QStringLiteral("%1:%2: %3").arg(file).arg(line).arg(message);
     return QStringLiteral("%1: %2").arg(file, message);
-}
-
-std::vector<std::string_view> splitLines(const QByteArray& text)
-{
-    std::vector<std::string_view> lines;
-    const char* data = text.constData();
-    const std::size_t n = std::size_t(text.size());
-    std::size_t start = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (data[i] == '\n' || data[i] == '\r') {
-            lines.emplace_back(data + start, i - start);
-            if (data[i] == '\r' && i + 1 < n && data[i + 1] == '\n')
-                ++i;
-            start = i + 1;
-        }
-    }
-    if (start < n)
-        lines.emplace_back(data + start, n - start);
-    return lines;
 }
 
 void splitTokens(std::string_view line, std::vector<std::string_view>& out, std::string_view extraSeparators)
@@ -89,10 +69,19 @@ QString quoted(std::string_view token)
 {
     if (token.empty())
         return QStringLiteral("end of line");
-    constexpr std::size_t kMax = 40;
-    if (token.size() > kMax)
-        return QStringLiteral("'%1...'").arg(qs(token.substr(0, kMax)));
-    return QStringLiteral("'%1'").arg(qs(token));
+    return QStringLiteral("'%1'").arg(io::quoteInput(QByteArray::fromRawData(token.data(), qsizetype(token.size()))));
+}
+
+QString quotedName(const QString& name)
+{
+    return QStringLiteral("'%1'").arg(io::quoteInput(name));
+}
+
+QString boundText(bool angle, bool radians)
+{
+    if (angle)
+        return QStringLiteral("+-%1 %2").arg(io::kMaxAbsAngleDeg).arg(radians ? QStringLiteral("radians") : QStringLiteral("degrees"));
+    return QStringLiteral("+-%1 file units").arg(io::kMaxAbsFileLength);
 }
 
 std::optional<QByteArray> readFile(const QString& path, io::FileKind kind, QString* error)

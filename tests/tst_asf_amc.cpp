@@ -271,6 +271,28 @@ private slots:
         row("no hierarchy", t, lineCount(t), "no :hierarchy section");
         t = replaced(kAsf, "# a test skeleton", "hello");
         row("not an asf", t, 1, "expected a section keyword");
+        t = replaced(kAsf, "length 2\n", "length 0\n");
+        row("bone length 0", t, lineOf(t, "     length 0"), "bone 'arm' has length 0: a bone needs a length > 0");
+        t = replaced(kAsf, "direction 0 1 0", "direction 0 0 0");
+        row("direction 0 0 0", t, lineOf(t, "direction 0 0 0"),
+            "bone 'hand' has direction (0, 0, 0): a bone needs a direction of length > 0");
+        t = replaced(kAsf, "direction 1 0 0", "direction 1e308 0 0");
+        row("direction 1e308", t, lineOf(t, "1e308"), "'1e308' is beyond +-100000 file units (3 numbers after direction)");
+        t = replaced(kAsf, "length 3\n", "length 1e308\n");
+        row("bone length 1e308", t, lineOf(t, "1e308"), "'1e308' is beyond +-100000 file units (the bone length)");
+        t = replaced(kAsf, "length 3\n", "length inf\n");
+        row("bone length inf", t, lineOf(t, "length inf"), "expected the bone length, found 'inf'");
+        t = replaced(kAsf, "position 0 0 0", "position 0 -1e308 0");
+        row("root position 1e308", t, lineOf(t, "position"), "'-1e308' is beyond +-100000 file units (3 numbers after position)");
+        t = replaced(kAsf, "orientation 0 0 0", "orientation 0 0 1e6");
+        row("root orientation 1e6", t, lineOf(t, "orientation"), "'1e6' is beyond +-100000 degrees (3 numbers after orientation)");
+        t = replaced(kAsf, "axis 0 0 90 XYZ", "axis 0 1e308 90 XYZ");
+        row("axis 1e308", t, lineOf(t, "1e308"), "'1e308' is beyond +-100000 degrees (3 angles and an order after axis)");
+        t = replaced(kAsf, "length 0.45", "length 1e-300");
+        row("length unit 1e-300", t, lineOf(t, "1e-300"),
+            "the length unit (file units per inch) must be 0.0001 to 10000, found '1e-300'");
+        t = replaced(kAsf, "length 0.45", "length 0");
+        row("length unit 0", t, lineOf(t, "length 0"), "must be 0.0001 to 10000, found '0'");
     }
 
     void garbledSkeletonIsRefusedWithFileAndLine()
@@ -312,6 +334,12 @@ private slots:
         row("values before a frame", t, lineOf(t, "arm 5"), "expected a frame number, found 'arm'");
         t = kAmc.left(kAmc.indexOf("hand 10"));
         row("truncated", t, lineCount(t), "frame 2 (line 8) has no line for bone 'hand'");
+        t = replaced(kAmc, "arm 90", "arm 1e308");
+        row("angle 1e308", t, lineOf(t, "arm 1e308"), "'1e308' is beyond +-100000 degrees (value 1 of bone 'arm')");
+        t = replaced(kAmc, "root 1 2 3 0 0 0", "root 1 2e5 3 0 0 0");
+        row("root position 2e5", t, lineOf(t, "root 1"), "'2e5' is beyond +-100000 file units (value 2 of bone 'root')");
+        t = replaced(kAmc, "hand 10 20 30", "hand 10 nan 30");
+        row("nan value", t, lineOf(t, "hand 10"), "expected a number, found 'nan' (value 2 of bone 'hand')");
     }
 
     void garbledMotionIsRefusedWithFileAndLine()
@@ -324,6 +352,25 @@ private slots:
         QVERIFY(!readAmcText(text, "bad.amc", s, &err));
         QVERIFY2(err.startsWith(QStringLiteral("bad.amc:%1: ").arg(line)), qPrintable(err));
         QVERIFY2(err.contains(what), qPrintable(err));
+    }
+
+    // Names and tokens from the file are quoted at most 80 characters long.
+    void hugeNamesGiveShortMessages()
+    {
+        const QByteArray name(2'000'000, 'n');
+        QString err;
+        QVERIFY(!readAsfText(replaced(replaced(kAsf, "name leg", "name " + name), "name arm", "name " + name), "big.asf", &err));
+        QVERIFY2(err.startsWith(QStringLiteral("big.asf:%1: second bone named 'nnnn").arg(lineOf(kAsf, "end", 2))),
+                 qPrintable(err.left(300)));
+        QVERIFY2(err.size() < 200, qPrintable(QString::number(err.size())));
+        const AsfSkeleton s = *readAsfText(kAsf, "test.asf", &err);
+        QVERIFY(!readAmcText(replaced(kAmc, "arm 90", name + " 90"), "big.amc", s, &err));
+        QVERIFY2(err.startsWith(QStringLiteral("big.amc:%1: unknown bone 'nnnn").arg(lineOf(kAmc, "90"))), qPrintable(err.left(300)));
+        QVERIFY2(err.size() < 200, qPrintable(QString::number(err.size())));
+        QByteArray cr = replaced(kAmc, "hand 10 20 30", "hand 10 20 1e9");
+        cr.replace('\n', '\r');
+        QVERIFY(!readAmcText(cr, "cr.amc", s, &err));
+        QCOMPARE(err, QStringLiteral("cr.amc:%1: '1e9' is beyond +-100000 degrees (value 3 of bone 'hand')").arg(lineOf(kAmc, "hand 10")));
     }
 
     // Every prefix of both files: an error naming the file and a line, or a

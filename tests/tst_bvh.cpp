@@ -199,7 +199,25 @@ private slots:
         QTest::newRow("no motion") << head + rootEnd << 10 << "unexpected end of file: expected ROOT or MOTION";
         QTest::newRow("bad frame count") << head + rootEnd + "MOTION\nFrames: -3\n" << 12 << "frame count";
         QTest::newRow("missing frame time") << head + rootEnd + "MOTION\nFrames: 2\nFrame Rate: 30\n" << 13 << "expected 'Frame Time:', found 'Frame Rate:'";
-        QTest::newRow("zero frame time") << head + rootEnd + "MOTION\nFrames: 2\nFrame Time: 0\n" << 13 << "must be > 0";
+        QTest::newRow("zero frame time") << head + rootEnd + "MOTION\nFrames: 2\nFrame Time: 0\n" << 13
+                                         << "the frame time must be 1e-05 to 10 s (100000 to 0.1 Hz), found 0";
+        QTest::newRow("frame time 1e308") << head + rootEnd + "MOTION\nFrames: 2\nFrame Time: 1e308\n" << 13
+                                          << "the frame time must be 1e-05 to 10 s (100000 to 0.1 Hz), found 1e+308";
+        QTest::newRow("frame time 11 s") << head + rootEnd + "MOTION\nFrames: 2\nFrame Time: 11\n" << 13 << "found 11";
+        QTest::newRow("frame time 1e-9") << head + rootEnd + "MOTION\nFrames: 2\nFrame Time: 1e-9\n" << 13 << "found 1e-09";
+        QTest::newRow("frame time inf") << head + rootEnd + "MOTION\nFrames: 2\nFrame Time: inf\n" << 13
+                                        << "expected the frame time in seconds after 'Frame Time:', found 'inf'";
+        QTest::newRow("offset 1e308") << QByteArray("HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 1e308 0\n") << 4
+                                      << "OFFSET y of 'Hips' is 1e+308, beyond +-100000 file units";
+        QTest::newRow("end site offset 2e5") << head + "\tCHANNELS 0\n\tEnd Site\n\t{\n\t\tOFFSET 0 0 -2e5\n" << 8
+                                             << "OFFSET z of 'Hips_End' is -200000, beyond +-100000 file units";
+        QTest::newRow("offset overflow") << QByteArray("HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 1e999 0\n") << 4 << "found '1e999'";
+        QTest::newRow("rotation 1e308") << head + rootEnd + motion + "0 0 0\n0 0 1e308\n" << 15
+                                        << "'1e308' is beyond +-100000 degrees (value 2 of frame 1, joint 'Hips' Xrotation)";
+        QTest::newRow("position 1e6") << head + "\tCHANNELS 1 Xposition\n\tEnd Site\n\t{\n\t\tOFFSET 0 1 0\n\t}\n}\n"
+                                             + motion + "-1e6\n0\n"
+                                      << 14 << "'-1e6' is beyond +-100000 file units (value 0 of frame 0, joint 'Hips' Xposition)";
+        QTest::newRow("inf value") << head + rootEnd + motion + "0 0 0\n0 -inf 0\n" << 15 << "found '-inf'";
         QTest::newRow("non-numeric value") << head + rootEnd + motion + "0 0 0\n0 x 0\n" << 15
                                            << "found 'x' (value 1 of frame 1, joint 'Hips' Yrotation)";
         QTest::newRow("nan value") << head + rootEnd + motion + "0 nan 0\n0 0 0\n" << 14 << "found 'nan'";
@@ -270,6 +288,60 @@ private slots:
         QVERIFY(!readBvhText(cut, "13_32-half.bvh", &err));
         // The cut leaves a partial last line (too few values) or ends the frames early.
         QVERIFY2(err.startsWith(QStringLiteral("13_32-half.bvh:%1: ").arg(lines)), qPrintable(err));
+    }
+
+    // Huge lines give a short message (quoted input cut at 80 characters).
+    void hugeLinesGiveShortMessages_data()
+    {
+        QTest::addColumn<QByteArray>("text");
+        QTest::addColumn<QString>("expected");
+        const QByteArray junk(2'000'000, 'x');
+        QTest::newRow("2 MB first token") << junk << "big.bvh:1: expected HIERARCHY, found 'xxx";
+        QTest::newRow("2 MB joint name, one line") << "HIERARCHY ROOT " + junk
+                                                   << "big.bvh:1: unexpected end of file: expected '{' opening 'xxx";
+        QTest::newRow("2 MB joint name") << "HIERARCHY\nROOT " + junk + "\n{\n\tOFFSET 0 0 0\n\tBONE\n"
+                                         << "big.bvh:5: expected OFFSET, CHANNELS, JOINT, End Site or '}' in 'xxx";
+        QTest::newRow("2 MB value") << "HIERARCHY\nROOT a\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\nEnd Site\n{\nOFFSET 0 1 "
+                                       "0\n}\n}\nMOTION\nFrames: 1\nFrame Time: 0.1\n1"
+                                           + junk
+                                    << "big.bvh:14: expected a number, found '1xxx";
+    }
+
+    void hugeLinesGiveShortMessages()
+    {
+        QFETCH(QByteArray, text);
+        QFETCH(QString, expected);
+        QString err;
+        QVERIFY(!readBvhText(text, "big.bvh", &err, {1.0}));
+        QVERIFY2(err.startsWith(expected), qPrintable(err.left(300)));
+        QVERIFY2(err.size() < 250, qPrintable(QString::number(err.size())));
+    }
+
+    // A CR-only copy of a real file reads the same, and a bad value names its line.
+    void crOnlyRealFileReadsAsLines()
+    {
+        REQUIRE_MOCAP_DATA(dir);
+        QFile f(dir + "/13_32.bvh");
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray all = f.readAll();
+        all.replace("\r\n", "\n");
+        QByteArray cr = all;
+        cr.replace('\n', '\r');
+        QString err;
+        const std::optional<MotionClip> a = readBvhText(all, "lf.bvh", &err);
+        QVERIFY2(a, qPrintable(err));
+        const std::optional<MotionClip> b = readBvhText(cr, "cr.bvh", &err);
+        QVERIFY2(b, qPrintable(err));
+        QCOMPARE(b->values, a->values);
+        const int lines = int(all.count('\n'));
+        const qsizetype lastLine = cr.lastIndexOf('\r', cr.size() - 2) + 1;
+        cr.insert(lastLine, "1e308 ");
+        cr.remove(lastLine + 6, cr.indexOf(' ', lastLine + 6) - (lastLine + 6) + 1);
+        QVERIFY(!readBvhText(cr, "cr.bvh", &err));
+        QVERIFY2(err.startsWith(QStringLiteral("cr.bvh:%1: '1e308' is beyond +-100000 file units (value 0 of frame ")
+                                    .arg(lines)),
+                 qPrintable(err.left(300)));
+        QVERIFY(err.size() < 200);
     }
 
     void realFilesMatchTheirSources_data()
