@@ -2,6 +2,7 @@
 
 #include "body/euler.h"
 
+#include "capture_check.h"
 #include "segment_frames.h"
 
 #include "body/swivel.h"
@@ -255,6 +256,11 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         }
     }
 
+    if (const QString problem = virtualCaptureProblem(c, clip, binding); !problem.isEmpty()) {
+        if (error)
+            *error = problem;
+        return false;
+    }
     *out = std::move(c);
     return true;
 }

@@ -104,7 +104,9 @@ const QStringList& virtualTrackerNames();
 
 // false with *error (naming the clip and the offending option) for an empty clip,
 // a frame range outside the clip, a calibration frame outside the range or a
-// non-positive threshold / grip / tool length.
+// non-positive threshold / grip / tool length; and (naming the clip and its mocap
+// joints) for a capture that fails capture_check.h: a limb shorter than 1 cm,
+// dimensions or tracker poses that are not finite.
 bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& binding,
                         const VirtualOptions& options, VirtualCapture* out, QString* error);
 

@@ -276,6 +276,85 @@ private slots:
                              "muladd-chain.kgraph: the graph has no body.pose node"));
         QVERIFY(!QFile::exists(tmp.filePath("x.bvh")));
     }
+
+    // Damaged mocap is refused at the source, naming the user's file, its line and
+    // the joint or bone (never a temporary file or a later symptom), and nothing is
+    // written.
+    void damagedMocapIsRefusedAtTheSource_data()
+    {
+        QTest::addColumn<QString>("file");        // in the shared mocap folder
+        QTest::addColumn<QByteArray>("from");     // the first line containing it ...
+        QTest::addColumn<QByteArray>("to");       // ... becomes this
+        QTest::addColumn<QString>("copy");        // the damaged copy's name (beside 124.asf for the AMC)
+        QTest::addColumn<QString>("expected");    // stderr, after "kinegraph-cli: " and the copy's path
+        QTest::newRow("Frame Time 1e308") << "02_07_iclone.bvh" << QByteArray("Frame Time: 0.016667")
+                                          << QByteArray("Frame Time: 1e308") << "ft.bvh"
+                                          << ":668: the frame time must be 1e-05 to 10 s (100000 to 0.1 Hz), found 1e+308";
+        QTest::newRow("OFFSET 1e308") << "02_07_iclone.bvh" << QByteArray("OFFSET") << QByteArray("OFFSET 1e308 0 0")
+                                      << "off.bvh" << ":4: OFFSET x of 'CC_Base_Hip' is 1e+308, beyond +-100000 file units";
+        QTest::newRow("ASF bone length 0") << "124.asf" << QByteArray("length 7.1921") << QByteArray("     length 0") << "124.asf"
+                                           << ":29: bone 'lfemur' has length 0: a bone needs a length > 0";
+        QTest::newRow("ASF direction 0 0 0") << "124.asf" << QByteArray("direction 0.34202 -0.939693 0")
+                                             << QByteArray("direction 0 0 0") << "124.asf"
+                                             << ":28: bone 'lfemur' has direction (0, 0, 0): a bone needs a direction of "
+                                                "length > 0";
+    }
+
+    void damagedMocapIsRefusedAtTheSource()
+    {
+        REQUIRE_MOCAP_DATA(dir);
+        QFETCH(QString, file);
+        QFETCH(QByteArray, from);
+        QFETCH(QByteArray, to);
+        QFETCH(QString, copy);
+        QFETCH(QString, expected);
+        QTemporaryDir tmp;
+        QFile in(dir + "/" + file);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray text = in.readAll();
+        const qsizetype at = text.indexOf(from);
+        QVERIFY(at >= 0);
+        const qsizetype end = text.indexOf('\n', at);
+        text.replace(at, end - at, to);
+        QFile out(tmp.filePath(copy));
+        QVERIFY(out.open(QIODevice::WriteOnly) && out.write(text) == text.size());
+        out.close();
+        QString mocap = tmp.filePath(copy);
+        if (copy.endsWith(".asf")) {
+            QVERIFY(QFile::copy(dir + "/124_08.amc", tmp.filePath("124_08.amc")));
+            mocap = tmp.filePath("124_08.amc");
+        }
+        const CliResult convert = runCli({"convert", mocap, "--take", tmp.filePath("t.csv"), "--body", tmp.filePath("b.json")});
+        QCOMPARE(convert.err.trimmed(), "kinegraph-cli: " + tmp.filePath(copy) + expected);
+        QCOMPARE(convert.exitCode, 1);
+        QVERIFY(!QFile::exists(tmp.filePath("t.csv")) && !QFile::exists(tmp.filePath("b.json")));
+        const CliResult eval = runCli({"eval", graph("sword.kgraph"), "--mocap", mocap, "--frames-to", "9"});
+        QCOMPARE(eval.err.trimmed(), "kinegraph-cli: " + tmp.filePath(copy) + expected);
+        QCOMPARE(eval.exitCode, 1);
+    }
+
+    // A limb that mocap makes 0 m long is named with its mocap joints, not reported
+    // as a later symptom.
+    void zeroLengthLimbNamesItsJoints()
+    {
+        REQUIRE_MOCAP_DATA(dir);
+        QTemporaryDir tmp;
+        QFile in(dir + "/02_07_iclone.bvh");
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray text = in.readAll();
+        const qsizetype hand = text.indexOf("JOINT CC_Base_L_Hand");
+        const qsizetype offset = text.indexOf("OFFSET", hand);
+        text.replace(offset, text.indexOf('\n', offset) - offset, "OFFSET 0 0 0");
+        QFile out(tmp.filePath("hand.bvh"));
+        QVERIFY(out.open(QIODevice::WriteOnly) && out.write(text) == text.size());
+        out.close();
+        const CliResult r = runCli({"convert", tmp.filePath("hand.bvh"), "--take", tmp.filePath("t.csv")});
+        QCOMPARE(r.err.trimmed(), "kinegraph-cli: " + tmp.filePath("hand.bvh")
+                                      + ": the left forearm is 0 m in the take (median distance of mocap joints "
+                                        "'CC_Base_L_Forearm' and 'CC_Base_L_Hand'; rig iclone-cc-bvh): not a body (at "
+                                        "least 0.01 m)");
+        QVERIFY(!QFile::exists(tmp.filePath("t.csv")));
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCliEval)
