@@ -182,6 +182,35 @@ std::vector<Instance> configureNodes(const GraphSnapshot& s, const std::vector<i
     return out;
 }
 
+void checkUsedOutputs(const GraphSnapshot& s, const LinkTable& links, const std::vector<int>& order,
+                      const std::vector<Instance>& instances, Errors& errors)
+{
+    std::vector<std::vector<bool>> used(s.nodes.size());
+    for (const auto& inputs : links.drivers)
+        for (const auto& [from, output] : inputs)
+            if (from >= 0) {
+                std::vector<bool>& u = used[size_t(from)];
+                u.resize(s.nodes[size_t(from)].typeInfo->outputs.size(), false);
+                u[size_t(output)] = true;
+            }
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        const Node* node = instances[i].node.get();
+        const std::vector<bool>& u = used[size_t(order[i])];
+        if (!node)
+            continue;
+        const NodeSnapshot& n = s.nodes[size_t(order[i])];
+        for (std::size_t o = 0; o < u.size(); ++o) {
+            if (!u[o])
+                continue;
+            const QString why = node->unservedOutput(int(o));
+            if (!why.isEmpty()) {
+                const QString& port = n.typeInfo->outputs[o].name;
+                errors.append({n.id, port, QStringLiteral("%1.%2: %3").arg(n.name, port, why)});
+            }
+        }
+    }
+}
+
 InstanceCache recordInstances(const GraphSnapshot& s, const std::vector<int>& order,
                               const std::vector<Instance>& instances)
 {

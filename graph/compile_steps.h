@@ -7,6 +7,7 @@
 //   configureNodes an instance per node: the previous compile's when id, type,
 //                  parameter values, rate and folder are unchanged, else a new one,
 //                  configured and prepared
+//   checkUsedOutputs every connected output can be served (Node::unservedOutput)
 //   PlanBuilder    slots in one arena, constants of unconnected inputs, port tables,
 //                  probe taps
 //
@@ -82,6 +83,10 @@ ParamValues resolveParams(const GraphSnapshot& s, const NodeSnapshot& n);
 // error naming the node and its reason).
 std::vector<Instance> configureNodes(const GraphSnapshot& s, const std::vector<int>& order,
                                      const PrepareContext& prepare, const InstanceCache& previous, Errors& errors);
+// Step 4b. For each configured instance, every output that feeds a link is asked
+// Node::unservedOutput; a reason becomes an error on that node and port.
+void checkUsedOutputs(const GraphSnapshot& s, const LinkTable& links, const std::vector<int>& order,
+                      const std::vector<Instance>& instances, Errors& errors);
 // The cache a later compile reuses from.
 InstanceCache recordInstances(const GraphSnapshot& s, const std::vector<int>& order,
                               const std::vector<Instance>& instances);

@@ -25,6 +25,9 @@ CompileResult Compiler::compile(const GraphSnapshot& s)
         compile::configureNodes(s, order, PrepareContext{s.rate}, instances_, result.errors);
     if (!result.ok())
         return result;
+    compile::checkUsedOutputs(s, links, order, instances, result.errors);
+    if (!result.ok())
+        return result;
     for (const compile::Instance& i : instances)
         if (!i.bypassed)
             ++(i.reused ? result.reused : result.configured);

@@ -89,6 +89,19 @@ public:
     // Scheduler thread, once per frame, inputs already written by upstream nodes.
     virtual void process(const FrameContext& frame, const PortIO& io) = 0;
 
+    // Control thread, on every compile after configure (a reused instance too, since a
+    // wire edit configures nothing), for each output that feeds at least one link:
+    // empty when the node can serve it, else why it cannot, naming what is missing
+    // (a take source whose take has no tracker for a connected port). The compile
+    // then fails with "NODE.PORT: reason": a connected output that could only carry
+    // invalid values is a wiring error, not a default. Unconnected outputs are not
+    // asked. Default: every output can be served.
+    virtual QString unservedOutput(int output) const
+    {
+        (void)output;
+        return {};
+    }
+
     // Control thread, after configure: the natural length in seconds of a source that
     // plays something finite (a take, a mocap file); negative for everything else.
     // Runners use it as the default run length.

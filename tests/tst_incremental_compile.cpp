@@ -173,6 +173,34 @@ private slots:
         QVERIFY(second.plan->dump() != first.plan->dump());   // the wiring did change
     }
 
+    // A connected output the node cannot serve fails the compile, naming the node,
+    // the port and why: a source.take port whose tracker the take lacks. Checked on
+    // every compile, so a wire edit (which configures nothing) is caught too;
+    // unconnected, the port is fine.
+    void connectedOutputTheTakeLacksFailsTheCompile()
+    {
+        QTemporaryDir dir;
+        const QString file = dir.filePath("renamed.csv");
+        QVERIFY(writeFile(file, "# kinegraph-take 1\n# rate 60\n"
+                                "time,shoulder.px,shoulder.py,shoulder.pz,shoulder.qw,shoulder.qx,shoulder.qy,shoulder.qz,"
+                                "shoulder.valid,club.px,club.py,club.pz,club.qw,club.qx,club.qy,club.qz,club.valid\n"
+                                "0,0,1.4,0,1,0,0,0,1,0,1,0.3,1,0,0,0,1\n"));
+        GraphDocument doc(registry_);
+        QVERIFY(test::buildGraph(doc, "take=source.take a=tracker.split b=tracker.split", {"take.shoulder->a.sample"}));
+        QVERIFY(doc.setParam(doc.findNode("take"), "file", file));
+        Compiler compiler;
+        CompileResult first = compiler.compile(doc, nullptr, {});
+        QVERIFY2(first.ok(), qPrintable(first.errorText()));   // 'tool' is not connected: fine
+        QVERIFY(doc.connectPorts({doc.findNode("take"), "tool", doc.findNode("b"), "sample"}).ok());
+        const CompileResult second = compiler.compile(doc, nullptr, {});
+        QCOMPARE(second.errors.size(), 1);
+        QCOMPARE(second.errors.first().node, doc.findNode("take"));
+        QCOMPARE(second.errors.first().port, QString("tool"));
+        QCOMPARE(second.errors.first().message,
+                 QStringLiteral("take.tool: the take %1 has no tracker 'tool' (it has shoulder, club)").arg(file));
+        QVERIFY(!second.plan);
+    }
+
     void reuseNeedsALivePlanAndTheSameRate()
     {
         GraphDocument doc(registry_);

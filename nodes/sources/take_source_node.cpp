@@ -8,11 +8,14 @@
 // allocation-free; a jump -- time going back, a loop, or forward by kScanFrames
 // frames or more, as a transport's seek does -- finds the frame by binary search,
 // O(log n), with the same result a fresh run at that time gives). Past the end it
-// holds the last frame (or loops with `loop`) and `finished` is 1. A port whose
-// tracker the take does not have outputs invalid samples. The cursor is carried
-// across plan swaps.
+// holds the last frame (or loops with `loop`) and `finished` is 1. A tracker port
+// whose tracker the take does not have is refused when it is connected (the compile
+// fails naming the take file, the port and the trackers the take has: a renamed or
+// missing tracker would otherwise feed the graph invalid samples all take long);
+// unconnected, it outputs invalid samples. The cursor is carried across plan swaps.
 #include "nodes/body/body_nodes.h"
 
+#include "io/bounded_file.h"
 #include "take/take.h"
 #include "graph/node_spec.h"
 #include "graph/resource_cache.h"
@@ -77,6 +80,14 @@ public:
         }
         io.output<Scalar>(kTakeFrame) = double(cursor);
         io.output<Scalar>(kFinished) = finished ? 1.0 : 0.0;
+    }
+
+    QString unservedOutput(int output) const override
+    {
+        if (output >= kPortCount || column_[size_t(output)] >= 0)
+            return {};
+        return QStringLiteral("the take %1 has no tracker '%2' (it has %3)")
+            .arg(path_, QLatin1String(kPorts[output]), io::quoteInput(take_->trackers.join(QStringLiteral(", ")), 160));
     }
 
 private:
