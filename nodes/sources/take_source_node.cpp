@@ -123,7 +123,7 @@ NodeSpec<TakeSourceNode> TakeSourceNode::spec()
                   "wrist, ankle, shoulder-joint and hip-joint trackers when the take has them: fitting and "
                   "evaluation takes made from mocap do).");
     for (int i = 0; i < kPortCount; ++i)
-        s.out<TrackerSample>(i, kPorts[i], "World, metres; invalid when the take lacks it.");
+        s.out<TrackerSample>(i, kPorts[i], "World, metres. Connected, the take must have this tracker (else the compile fails); unconnected, invalid when it lacks it.");
     return s.out<Scalar>(kTakeFrame, "take_frame", "Index of the take frame played.")
         .out<Scalar>(kFinished, "finished", "1 once past the take's end (without loop).")
         .file("file", &N::path_, "Take CSV (paths relative to the working directory).")
