@@ -14,6 +14,21 @@
 using namespace kg;
 using namespace kg::take;
 
+namespace {
+
+// Parses `rows` under a header of one tracker 'a' at 100 Hz; false (with a warning) when refused.
+bool parsedOneTracker(const QByteArray& rows, Take* out)
+{
+    QString why;
+    if (parseTake("# kinegraph-take 1\n# rate 100\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n" + rows, "t.csv", out,
+                  &why))
+        return true;
+    qWarning("%s", qPrintable(why));
+    return false;
+}
+
+} // namespace
+
 class TestTake : public QObject {
     Q_OBJECT
 
@@ -162,11 +177,8 @@ private slots:
 
     void invalidSamplesMayHoldAnything()
     {
-        const QByteArray text = "# kinegraph-take 1\n# rate 100\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n"
-                                "0,nan,nan,nan,0,0,0,0,0\n0.01,1,2,3,1,0,0,0,1\n";
         Take t;
-        QString why;
-        QVERIFY2(parseTake(text, "t.csv", &t, &why), qPrintable(why));
+        QVERIFY(parsedOneTracker("0,nan,nan,nan,0,0,0,0,0\n0.01,1,2,3,1,0,0,0,1\n", &t));
         QCOMPARE(t.frameCount(), 2);
         QVERIFY(!t.samples[0][0].valid);
         QVERIFY(t.samples[0][1].valid);
@@ -177,11 +189,8 @@ private slots:
     // Inside the stated tolerance (| |q| - 1 | <= 1e-3) a quaternion is normalised.
     void quaternionNearUnitIsNormalised()
     {
-        const QByteArray text = "# kinegraph-take 1\n# rate 100\ntime,a.px,a.py,a.pz,a.qw,a.qx,a.qy,a.qz,a.valid\n"
-                                "0,0,0,0,1.0009,0,0,0,1\n0.01,0,0,0,0,0,0.9991,0,1\n";
         Take t;
-        QString why;
-        QVERIFY2(parseTake(text, "t.csv", &t, &why), qPrintable(why));
+        QVERIFY(parsedOneTracker("0,0,0,0,1.0009,0,0,0,1\n0.01,0,0,0,0,0,0.9991,0,1\n", &t));
         QCOMPARE(t.samples[0][0].pose.rotation.norm(), 1.0);
         QCOMPARE(t.samples[0][1].pose.rotation.norm(), 1.0);
         QCOMPARE(t.samples[0][1].pose.rotation.y(), 1.0);
