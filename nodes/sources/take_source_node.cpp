@@ -8,11 +8,14 @@
 // allocation-free; a jump -- time going back, a loop, or forward by kScanFrames
 // frames or more, as a transport's seek does -- finds the frame by binary search,
 // O(log n), with the same result a fresh run at that time gives). Past the end it
-// holds the last frame (or loops with `loop`) and `finished` is 1. A port whose
-// tracker the take does not have outputs invalid samples. The cursor is carried
-// across plan swaps.
+// holds the last frame (or loops with `loop`) and `finished` is 1. A tracker port
+// whose tracker the take does not have is refused when it is connected (the compile
+// fails naming the take file, the port and the trackers the take has: a renamed or
+// missing tracker would otherwise feed the graph invalid samples all take long);
+// unconnected, it outputs invalid samples. The cursor is carried across plan swaps.
 #include "nodes/body/body_nodes.h"
 
+#include "io/bounded_file.h"
 #include "take/take.h"
 #include "graph/node_spec.h"
 #include "graph/resource_cache.h"
@@ -79,6 +82,14 @@ public:
         io.output<Scalar>(kFinished) = finished ? 1.0 : 0.0;
     }
 
+    QString unservedOutput(int output) const override
+    {
+        if (output >= kPortCount || column_[size_t(output)] >= 0)
+            return {};
+        return QStringLiteral("the take %1 has no tracker '%2' (it has %3)")
+            .arg(path_, QLatin1String(kPorts[output]), io::quoteInput(take_->trackers.join(QStringLiteral(", ")), 160));
+    }
+
 private:
     bool configured(QString* error) override
     {
@@ -112,7 +123,7 @@ NodeSpec<TakeSourceNode> TakeSourceNode::spec()
                   "wrist, ankle, shoulder-joint and hip-joint trackers when the take has them: fitting and "
                   "evaluation takes made from mocap do).");
     for (int i = 0; i < kPortCount; ++i)
-        s.out<TrackerSample>(i, kPorts[i], "World, metres; invalid when the take lacks it.");
+        s.out<TrackerSample>(i, kPorts[i], "World, metres. Connected, the take must have this tracker (else the compile fails); unconnected, invalid when it lacks it.");
     return s.out<Scalar>(kTakeFrame, "take_frame", "Index of the take frame played.")
         .out<Scalar>(kFinished, "finished", "1 once past the take's end (without loop).")
         .file("file", &N::path_, "Take CSV (paths relative to the working directory).")
