@@ -199,6 +199,12 @@ private slots:
         QCOMPARE(second.errors.first().message,
                  QStringLiteral("take.tool: the take %1 has no tracker 'tool' (it has shoulder, club)").arg(file));
         QVERIFY(!second.plan);
+        // A joint tracker (evaluation, fitting, the ghost) is optional: a take from
+        // three real trackers has none.
+        QVERIFY(doc.disconnectPorts({doc.findNode("take"), "tool", doc.findNode("b"), "sample"}));
+        QVERIFY(doc.connectPorts({doc.findNode("take"), "left_elbow", doc.findNode("b"), "sample"}).ok());
+        const CompileResult third = compiler.compile(doc, nullptr, {});
+        QVERIFY2(third.ok(), qPrintable(third.errorText()));
     }
 
     void reuseNeedsALivePlanAndTheSameRate()

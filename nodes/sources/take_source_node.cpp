@@ -8,11 +8,14 @@
 // allocation-free; a jump -- time going back, a loop, or forward by kScanFrames
 // frames or more, as a transport's seek does -- finds the frame by binary search,
 // O(log n), with the same result a fresh run at that time gives). Past the end it
-// holds the last frame (or loops with `loop`) and `finished` is 1. A tracker port
-// whose tracker the take does not have is refused when it is connected (the compile
-// fails naming the take file, the port and the trackers the take has: a renamed or
-// missing tracker would otherwise feed the graph invalid samples all take long);
-// unconnected, it outputs invalid samples. The cursor is carried across plan swaps.
+// holds the last frame (or loops with `loop`) and `finished` is 1. The method's three
+// trackers (shoulder, waist, tool) are required when their port is connected: a take
+// without one fails the compile naming the take file, the port and the trackers the
+// take has (a renamed or missing tracker would otherwise feed the pipeline invalid
+// samples all take long). The joint trackers (elbows ... hips: evaluation, fitting,
+// the viewport's ghost) are optional: a take from three real trackers has none, and
+// their ports output invalid samples (body.truth_pose then draws no ghost). The
+// cursor is carried across plan swaps.
 #include "nodes/body/body_nodes.h"
 
 #include "io/bounded_file.h"
@@ -31,6 +34,7 @@ const char* kPorts[] = {"shoulder",      "waist",          "tool",      "left_el
                         "left_knee",     "right_knee",     "left_wrist", "right_wrist", "left_ankle",
                         "right_ankle",   "left_shoulder",  "right_shoulder", "left_hip", "right_hip"};
 constexpr int kPortCount = 15;
+constexpr int kRequiredPorts = 3;   // shoulder, waist, tool: the method's trackers
 constexpr int kTakeFrame = kPortCount, kFinished = kPortCount + 1;
 // The cursor steps forward fewer than this many frames; a longer jump is a search.
 constexpr int kScanFrames = 4;
@@ -84,7 +88,7 @@ public:
 
     QString unservedOutput(int output) const override
     {
-        if (output >= kPortCount || column_[size_t(output)] >= 0)
+        if (output >= kRequiredPorts || column_[size_t(output)] >= 0)
             return {};
         return QStringLiteral("the take %1 has no tracker '%2' (it has %3)")
             .arg(path_, QLatin1String(kPorts[output]), io::quoteInput(take_->trackers.join(QStringLiteral(", ")), 160));
