@@ -31,3 +31,10 @@ add_executable(kinegraph-bench-viewport viewport_bench.cpp)
 target_link_libraries(kinegraph-bench-viewport PRIVATE kg_viewport kg_cli kg_warnings)
 target_compile_definitions(kinegraph-bench-viewport PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# kinegraph-bench-fit: one `fit --mocap 02_07_iclone.bvh --sport sword` in process,
+# its wall time and the process's peak RSS.
+add_executable(kinegraph-bench-fit fit_bench.cpp)
+target_link_libraries(kinegraph-bench-fit PRIVATE kg_cli kg_warnings)
+target_compile_definitions(kinegraph-bench-fit PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
+  KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
