@@ -8,7 +8,8 @@
 //   "terms": [...], "coefficients": [...] (intercept first), "std_errors": [...],
 //   "residual_sd", "r2", "adj_r2", "n", "skipped_rows", "degree" (poly),
 //   "degree_selection": {...} (poly auto), "steps": [...] (stepwise),
-//   "spread_correlation", "durbin_watson"}.
+//   "spread_correlation", "durbin_watson"} -- the last two left out, and
+//   "exact_fit": true written, when every residual is 0.
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "cli_fit.h"
@@ -249,8 +250,14 @@ int fitCsvCommand(const QStringList& args)
     for (Eigen::Index k = 0; k < lf.coefficients.size(); ++k)
         std::printf("%-24s %22.15g %22.15g\n", qPrintable(terms[k]), lf.coefficients(k), lf.stdErrors(k));
     std::printf("n %d, residual SD %.15g, R2 %.15g, adjusted R2 %.15g\n", lf.n, lf.residualSd, lf.r2, lf.adjR2);
-    std::printf("diagnostics: corr(|residual|, predicted) %s, Durbin-Watson %s\n",
-                qPrintable(fitting::formatFixed(dg.spreadCorrelation, 3)), qPrintable(fitting::formatFixed(dg.durbinWatson, 3)));
+    // An exact fit (every residual 0) has no residual statistics: they are left out,
+    // and said so, rather than written as null.
+    const bool exact = lf.rss == 0.0;
+    if (exact)
+        std::printf("diagnostics: the residuals are all 0 (an exact fit): no residual spread or Durbin-Watson\n");
+    else
+        std::printf("diagnostics: corr(|residual|, predicted) %s, Durbin-Watson %s\n",
+                    qPrintable(fitting::formatFixed(dg.spreadCorrelation, 3)), qPrintable(fitting::formatFixed(dg.durbinWatson, 3)));
 
     json["terms"] = QJsonArray::fromStringList(terms);
     json["coefficients"] = array(lf.coefficients);
@@ -259,8 +266,12 @@ int fitCsvCommand(const QStringList& args)
     json["r2"] = num(lf.r2);
     json["adj_r2"] = num(lf.adjR2);
     json["n"] = lf.n;
-    json["spread_correlation"] = num(dg.spreadCorrelation);
-    json["durbin_watson"] = num(dg.durbinWatson);
+    if (exact) {
+        json["exact_fit"] = true;
+    } else {
+        json["spread_correlation"] = num(dg.spreadCorrelation);
+        json["durbin_watson"] = num(dg.durbinWatson);
+    }
     if (p.isSet("json"))
         writeText(p.value("json"), QJsonDocument(json).toJson(QJsonDocument::Indented));
 

@@ -134,6 +134,7 @@ int renderCommand(const QStringList& args)
     options.frames = frames.last + 1;
     options.rate = rate;
     options.drainEvery = 1;
+    options.label = path;
     options.drain = [&] {
         if (!poses->readLatest(&v) || !failure.isEmpty())
             return;

@@ -199,6 +199,7 @@ int runCommand(const QStringList& args)
     options.frames = frames;
     options.rate = rate;
     options.drainEvery = kDrainEvery;
+    options.label = path;
     options.drain = [&] {
         if (poseRing)
             poseRing->drain([&](std::int64_t, double, const void* v) { poses.push_back(*static_cast<const Pose*>(v)); });

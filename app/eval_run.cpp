@@ -248,6 +248,7 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     options.rate = capture.take.rate;
     options.frames = frames;
     options.drainEvery = kDrainEvery;
+    options.label = setup.graphPath;
     options.drain = [&] {
         poseRing->drain([&](std::int64_t, double, const void* v) { run.poses.push_back(*static_cast<const Pose*>(v)); });
         for (int l = 0; l < body::kLimbCount; ++l)

@@ -41,15 +41,21 @@ OfflineRunResult runPlanOffline(std::unique_ptr<Plan> plan, const OfflineRunOpti
     result.wallSeconds = double(timer.nsecsElapsed()) * 1e-9;
     if (o.progress)
         o.progress(o.frames, o.frames);
+    QStringList outputErrors;
     if (const Plan* p = scheduler.currentPlan())
         for (std::size_t i = 0; i < p->opCount(); ++i) {
             NodeRunReport r{p->opInfo(i).name, p->opInfo(i).type, p->opStats(i).meanNs.load(), {}};
+            QString why;
+            if (!p->node(i).finishOutput(&why))
+                outputErrors << QStringLiteral("%1: %2").arg(r.name, why);
             if (const char* problem = p->node(i).problem()) {
                 r.problem = QString::fromUtf8(problem);
                 result.problems << QStringLiteral("%1: %2").arg(r.name, r.problem);
             }
             result.nodes.push_back(std::move(r));
         }
+    if (!outputErrors.isEmpty())
+        throw CliError{o.label.isEmpty() ? outputErrors.first() : QStringLiteral("%1: %2").arg(o.label, outputErrors.first())};
     return result;
 }
 

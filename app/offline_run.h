@@ -34,6 +34,7 @@ struct OfflineRunOptions {
     std::function<void()> drain;
     // Called with (frames done, frames in all) every 16 drains and at the end.
     std::function<void(std::int64_t, std::int64_t)> progress;
+    QString label;   // the graph, first in an output error
 };
 
 struct NodeRunReport {
@@ -50,6 +51,9 @@ struct OfflineRunResult {
     QStringList problems;               // "node: problem", nodes with one only
 };
 
+// Runs the plan, then has every node finish its output (Node::finishOutput) while
+// the plan is still alive: an output that could not be written throws
+// "LABEL: NODE: FILE: reason" (options.label), so the command fails.
 OfflineRunResult runPlanOffline(std::unique_ptr<Plan> plan, const OfflineRunOptions& options);
 
 } // namespace kg::cli

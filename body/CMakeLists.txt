@@ -7,6 +7,7 @@ add_library(kg_body STATIC
   euler.h euler.cpp
   skeleton.h skeleton.cpp
   body_file.h body_file.cpp
+  body_bounds.h body_bounds.cpp
   body_value.h
   swivel.h swivel.cpp
   two_bone_ik.h two_bone_ik.cpp

@@ -7,8 +7,11 @@
 
 namespace kg::body {
 
-// Reads `path`. Errors name the file and the place: "PATH: cannot open: ...",
-// "PATH: not valid JSON: ... at line L, column C (byte B)", "PATH: $.thigh: ...".
+// Reads `path`: a JSON object with every key toJson writes (no defaults are taken
+// for a missing key, and an unknown key is refused: a typo is not a default), each in
+// its plausible range (body_bounds.h). Errors name the file and the place:
+// "PATH: cannot open: ...", "PATH: not valid JSON: ... at line L, column C (byte B)",
+// "PATH: $.thigh: missing (...)", "PATH: $.upper_arm[0]: 1e+308 m is outside ...".
 bool loadBodyFile(const QString& path, BodyDimensions* out, QString* error);
 
 // Writes `dims` to `path` atomically (QSaveFile), indented. "PATH: cannot write: ...".

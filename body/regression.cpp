@@ -2,6 +2,7 @@
 
 #include "euler.h"
 #include "graph/json_file.h"
+#include "io/bounded_file.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -18,6 +19,82 @@ const char* kChannels[] = {"tx", "ty", "tz", "rx", "ry", "rz"};
 const char* kTravel[] = {"any", "toward_side", "toward_front"};
 
 double wrapDeg(double a) { return std::remainder(a, 360.0); }
+
+// The labels of the state machines a set's cases select on: body.yaw_state's
+// (nodes/body/yaw_state_node.cpp) and body.swing_phase's (swing_phase.h).
+const char* kStates[] = {"front", "left", "right", "backswing", "downswing"};
+
+bool isKnownState(const QString& s)
+{
+    for (const char* k : kStates)
+        if (s == QLatin1String(k))
+            return true;
+    return false;
+}
+
+QString knownStates()
+{
+    QStringList names;
+    for (const char* k : kStates)
+        names << QLatin1String(k);
+    return names.join(QLatin1String(", "));
+}
+
+// The plausible range of each variable, either origin: translations within a capture
+// volume (+-3 m), rotations a full turn (+-180 deg). A formula whose UA leaves
+// +-kMaxSwivelDeg (or is not finite) anywhere in it is broken, not fitted.
+constexpr double kTranslationRange = 3.0;    // m
+constexpr double kRotationRange = 180.0;     // deg
+constexpr double kMaxSwivelDeg = 1e6;        // about 2,800 turns: far beyond any fit's extrapolation
+
+double rangeOf(const Variable& v)
+{
+    return int(v.channel) >= int(Channel::Rx) ? kRotationRange : kTranslationRange;
+}
+
+// Evaluates `f` over its variables' plausible ranges (a polynomial at 401 points;
+// a linear formula at its exact extreme, the box's corner). Empty when plausible,
+// else the reason.
+QString implausibleSwivel(const Formula& f)
+{
+    auto bad = [](double ua) { return !std::isfinite(ua) || std::abs(ua) > kMaxSwivelDeg; };
+    auto describe = [](double ua, const QString& where) {
+        return std::isfinite(ua)
+                   ? QStringLiteral("UA reaches %1 deg at %2 (more than %3 deg: the coefficients are broken)")
+                         .arg(ua, 0, 'g', 4).arg(where).arg(kMaxSwivelDeg, 0, 'g', 3)
+                   : QStringLiteral("UA is not finite at %1 (the coefficients overflow)").arg(where);
+    };
+    if (f.kind == Formula::Kind::Polynomial) {
+        const double r = rangeOf(f.inputs[0]);
+        ChannelValues x;
+        for (int k = 0; k <= 400; ++k) {
+            const double v = -r + 2.0 * r * k / 400.0;
+            x.v[size_t(f.inputs[0].tracker)][size_t(f.inputs[0].channel)] = v;
+            const double ua = f.evaluate(x);
+            if (bad(ua))
+                return describe(ua, QStringLiteral("%1 = %2").arg(f.inputs[0].name()).arg(v));
+        }
+        return {};
+    }
+    double reach = std::abs(f.coefficients[0]);
+    for (size_t i = 0; i < f.inputs.size(); ++i)
+        reach += std::abs(f.coefficients[i + 1]) * rangeOf(f.inputs[i]);
+    return bad(reach) ? describe(reach, QStringLiteral("a corner of the variables' range")) : QString();
+}
+
+const char* jsonTypeName(const QJsonValue& v)
+{
+    switch (v.type()) {
+    case QJsonValue::Null: return "null";
+    case QJsonValue::Bool: return "bool";
+    case QJsonValue::Double: return "number";
+    case QJsonValue::String: return "string";
+    case QJsonValue::Array: return "array";
+    case QJsonValue::Object: return "object";
+    case QJsonValue::Undefined: break;
+    }
+    return "undefined";
+}
 
 QString mirrorState(const QString& s)
 {
@@ -163,7 +240,7 @@ bool Formula::fromJson(const QJsonObject& o, Formula* out, QString* error)
     for (const QString& n : names) {
         Variable v;
         if (!Variable::parse(n, &v)) {
-            *error = QStringLiteral(".x: '%1' is not a variable (shoulder|waist|tool).(tx|ty|tz|rx|ry|rz)").arg(n);
+            *error = QStringLiteral(".x: '%1' is not a variable (shoulder|waist|tool).(tx|ty|tz|rx|ry|rz)").arg(io::quoteInput(n));
             return false;
         }
         f.inputs.push_back(v);
@@ -241,8 +318,20 @@ bool RegressionSet::fromJson(const QJsonObject& o, RegressionSet* out, QString* 
     };
     if (o.value("format").toString() != "kinegraph-regressions")
         return fail("$.format", "expected \"kinegraph-regressions\"");
-    if (o.value("version").toInt() != 1)
-        return fail("$.version", QStringLiteral("this build reads version 1, the file says %1").arg(o.value("version").toVariant().toString()));
+    const QJsonValue version = o.value("version");
+    if (!version.isDouble())
+        return fail("$.version", version.isUndefined() ? QStringLiteral("missing (this build reads version 1)")
+                                                       : QStringLiteral("must be a number (1), not %1")
+                                                             .arg(version.isString() ? QStringLiteral("the string \"%1\"")
+                                                                                            .arg(io::quoteInput(version.toString()))
+                                                                                     : QStringLiteral("a JSON %1").arg(jsonTypeName(version))));
+    if (version.toDouble() != 1.0)
+        return fail("$.version", QStringLiteral("this build reads version 1, the file says %1").arg(version.toDouble()));
+    for (const char* key : {"sport", "origin", "note"})
+        if (o.contains(key) && !o.value(key).isString())
+            return fail(QStringLiteral("$.%1").arg(QLatin1String(key)), QStringLiteral("expected a string"));
+    if (o.contains("mirror") && !o.value("mirror").isBool())
+        return fail("$.mirror", QStringLiteral("expected true or false"));
     RegressionSet s;
     s.sport = o.value("sport").toString();
     s.origin = o.value("origin").toString("calibration");
@@ -250,18 +339,27 @@ bool RegressionSet::fromJson(const QJsonObject& o, RegressionSet* out, QString* 
         return fail("$.origin", "expected \"calibration\" or \"absolute\"");
     s.mirror = o.value("mirror").toBool(true);
     s.note = o.value("note").toString();
+    if (!o.value("cases").isArray())
+        return fail("$.cases", o.contains("cases") ? QStringLiteral("expected an array of cases")
+                                                   : QStringLiteral("missing: a set needs its cases (without one, every swivel would be 0)"));
     const QJsonArray cs = o.value("cases").toArray();
+    if (cs.isEmpty())
+        return fail("$.cases", QStringLiteral("no cases: a set needs at least one (without one, every swivel would be 0)"));
     for (int i = 0; i < cs.size(); ++i) {
         const QString path = QStringLiteral("$.cases[%1]").arg(i);
+        if (!cs[i].isObject())
+            return fail(path, QStringLiteral("expected a case object {\"group\", \"state\", \"left\"/\"right\"}"));
         const QJsonObject c = cs[i].toObject();
         RegressionCase rc;
         const QString group = c.value("group").toString();
         if (group != "upper" && group != "lower")
-            return fail(path + ".group", "expected \"upper\" or \"lower\"");
+            return fail(path + ".group", QStringLiteral("expected \"upper\" or \"lower\""));
         rc.group = group == "upper" ? Group::Upper : Group::Lower;
         rc.state = c.value("state").toString();
         if (rc.state.isEmpty())
-            return fail(path + ".state", "expected a state label");
+            return fail(path + ".state", QStringLiteral("expected a state label (%1)").arg(knownStates()));
+        if (!isKnownState(rc.state))
+            return fail(path + ".state", QStringLiteral("unknown state \"%1\" (known: %2)").arg(io::quoteInput(rc.state), knownStates()));
         const QString travel = c.value("travel").toString("any");
         int t = -1;
         for (int k = 0; k < 3; ++k)
@@ -277,8 +375,12 @@ bool RegressionSet::fromJson(const QJsonObject& o, RegressionSet* out, QString* 
                 continue;
             Formula f;
             QString why;
+            if (!c.value(key).isObject())
+                return fail(path + "." + key, QStringLiteral("expected a formula object {\"kind\", \"x\", \"coefficients\"}"));
             if (!Formula::fromJson(c.value(key).toObject(), &f, &why))
                 return fail(path + "." + key + why.section(':', 0, 0), why.section(':', 1).trimmed());
+            if (const QString implausible = implausibleSwivel(f); !implausible.isEmpty())
+                return fail(path + "." + key + ".coefficients", implausible);
             rc.limb[size_t(side)] = f;
         }
         if (!rc.limb[0] && !rc.limb[1])

@@ -1,5 +1,7 @@
 #include "skeleton.h"
 
+#include "body_bounds.h"
+
 #include <QJsonArray>
 
 namespace kg::body {
@@ -236,6 +238,8 @@ bool BodyDimensions::fromJson(const QJsonObject& o, BodyDimensions* out, QString
             }
         }
     }
+    if (!checkBodyBounds(d, &e))
+        return false;
     *out = d;
     return true;
 }

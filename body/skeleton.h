@@ -99,7 +99,9 @@ struct BodyDimensions {
 
     QJsonObject toJson() const;
     // Missing keys keep their defaults; a key of the wrong shape fails with *error
-    // naming it ("$.thigh: expected [left, right]"). The old names of two keys
+    // naming it ("$.thigh: expected [left, right]"), and so does a dimension outside
+    // its plausible range (body_bounds.h). A body *file* must give every key
+    // (loadBodyFile, body_file.h). The old names of two keys
     // ("left_hip_ws", "chest_ws", before the _ps suffix) still read as "left_hip_ps"
     // and "chest_ps"; a file with both names of one key fails naming both. toJson
     // writes the new names.

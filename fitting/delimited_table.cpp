@@ -150,7 +150,12 @@ bool parseNumericColumns(const QByteArray& bytes, const QString& fileName, const
             const double v = c.text.toDouble(&ok);
             if (!ok || !std::isfinite(v))
                 return fail(l + 1, c.column, QStringLiteral("column '%1' (%2): '%3' is not a number")
-                                                 .arg(r.names[qsizetype(j)]).arg(index[j] + 1).arg(c.text));
+                                                 .arg(r.names[qsizetype(j)]).arg(index[j] + 1).arg(io::quoteInput(c.text)));
+            if (std::abs(v) > kMaxTableMagnitude)
+                return fail(l + 1, c.column, QStringLiteral("column '%1' (%2): %3 is beyond +-%4, the largest magnitude "
+                                                            "a fit takes (give the column in a larger unit)")
+                                                 .arg(r.names[qsizetype(j)]).arg(index[j] + 1).arg(io::quoteInput(c.text))
+                                                 .arg(kMaxTableMagnitude, 0, 'g', 3));
             row.push_back(v);
         }
         if (missing) {

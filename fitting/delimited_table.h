@@ -9,7 +9,9 @@
 //
 // Missing values: an empty cell, "nan", "NaN", "NA" or "-" in a requested column
 // makes the row skipped (counted in skippedRows, with the first such line noted);
-// other cells of the row are not read. Infinity is an error like any non-number.
+// other cells of the row are not read. Infinity is an error like any non-number, and
+// so is a magnitude above kMaxTableMagnitude: squares and products of such values
+// (sums of squares, a polynomial's powers) would overflow or lose every digit.
 //
 // Thread: pure function, any thread. Failure: false with *error naming the file,
 // the line and the column ("data.csv:12:7: column 'ua' (3): 'abc' is not a
@@ -23,6 +25,8 @@
 #include <QStringList>
 
 namespace kg::fitting {
+
+inline constexpr double kMaxTableMagnitude = 1e12;
 
 struct NumericColumns {
     QStringList available;          // every header name, in order

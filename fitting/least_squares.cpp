@@ -1,6 +1,8 @@
 #include "least_squares.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace kg::fitting {
 
@@ -54,9 +56,14 @@ LinearFit solve(const MatrixR& A, const Eigen::VectorXd& yd, bool intercept)
     qr.setThreshold(Real(1e-13));
     if (qr.rank() < p) {
         fit.error = QStringLiteral("the predictors are collinear (rank %1 of %2)").arg(qr.rank()).arg(p);
+        fit.rankDeficient = true;
         return fit;
     }
     const VectorR b = qr.solve(y).cwiseQuotient(scale);
+    if (!b.cast<double>().allFinite()) {
+        fit.error = QStringLiteral("the fitted coefficients overflow a double: give the data in other units");
+        return fit;
+    }
     const VectorR fitted = A * b;
     const VectorR residuals = y - fitted;
     const Real rss = residuals.squaredNorm();
@@ -105,6 +112,16 @@ LinearFit fitPolynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int 
         return bad;
     }
     const int first = intercept ? 0 : 1;
+    Real maxAbs = 0;
+    for (Eigen::Index i = 0; i < x.size(); ++i)
+        maxAbs = std::max(maxAbs, std::abs(Real(x(i))));
+    if (std::isfinite(double(maxAbs)) && degree > 0
+        && std::pow(maxAbs, Real(degree)) > Real(std::numeric_limits<double>::max())) {
+        LinearFit bad;
+        bad.error = QStringLiteral("x^%1 overflows for x = %2 (beyond %3): give x in a larger unit or lower the degree")
+                        .arg(degree).arg(double(maxAbs), 0, 'g', 6).arg(std::numeric_limits<double>::max(), 0, 'g', 3);
+        return bad;
+    }
     MatrixR A(x.size(), degree + 1 - first);
     for (Eigen::Index i = 0; i < x.size(); ++i) {
         Real power = 1;
@@ -114,7 +131,16 @@ LinearFit fitPolynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int 
             power *= Real(x(i));
         }
     }
-    return solve(A, y, intercept);
+    LinearFit fit = solve(A, y, intercept);
+    if (fit.rankDeficient && x.size() > 1) {
+        const double mean = x.mean();
+        const double spread = std::sqrt((x.array() - mean).square().sum() / double(x.size() - 1));
+        if (spread < 1e-3 * std::abs(mean))
+            fit.error += QStringLiteral(": x sits far from 0 for its spread (mean %1, SD %2), so its powers are nearly "
+                                        "proportional; subtract a centre from x first")
+                             .arg(mean, 0, 'g', 6).arg(spread, 0, 'g', 3);
+    }
+    return fit;
 }
 
 double evaluatePolynomial(const Eigen::VectorXd& coefficients, double x)

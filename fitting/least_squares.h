@@ -34,6 +34,7 @@ struct LinearFit {
     int n = 0;                          // rows
     int p = 0;                          // fitted coefficients (the intercept included)
     bool intercept = true;
+    bool rankDeficient = false;         // !ok because the columns are (numerically) collinear
 };
 
 // y ~ [1] X. X has one column per predictor. Needs n > p rows and finite values.
@@ -41,6 +42,9 @@ LinearFit fitLinear(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, bool int
 
 // y ~ c0 + c1 x + ... + cd x^d (coefficients ascending; without the intercept c0 is
 // left out and coefficients start at c1). The powers are formed in long double.
+// Powers beyond a double's range are refused as an overflow (naming the x and the
+// power), not reported as collinear; collinear powers of an x far from 0 for its
+// spread say so (centre x).
 LinearFit fitPolynomial(const Eigen::VectorXd& x, const Eigen::VectorXd& y, int degree, bool intercept = true);
 
 // c0 + c1 x + ... evaluated by Horner's rule (coefficients ascending, as fitted with

@@ -1,5 +1,7 @@
 #include "graph_document.h"
 
+#include "io/bounded_file.h"
+
 #include "document_commands.h"
 #include "node_registry.h"
 
@@ -43,7 +45,7 @@ NodeId GraphDocument::addNode(const QString& type, const QString& name, QString*
 {
     if (!registry_.find(type)) {
         if (error)
-            *error = QStringLiteral("unknown node type '%1'").arg(type);
+            *error = QStringLiteral("unknown node type '%1'").arg(io::quoteInput(type));
         return kInvalidNode;
     }
     NodeRecord r;
@@ -54,11 +56,11 @@ NodeId GraphDocument::addNode(const QString& type, const QString& name, QString*
         r.name = uniqueName(type.section('.', -1));
     } else if (!isValidNodeName(name)) {
         if (error)
-            *error = QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not starting with a digit)").arg(name);
+            *error = QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not starting with a digit)").arg(io::quoteInput(name));
         return kInvalidNode;
     } else if (findNode(name) != kInvalidNode) {
         if (error)
-            *error = QStringLiteral("a node named '%1' already exists").arg(name);
+            *error = QStringLiteral("a node named '%1' already exists").arg(io::quoteInput(name));
         return kInvalidNode;
     } else {
         r.name = name;
@@ -105,7 +107,7 @@ bool GraphDocument::setParam(NodeId id, const QString& param, const QVariant& va
     const ParamSpec* spec = t->param(param);
     if (!spec) {
         if (error)
-            *error = QStringLiteral("%1 (%2) has no parameter '%3'").arg(r->name, r->type, param);
+            *error = QStringLiteral("%1 (%2) has no parameter '%3'").arg(r->name, r->type, io::quoteInput(param));
         return false;
     }
     QString why;
@@ -131,13 +133,13 @@ bool GraphDocument::renameNode(NodeId id, const QString& name, QString* error)
     }
     if (!isValidNodeName(name)) {
         if (error)
-            *error = QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not starting with a digit)").arg(name);
+            *error = QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not starting with a digit)").arg(io::quoteInput(name));
         return false;
     }
     const NodeId other = findNode(name);
     if (other != kInvalidNode && other != id) {
         if (error)
-            *error = QStringLiteral("a node named '%1' already exists").arg(name);
+            *error = QStringLiteral("a node named '%1' already exists").arg(io::quoteInput(name));
         return false;
     }
     if (r->name != name)
@@ -237,11 +239,11 @@ ConnectCheck GraphDocument::canConnect(const Link& l) const
     const int out = ft->outputIndex(l.fromPort);
     if (out < 0)
         return fail(ConnectError::UnknownPort,
-                    QStringLiteral("%1 (%2) has no output '%3'").arg(from->name, from->type, l.fromPort));
+                    QStringLiteral("%1 (%2) has no output '%3'").arg(from->name, from->type, io::quoteInput(l.fromPort)));
     const int in = tt->inputIndex(l.toPort);
     if (in < 0)
         return fail(ConnectError::UnknownPort,
-                    QStringLiteral("%1 (%2) has no input '%3'").arg(to->name, to->type, l.toPort));
+                    QStringLiteral("%1 (%2) has no input '%3'").arg(to->name, to->type, io::quoteInput(l.toPort)));
     const TypeId a = ft->outputs[size_t(out)].type;
     const TypeId b = tt->inputs[size_t(in)].type;
     if (a != b) {

@@ -145,7 +145,7 @@ private:
                 r.name = doc_.uniqueName(r.type.section('.', -1), explicitNames);
             } else if (!GraphDocument::isValidNodeName(r.name)) {
                 error(path + ".name", QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not "
-                                                     "starting with a digit)").arg(r.name));
+                                                     "starting with a digit)").arg(io::quoteInput(r.name)));
                 continue;
             }
             if (names.contains(r.name)) {
@@ -155,13 +155,13 @@ private:
             names.insert(r.name);
             const NodeTypeInfo* t = doc_.registry().find(r.type);
             if (!t && options_.refuseUnknownTypes) {
-                error(path + ".type", QStringLiteral("unknown node type '%1' (is its plugin loaded?)").arg(r.type));
+                error(path + ".type", QStringLiteral("unknown node type '%1' (is its plugin loaded?)").arg(io::quoteInput(r.type)));
                 continue;
             }
             if (!t)
                 warning(path + ".type", QStringLiteral("unknown node type '%1' (is its plugin loaded?); node kept, graph "
                                                        "will not run until the type is available")
-                                            .arg(r.type));
+                                            .arg(io::quoteInput(r.type)));
             const QJsonValue params = n.value("params");
             if (!params.isUndefined() && !params.isObject()) {
                 error(path + ".params", QStringLiteral("expected an object of parameter values"));
@@ -185,17 +185,21 @@ private:
             if (t && !upgrade(path, r, *t, values))
                 continue;
             for (auto it = values.begin(); it != values.end(); ++it) {
-                const QString ppath = path + ".params." + it.key();
+                const QString ppath = path + ".params." + io::quoteInput(it.key());
                 const ParamSpec* spec = t ? t->param(it.key()) : nullptr;
                 if (!t) {
                     r.params[it.key()] = it.value();   // kept as written
                     continue;
                 }
                 if (!spec) {
-                    warning(ppath, QStringLiteral("%1 has no parameter '%2'; ignored").arg(r.type, it.key()));
+                    warning(ppath, QStringLiteral("%1 has no parameter '%2'; ignored").arg(r.type, io::quoteInput(it.key())));
                     continue;
                 }
                 QString why;
+                if (!checkParamJsonType(*spec, it.value(), &why)) {
+                    error(ppath, why);
+                    continue;
+                }
                 const auto canonical = checkParamValue(*spec, it.value(), &why);
                 if (!canonical) {
                     error(ppath, why);
@@ -318,7 +322,7 @@ private:
         }
         const QJsonObject nodes = lo.value("nodes").toObject();
         for (auto it = nodes.begin(); it != nodes.end(); ++it) {
-            const QString path = QStringLiteral("$.layout.nodes.%1").arg(it.key());
+            const QString path = QStringLiteral("$.layout.nodes.%1").arg(io::quoteInput(it.key()));
             bool ok = false;
             const NodeId id = it.key().toInt(&ok);
             const QJsonArray xy = it.value().toArray();
@@ -354,7 +358,7 @@ private:
             // unknown node types are; runners report it when they tap it.
             const NodeTypeInfo* t = doc_.typeOf(id);
             if (t && t->outputIndex(port) < 0)
-                warning(path, QStringLiteral("node %1 (%2) has no output '%3'").arg(id).arg(doc_.node(id)->name, port));
+                warning(path, QStringLiteral("node %1 (%2) has no output '%3'").arg(id).arg(doc_.node(id)->name, io::quoteInput(port)));
             doc_.applyInsertProbe({id, port});   // a port listed twice is kept once
         }
         const QJsonArray comments = lo.value("comments").toArray();

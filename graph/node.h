@@ -94,6 +94,16 @@ public:
     // Runners use it as the default run length.
     virtual double sourceDuration() const { return -1.0; }
 
+    // Control thread, after an offline run has ended (no frame runs any more): a node
+    // that writes a file completes it here and returns false with *error (one line
+    // naming the file and the reason) when it could not be written, so the run fails.
+    // Default: nothing written, true.
+    virtual bool finishOutput(QString* error)
+    {
+        (void)error;
+        return true;
+    }
+
     // A run-time problem (NaN input, lost device...), as a static string, or nullptr.
     const char* problem() const noexcept { return problem_.load(std::memory_order_relaxed); }
 

@@ -95,7 +95,16 @@ public:
     }
     NodeSpec& vec3(const QString& name, Vec3 N::*member, const Vec3& def, const QString& unit, const QString& description)
     {
-        param(name, ParamType::Vec3, QVariantList{def.x(), def.y(), def.z()}, description).unit = unit;
+        return vec3(name, member, def, ParamRange{}, unit, description);
+    }
+    // `range` bounds each component.
+    NodeSpec& vec3(const QString& name, Vec3 N::*member, const Vec3& def, ParamRange range, const QString& unit,
+                   const QString& description)
+    {
+        ParamSpec& p = param(name, ParamType::Vec3, QVariantList{def.x(), def.y(), def.z()}, description);
+        p.min = range.min;
+        p.max = range.max;
+        p.unit = unit;
         return bind(member, name, [](const ParamValues& v, const QString& n) { return v.vec3(n); });
     }
     NodeSpec& string(const QString& name, QString N::*member, const QString& def, const QString& description)

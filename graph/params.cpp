@@ -2,10 +2,13 @@
 
 #include "resource_cache.h"
 
+#include "io/bounded_file.h"
+
 #include <QDir>
 
 #include <QJsonArray>
 
+#include <algorithm>
 #include <cmath>
 
 namespace kg {
@@ -76,13 +79,13 @@ std::optional<QVariant> checkParamValue(const ParamSpec& spec, const QVariant& v
             return QVariant(true);
         if (s == "false" || s == "0" || s == "no" || s == "off")
             return QVariant(false);
-        err = QStringLiteral("expected a bool (true/false), got '%1'").arg(value.toString());
+        err = QStringLiteral("expected a bool (true/false), got '%1'").arg(io::quoteInput(value.toString()));
         return std::nullopt;
     }
     case ParamType::Int: {
         double x = 0;
         if (!toNumber(value, &x) || x != std::floor(x)) {
-            err = QStringLiteral("expected an integer, got '%1'").arg(value.toString());
+            err = QStringLiteral("expected an integer, got '%1'").arg(io::quoteInput(value.toString()));
             return std::nullopt;
         }
         if (!inRange(spec, x, &err))
@@ -92,7 +95,7 @@ std::optional<QVariant> checkParamValue(const ParamSpec& spec, const QVariant& v
     case ParamType::Scalar: {
         double x = 0;
         if (!toNumber(value, &x)) {
-            err = QStringLiteral("expected a number, got '%1'").arg(value.toString());
+            err = QStringLiteral("expected a number, got '%1'").arg(io::quoteInput(value.toString()));
             return std::nullopt;
         }
         if (!inRange(spec, x, &err))
@@ -102,7 +105,7 @@ std::optional<QVariant> checkParamValue(const ParamSpec& spec, const QVariant& v
     case ParamType::Enum: {
         const QString s = value.toString();
         if (!spec.enumValues.contains(s)) {
-            err = QStringLiteral("expected one of %1, got '%2'").arg(spec.enumValues.join(", "), s);
+            err = QStringLiteral("expected one of %1, got '%2'").arg(spec.enumValues.join(", "), io::quoteInput(s));
             return std::nullopt;
         }
         return QVariant(s);
@@ -129,9 +132,11 @@ std::optional<QVariant> checkParamValue(const ParamSpec& spec, const QVariant& v
         for (const QVariant& p : parts) {
             double x = 0;
             if (!toNumber(p, &x) || !std::isfinite(x)) {
-                err = QStringLiteral("vec3 component '%1' is not a finite number").arg(p.toString());
+                err = QStringLiteral("vec3 component '%1' is not a finite number").arg(io::quoteInput(p.toString()));
                 return std::nullopt;
             }
+            if (!inRange(spec, x, &err))
+                return std::nullopt;
             out << x;
         }
         return QVariant(out);
@@ -139,6 +144,67 @@ std::optional<QVariant> checkParamValue(const ParamSpec& spec, const QVariant& v
     }
     err = QStringLiteral("unknown parameter type");
     return std::nullopt;
+}
+
+namespace {
+
+bool isJsonNumber(const QVariant& v)
+{
+    const int t = v.typeId();
+    return t == QMetaType::Double || t == QMetaType::LongLong || t == QMetaType::Int || t == QMetaType::ULongLong;
+}
+
+QString describeJson(const QVariant& v)
+{
+    switch (v.typeId()) {
+    case QMetaType::Bool: return v.toBool() ? QStringLiteral("true") : QStringLiteral("false");
+    case QMetaType::QString: return QStringLiteral("the string \"%1\"").arg(io::quoteInput(v.toString()));
+    case QMetaType::QVariantList: return QStringLiteral("an array of %1").arg(v.toList().size());
+    case QMetaType::QVariantMap: return QStringLiteral("an object");
+    case QMetaType::Nullptr: return QStringLiteral("null");
+    default: break;
+    }
+    if (isJsonNumber(v))
+        return QStringLiteral("the number %1").arg(v.toDouble());
+    return QStringLiteral("a %1").arg(QString::fromLatin1(v.typeName()));
+}
+
+} // namespace
+
+bool checkParamJsonType(const ParamSpec& spec, const QVariant& v, QString* error)
+{
+    QString expected;
+    switch (spec.type) {
+    case ParamType::Bool:
+        if (v.typeId() == QMetaType::Bool)
+            return true;
+        expected = QStringLiteral("true or false");
+        break;
+    case ParamType::Int:
+    case ParamType::Scalar:
+        if (isJsonNumber(v))
+            return true;
+        expected = spec.type == ParamType::Int ? QStringLiteral("an integer") : QStringLiteral("a number");
+        break;
+    case ParamType::Enum:
+    case ParamType::String:
+        if (v.typeId() == QMetaType::QString)
+            return true;
+        expected = spec.type == ParamType::Enum ? QStringLiteral("one of %1 (a string)").arg(spec.enumValues.join(", "))
+                                                : QStringLiteral("a string");
+        break;
+    case ParamType::Vec3: {
+        const QVariantList l = v.toList();
+        if (v.typeId() == QMetaType::QVariantList && l.size() == 3
+            && std::all_of(l.begin(), l.end(), [](const QVariant& c) { return isJsonNumber(c); }))
+            return true;
+        expected = QStringLiteral("an array of three numbers [x, y, z]");
+        break;
+    }
+    }
+    if (error)
+        *error = QStringLiteral("expected %1, got %2").arg(expected, describeJson(v));
+    return false;
 }
 
 QJsonValue paramToJson(const ParamSpec& spec, const QVariant& canonical)

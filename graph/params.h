@@ -26,7 +26,7 @@ struct ParamSpec {
     QString name;
     ParamType type = ParamType::Scalar;
     QVariant defaultValue;        // Bool: bool, Int: int, Scalar: double, Enum: QString (one of enumValues), String: QString, Vec3: QVariantList of 3 doubles
-    double min = -std::numeric_limits<double>::infinity();   // Int and Scalar only
+    double min = -std::numeric_limits<double>::infinity();   // Int, Scalar, and each component of a Vec3
     double max = std::numeric_limits<double>::infinity();
     QString unit;                 // e.g. "m", "s", "Hz", "deg"; empty when unitless
     QStringList enumValues;       // Enum only
@@ -42,6 +42,14 @@ struct ParamSpec {
 // forms a JSON file or a command line gives (numbers as strings, "x,y,z" for Vec3).
 // On failure returns nullopt and sets *error to a reason that names the expected form.
 std::optional<QVariant> checkParamValue(const ParamSpec& spec, const QVariant& value, QString* error);
+
+// The one rule of a graph file (what paramToJson writes): a parameter's value has its
+// JSON type -- true or false (Bool), a number (Int, Scalar), a string (Enum, String),
+// an array of three numbers (Vec3). The text forms checkParamValue also takes
+// ("yes", "2.5", "1,2,3") are the command line's (--set) and the editor's text
+// fields', never a file's. `fromJson` is QJsonValue::toVariant's form. False with
+// *error naming the expected form and the value given (quoted, capped).
+bool checkParamJsonType(const ParamSpec& spec, const QVariant& fromJson, QString* error);
 
 QJsonValue paramToJson(const ParamSpec& spec, const QVariant& canonical);
 

@@ -32,4 +32,4 @@ add_library(kg_nodes STATIC
   sources/take_source_node.cpp
   sources/tracker_split_node.cpp
 )
-target_link_libraries(kg_nodes PUBLIC kg_body kg_take kg_capture PRIVATE kg_warnings)
+target_link_libraries(kg_nodes PUBLIC kg_body kg_take kg_capture kg_io PRIVATE kg_warnings)

@@ -30,8 +30,8 @@ NodeSpec<ClockNode> ClockNode::spec()
         .out<Scalar>(Out::time, "time", "Seconds: frame time * speed + offset.")
         .out<Scalar>(Out::frame, "frame", "Frame number since the start of the run.")
         .out<Scalar>(Out::dt, "dt", "Seconds since the previous frame, times speed.")
-        .scalar("speed", &ClockNode::speed_, 1.0, {}, {}, "Time scale.")
-        .scalar("offset", &ClockNode::offset_, 0.0, {}, "s", "Added to the scaled time.");
+        .scalar("speed", &ClockNode::speed_, 1.0, {-1000.0, 1000.0}, {}, "Time scale.")
+        .scalar("offset", &ClockNode::offset_, 0.0, {-1e6, 1e6}, "s", "Added to the scaled time.");
 }
 
 } // namespace

@@ -12,11 +12,18 @@
 //
 // Full queue: a real-time run drops the frame (counted; problem "frames dropped");
 // an offline run waits for the writer, so an offline export is never short.
+//
+// A file that cannot be written fails the run: an enabled writer whose folder does
+// not exist (or is not a writable folder) fails configure, before a frame runs; a
+// write that fails later is reported by finishOutput() at the end of an offline run.
 #include "body_nodes.h"
 
 #include "body/body_value.h"
 #include "capture/pose_bvh_recorder.h"
 #include "graph/node_spec.h"
+#include "io/bounded_file.h"
+
+#include <QFileInfo>
 
 #include <string>
 #include <thread>
@@ -72,12 +79,35 @@ public:
         io.output<Scalar>(0) = double(state_.frames);
     }
 
+    bool finishOutput(QString* error) override
+    {
+        return !recorder_ || recorder_->finish(error);
+    }
+
 private:
     bool configured(QString* error) override
     {
         if (path_.isEmpty()) {
             *error = QStringLiteral("file: no file to write the BVH to");
             return false;
+        }
+        // An enabled writer whose file cannot be made fails here, before a frame runs.
+        if (enabled_) {
+            const QFileInfo file(path_);
+            const QFileInfo folder(file.absolutePath());
+            QString why;
+            if (!folder.exists())
+                why = QStringLiteral("the folder %1 does not exist").arg(folder.filePath());
+            else if (!folder.isDir())
+                why = QStringLiteral("%1 is not a folder").arg(folder.filePath());
+            else if (!folder.isWritable())
+                why = QStringLiteral("the folder %1 is not writable").arg(folder.filePath());
+            else if (file.isDir())
+                why = QStringLiteral("it is a folder");
+            if (!why.isEmpty()) {
+                *error = QStringLiteral("file: %1: cannot write the BVH: %2").arg(io::quoteInput(path_, 200), why);
+                return false;
+            }
         }
         pathKey_ = path_.toStdU16String();
         return true;

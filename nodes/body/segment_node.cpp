@@ -71,8 +71,8 @@ NodeSpec<SegmentNode> SegmentNode::spec()
         .out<Transform>(Out::segment, "segment", "World frame: +x left, +y up, +z forward (tool: +y along the shaft).")
         .out<Scalar>(Out::valid, "valid", "1 when this frame's sample was used, 0 when held.")
         .choice("segment", &N::kind_, kKinds, Kind::Waist, "Which segment the tracker is on.")
-        .vec3("alignment_rotation", &N::alignmentRotationDeg_, Vec3::Zero(), "deg", "Device frame to world, Euler YXZ.")
-        .vec3("alignment_position", &N::alignmentPosition_, Vec3::Zero(), "m", "Device origin in the world.");
+        .vec3("alignment_rotation", &N::alignmentRotationDeg_, Vec3::Zero(), {-360.0, 360.0}, "deg", "Device frame to world, Euler YXZ.")
+        .vec3("alignment_position", &N::alignmentPosition_, Vec3::Zero(), {-100.0, 100.0}, "m", "Device origin in the world.");
 }
 
 } // namespace

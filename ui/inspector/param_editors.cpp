@@ -274,7 +274,8 @@ public:
         for (int i = 0; i < 3; ++i) {
             auto* spin = new QDoubleSpinBox(this);
             spin->setObjectName(QLatin1String(names[i]));
-            setupDoubleSpin(spin, -kOpenLimit, kOpenLimit, decimals, step, spec_.unit);
+            setupDoubleSpin(spin, std::isfinite(spec_.min) ? spec_.min : -kOpenLimit,
+                            std::isfinite(spec_.max) ? spec_.max : kOpenLimit, decimals, step, spec_.unit);
             spin->setToolTip(QStringLiteral("%1 (%2)").arg(toolTipText(), QLatin1String(names[i])));
             l->addWidget(spin);
             watch(spin);
