@@ -191,7 +191,7 @@ void TestGraphFile::loadErrors_data()
     QTest::newRow("params not an object") << graphJson(osc + "[1, 2]}]") << "$.nodes[0].params"
                                           << "expected an object of parameter values";
     QTest::newRow("text for a scalar") << graphJson(osc + R"({"amplitude": "loud"}}])") << "$.nodes[0].params.amplitude"
-                                       << "expected a number, got 'loud'";
+                                       << "expected a number, got the string \"loud\"";
     QTest::newRow("phase out of range") << graphJson(osc + R"({"phase": 999}}])") << "$.nodes[0].params.phase"
                                         << "999 is outside the range [-360, 360] deg";
     QTest::newRow("bad enum value") << graphJson(osc + R"({"waveform": "wobble"}}])") << "$.nodes[0].params.waveform"

@@ -12,6 +12,7 @@
 #include "graph/graph_file.h"
 #include "graph/node_registry.h"
 #include "nodes/builtin_library.h"
+#include "support/cli_process.h"
 
 #include <QDir>
 #include <QFile>
@@ -76,6 +77,7 @@ private slots:
     void shippedBodyFilesLoad();
     void tableMagnitudes();
     void polynomialOverflowIsNotCollinear();
+    void cliRefusals();
 
 private:
     NodeRegistry registry_;
@@ -376,6 +378,59 @@ void TestInputJson::polynomialOverflowIsNotCollinear()
     f = fitting::fitPolynomial(x, y, 1);
     QVERIFY(f.ok);
     QVERIFY(std::isfinite(f.residualSd) && std::isfinite(f.r2));
+}
+
+void TestInputJson::cliRefusals()
+{
+    QTemporaryDir dir;
+    // run: an enabled BVH writer into a folder that does not exist fails, one line.
+    const QString missing = dir.filePath("nope/out.bvh");
+    const QString graph = write(dir, "w.kgraph",
+                                oneNodeGraph("body.bvh_writer", QStringLiteral("{\"file\": \"%1\"}").arg(missing).toUtf8()));
+    test::CliProcessResult r = test::runCliProcess({"run", graph, "--frames", "10"});
+    QCOMPARE(r.exitCode, 1);
+    QCOMPARE(QString::fromUtf8(r.err),
+             QStringLiteral("kinegraph-cli: %1: n: file: %2: cannot write the BVH: the folder %3 does not exist\n")
+                 .arg(graph, missing, dir.filePath("nope")));
+
+    // fit --base: a broken set is refused before anything is fitted or copied.
+    QJsonObject set = shippedSet();
+    QJsonArray cases = set["cases"].toArray();
+    QJsonObject c = cases[0].toObject();
+    QJsonObject f = c["left"].toObject();
+    f["coefficients"] = QJsonArray{0.0, 1e300};
+    c["left"] = f;
+    cases[0] = c;
+    set["cases"] = cases;
+    set["origin"] = "calibration";
+    set["sport"] = "sword";
+    set["mirror"] = false;
+    const QString base = write(dir, "base.json", json(set));
+    r = test::runCliProcess({"fit", "--take", KG_SOURCE_DIR "/examples/takes/sword-02_07.csv", "--sport", "sword",
+                             "--group", "lower", "--base", base, "--out", dir.filePath("out.json")});
+    QCOMPARE(r.exitCode, 1);
+    QCOMPARE(QString::fromUtf8(r.err),
+             QStringLiteral("kinegraph-cli: fit: --base %1: $.cases[0].left.coefficients: UA reaches -3e+300 deg at "
+                            "tool.ty = -3 (more than 1e+06 deg: the coefficients are broken)\n").arg(base));
+    QVERIFY(!QFile::exists(dir.filePath("out.json")));
+
+    // fit --csv: a y of 1e308 is refused at its place; an exact fit writes no null.
+    const QString huge = write(dir, "huge.csv", "x,y\n1,1\n2,1e308\n3,3\n4,4\n");
+    r = test::runCliProcess({"fit", "--csv", huge, "--y", "y", "--x", "x", "--poly", "1"});
+    QCOMPARE(r.exitCode, 1);
+    QCOMPARE(QString::fromUtf8(r.err),
+             QStringLiteral("kinegraph-cli: fit: %1:3:3: column 'y' (2): 1e308 is beyond +-1e+12, the largest magnitude a "
+                            "fit takes (give the column in a larger unit)\n").arg(huge));
+    const QString exact = write(dir, "exact.csv", "x,y\n1,2\n2,4\n3,6\n4,8\n");
+    const QString out = dir.filePath("exact.json");
+    r = test::runCliProcess({"fit", "--csv", exact, "--y", "y", "--x", "x", "--poly", "1", "--json", out});
+    QCOMPARE(r.exitCode, 0);
+    QFile j(out);
+    QVERIFY(j.open(QIODevice::ReadOnly));
+    const QJsonObject o = QJsonDocument::fromJson(j.readAll()).object();
+    for (auto it = o.begin(); it != o.end(); ++it)
+        QVERIFY2(!it.value().isNull(), qPrintable(it.key()));
+    QVERIFY(o.contains("durbin_watson") || o.value("exact_fit").toBool());
 }
 
 QTEST_GUILESS_MAIN(TestInputJson)
