@@ -1,5 +1,7 @@
 #include "virtual_capture.h"
 
+#include "body/body_bounds.h"
+
 #include "body/euler.h"
 
 #include "segment_frames.h"
@@ -203,6 +205,11 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
     d.toolLength = options.toolLength;
     c.lowestToeY = lowestToe;
     d.ankleHeight = std::max(median(ankleY), 1e-3);   // BodyDimensions needs a positive height
+    // Blame the cause: a skeleton with a zero or absurd bone is named here, with the
+    // dimension it gave, before the trackers or the two-handed test are made from it.
+    QString bounds;
+    if (!body::checkBodyBounds(d, &bounds))
+        return fail(QStringLiteral("body dimensions measured from the skeleton: %1").arg(bounds));
 
     // Trackers and truth.
     take::Take& t = c.take;
@@ -255,6 +262,8 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         }
     }
 
+    if (!body::checkBodyBounds(d, &bounds))
+        return fail(QStringLiteral("body dimensions measured from the calibration frame: %1").arg(bounds));
     *out = std::move(c);
     return true;
 }

@@ -104,7 +104,11 @@ const QStringList& virtualTrackerNames();
 
 // false with *error (naming the clip and the offending option) for an empty clip,
 // a frame range outside the clip, a calibration frame outside the range or a
-// non-positive threshold / grip / tool length.
+// non-positive threshold / grip / tool length, and for body dimensions outside
+// body/body_bounds.h ("CLIP: body dimensions measured from the skeleton:
+// $.thigh[0]: 0 m is outside the range 0.05 to 1.5 m"): a zero or absurd bone is
+// named where it is measured, never found later as a missing two-handed frame or a
+// non-finite joint.
 bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& binding,
                         const VirtualOptions& options, VirtualCapture* out, QString* error);
 

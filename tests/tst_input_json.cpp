@@ -13,6 +13,7 @@
 #include "graph/node_registry.h"
 #include "nodes/builtin_library.h"
 #include "support/cli_process.h"
+#include "support/mocap_data.h"
 
 #include <QDir>
 #include <QFile>
@@ -78,6 +79,7 @@ private slots:
     void tableMagnitudes();
     void polynomialOverflowIsNotCollinear();
     void cliRefusals();
+    void zeroBoneIsNamedWhereMeasured();
 
 private:
     NodeRegistry registry_;
@@ -431,6 +433,27 @@ void TestInputJson::cliRefusals()
     for (auto it = o.begin(); it != o.end(); ++it)
         QVERIFY2(!it.value().isNull(), qPrintable(it.key()));
     QVERIFY(o.contains("durbin_watson") || o.value("exact_fit").toBool());
+}
+
+void TestInputJson::zeroBoneIsNamedWhereMeasured()
+{
+    // A BVH whose left hand sits on the elbow: the forearm of 0 m is named by the
+    // body it makes, not found later (no two-handed frame, a non-finite joint).
+    REQUIRE_MOCAP_DATA(mocapDir);
+    QFile f(mocapDir + "/02_07_iclone.bvh");
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    QList<QByteArray> lines = f.readAll().split('\n');
+    const qsizetype hand = lines.indexOf(QByteArray("                            JOINT CC_Base_L_Hand"));
+    QVERIFY(hand > 0);
+    lines[hand + 2] = "                                OFFSET 0 0 0";
+    QTemporaryDir dir;
+    const QString bvh = write(dir, "zero.bvh", lines.join('\n'));
+    const test::CliProcessResult r =
+        test::runCliProcess({"fit", "--mocap", bvh, "--sport", "sword", "--out", dir.filePath("z.json")});
+    QCOMPARE(r.exitCode, 1);
+    QCOMPARE(QString::fromUtf8(r.err),
+             QStringLiteral("kinegraph-cli: %1: body dimensions measured from the skeleton: $.forearm[0]: 0 m is outside "
+                            "the range 0.05 to 1.5 m\n").arg(bvh));
 }
 
 QTEST_GUILESS_MAIN(TestInputJson)
