@@ -277,7 +277,8 @@ private slots:
         QVERIFY(part<QComboBox>(in, "mode"));
         QVERIFY(part<QDoubleSpinBox>(in, "left_foot", "z"));
         QVERIFY(part<QCheckBox>(in, "replant")->isChecked());
-        QVERIFY(!part<QSlider>(in, "floor_y", "slider"));
+        QCOMPARE(part<QDoubleSpinBox>(in, "floor_y")->maximum(), 10.0);   // bounded: +-10 m
+        QCOMPARE(part<QDoubleSpinBox>(in, "left_foot", "x")->minimum(), -10.0);
         QCOMPARE(part<QDoubleSpinBox>(in, "reach")->value(), 0.97);
 
         in.setNode(doc.addNode("source.take"));
@@ -288,6 +289,7 @@ private slots:
         in.setNode(doc.addNode("math.scalar"));
         QCOMPARE(part<QComboBox>(in, "op")->currentText(), QString("add"));
         QVERIFY(part<QDoubleSpinBox>(in, "a"));
+        QVERIFY(!part<QSlider>(in, "a", "slider"));   // unbounded: no slider
     }
 
     // A typed value is one undo step; each arrow-key step another; undo shows the
