@@ -137,6 +137,8 @@ PoseBvhRecorder::PoseBvhRecorder(const QString& path, double frameTime)
 
 PoseBvhRecorder::~PoseBvhRecorder()
 {
+    if (finished_)
+        return;   // finish() was called: its caller had the failure, if any
     QString why;
     if (!finish(&why))
         qWarning("BVH recorder: %s", qPrintable(why));

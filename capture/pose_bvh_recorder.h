@@ -38,7 +38,7 @@ namespace kg::capture {
 class PoseBvhRecorder {
 public:
     PoseBvhRecorder(const QString& path, double frameTime);
-    ~PoseBvhRecorder();   // finish(), reporting a failure with qWarning
+    ~PoseBvhRecorder();   // finish() unless called already, reporting its failure with qWarning
     PoseBvhRecorder(const PoseBvhRecorder&) = delete;
     PoseBvhRecorder& operator=(const PoseBvhRecorder&) = delete;
 
