@@ -1,5 +1,7 @@
 #include "virtual_capture.h"
 
+#include "body/body_bounds.h"
+
 #include "body/euler.h"
 
 #include "capture_check.h"
@@ -256,11 +258,15 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         }
     }
 
+    // Blame the cause: a limb shorter than 1 cm names its mocap joints
+    // (capture_check.h); then every dimension within body/body_bounds.h.
     if (const QString problem = virtualCaptureProblem(c, clip, binding); !problem.isEmpty()) {
         if (error)
             *error = problem;
         return false;
     }
+    if (QString bounds; !body::checkBodyBounds(d, &bounds))
+        return fail(QStringLiteral("body dimensions measured from the skeleton: %1").arg(bounds));
     *out = std::move(c);
     return true;
 }

@@ -104,9 +104,12 @@ const QStringList& virtualTrackerNames();
 
 // false with *error (naming the clip and the offending option) for an empty clip,
 // a frame range outside the clip, a calibration frame outside the range or a
-// non-positive threshold / grip / tool length; and (naming the clip and its mocap
+// non-positive threshold / grip / tool length; (naming the clip and its mocap
 // joints) for a capture that fails capture_check.h: a limb shorter than 1 cm,
-// dimensions or tracker poses that are not finite.
+// dimensions or tracker poses that are not finite; and for body dimensions outside
+// body/body_bounds.h ("CLIP: body dimensions measured from the skeleton:
+// $.thigh[0]: 0.02 m is outside the range 0.05 to 1.5 m"). A zero or absurd bone is
+// named where it is measured, never found later as a missing two-handed frame.
 bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& binding,
                         const VirtualOptions& options, VirtualCapture* out, QString* error);
 
