@@ -122,7 +122,8 @@ bool parseNumericColumns(const QByteArray& bytes, const QString& fileName, const
     for (const QString& w : wanted) {
         const int k = int(r.available.indexOf(w));
         if (k < 0)
-            return fail(h + 1, 0, QStringLiteral("no column '%1'; the columns are: %2").arg(w, r.available.join(QLatin1String(", "))));
+            return fail(h + 1, 0, QStringLiteral("no column '%1'; the columns are: %2")
+                                             .arg(io::quoteInput(w), io::quoteInput(r.available.join(QLatin1String(", ")), 200)));
         index.push_back(k);
         r.names << w;
     }

@@ -124,7 +124,7 @@ private:
                 const QString want = qname + '.' + kSuffixes[k];
                 const std::string_view have = cells_[size_t(first + k)];
                 if (QByteArray::fromRawData(have.data(), qsizetype(have.size())) != want.toUtf8())
-                    throw TakeError{QStringLiteral("column %1: expected '%2', found '%3'").arg(first + k + 1).arg(want, q(have))};
+                    throw TakeError{QStringLiteral("column %1: expected '%2', found '%3'").arg(first + k + 1).arg(io::quoteInput(want), q(have))};
             }
             t_.addTracker(qname);
         }

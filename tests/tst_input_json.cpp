@@ -451,9 +451,20 @@ void TestInputJson::zeroBoneIsNamedWhereMeasured()
     const test::CliProcessResult r =
         test::runCliProcess({"fit", "--mocap", bvh, "--sport", "sword", "--out", dir.filePath("z.json")});
     QCOMPARE(r.exitCode, 1);
+    // Shorter than 1 cm: the capture check names the two mocap joints that make it.
     QCOMPARE(QString::fromUtf8(r.err),
-             QStringLiteral("kinegraph-cli: %1: body dimensions measured from the skeleton: $.forearm[0]: 0 m is outside "
-                            "the range 0.05 to 1.5 m\n").arg(bvh));
+             QStringLiteral("kinegraph-cli: %1: the left forearm is 0 m in the take (median distance of mocap joints "
+                            "'CC_Base_L_Forearm' and 'CC_Base_L_Hand'; rig iclone-cc-bvh): not a body (at least 0.01 m)\n")
+                 .arg(bvh));
+    // 3 cm: a limb, but not a human one: the body bounds name the dimension.
+    lines[hand + 2] = "                                OFFSET 0 0 3";
+    const QString short3 = write(dir, "short.bvh", lines.join('\n'));
+    const test::CliProcessResult s =
+        test::runCliProcess({"fit", "--mocap", short3, "--sport", "sword", "--out", dir.filePath("s.json")});
+    QCOMPARE(s.exitCode, 1);
+    QVERIFY2(s.err.startsWith(QStringLiteral("kinegraph-cli: %1: body dimensions measured from the skeleton: $.forearm[0]: ")
+                                  .arg(short3).toUtf8()) && s.err.contains("is outside the range 0.05 to 1.5 m"),
+             s.err.constData());
 }
 
 QTEST_GUILESS_MAIN(TestInputJson)
