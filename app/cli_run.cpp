@@ -29,22 +29,6 @@ struct ProbeRequest {
     std::shared_ptr<ProbeRing> ring;
 };
 
-void applySets(GraphDocument& doc, const QStringList& sets)
-{
-    for (const QString& s : sets) {
-        const qsizetype eq = s.indexOf('=');
-        if (eq < 0)
-            throw CliError{QStringLiteral("--set '%1': expected NODE.PARAM=VALUE").arg(s)};
-        const auto [nodeName, param] = splitDotted(s.left(eq), "--set NODE.PARAM=VALUE");
-        const NodeId id = doc.findNode(nodeName);
-        if (id == kInvalidNode)
-            throw CliError{QStringLiteral("--set '%1': the graph has no node named '%2'").arg(s, nodeName)};
-        QString why;
-        if (!doc.setParam(id, param, s.mid(eq + 1), &why))
-            throw CliError{QStringLiteral("--set '%1': %2").arg(s, why)};
-    }
-}
-
 // --probe NODE.PORT: adds each to the document's probe list (not undoable; after the
 // probes the graph saves, a port already probed kept once). Throws on a port that
 // cannot be tapped.
@@ -149,7 +133,7 @@ int runCommand(const QStringList& args)
     GraphDocument doc(registry);
     const QString path = p.positionalArguments().first();
     loadGraphOrThrow(path, doc);
-    applySets(doc, p.values("set"));
+    GraphEditor(doc, path).applySets(p.values("set"));
 
     // Ring capacity covers a full drain interval with room to spare.
     constexpr std::int64_t kDrainEvery = 256;

@@ -57,7 +57,8 @@ QImage paintHud(const QStringList& lines, qreal scale)
     for (const QString& l : lines)
         width = std::max(width, fm.horizontalAdvance(l));
     const int pad = 6;
-    const QSize logical(width + 2 * pad, int(lines.size()) * fm.lineSpacing() + 2 * pad);
+    // A few pixels beyond the measured width: hinting can draw a line slightly wider.
+    const QSize logical(width + 2 * pad + 6, int(lines.size()) * fm.lineSpacing() + 2 * pad);
     QImage image(logical * scale, QImage::Format_RGBA8888_Premultiplied);
     image.setDevicePixelRatio(scale);
     image.fill(Qt::transparent);
