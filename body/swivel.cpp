@@ -68,6 +68,20 @@ double swivelAngle(const Vec3& root, const Vec3& mid, const Vec3& end, const Vec
     return sign * std::atan2(r.cross(d).dot(a), r.dot(d));
 }
 
+bool poleSwivelAngle(Limb limb, const Vec3& root, const Vec3& end, const Vec3& pole, const Quat& segmentRotation,
+                     double* phi)
+{
+    const Vec3 axis = end - root;
+    const double an = axis.norm(), pn = pole.norm();
+    if (an < 1e-9 || pn < 1e-9 || axis.cross(pole).norm() < 1e-3 * an * pn)
+        return false;
+    const SwivelReference ref = swivelReference(limb);
+    // A mid point off the axis toward the pole (any distance: only the plane counts).
+    *phi = swivelAngle(root, root + pole * (an / pn), end, segmentRotation * ref.primary_ls,
+                       segmentRotation * ref.fallback_ls, ref.sign);
+    return true;
+}
+
 double swivelAngle(const Pose& pose, Limb limb)
 {
     const LimbJoints j = limbJoints(limb);

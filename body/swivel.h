@@ -47,6 +47,14 @@ Vec3 referenceInPlane(const Vec3& axis, const Vec3& primary, const Vec3& fallbac
 double swivelAngle(const Vec3& root, const Vec3& mid, const Vec3& end, const Vec3& primary_ws,
                    const Vec3& fallback_ws, double sign);
 
+// The swivel (phi, radians) of the plane through the limb axis root -> end that
+// contains the direction `pole` (world; any length): where a mid joint pulled toward
+// the pole lies. `segmentRotation`: the root segment's (chest for arms, waist for
+// legs) world rotation, for the references. False, *phi untouched, when there is no
+// such plane: a zero axis or pole, or a pole within ~0.06 deg of the axis.
+bool poleSwivelAngle(Limb limb, const Vec3& root, const Vec3& end, const Vec3& pole, const Quat& segmentRotation,
+                     double* phi);
+
 // Convenience: phi of `limb` in `pose`, the references taken from the pose's chest or
 // waist rotation.
 double swivelAngle(const Pose& pose, Limb limb);

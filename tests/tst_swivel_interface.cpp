@@ -27,7 +27,8 @@ const QList<QPair<QString, QString>> kInputs{
     {"upper_state", "State"},    {"upper_travel", "Scalar"},  {"lower_state", "State"},  {"lower_travel", "Scalar"},
     {"shoulder", "Transform"},   {"waist", "Transform"},      {"tool", "Transform"},     {"left_hand", "Vec3"},
     {"right_hand", "Vec3"},      {"left_foot", "Vec3"},       {"right_foot", "Vec3"},    {"body", "Body"},
-    {"left_shoulder", "Vec3"},   {"right_shoulder", "Vec3"},  {"left_hip", "Vec3"},      {"right_hip", "Vec3"}};
+    {"left_shoulder", "Vec3"},   {"right_shoulder", "Vec3"},  {"left_hip", "Vec3"},      {"right_hip", "Vec3"},
+    {"left_foot_frame", "Transform"}, {"right_foot_frame", "Transform"}};
 const QList<QPair<QString, QString>> kOutputs{{"left_arm", "Scalar"},  {"right_arm", "Scalar"},
                                               {"left_leg", "Scalar"},  {"right_leg", "Scalar"},
                                               {"upper_blend", "Scalar"}, {"lower_blend", "Scalar"}};
@@ -119,7 +120,7 @@ private slots:
             const NodeId perf = doc.addNode("body.performer");
             QVERIFY(doc.connectPorts({perf, "body", n, "body"}).ok());
             const NodeId seg = doc.addNode("body.segment");
-            for (const char* port : {"shoulder", "waist", "tool"})
+            for (const char* port : {"shoulder", "waist", "tool", "left_foot_frame", "right_foot_frame"})
                 QVERIFY(doc.connectPorts({seg, "segment", n, port}).ok());
             const NodeId yaw = doc.addNode("body.yaw_state");
             QVERIFY(doc.connectPorts({yaw, "state", n, "upper_state"}).ok());

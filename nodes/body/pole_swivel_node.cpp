@@ -121,16 +121,9 @@ public:
             } else {
                 pole = footWeight_ * state_.footHeading[size_t(side)] + (1.0 - footWeight_) * pelvis;
             }
-            const Vec3 axis = end - root;
-            const double an = axis.norm(), pn = pole.norm();
-            const bool noPlane = an < 1e-9 || pn < 1e-9 || axis.cross(pole).norm() < 1e-3 * an * pn;
-            if (!noPlane) {   // no plane: the last UA is held
-                const body::SwivelReference ref = body::swivelReference(limb);
-                const double phi = body::swivelAngle(root, root + pole / pn * b.upperLength(limb), end,
-                                                     seg.rotation * ref.primary_ls, seg.rotation * ref.fallback_ls,
-                                                     ref.sign);
+            double phi = 0.0;
+            if (body::poleSwivelAngle(limb, root, end, pole, seg.rotation, &phi))   // no plane: the last UA is held
                 state_.ua[size_t(l)] = std::remainder(phi / kDeg - b.calibrationSwivel[size_t(l)], 360.0);
-            }
             SwivelBlend& blend = state_.blend[size_t(l)];
             if (state_.blendPending)
                 blend.start(state_.blendFrom[size_t(l)], state_.ua[size_t(l)], blendLength_);

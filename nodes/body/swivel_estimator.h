@@ -50,6 +50,8 @@ struct SwivelIn {
         rightShoulder,
         leftHip,
         rightHip,
+        leftFootFrame,   // Transform: the feet's frames from body.foot_lock (origin the ankle target,
+        rightFootFrame,  //   +z the foot's forward axis: its heading, or a foot sensor's orientation)
         count
     };
 };
@@ -61,6 +63,7 @@ struct SwivelOut {
 };
 static_assert(SwivelIn::leftHand + int(body::Limb::RightLeg) == SwivelIn::rightFoot);
 static_assert(SwivelIn::leftShoulder + int(body::Limb::RightLeg) == SwivelIn::rightHip);
+static_assert(SwivelIn::leftFootFrame + 1 == SwivelIn::rightFootFrame);
 static_assert(SwivelOut::leftArm + int(body::Limb::RightLeg) == SwivelOut::rightLeg);
 
 // Declares SwivelIn's inputs and SwivelOut's outputs on `spec`, in order. `reads`
@@ -94,6 +97,9 @@ void declareSwivelPorts(NodeSpec<N>& spec, std::initializer_list<int> reads)
         .template in<Vec3>(I::rightShoulder, "right_shoulder", text(I::rightShoulder, ""))
         .template in<Vec3>(I::leftHip, "left_hip", text(I::leftHip, ""))
         .template in<Vec3>(I::rightHip, "right_hip", text(I::rightHip, ""))
+        .template in<Transform>(I::leftFootFrame, "left_foot_frame",
+                                text(I::leftFootFrame, "Left foot frame (body.foot_lock): +z the foot's forward axis."))
+        .template in<Transform>(I::rightFootFrame, "right_foot_frame", text(I::rightFootFrame, ""))
         .template out<Scalar>(O::leftArm, "left_arm", "UA, degrees.")
         .template out<Scalar>(O::rightArm, "right_arm")
         .template out<Scalar>(O::leftLeg, "left_leg")
