@@ -2,6 +2,7 @@
 #include "cli_commands.h"
 #include "cli_common.h"
 #include "cli_mocap.h"
+#include "eval_cv.h"
 #include "eval_run.h"
 
 #include <QCommandLineParser>
@@ -62,6 +63,79 @@ QJsonObject reportJson(const EvalSetup& setup, const QString& mocap, const EvalR
                        {"joints", joints}};
 }
 
+QString takeLabel(const QString& path) { return QFileInfo(path).completeBaseName(); }
+
+void writeJson(const QString& path, const QJsonObject& o)
+{
+    QSaveFile f(path);
+    const QByteArray text = QJsonDocument(o).toJson(QJsonDocument::Indented);
+    if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size() || !f.commit())
+        throw CliError{QStringLiteral("%1: cannot write: %2").arg(path, f.errorString())};
+}
+
+int crossValidationCommand(const QCommandLineParser& p, const QStringList& trackers)
+{
+    CvSetup setup;
+    setup.graphPath = p.positionalArguments().first();
+    if (!QFileInfo::exists(setup.graphPath))
+        throw CliError{QStringLiteral("%1: no such file").arg(setup.graphPath)};
+    setup.effectors = parseEffectors(p.value("effectors"));
+    if (p.value("baseline") != QLatin1String("none"))
+        throw CliError{QStringLiteral("eval --cv: --baseline does not apply (list estimators with --estimators)"), 2};
+    setup.estimators.clear();
+    for (const QString& e : p.value("estimators").split(',', Qt::SkipEmptyParts))
+        setup.estimators << e.trimmed();
+    setup.sport = p.value("sport");
+    setup.trackers = trackers;
+    setup.poseNode = p.value("pose");
+    setup.sets = p.values("set");
+    for (const QString& kv : p.values("learned")) {
+        const qsizetype eq = kv.indexOf('=');
+        if (eq <= 0)
+            throw CliError{QStringLiteral("eval --cv: --learned '%1': expected PARAM=VALUE").arg(kv), 2};
+        setup.learnedParams.insert(kv.left(eq), kv.mid(eq + 1));
+    }
+    const capture::VirtualOptions options = virtualOptionsFrom(p, "eval");
+    std::vector<CvTake> takes;
+    for (const QString& path : p.values("mocap")) {
+        const MocapInput in = loadMocap(path, p);
+        CvTake t;
+        t.label = takeLabel(path);
+        QString why;
+        if (!capture::makeVirtualCapture(in.clip, in.binding, options, &t.capture, &why))
+            throw CliError{why};
+        takes.push_back(std::move(t));
+    }
+    NodeRegistry registry;
+    setUpRegistry(registry, p.values("plugins"));
+    const bool quiet = p.isSet("quiet");
+    const CvResult r = runCrossValidation(takes, setup, registry, [&](const QString& text) {
+        if (!quiet)
+            std::fprintf(stderr, "eval --cv: %s\n", qPrintable(text));
+    });
+    if (!quiet) {
+        std::printf("graph: %s   effectors: %s   leave-one-take-out over %lld takes\n", qPrintable(setup.graphPath),
+                    effectorsName(setup.effectors), static_cast<long long>(takes.size()));
+        std::printf("mean error, cm (arms: two-handed frames; legs: all frames; '-': no such frame)\n");
+        std::printf("%-12s %-16s", "estimator", "take");
+        for (int k = 0; k < capture::kEvalJointCount; ++k)
+            std::printf(" %11s", body::jointName(capture::evaluatedJoints()[size_t(k)].joint));
+        std::printf("\n");
+        for (qsizetype e = 0; e < r.estimators.size(); ++e)
+            for (qsizetype t = 0; t <= r.takes.size(); ++t) {
+                const bool pooled = t == r.takes.size();
+                const CvCell& c = pooled ? r.pooled[size_t(e)] : r.cells[size_t(e)][size_t(t)];
+                std::printf("%-12s %-16s", qPrintable(r.estimators[e]), pooled ? "POOLED" : qPrintable(r.takes[t]));
+                for (int k = 0; k < capture::kEvalJointCount; ++k)
+                    std::printf(" %s", qPrintable(cell(c[size_t(k)].frames ? c[size_t(k)].meanCm : std::nan(""), 11)));
+                std::printf("\n");
+            }
+    }
+    if (p.isSet("json"))
+        writeJson(p.value("json"), crossValidationJson(r, setup));
+    return 0;
+}
+
 } // namespace
 
 int evalCommand(const QStringList& args)
@@ -85,6 +159,15 @@ int evalCommand(const QStringList& args)
     p.addOption({"write-graph", "Also save the graph as evaluated (rewired for the baseline and effectors; the take and "
                                 "body written beside it), to open in the editor or run with `run`.", "FILE.kgraph"});
     p.addOption({"quiet", "No table."});
+    p.addOption({"trackers", "The trackers the pipeline sees, comma-separated (default: whatever the graph wires); e.g. "
+                             "shoulder,waist,tool,left_ankle,right_ankle for foot sensors.", "LIST"});
+    p.addOption({"cv", "Leave-one-take-out over every --mocap (repeat --mocap): each estimator fitted on the other "
+                       "takes, evaluated on the held-out one (arms on two-handed frames, legs on all)."});
+    p.addOption({"estimators", "With --cv: constant, heuristic, graph, paper, learned, smoothed (comma-separated; "
+                               "default constant,heuristic,paper,learned).", "LIST", "constant,heuristic,paper,learned"});
+    p.addOption({"sport", "With --cv: the paper estimator's cases (sword, bat, golf; default sword).", "S", "sword"});
+    p.addOption({"learned", "With --cv: a parameter of body.learned_swivel (repeatable), e.g. foot_heading=frame.",
+                 "PARAM=VALUE"});
     if (!p.parse(args))
         throw CliError{QStringLiteral("eval: %1").arg(p.errorText()), 2};
     if (p.isSet("help")) {
@@ -95,6 +178,14 @@ int evalCommand(const QStringList& args)
         throw CliError{QStringLiteral("eval: expected one GRAPH file (try eval --help)"), 2};
     if (!p.isSet("mocap"))
         throw CliError{QStringLiteral("eval: --mocap FILE is required"), 2};
+    QStringList trackers;
+    if (p.isSet("trackers"))
+        for (const QString& t : p.value("trackers").split(',', Qt::SkipEmptyParts))
+            trackers << t.trimmed();
+    if (p.isSet("cv"))
+        return crossValidationCommand(p, trackers);
+    if (p.values("mocap").size() > 1)
+        throw CliError{QStringLiteral("eval: one --mocap FILE (several only with --cv)"), 2};
 
     EvalSetup setup;
     setup.graphPath = p.positionalArguments().first();
@@ -108,6 +199,7 @@ int evalCommand(const QStringList& args)
     setup.poseNode = p.value("pose");
     setup.sets = p.values("set");
     setup.variantPath = p.value("write-graph");
+    setup.trackers = trackers;
     const capture::VirtualOptions options = virtualOptionsFrom(p, "eval");
 
     const MocapInput in = loadMocap(p.value("mocap"), p);

@@ -14,7 +14,10 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include <algorithm>
 #include <map>
+#include <optional>
+#include <type_traits>
 
 namespace kg::cli {
 
@@ -99,23 +102,73 @@ public:
         }
     }
 
+    // A body.swivel_measure of limb l's true UA about the IK's own axis: the IK's
+    // segment, the take's elbow / knee, the true wrist / ankle and the IK's root
+    // when it comes from its input.
+    NodeId measure(int l, const QString& name)
+    {
+        const NodeId ik = p_.ik[size_t(l)];
+        const Link seg = requireDriver(g_, ik, "segment");
+        const NodeId m = g_.add("body.swivel_measure", name);
+        g_.setParam(m, "limb", kLimbNames[l]);
+        g_.connect(seg.fromNode, seg.fromPort, m, "segment");
+        g_.connect(split(kMidTracker[l]), "position", m, "mid");
+        g_.connect(split(kEndTracker[l]), "position", m, "end");
+        g_.connect(p_.performer, "body", m, "body");
+        if (g_.param(ik, "root_from").toString() == QLatin1String("input")) {
+            const Link root = requireDriver(g_, ik, "root");
+            g_.setParam(m, "root_from", "input");
+            g_.connect(root.fromNode, root.fromPort, m, "root");
+        }
+        return m;
+    }
+
     void oracle()
     {
+        for (int l = 0; l < body::kLimbCount; ++l)
+            g_.connect(measure(l, QStringLiteral("eval_oracle_%1").arg(kLimbNames[l])), "ua", p_.ik[size_t(l)], "ua");
+    }
+
+    // The one node driving every IK's ua input (the graph's swivel estimator).
+    // Not required: kInvalidNode when the ua inputs are not all driven by one node
+    // (then the graph has no estimator to feed).
+    NodeId estimator(bool required)
+    {
+        NodeId est = kInvalidNode;
+        for (NodeId ik : p_.ik) {
+            const std::optional<Link> driven = g_.driver(ik, "ua");
+            if (!required && (!driven || (est != kInvalidNode && driven->fromNode != est)))
+                return kInvalidNode;
+            const Link l = requireDriver(g_, ik, "ua");
+            if (est != kInvalidNode && l.fromNode != est)
+                throw CliError{QStringLiteral("%1: the IKs' ua inputs come from several nodes (%2, %3): expected one "
+                                              "swivel estimator").arg(g_.path(), g_.name(est), g_.name(l.fromNode))};
+            est = l.fromNode;
+        }
+        return est;
+    }
+
+    // Gives estimator `est` what the IKs get: their targets on its effector inputs,
+    // and their roots on its root inputs (root_from = input) when the IKs take
+    // their roots from their inputs.
+    void feedEstimator(NodeId est)
+    {
+        const NodeTypeInfo* t = g_.doc().typeOf(est);
+        const bool hasRootFrom = std::any_of(t->params.begin(), t->params.end(),
+                                             [](const ParamSpec& p) { return p.name == QLatin1String("root_from"); });
+        const bool rootInput = hasRootFrom && g_.param(p_.ik[0], "root_from").toString() == QLatin1String("input");
+        if (rootInput)
+            g_.setParam(est, "root_from", "input");
         for (int l = 0; l < body::kLimbCount; ++l) {
             const NodeId ik = p_.ik[size_t(l)];
-            const Link seg = requireDriver(g_, ik, "segment");
-            const NodeId m = g_.add("body.swivel_measure", QStringLiteral("eval_oracle_%1").arg(kLimbNames[l]));
-            g_.setParam(m, "limb", kLimbNames[l]);
-            g_.connect(seg.fromNode, seg.fromPort, m, "segment");
-            g_.connect(split(kMidTracker[l]), "position", m, "mid");
-            g_.connect(split(kEndTracker[l]), "position", m, "end");
-            g_.connect(p_.performer, "body", m, "body");
-            if (g_.param(ik, "root_from").toString() == QLatin1String("input")) {
+            const Link target = requireDriver(g_, ik, "target");
+            if (t->inputIndex(kPoleEnd[l]) < 0)
+                return;   // not a swivel estimator of the shared interface: nothing to feed
+            g_.connect(target.fromNode, target.fromPort, est, kPoleEnd[l]);
+            if (rootInput) {
                 const Link root = requireDriver(g_, ik, "root");
-                g_.setParam(m, "root_from", "input");
-                g_.connect(root.fromNode, root.fromPort, m, "root");
+                g_.connect(root.fromNode, root.fromPort, est, kRootTracker[l]);
             }
-            g_.connect(m, "ua", ik, "ua");
         }
     }
 
@@ -127,19 +180,28 @@ public:
         g_.connect(chest.fromNode, chest.fromPort, pole, "shoulder");
         g_.connect(waist.fromNode, waist.fromPort, pole, "waist");
         g_.connect(p_.performer, "body", pole, "body");
-        const bool rootInput = g_.param(p_.ik[0], "root_from").toString() == QLatin1String("input");
-        if (rootInput)
-            g_.setParam(pole, "root_from", "input");
-        for (int l = 0; l < body::kLimbCount; ++l) {
-            const NodeId ik = p_.ik[size_t(l)];
-            const Link target = requireDriver(g_, ik, "target");
-            g_.connect(target.fromNode, target.fromPort, pole, kPoleEnd[l]);
-            if (rootInput) {
-                const Link root = requireDriver(g_, ik, "root");
-                g_.connect(root.fromNode, root.fromPort, pole, kRootTracker[l]);
-            }
-            g_.connect(pole, kLimbNames[l], ik, "ua");
-        }
+        feedEstimator(pole);
+        for (int l = 0; l < body::kLimbCount; ++l)
+            g_.connect(pole, kLimbNames[l], p_.ik[size_t(l)], "ua");
+    }
+
+    // Cuts every wire from a tracker port of the take that is not in `keep`.
+    void restrictTrackers(const QStringList& keep)
+    {
+        const NodeTypeInfo* t = g_.doc().typeOf(p_.take);
+        QStringList trackerPorts;
+        for (const auto& out : t->outputs)
+            if (out.type == typeId<TrackerSample>())
+                trackerPorts << out.name;
+        for (const QString& k : keep)
+            if (!trackerPorts.contains(k))
+                throw CliError{QStringLiteral("eval: --trackers: '%1' is not a tracker (%2)").arg(k, trackerPorts.join(", ")), 2};
+        std::vector<Link> cut;
+        for (const Link& l : g_.doc().links())
+            if (l.fromNode == p_.take && trackerPorts.contains(l.fromPort) && !keep.contains(l.fromPort))
+                cut.push_back(l);
+        for (const Link& l : cut)
+            g_.disconnect(l.toNode, l.toPort);
     }
 
 private:
@@ -222,8 +284,28 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     g.setParam(p.performer, "file", bodyPath);
 
     Rewirer rewire(g, p);
-    if (setup.effectors == Effectors::Mocap)
+    if (!setup.trackers.isEmpty())
+        rewire.restrictTrackers(setup.trackers);
+    const bool swapEstimator = !setup.estimatorType.isEmpty();
+    NodeId est = kInvalidNode;
+    if (swapEstimator || setup.collectSwivelInputs || setup.baseline == Baseline::None)
+        est = rewire.estimator(/*required=*/swapEstimator || setup.collectSwivelInputs);
+    if (swapEstimator) {
+        QString why;
+        if (doc.typeOf(est)->typeName != setup.estimatorType && !doc.replaceNode(est, setup.estimatorType, &why))
+            throw CliError{QStringLiteral("%1: %2").arg(setup.graphPath, why)};
+        for (auto it = setup.estimatorParams.begin(); it != setup.estimatorParams.end(); ++it)
+            g.setParam(est, it.key(), it.value());
+    }
+    if (setup.effectors == Effectors::Mocap) {
         rewire.mocapEffectors();
+        if (est != kInvalidNode)
+            rewire.feedEstimator(est);
+    }
+    std::array<NodeId, body::kLimbCount> measured{};
+    if (setup.collectSwivelInputs)
+        for (int l = 0; l < body::kLimbCount; ++l)
+            measured[size_t(l)] = rewire.measure(l, QStringLiteral("eval_measure_%1").arg(kLimbNames[l]));
     switch (setup.baseline) {
     case Baseline::None: break;
     case Baseline::Constant: rewire.constant(); break;
@@ -243,6 +325,30 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
 
     EvalRun run;
     const std::int64_t frames = capture.frameCount();
+    // Training taps: what the estimator reads, and the measured UA.
+    const char* kTransformIns[] = {"shoulder", "waist", "tool", "left_foot_frame", "right_foot_frame"};
+    const char* kVecIns[] = {"left_hand", "right_hand", "left_foot", "right_foot",
+                             "left_shoulder", "right_shoulder", "left_hip", "right_hip"};
+    std::array<std::shared_ptr<ProbeRing>, 5> transformRings;
+    std::array<std::shared_ptr<ProbeRing>, 8> vecRings;
+    std::array<std::shared_ptr<ProbeRing>, body::kLimbCount> uaRings;
+    std::array<std::vector<Transform>, 5> transforms;
+    std::array<std::vector<Vec3>, 8> vecs;
+    if (setup.collectSwivelInputs) {
+        for (size_t i = 0; i < 5; ++i)
+            if (const std::optional<Link> d = g.driver(est, kTransformIns[i]))
+                transformRings[i] = probes.add(d->fromNode, d->fromPort, typeId<Transform>(), 4 * kDrainEvery);
+        for (size_t i = 0; i < 8; ++i)
+            if (const std::optional<Link> d = g.driver(est, kVecIns[i]))
+                vecRings[i] = probes.add(d->fromNode, d->fromPort, typeId<Vec3>(), 4 * kDrainEvery);
+        for (int l = 0; l < body::kLimbCount; ++l)
+            uaRings[size_t(l)] = probes.add(measured[size_t(l)], "ua", typeId<Scalar>(), 4 * kDrainEvery);
+    }
+    auto drainInto = [](const std::shared_ptr<ProbeRing>& ring, auto& into) {
+        using T = typename std::decay_t<decltype(into)>::value_type;
+        if (ring)
+            ring->drain([&](std::int64_t, double, const void* v) { into.push_back(*static_cast<const T*>(v)); });
+    };
     run.poses.reserve(size_t(frames));
     OfflineRunOptions options;
     options.rate = capture.take.rate;
@@ -255,6 +361,12 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
             swivelRings[size_t(l)]->drain([&](std::int64_t, double, const void* v) {
                 run.swivelDeg[size_t(l)].push_back(*static_cast<const double*>(v));
             });
+        for (size_t i = 0; i < 5; ++i)
+            drainInto(transformRings[i], transforms[i]);
+        for (size_t i = 0; i < 8; ++i)
+            drainInto(vecRings[i], vecs[i]);
+        for (int l = 0; l < body::kLimbCount; ++l)
+            drainInto(uaRings[size_t(l)], run.measuredUa[size_t(l)]);
     };
     const OfflineRunResult result =
         runPlanOffline(compileForRun(doc, &probes, options.rate, setup.graphPath), options);
@@ -262,6 +374,32 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
         throw CliError{QStringLiteral("%1: %2 of %3 poses came back from the run")
                            .arg(setup.graphPath).arg(run.poses.size()).arg(frames)};
     run.problems = result.problems;
+    if (setup.collectSwivelInputs) {
+        // Unconnected inputs read their defaults, as the node does.
+        auto at = [](const auto& series, size_t f, auto fallback) { return f < series.size() ? series[f] : fallback; };
+        const bool rootInput = g.param(est, "root_from").toString() == QLatin1String("input");
+        const bool footFrames = g.param(est, "foot_heading").toString() == QLatin1String("frame");
+        run.swivelInputs.resize(size_t(frames));
+        for (size_t f = 0; f < size_t(frames); ++f) {
+            body::SwivelInputs& in = run.swivelInputs[f];
+            in.chest = at(transforms[0], f, Transform{});
+            in.waist = at(transforms[1], f, Transform{});
+            in.tool = at(transforms[2], f, Transform{});
+            in.foot = {at(transforms[3], f, Transform{}), at(transforms[4], f, Transform{})};
+            in.footFrames = footFrames;
+            in.dt = f == 0 ? 0.0 : 1.0 / capture.take.rate;
+            for (int l = 0; l < body::kLimbCount; ++l) {
+                const body::Limb limb = body::Limb(l);
+                in.end[size_t(l)] = at(vecs[size_t(l)], f, Vec3(Vec3::Zero()));
+                in.root[size_t(l)] = rootInput ? at(vecs[size_t(4 + l)], f, Vec3(Vec3::Zero()))
+                                               : (body::isArm(limb) ? in.chest : in.waist).apply(capture.dims.limbRoot_ls(limb));
+            }
+        }
+        for (int l = 0; l < body::kLimbCount; ++l)
+            if (run.measuredUa[size_t(l)].size() != size_t(frames))
+                throw CliError{QStringLiteral("%1: %2 of %3 measured swivels came back").arg(setup.graphPath)
+                                   .arg(run.measuredUa[size_t(l)].size()).arg(frames)};
+    }
 
     std::vector<bool> used = setup.allFrames ? std::vector<bool>(size_t(frames), true) : capture.twoHanded;
     run.metrics = capture::evaluatePoses(run.poses, capture.truth, run.swivelDeg, used);

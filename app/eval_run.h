@@ -22,6 +22,22 @@
 //     performer's body and, when the IK's root comes from its input, the same root.
 //   baseline heuristic: ua from one body.pole_swivel (nodes/body/pole_swivel_node.cpp)
 //     fed by the IKs' segments, targets and roots.
+//   estimatorType (before the baseline): the one node driving every IK's ua (the
+//     graph's swivel estimator) is replaced by a node of this type under the same
+//     name (GraphDocument::replaceNode: every wire kept), then estimatorParams set.
+//     With mocap effectors the estimator is fed what the IKs get: its hand and foot
+//     inputs the IKs' targets, its root inputs the IKs' roots (root_from = input),
+//     as for the heuristic.
+//   trackers (first of all): when not empty, the pipeline sees only these trackers
+//     of source.take: every wire from another of its tracker ports is cut (the eval_*
+//     nodes added afterwards still read the truth). E.g. shoulder, waist, tool for the
+//     paper's set-up; plus left_ankle, right_ankle for foot sensors.
+//   collectSwivelInputs: the run also returns, per frame, what the swivel estimator
+//     read (EvalRun::swivelInputs: its segment, effector, root and foot-frame inputs
+//     as they were driven; unconnected ones default) and each limb's true UA about the
+//     IK's own axis (EvalRun::measuredUa: body.swivel_measure on the take's elbow /
+//     knee, the IK's segment, target and root), for training estimators
+//     (app/eval_cv.h).
 // The IK's phi0 and other parameters are left as the graph sets them (`sets` may
 // change them, e.g. "ik_left_arm.phi0=10" for a known offset).
 //
@@ -40,9 +56,11 @@
 
 #include "capture/eval_metrics.h"
 #include "capture/virtual_capture.h"
+#include "body/swivel_features.h"
 
 #include <QString>
 #include <QStringList>
+#include <QVariantMap>
 
 namespace kg {
 class NodeRegistry;
@@ -68,6 +86,10 @@ struct EvalSetup {
     // (NAME.take.csv, NAME.body.json) and every other relative file parameter made
     // absolute, so the editor can open it and `kinegraph-cli run` runs it.
     QString variantPath;
+    QString estimatorType;           // empty: the graph's own estimator
+    QVariantMap estimatorParams;     // set on the (replaced) estimator
+    QStringList trackers;            // empty: the pipeline sees every tracker of the take
+    bool collectSwivelInputs = false;
 };
 
 struct EvalRun {
@@ -75,6 +97,8 @@ struct EvalRun {
     std::vector<Pose> poses;                                        // per take frame
     std::array<std::vector<double>, body::kLimbCount> swivelDeg;    // IK absolute swivel per frame
     QStringList problems;                                           // "node: problem" after the run
+    std::vector<body::SwivelInputs> swivelInputs;                   // collectSwivelInputs only
+    std::array<std::vector<double>, body::kLimbCount> measuredUa;   // collectSwivelInputs only
 };
 
 EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry);

@@ -10,6 +10,10 @@ add_library(kg_body STATIC
   body_bounds.h body_bounds.cpp
   body_value.h
   swivel.h swivel.cpp
+  swivel_features.h swivel_features.cpp
+  swivel_model.h swivel_model.cpp
+  swivel_model_fit.h swivel_model_fit.cpp
+  one_euro.h
   anthropometry.h anthropometry.cpp
   tracker_calibration.h tracker_calibration.cpp
   two_bone_ik.h two_bone_ik.cpp

@@ -5,6 +5,7 @@
 # Layer: below body/ (body/fit_set uses the least squares); QtCore + Eigen only.
 add_library(kg_fitting STATIC
   least_squares.h least_squares.cpp
+  ridge.h ridge.cpp
   strd_file.h strd_file.cpp
   correlation.h correlation.cpp
   stepwise.h stepwise.cpp

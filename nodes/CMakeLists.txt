@@ -21,6 +21,7 @@ add_library(kg_nodes STATIC
   body/yaw_state_node.cpp
   body/regression_swivel_node.cpp
   body/pole_swivel_node.cpp
+  body/learned_swivel_node.cpp
   body/pose_channel.h body/pose_channel.cpp
   body/pose_assembler_node.cpp
   body/view_frame.h

@@ -17,7 +17,7 @@ void BuiltinNodeLibrary::registerNodes(NodeRegistry& registry)
                       nodes::twoBoneIkNodeType, nodes::swivelMeasureNodeType, nodes::yawStateNodeType,
                       nodes::regressionSwivelNodeType, nodes::poseAssemblerNodeType, nodes::skeletonRenderNodeType,
                       nodes::truthPoseNodeType, nodes::bvhWriterNodeType, nodes::regressionInputsNodeType,
-                      nodes::poleSwivelNodeType,
+                      nodes::poleSwivelNodeType, nodes::learnedSwivelNodeType,
                       nodes::takeSourceNodeType, nodes::trackerSourceNodeType, nodes::trackerSplitNodeType, nodes::swingPhaseNodeType})
         registry.add(make());
 }

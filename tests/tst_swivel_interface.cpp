@@ -20,7 +20,7 @@ using namespace kg;
 
 namespace {
 
-const QStringList kEstimators{"body.regression_swivel", "body.pole_swivel"};
+const QStringList kEstimators{"body.regression_swivel", "body.pole_swivel", "body.learned_swivel"};
 
 // The interface, as the issue states it: name and value type, in order.
 const QList<QPair<QString, QString>> kInputs{
@@ -64,9 +64,15 @@ private slots:
     void estimatorsDeclareTheSamePorts()
     {
         const NodeTypeInfo* regression = registry_.find("body.regression_swivel");
+        for (const QString& type : kEstimators) {
+            const NodeTypeInfo* pole = registry_.find(type);
+            QVERIFY(regression && pole);
+            QVERIFY(pole->create);   // no declaration error
+            QCOMPARE(portList(pole->inputs), kInputs);
+            QCOMPARE(portList(pole->outputs), kOutputs);
+            QCOMPARE(pole->version, 1);
+        }
         const NodeTypeInfo* pole = registry_.find("body.pole_swivel");
-        QVERIFY(regression && pole);
-        QVERIFY(regression->create && pole->create);   // no declaration error
         QCOMPARE(portList(regression->inputs), kInputs);
         QCOMPARE(portList(regression->outputs), kOutputs);
         QCOMPARE(portList(pole->inputs), portList(regression->inputs));
@@ -97,6 +103,10 @@ private slots:
             QCOMPARE(description("body.regression_swivel", port).contains("Not read"), !regressionReads.contains(port));
             QCOMPARE(description("body.pole_swivel", port).contains("Not read"), !poleReads.contains(port));
         }
+        QStringList learnedReads = poleReads;
+        learnedReads << "tool" << "left_foot_frame" << "right_foot_frame";
+        for (const auto& [port, type] : kInputs)
+            QCOMPARE(description("body.learned_swivel", port).contains("Not read"), !learnedReads.contains(port));
     }
 
     // A swivel node of either kind, whatever of the interface is wired, can be
@@ -133,14 +143,22 @@ private slots:
             for (const Link& l : doc.links())
                 wiredInputs += l.toNode == n;
             QCOMPARE(wiredInputs, int(kInputs.size()));
-            const QString to = from == kEstimators[0] ? kEstimators[1] : kEstimators[0];
-            QCOMPARE(doc.replacementTypes(n), QStringList{to});
-            const int links = int(doc.links().size());
-            QString why;
-            QVERIFY2(doc.replaceNode(n, to, &why), qPrintable(why));
-            QCOMPARE(doc.node(n)->type, to);
-            QCOMPARE(int(doc.links().size()), links);
-            QCOMPARE(doc.replacementTypes(n), QStringList{from});
+            QStringList others = kEstimators;
+            others.removeAll(from);
+            QStringList offered = doc.replacementTypes(n);
+            offered.sort();
+            others.sort();
+            QCOMPARE(offered, others);
+            for (const QString& to : others) {
+                const int links = int(doc.links().size());
+                QString why;
+                QVERIFY2(doc.replaceNode(n, to, &why), qPrintable(why));
+                QCOMPARE(doc.node(n)->type, to);
+                QCOMPARE(int(doc.links().size()), links);
+                QVERIFY(doc.replacementTypes(n).contains(from));
+                doc.undoStack()->undo();
+                QCOMPARE(doc.node(n)->type, from);
+            }
         }
     }
 
@@ -177,7 +195,7 @@ private slots:
                     ++iks;
                 }
                 QCOMPARE(iks, 4);
-                const QString other = type == kEstimators[0] ? kEstimators[1] : kEstimators[0];
+                const QString other = type == kEstimators[0] ? kEstimators[2] : kEstimators[0];
                 QVERIFY2(doc.replacementTypes(n).contains(other), qPrintable(where));
                 const QByteArray before = graphToJson(doc);
                 const int links = int(doc.links().size());

@@ -22,6 +22,7 @@ NodeTypeInfo takeSourceNodeType();       // source.take (nodes/sources/)
 NodeTypeInfo trackerSourceNodeType();    // source.tracker (nodes/sources/): live devices and recordings
 NodeTypeInfo trackerSplitNodeType();     // tracker.split (nodes/sources/)
 NodeTypeInfo poleSwivelNodeType();       // body.pole_swivel
+NodeTypeInfo learnedSwivelNodeType();    // body.learned_swivel
 NodeTypeInfo swingPhaseNodeType();       // body.swing_phase
 NodeTypeInfo truthPoseNodeType();        // body.truth_pose
 

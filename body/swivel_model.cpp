@@ -1,0 +1,139 @@
+#include "swivel_model.h"
+
+#include "graph/json_file.h"
+#include "io/bounded_file.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QSaveFile>
+#include <QStringList>
+
+#include <cmath>
+
+namespace kg::body {
+
+namespace {
+
+const char* const kLimbKeys[kLimbCount] = {"left_arm", "right_arm", "left_leg", "right_leg"};
+const QStringList kKinds{"zero", "constant", "cue", "residual", "ridge"};
+
+int featureIndex(bool arm, const QString& name)
+{
+    for (int k = 0; k < kSwivelFeatureCount; ++k)
+        if (name == QLatin1String(swivelFeatureName(arm, k)))
+            return k;
+    return -1;
+}
+
+QString featureList(bool arm)
+{
+    QStringList names;
+    for (int k = 0; k < kSwivelFeatureCount; ++k)
+        names << QLatin1String(swivelFeatureName(arm, k));
+    return names.join(QStringLiteral(", "));
+}
+
+} // namespace
+
+QJsonObject SwivelModel::toJson() const
+{
+    QJsonObject limbs;
+    for (int l = 0; l < kLimbCount; ++l) {
+        const LimbSwivelModel& m = limb[size_t(l)];
+        QJsonObject weights;
+        for (int k = 0; k < kSwivelFeatureCount; ++k)
+            if (m.weight[size_t(k)] != 0.0)
+                weights.insert(QLatin1String(swivelFeatureName(isArm(Limb(l)), k)), m.weight[size_t(k)]);
+        limbs.insert(QLatin1String(kLimbKeys[l]), QJsonObject{{"kind", m.kind},
+                                                             {"intercept", m.intercept},
+                                                             {"weights", weights},
+                                                             {"lambda", m.lambda},
+                                                             {"frames", m.frames}});
+    }
+    return QJsonObject{{"format", "kinegraph-swivel-model"},
+                       {"version", 1},
+                       {"units", QJsonObject{{"ua", "deg"}, {"features", "see body/swivel_features.h"}}},
+                       {"note", note},
+                       {"limbs", limbs}};
+}
+
+bool SwivelModel::fromJson(const QJsonObject& o, SwivelModel* out, QString* error)
+{
+    auto fail = [&](const QString& path, const QString& why) {
+        *error = QStringLiteral("%1: %2").arg(path, why);
+        return false;
+    };
+    if (o.value("format").toString() != QLatin1String("kinegraph-swivel-model"))
+        return fail("$.format", QStringLiteral("expected \"kinegraph-swivel-model\""));
+    if (!o.value("version").isDouble() || o.value("version").toDouble() != 1.0)
+        return fail("$.version", QStringLiteral("this build reads version 1"));
+    if (o.contains("note") && !o.value("note").isString())
+        return fail("$.note", QStringLiteral("expected a string"));
+    if (!o.value("limbs").isObject())
+        return fail("$.limbs", QStringLiteral("expected an object with left_arm, right_arm, left_leg, right_leg"));
+    SwivelModel m;
+    m.note = o.value("note").toString();
+    const QJsonObject limbs = o.value("limbs").toObject();
+    for (auto it = limbs.begin(); it != limbs.end(); ++it) {
+        int l = 0;
+        while (l < kLimbCount && it.key() != QLatin1String(kLimbKeys[l]))
+            ++l;
+        const QString path = QStringLiteral("$.limbs.%1").arg(io::quoteInput(it.key()));
+        if (l == kLimbCount)
+            return fail(path, QStringLiteral("not a limb (left_arm, right_arm, left_leg, right_leg)"));
+        if (!it.value().isObject())
+            return fail(path, QStringLiteral("expected an object"));
+        const QJsonObject lo = it.value().toObject();
+        LimbSwivelModel& lm = m.limb[size_t(l)];
+        lm.kind = lo.value("kind").toString();
+        if (!kKinds.contains(lm.kind))
+            return fail(path + ".kind", QStringLiteral("expected one of %1").arg(kKinds.join(", ")));
+        for (const char* key : {"intercept", "lambda", "frames"})
+            if (lo.contains(key) && (!lo.value(key).isDouble() || !std::isfinite(lo.value(key).toDouble())))
+                return fail(path + "." + key, QStringLiteral("expected a finite number"));
+        lm.intercept = lo.value("intercept").toDouble(0.0);
+        lm.lambda = lo.value("lambda").toDouble(0.0);
+        lm.frames = lo.value("frames").toInt(0);
+        if (lo.contains("weights") && !lo.value("weights").isObject())
+            return fail(path + ".weights", QStringLiteral("expected an object of feature: weight"));
+        const QJsonObject w = lo.value("weights").toObject();
+        const bool arm = isArm(Limb(l));
+        for (auto wi = w.begin(); wi != w.end(); ++wi) {
+            const QString wpath = QStringLiteral("%1.weights.%2").arg(path, io::quoteInput(wi.key()));
+            const int k = featureIndex(arm, wi.key());
+            if (k < 0)
+                return fail(wpath, QStringLiteral("not a feature of the %1 (%2)").arg(arm ? "arms" : "legs", featureList(arm)));
+            if (!wi.value().isDouble() || !std::isfinite(wi.value().toDouble()))
+                return fail(wpath, QStringLiteral("expected a finite number"));
+            lm.weight[size_t(k)] = wi.value().toDouble();
+        }
+    }
+    *out = m;
+    return true;
+}
+
+bool SwivelModel::load(const QString& path, SwivelModel* out, QString* error)
+{
+    QJsonDocument doc;
+    if (!readJsonFile(path, &doc, error))
+        return false;
+    QString why;
+    if (!doc.isObject() || !fromJson(doc.object(), out, &why)) {
+        *error = QStringLiteral("%1: %2").arg(path, doc.isObject() ? why : QStringLiteral("$: expected an object"));
+        return false;
+    }
+    return true;
+}
+
+bool SwivelModel::save(const QString& path, QString* error) const
+{
+    QSaveFile f(path);
+    const QByteArray text = QJsonDocument(toJson()).toJson();
+    if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size() || !f.commit()) {
+        *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
+        return false;
+    }
+    return true;
+}
+
+} // namespace kg::body

@@ -1,0 +1,56 @@
+// A learned swivel model (body.learned_swivel): per limb, UA (degrees, relative to
+// the body's calibration swivel, as every swivel estimator outputs) =
+//     intercept + sum_k weight[k] * feature[k]
+// over the limb's body-relative features (body/swivel_features.h). The kinds say
+// how it was chosen (body/swivel_model_fit.h), not how it is evaluated:
+//   zero      UA = 0: hold the calibration swivel
+//   constant  UA = the training mean
+//   cue       a geometric cue as it is (weights 1 or 0.5 on the cues, intercept 0)
+//   residual  a cue plus a ridge correction on the other features
+//   ridge     ridge on every feature, cues included
+//
+// File (JSON, version 1):
+//   {"format": "kinegraph-swivel-model", "version": 1, "note": "...",
+//    "limbs": {"left_arm": {"kind": "ridge", "intercept": 3.1,
+//                           "weights": {"cue_hanging": 0.8, "hand_x": -12.0, ...},
+//                           "lambda": 0.01, "frames": 1500}, ...}}
+// Weights are keyed by feature name (swivelFeatureName); a missing feature weighs 0;
+// a missing limb is "zero". Errors name the JSON path ("$.limbs.left_arm.weights.hand_q:
+// not a feature of the arms (cue_hanging, hand_x, ...)").
+// Thread: immutable after load; evaluate() is allocation-free, any thread.
+#pragma once
+
+#include "swivel_features.h"
+
+#include <QJsonObject>
+#include <QString>
+
+namespace kg::body {
+
+struct LimbSwivelModel {
+    QString kind = QStringLiteral("zero");
+    double intercept = 0.0;
+    SwivelFeatures weight{};
+    double lambda = 0.0;      // ridge penalty it was fitted with (reports only)
+    int frames = 0;           // training frames (reports only)
+
+    double evaluate(const SwivelFeatures& x) const noexcept
+    {
+        double v = intercept;
+        for (int k = 0; k < kSwivelFeatureCount; ++k)
+            v += weight[size_t(k)] * x[size_t(k)];
+        return v;
+    }
+};
+
+struct SwivelModel {
+    QString note;
+    std::array<LimbSwivelModel, kLimbCount> limb{};
+
+    QJsonObject toJson() const;
+    static bool fromJson(const QJsonObject& o, SwivelModel* out, QString* error);
+    static bool load(const QString& path, SwivelModel* out, QString* error);   // error starts with the path
+    bool save(const QString& path, QString* error) const;                     // atomic
+};
+
+} // namespace kg::body

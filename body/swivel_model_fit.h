@@ -1,0 +1,76 @@
+// Fitting a learned swivel model (body/swivel_model.h) on training takes, every
+// choice made by leave-one-take-out inside the training takes only.
+//
+// Per limb, candidates (w: weight on a feature, lambda: the ridge penalty of
+// fitting/ridge.h, per row and unit-free):
+//   zero; constant (the training mean);
+//   cues as they are: arms hanging, hanging abs; legs foot, mix (foot 0.5 + pelvis
+//     0.5), pelvis, and the same three absolute (body/swivel_features.h);
+//   residual CUE: that cue with weight 1 plus ridge on the non-cue features;
+//   ridge: every feature, cues included;
+//   each residual and ridge at lambda 0.001, 0.01, 0.1 and 1.
+// Rows are weighted r^2 (least squares in displacement, not in degrees) / the
+// take's usable frames: each training take weighs the same, so a long take does not
+// outvote a short one. Inner folds: each training take with at
+// least kMinFoldFrames usable frames is predicted by the candidate fitted on the
+// others; its error is the mean displacement of the mid joint that the UA error
+// causes, 2 r |sin(error / 2)| (r: the swivel radius), in centimetres: what eval
+// measures, so errors on a straight limb, which move nothing, do not count; and
+// // the candidate's score the mean over folds of (its error / the zero candidate's
+// error on that fold, at least 0.5 cm). A candidate other than zero is eligible
+// only with at least kMinFolds inner folds and an error within kMaxFoldRatio of
+// zero's on every one of them (never much worse than holding the calibration swivel
+// on any training take); the lowest score among the eligible wins (zero when none
+// is) and is refitted on all training takes.
+//
+// Thread: pure, any thread; allocates (not for the frame path).
+#pragma once
+
+#include "swivel_model.h"
+
+#include <QString>
+#include <QStringList>
+
+#include <vector>
+
+namespace kg::body {
+
+inline constexpr int kMinFoldFrames = 20;
+inline constexpr int kMinFolds = 3;
+inline constexpr double kMaxFoldRatio = 1.1;
+
+// One training take: per limb, per frame, the features, the measured UA (degrees,
+// relative to the calibration swivel; NaN: not usable, e.g. arms off the tool) and
+// the swivel radius: the mid joint's distance from the root -> effector axis
+// (metres; limbRadius), which turns a UA error into the mid joint's displacement.
+struct SwivelTrainingTake {
+    QString label;
+    std::array<std::vector<SwivelFeatures>, kLimbCount> x;
+    std::array<std::vector<double>, kLimbCount> ua;
+    std::array<std::vector<double>, kLimbCount> radius;
+};
+
+// The mid joint's distance from the root -> effector axis of a two-bone limb with
+// bones `upper` and `lower` and the effector `reach` from the root (metres; 0 for
+// an out-of-reach or degenerate limb).
+double limbRadius(double upper, double lower, double reach);
+
+struct SwivelCandidateScore {
+    QString name;              // "residual mix, lambda 0.01"
+    double score = 0.0;        // mean error ratio to zero over the inner folds
+    std::vector<double> foldErrorCm;
+    bool eligible = false;
+};
+
+struct LimbSwivelFitReport {
+    QString chosen;
+    QStringList folds;                       // the inner folds' takes
+    std::vector<double> zeroErrorCm;         // the zero candidate's error per fold
+    std::vector<SwivelCandidateScore> candidates;
+    QString note;                            // no folds, too few takes...
+};
+
+SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes,
+                           std::array<LimbSwivelFitReport, kLimbCount>* report);
+
+} // namespace kg::body

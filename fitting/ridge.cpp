@@ -1,0 +1,93 @@
+#include "ridge.h"
+
+#include <cmath>
+#include <vector>
+
+namespace kg::fitting {
+
+RidgeFit fitRidge(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, double lambda, const Eigen::VectorXd& weights)
+{
+    RidgeFit fit;
+    fit.lambda = lambda;
+    const Eigen::Index rows = X.rows(), cols = X.cols();
+    fit.slopes = Eigen::VectorXd::Zero(cols);
+    if (y.size() != rows || (weights.size() != 0 && weights.size() != rows)) {
+        fit.error = QStringLiteral("ridge: %1 rows, %2 targets, %3 weights").arg(rows).arg(y.size()).arg(weights.size());
+        return fit;
+    }
+    if (!(lambda >= 0) || !std::isfinite(lambda)) {
+        fit.error = QStringLiteral("ridge: lambda %1 is not a finite value >= 0").arg(lambda);
+        return fit;
+    }
+    const Eigen::VectorXd w = weights.size() ? weights : Eigen::VectorXd::Ones(rows);
+    double sw = 0.0;
+    for (Eigen::Index i = 0; i < rows; ++i) {
+        if (!(w[i] >= 0) || !std::isfinite(w[i])) {
+            fit.error = QStringLiteral("ridge: weight of row %1 is %2").arg(i).arg(w[i]);
+            return fit;
+        }
+        if (w[i] == 0)
+            continue;
+        if (!std::isfinite(y[i]) || !X.row(i).allFinite()) {
+            fit.error = QStringLiteral("ridge: row %1 has a non-finite value").arg(i);
+            return fit;
+        }
+        sw += w[i];
+        ++fit.n;
+    }
+    if (fit.n == 0) {
+        fit.error = QStringLiteral("ridge: no rows");
+        return fit;
+    }
+    // Weighted means and spreads.
+    Eigen::VectorXd mean = Eigen::VectorXd::Zero(cols), sd = Eigen::VectorXd::Zero(cols);
+    double ym = 0.0;
+    for (Eigen::Index i = 0; i < rows; ++i)
+        if (w[i] > 0) {
+            mean += w[i] * X.row(i).transpose();
+            ym += w[i] * y[i];
+        }
+    mean /= sw;
+    ym /= sw;
+    for (Eigen::Index i = 0; i < rows; ++i)
+        if (w[i] > 0)
+            sd += w[i] * (X.row(i).transpose() - mean).cwiseAbs2();
+    sd = (sd / sw).cwiseSqrt();
+
+    std::vector<Eigen::Index> used;
+    for (Eigen::Index c = 0; c < cols; ++c)
+        if (sd[c] > 1e-12 * (1.0 + std::abs(mean[c])))
+            used.push_back(c);
+    const Eigen::Index k = Eigen::Index(used.size());
+    if (k > 0) {
+        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(fit.n + k, k);
+        Eigen::VectorXd b = Eigen::VectorXd::Zero(fit.n + k);
+        Eigen::Index r = 0;
+        for (Eigen::Index i = 0; i < rows; ++i) {
+            if (w[i] == 0)
+                continue;
+            const double s = std::sqrt(w[i]);
+            for (Eigen::Index j = 0; j < k; ++j)
+                A(r, j) = s * (X(i, used[size_t(j)]) - mean[used[size_t(j)]]) / sd[used[size_t(j)]];
+            b[r] = s * (y[i] - ym);
+            ++r;
+        }
+        const double penalty = std::sqrt(lambda * sw);
+        for (Eigen::Index j = 0; j < k; ++j)
+            A(fit.n + j, j) = penalty;
+        const Eigen::VectorXd z = A.colPivHouseholderQr().solve(b);
+        if (!z.allFinite()) {
+            fit.error = QStringLiteral("ridge: the solve failed (collinear columns with lambda 0?)");
+            return fit;
+        }
+        for (Eigen::Index j = 0; j < k; ++j)
+            fit.slopes[used[size_t(j)]] = z[j] / sd[used[size_t(j)]];
+    }
+    fit.intercept = ym - mean.dot(fit.slopes);
+    fit.ok = true;
+    return fit;
+}
+
+double evaluateRidge(const RidgeFit& fit, const Eigen::VectorXd& x) { return fit.intercept + x.dot(fit.slopes); }
+
+} // namespace kg::fitting
