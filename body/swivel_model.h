@@ -38,7 +38,8 @@ struct LimbSwivelModel {
     {
         double v = intercept;
         for (int k = 0; k < kSwivelFeatureCount; ++k)
-            v += weight[size_t(k)] * x[size_t(k)];
+            if (weight[size_t(k)] != 0.0)   // an unused feature cannot poison the sum (0 * NaN)
+                v += weight[size_t(k)] * x[size_t(k)];
         return v;
     }
 };

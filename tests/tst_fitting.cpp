@@ -6,6 +6,8 @@
 #include "fitting/delimited_table.h"
 #include "fitting/diagnostics.h"
 #include "fitting/report.h"
+#include "fitting/ridge.h"
+#include "fitting/least_squares.h"
 #include "fitting/stepwise.h"
 #include "fitting/svg_plot.h"
 
@@ -56,6 +58,7 @@ private slots:
     void degreeSelectionIsDeterministic();
     void diagnosticsSpreadAndDurbinWatson();
     void errorsOnBadData();
+    void ridgeMatchesItsDefinition();
     void delimitedTableFormats();
     void delimitedTableErrors();
     void markdownTable();
@@ -367,6 +370,71 @@ void TestFitting::svgDecimates()
     QVERIFY(c.wellFormed);
     QCOMPARE(c.circles, 4000);   // every 3rd point
     QVERIFY(text.size() < 400000);
+}
+
+// Ridge: lambda 0 is least squares; otherwise the minimiser of the documented
+// objective, checked against the normal equations solved here independently;
+// zero-weight rows and constant columns change nothing.
+void TestFitting::ridgeMatchesItsDefinition()
+{
+    std::mt19937 rng(4);
+    std::normal_distribution<double> n(0.0, 1.0);
+    const int rows = 200;
+    Eigen::MatrixXd X(rows, 3);
+    Eigen::VectorXd y(rows), w(rows);
+    for (int i = 0; i < rows; ++i) {
+        X(i, 0) = n(rng);
+        X(i, 1) = 10.0 * n(rng) + 5.0;
+        X(i, 2) = X(i, 0) + 0.1 * n(rng);   // nearly collinear with column 0
+        y[i] = 2.0 + 3.0 * X(i, 0) - 0.2 * X(i, 1) + n(rng);
+        w[i] = 0.5 + (i % 3);
+    }
+    const kg::fitting::RidgeFit ols = kg::fitting::fitRidge(X, y, 0.0);
+    const kg::fitting::LinearFit ref = kg::fitting::fitLinear(X, y);
+    QVERIFY(ols.ok && ref.ok);
+    QVERIFY(std::abs(ols.intercept - ref.coefficients[0]) < 1e-8);
+    for (int j = 0; j < 3; ++j)
+        QVERIFY(std::abs(ols.slopes[j] - ref.coefficients[j + 1]) < 1e-8);
+
+    const double lambda = 0.3;
+    const kg::fitting::RidgeFit r = kg::fitting::fitRidge(X, y, lambda, w);
+    QVERIFY2(r.ok, qPrintable(r.error));
+    // Normal equations in the standardised space.
+    const double sw = w.sum();
+    const Eigen::RowVectorXd mean = (w.asDiagonal() * X).colwise().sum() / sw;
+    Eigen::MatrixXd Z = X.rowwise() - mean;
+    const Eigen::RowVectorXd sd = ((w.asDiagonal() * Z.cwiseAbs2()).colwise().sum() / sw).cwiseSqrt();
+    Z = Z.array().rowwise() / sd.array();
+    const double ym = w.dot(y) / sw;
+    const Eigen::MatrixXd A = Z.transpose() * w.asDiagonal() * Z + lambda * sw * Eigen::MatrixXd::Identity(3, 3);
+    const Eigen::VectorXd b = A.ldlt().solve(Z.transpose() * w.asDiagonal() * (y.array() - ym).matrix());
+    for (int j = 0; j < 3; ++j)
+        QVERIFY2(std::abs(r.slopes[j] - b[j] / sd[j]) < 1e-9, qPrintable(QString::number(j)));
+    QVERIFY(std::abs(r.intercept - (ym - mean.dot(r.slopes))) < 1e-9);
+    // Shrinkage: a larger lambda gives smaller standardised slopes.
+    const kg::fitting::RidgeFit big = kg::fitting::fitRidge(X, y, 10.0, w);
+    QVERIFY(big.slopes.cwiseProduct(sd.transpose()).norm() < r.slopes.cwiseProduct(sd.transpose()).norm());
+
+    // Zero-weight rows are left out, whatever they hold.
+    Eigen::MatrixXd X2(rows + 1, 3);
+    X2 << X, Eigen::RowVector3d(1e6, -1e6, 1e6);
+    Eigen::VectorXd y2(rows + 1), w2(rows + 1);
+    y2 << y, -1e9;
+    w2 << w, 0.0;
+    const kg::fitting::RidgeFit r2 = kg::fitting::fitRidge(X2, y2, lambda, w2);
+    QVERIFY(r2.ok && (r2.slopes - r.slopes).norm() < 1e-9 && r2.n == rows);
+    // A constant column gets slope 0.
+    Eigen::MatrixXd X3 = X;
+    X3.col(1).setConstant(7.0);
+    const kg::fitting::RidgeFit r3 = kg::fitting::fitRidge(X3, y, lambda);
+    QVERIFY(r3.ok && r3.slopes[1] == 0.0);
+    // Refusals.
+    Eigen::VectorXd bad = y;
+    bad[3] = std::nan("");
+    QVERIFY(!kg::fitting::fitRidge(X, bad, lambda).ok);
+    QVERIFY(kg::fitting::fitRidge(X, bad, lambda).error.contains("row 3"));
+    QVERIFY(!kg::fitting::fitRidge(X, y, -1.0).ok);
+    QVERIFY(!kg::fitting::fitRidge(X, y, 1.0, Eigen::VectorXd::Zero(rows)).ok);
 }
 
 QTEST_GUILESS_MAIN(TestFitting)

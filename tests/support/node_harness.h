@@ -61,6 +61,7 @@ public:
     Node& node() { return *node_; }
     const NodeTypeInfo& info() const { return *info_; }
     bool configured() const { return ok_; }
+    const QString& error() const { return error_; }
 
 private:
     const NodeTypeInfo* info_ = nullptr;
