@@ -10,6 +10,7 @@ add_library(kg_body STATIC
   body_bounds.h body_bounds.cpp
   body_value.h
   swivel.h swivel.cpp
+  foot_sensor.h foot_sensor.cpp
   anthropometry.h anthropometry.cpp
   tracker_calibration.h tracker_calibration.cpp
   two_bone_ik.h two_bone_ik.cpp

@@ -1,4 +1,5 @@
-// body.foot_lock: fixed floor contacts for the feet (METHOD.md: the feet are fixed).
+// body.foot_lock: floor contacts for the feet (METHOD.md: the feet are fixed), and
+// the feet's frames; with a foot sensor per shoe, the sensed ankles.
 //
 // Calibration: mode "calibrate" plants each ankle, on the first frame of a run, at
 // the body's calibration stance: the point below its hip at floor_y + the body's
@@ -11,12 +12,38 @@
 // calibrated distance + margin -- the foot steps: it
 // moves over step_time seconds (smoothstep) to the point below the hip plus its
 // calibrated offset from the hip, turned with the waist's yaw. While stepping the
-// foot is reported not planted. State (planted points, step progress) is carried
-// across plan swaps.
+// foot is reported not planted.
+//
+// Foot sensors (optional inputs left_ankle / right_ankle, TrackerSample, world): a
+// usable sample (valid, finite: body/foot_sensor.h) gives the ankle target
+// directly, sensor pose applied to sensor_offset (metres in the sensor's frame, the
+// left foot's; the right foot mirrors x; 0 for the virtual capture, whose sensors
+// sit on the ankle joint; a real sensor on a shoe needs its offset measured). The
+// foot then counts as planted while the sensed ankle is slower than planted_speed.
+// A sensor present on the first frame also gives the calibration stance (the offset
+// from the hip and the step limit above). Unconnected, invalid or not finite: the
+// rule above. A sensor that drops out leaves the foot where it last put it, and the
+// re-plant rule carries on from there; when it comes back the foot moves to it over
+// step_time (smoothstep; not planted meanwhile) instead of jumping.
+//
+// Foot frames (left_foot_frame / right_foot_frame, world): origin = the ankle
+// target, +z the foot's forward axis, +y up. With a sensor: the sensor's rotation
+// times an offset calibrated on its first usable sample so that the frame then
+// equals the pelvis heading frame (the waist's yaw only: the run starts in the
+// calibration pose). Without one: the pelvis heading frame of the moment the foot
+// was last placed (calibration; a step turns it, with the step's smoothstep weight,
+// to the pelvis heading at its landing), so a foot that has not stepped keeps its
+// heading while the pelvis turns. After a dropout the last sensed frame is held
+// until a step turns it.
+//
+// Without sensors every output but the frames is exactly what the node gave before
+// it had sensor inputs. State (planted points, step progress, headings, the
+// sensors' calibration and blend) is carried across plan swaps.
 #include "body_nodes.h"
 
 #include "body/body_value.h"
 #include "body/euler.h"
+#include "body/foot_sensor.h"
 #include "graph/node_spec.h"
 
 #include <algorithm>
@@ -32,12 +59,14 @@ struct FootLockState {
     std::array<Vec3, 2> planted{Vec3::Zero(), Vec3::Zero()}, offset{Vec3::Zero(), Vec3::Zero()},
         from{Vec3::Zero(), Vec3::Zero()}, to{Vec3::Zero(), Vec3::Zero()};
     std::array<double, 2> stepLeft{0, 0}, limit{0, 0};
+    std::array<Quat, 2> heading{Quat::Identity(), Quat::Identity()}, headingFrom{Quat::Identity(), Quat::Identity()};
+    std::array<body::FootSensorTrack, 2> sensor{};
 };
 
 class FootLockNode final : public SpecNode<FootLockNode, FootLockState> {
 public:
-    struct In { enum { waist, body }; };
-    struct Out { enum { leftFoot, rightFoot, leftPlanted, rightPlanted }; };
+    struct In { enum { waist, body, leftAnkle, rightAnkle }; };
+    struct Out { enum { leftFoot, rightFoot, leftPlanted, rightPlanted, leftFootFrame, rightFootFrame }; };
     static NodeSpec<FootLockNode> spec();
 
     void process(const FrameContext& f, const PortIO& io) override
@@ -46,36 +75,63 @@ public:
         const auto& b = io.input<body::BodyDimensions>(In::body);
         const double yaw = body::eulerYXZFromQuat(waist.rotation).ry;
         const Quat yawOnly(Eigen::AngleAxisd(yaw, Vec3::UnitY()));
+        bool poisoned = false;   // a sample marked valid that is not finite
         for (int s = 0; s < 2; ++s) {
             const Vec3 hip = waist.apply(b.limbRoot_ls(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
             const Vec3 below(hip.x(), floorY_ + b.ankleHeight, hip.z());
             const double leg = b.thigh[size_t(s)] + b.shank[size_t(s)];
+            const TrackerSample& sample = io.input<TrackerSample>(In::leftAnkle + s);
+            const bool sensed = body::footSensorUsable(sample);
+            poisoned = poisoned || (sample.valid && !sensed);
+            const Vec3 sensorOffset = body::footSensorOffset(sensorOffset_, s);
             if (!state_.initialised) {
-                state_.planted[size_t(s)] = calibrate_ ? below + yawOnly * b.stanceOffset[size_t(s)] : fixed_[size_t(s)];
+                state_.planted[size_t(s)] = sensed ? sample.pose.rotation.normalized() * sensorOffset + sample.pose.position
+                                          : calibrate_ ? below + yawOnly * b.stanceOffset[size_t(s)]
+                                                       : fixed_[size_t(s)];
                 state_.offset[size_t(s)] = yawOnly.conjugate() * (state_.planted[size_t(s)] - below);
                 state_.stepLeft[size_t(s)] = 0;
+                state_.heading[size_t(s)] = yawOnly;
                 // A stance that already stretches the leg (a staggered rear foot)
                 // must not step at once: the foot steps only when the hip gets
                 // `margin` farther than it was in the stance.
                 state_.limit[size_t(s)] = std::max(reach_ * leg, (hip - state_.planted[size_t(s)]).norm() + margin_);
             }
-            if (state_.stepLeft[size_t(s)] <= 0 && replant_ && (hip - state_.planted[size_t(s)]).norm() > state_.limit[size_t(s)]) {
-                state_.from[size_t(s)] = state_.planted[size_t(s)];
-                state_.to[size_t(s)] = below + yawOnly * state_.offset[size_t(s)];
-                state_.stepLeft[size_t(s)] = std::max(stepTime_, 1e-6);
-            }
             bool planted = true;
-            if (state_.stepLeft[size_t(s)] > 0) {
-                state_.stepLeft[size_t(s)] -= f.dt;
-                const double u = std::clamp(1.0 - state_.stepLeft[size_t(s)] / std::max(stepTime_, 1e-6), 0.0, 1.0);
-                const double w = u * u * (3 - 2 * u);
-                state_.planted[size_t(s)] = state_.from[size_t(s)] + w * (state_.to[size_t(s)] - state_.from[size_t(s)]);
-                planted = state_.stepLeft[size_t(s)] <= 0;
+            if (sensed) {
+                const body::FootSensorFrame r = body::followFootSensor(
+                    state_.sensor[size_t(s)], sample.pose, sensorOffset, yawOnly, state_.planted[size_t(s)],
+                    state_.heading[size_t(s)], state_.initialised, f.dt, stepTime_, plantedSpeed_);
+                state_.planted[size_t(s)] = r.ankle;
+                state_.heading[size_t(s)] = r.rotation;
+                state_.stepLeft[size_t(s)] = 0;
+                planted = r.planted;
+            } else {
+                body::loseFootSensor(state_.sensor[size_t(s)]);
+                if (state_.stepLeft[size_t(s)] <= 0 && replant_ && (hip - state_.planted[size_t(s)]).norm() > state_.limit[size_t(s)]) {
+                    state_.from[size_t(s)] = state_.planted[size_t(s)];
+                    state_.to[size_t(s)] = below + yawOnly * state_.offset[size_t(s)];
+                    state_.headingFrom[size_t(s)] = state_.heading[size_t(s)];
+                    state_.stepLeft[size_t(s)] = std::max(stepTime_, 1e-6);
+                }
+                if (state_.stepLeft[size_t(s)] > 0) {
+                    state_.stepLeft[size_t(s)] -= f.dt;
+                    const double u = std::clamp(1.0 - state_.stepLeft[size_t(s)] / std::max(stepTime_, 1e-6), 0.0, 1.0);
+                    const double w = u * u * (3 - 2 * u);
+                    state_.planted[size_t(s)] = state_.from[size_t(s)] + w * (state_.to[size_t(s)] - state_.from[size_t(s)]);
+                    // The heading turns with the step to the pelvis's at its landing.
+                    state_.heading[size_t(s)] = state_.headingFrom[size_t(s)].slerp(w, yawOnly).normalized();
+                    planted = state_.stepLeft[size_t(s)] <= 0;
+                }
             }
             io.output<Vec3>(Out::leftFoot + s) = state_.planted[size_t(s)];
             io.output<Scalar>(Out::leftPlanted + s) = planted ? 1.0 : 0.0;
+            io.output<Transform>(Out::leftFootFrame + s) = Transform{state_.planted[size_t(s)], state_.heading[size_t(s)]};
         }
         state_.initialised = true;
+        if (poisoned)
+            reportProblem("foot sensor sample not finite; using the planting rule");
+        else
+            clearProblem();
     }
 
 private:
@@ -90,7 +146,8 @@ private:
     Vec3 leftFoot_ = Vec3::Zero(), rightFoot_ = Vec3::Zero();
     bool calibrate_ = true, replant_ = true;
     std::array<Vec3, 2> fixed_{};
-    double floorY_ = 0, reach_ = 0.97, stepTime_ = 0.3, margin_ = 0.03;
+    Vec3 sensorOffset_ = Vec3::Zero();
+    double floorY_ = 0, reach_ = 0.97, stepTime_ = 0.3, margin_ = 0.03, plantedSpeed_ = 0.3;
 };
 
 NodeSpec<FootLockNode> FootLockNode::spec()
@@ -98,13 +155,23 @@ NodeSpec<FootLockNode> FootLockNode::spec()
     using N = FootLockNode;
     return NodeSpec<N>("body.foot_lock", "Foot Lock", "Body",
                        "Planted ankle targets: the body's calibration stance on the first frame (or fixed), re-planted "
-                       "with a short step when a hip moves beyond reach * leg length.")
+                       "with a short step when a hip moves beyond reach * leg length; or, with a foot sensor on the "
+                       "shoe, the sensed ankle. Also the feet's frames (+z forward, +y up).")
         .in<Transform>(In::waist, "waist", "Waist segment.")
         .in<body::BodyDimensions>(In::body, "body")
+        .in<TrackerSample>(In::leftAnkle, "left_ankle",
+                           "Optional foot sensor on the left shoe (world). Unconnected, invalid or not finite: "
+                           "the planting rule.")
+        .in<TrackerSample>(In::rightAnkle, "right_ankle", "Optional foot sensor on the right shoe.")
         .out<Vec3>(Out::leftFoot, "left_foot", "Left ankle target, world metres.")
         .out<Vec3>(Out::rightFoot, "right_foot")
-        .out<Scalar>(Out::leftPlanted, "left_planted", "1 planted, 0 stepping.")
+        .out<Scalar>(Out::leftPlanted, "left_planted",
+                     "1 planted, 0 stepping (with a sensor: 0 while the sensed ankle is faster than planted_speed).")
         .out<Scalar>(Out::rightPlanted, "right_planted")
+        .out<Transform>(Out::leftFootFrame, "left_foot_frame",
+                        "Left foot frame, world: origin the ankle target, +z forward, +y up (the sensor's "
+                        "orientation, or the pelvis heading when the foot was placed).")
+        .out<Transform>(Out::rightFootFrame, "right_foot_frame")
         .choice("mode", &N::mode_, kModes, Mode::Calibrate, "Where the feet start.")
         .vec3("left_foot", &N::leftFoot_, Vec3(0.09, 0.08, 0), {-10.0, 10.0}, "m", "Left ankle in fixed mode.")
         .vec3("right_foot", &N::rightFoot_, Vec3(-0.09, 0.08, 0), {-10.0, 10.0}, "m", "Right ankle in fixed mode.")
@@ -113,7 +180,12 @@ NodeSpec<FootLockNode> FootLockNode::spec()
         .scalar("margin", &N::margin_, 0.03, {0.0, 0.5}, "m",
                 "A foot whose stance already exceeds reach steps when the hip gets this much farther.")
         .scalar("step_time", &N::stepTime_, 0.3, {0.0, 2.0}, "s", "Duration of a step.")
-        .boolean("replant", &N::replant_, true, "Step when a hip gets out of reach.");
+        .boolean("replant", &N::replant_, true, "Step when a hip gets out of reach.")
+        .vec3("sensor_offset", &N::sensorOffset_, Vec3::Zero(), {-1.0, 1.0}, "m",
+              "The left ankle in the left foot sensor's frame (the right foot mirrors x). 0: the sensor on the ankle "
+              "joint (virtual capture); a real sensor on the shoe needs its offset measured.")
+        .scalar("planted_speed", &N::plantedSpeed_, 0.3, {0.0, 10.0}, "m/s",
+                "With a sensor: the foot is planted while the sensed ankle is slower than this.");
 }
 
 } // namespace
