@@ -91,8 +91,9 @@ private slots:
         };
         const QStringList regressionReads{"upper_state", "upper_travel", "lower_state", "lower_travel",
                                           "shoulder",    "waist",        "tool"};
-        const QStringList poleReads{"shoulder",   "waist", "left_hand",     "right_hand",     "left_foot", "right_foot",
-                                    "body",       "left_shoulder", "right_shoulder", "left_hip", "right_hip"};
+        const QStringList poleReads{"shoulder",       "waist",          "left_hand", "right_hand", "left_foot",
+                                    "right_foot",     "body",           "left_shoulder", "right_shoulder", "left_hip",
+                                    "right_hip",      "left_foot_frame", "right_foot_frame"};
         for (const auto& [port, type] : kInputs) {
             QCOMPARE(description("body.regression_swivel", port).contains("Not read"), !regressionReads.contains(port));
             QCOMPARE(description("body.pole_swivel", port).contains("Not read"), !poleReads.contains(port));

@@ -12,18 +12,27 @@
 //     moving while its target moves faster than step_speed; then its heading turns
 //     toward the pelvis's with time constant follow_time (continuous: no jump when a
 //     step starts). (The three trackers carry no foot orientation, so the foot's
-//     forward axis is the heading the pelvis had when the foot landed.)
+//     forward axis is the heading the pelvis had when the foot landed.) That is
+//     foot_heading = memory, the default. With foot_heading = frame the foot is the
+//     +z axis of the left_foot_frame / right_foot_frame input (body.foot_lock's foot
+//     frame: a foot sensor's orientation, or the pelvis heading when the foot was
+//     placed), as it is (not made horizontal); toe_out, step_speed and
+//     follow_time then do not apply.
 //   elbows: the elbow hangs: pole = unit(world down + arm_out * the chest's outward
 //     axis (+x for the left arm, -x for the right)).
 // A pole (nearly) along the limb axis gives no plane: the last frame's UA is held.
+// Zero (zero): UA = phi - the body's calibration swivel (body, the default), or
+// phi - this rule's own phi on the first frame that gives a plane (first_frame:
+// 0 there; the run starts in the calibration pose), on every limb.
 // Roots: the body's limb roots on the segments, or the root inputs with
 // root_from = input (as body.two_bone_ik). State (foot headings, last targets, last
 // UA) is carried across plan swaps.
 //
 // Ports: the swivel estimators' interface (swivel_estimator.h: SwivelIn, SwivelOut).
 // Reads the shoulder and waist segments, the effector targets (left_hand ..
-// right_foot), body, and the limb roots (left_shoulder .. right_hip, with
-// root_from = input only); upper_state, upper_travel, lower_state, lower_travel and
+// right_foot), body, the limb roots (left_shoulder .. right_hip, with
+// root_from = input only) and the foot frames (with foot_heading = frame only);
+// upper_state, upper_travel, lower_state, lower_travel and
 // tool are accepted unread, so this node can replace a body.regression_swivel (and
 // back) with every wire kept. upper_blend / lower_blend: the progress of the
 // hand-over blend below (the arms' and the legs' slowest, 0..1), 1 when settled,
@@ -50,6 +59,11 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
+enum class FootHeading { Memory, Frame };
+constexpr EnumName<FootHeading> kFootHeadings[] = {{FootHeading::Memory, "memory"}, {FootHeading::Frame, "frame"}};
+enum class Zero { Body, FirstFrame };
+constexpr EnumName<Zero> kZeros[] = {{Zero::Body, "body"}, {Zero::FirstFrame, "first_frame"}};
+
 Vec3 horizontal(const Vec3& v, const Vec3& fallback)
 {
     const Vec3 h(v.x(), 0.0, v.z());
@@ -61,6 +75,8 @@ struct PoleState {
     bool initialised = false;
     std::array<Vec3, 2> footHeading{Vec3::UnitZ(), Vec3::UnitZ()}, lastFoot{Vec3::Zero(), Vec3::Zero()};
     std::array<double, 4> ua{0, 0, 0, 0};       // the rule's UA (held when there is no plane)
+    std::array<double, 4> phi0{0, 0, 0, 0};     // zero = first_frame: the rule's first phi, degrees
+    std::array<bool, 4> havePhi0{false, false, false, false};
     std::array<double, 4> output{0, 0, 0, 0};   // what was output: ua, blended after a swap
     std::array<SwivelBlend, 4> blend{};
     bool blendPending = false;                  // start the blends from blendFrom next frame
@@ -118,12 +134,24 @@ public:
             if (arm) {
                 const Vec3 outward = seg.rotation * Vec3(side == 0 ? 1.0 : -1.0, 0, 0);
                 pole = Vec3(0, -1, 0) + armOut_ * outward;
+            } else if (frameHeading_) {
+                const Vec3 foot = io.input<Transform>(In::leftFootFrame + side).rotation * Vec3::UnitZ();
+                pole = footWeight_ * foot + (1.0 - footWeight_) * pelvis;
             } else {
                 pole = footWeight_ * state_.footHeading[size_t(side)] + (1.0 - footWeight_) * pelvis;
             }
             double phi = 0.0;
-            if (body::poleSwivelAngle(limb, root, end, pole, seg.rotation, &phi))   // no plane: the last UA is held
-                state_.ua[size_t(l)] = std::remainder(phi / kDeg - b.calibrationSwivel[size_t(l)], 360.0);
+            if (body::poleSwivelAngle(limb, root, end, pole, seg.rotation, &phi)) {   // no plane: the last UA is held
+                if (zeroFirstFrame_) {
+                    if (!state_.havePhi0[size_t(l)]) {
+                        state_.phi0[size_t(l)] = phi / kDeg;
+                        state_.havePhi0[size_t(l)] = true;
+                    }
+                    state_.ua[size_t(l)] = std::remainder(phi / kDeg - state_.phi0[size_t(l)], 360.0);
+                } else {
+                    state_.ua[size_t(l)] = std::remainder(phi / kDeg - b.calibrationSwivel[size_t(l)], 360.0);
+                }
+            }
             SwivelBlend& blend = state_.blend[size_t(l)];
             if (state_.blendPending)
                 blend.start(state_.blendFrom[size_t(l)], state_.ua[size_t(l)], blendLength_);
@@ -142,6 +170,8 @@ private:
     {
         toeOut_ = toeOutDeg_ * kDeg;
         byTime_ = blendUnit_ == BlendUnit::Ms;
+        frameHeading_ = footHeading_ == FootHeading::Frame;
+        zeroFirstFrame_ = zero_ == Zero::FirstFrame;
         blendLength_ = byTime_ ? blendMs_ / 1000.0 : double(blendFrames_);
         return true;
     }
@@ -153,6 +183,9 @@ private:
     double blendLength_ = 5;   // frames, or seconds with byTime_
     double footWeight_ = 0.5, toeOutDeg_ = 0, toeOut_ = 0, stepSpeed_ = 0.25, followTime_ = 0.1, armOut_ = 0.3;
     RootFrom rootFrom_ = RootFrom::Segment;
+    FootHeading footHeading_ = FootHeading::Memory;
+    Zero zero_ = Zero::Body;
+    bool frameHeading_ = false, zeroFirstFrame_ = false;
 };
 
 NodeSpec<PoleSwivelNode> PoleSwivelNode::spec()
@@ -162,9 +195,16 @@ NodeSpec<PoleSwivelNode> PoleSwivelNode::spec()
                      "Geometric UA, no fitting: knees toward a direction between the foot's heading (the pelvis heading "
                      "when the foot was placed) and the pelvis's forward axis; elbows hanging down, tilted outward.");
     declareSwivelPorts(spec, {In::shoulder, In::waist, In::leftHand, In::rightHand, In::leftFoot, In::rightFoot, In::body,
-                              In::leftShoulder, In::rightShoulder, In::leftHip, In::rightHip});
+                              In::leftShoulder, In::rightShoulder, In::leftHip, In::rightHip, In::leftFootFrame,
+                              In::rightFootFrame});
     return spec
         .scalar("foot_weight", &N::footWeight_, 0.5, {0.0, 1.0}, {}, "Knee pole: weight of the foot's heading (rest: pelvis).")
+        .choice("foot_heading", &N::footHeading_, kFootHeadings, FootHeading::Memory,
+                "The foot's heading: remembered from the pelvis when the foot moves (memory), or the +z axis of the "
+                "foot frame inputs (frame: body.foot_lock's frames, a foot sensor's orientation).")
+        .choice("zero", &N::zero_, kZeros, Zero::Body,
+                "UA relative to the body's calibration swivel (body) or to this rule's own swivel on the first frame "
+                "(first_frame: 0 there).")
         .scalar("toe_out", &N::toeOutDeg_, 0.0, {-45.0, 45.0}, "deg", "Foot heading turned outward from the pelvis's.")
         .scalar("step_speed", &N::stepSpeed_, 0.25, {0.0, 10.0}, "m/s", "A foot target faster than this is stepping.")
         .scalar("follow_time", &N::followTime_, 0.1, {0.0, 5.0}, "s", "How fast a moving foot's heading turns to the pelvis's.")
