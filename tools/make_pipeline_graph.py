@@ -3,6 +3,14 @@
 
 Usage: tools/make_pipeline_graph.py OUT.kgraph --take REL.csv [--body REL.json]
        [--regressions REL.json | --paper] [--golf] [--training] [--truth] [--bvh REL.bvh] [--comment TEXT]
+       [--foot-sensors] [--swivel regression|pole] [--swivel-param NAME=VALUE ...]
+--foot-sensors feeds the take's left_ankle / right_ankle trackers (a tracker on
+each shoe; converted mocap takes have them at the ankle joints) to body.foot_lock's
+foot sensor inputs. The foot lock's left/right_foot_frame outputs always drive the
+swivel node's frame inputs (body.pole_swivel reads them with foot_heading=frame).
+--swivel pole makes the swivel node a body.pole_swivel (no regressions) instead of
+a body.regression_swivel; --swivel-param sets one of its parameters (repeatable;
+numbers are written as numbers, true/false as booleans).
 --truth adds body.truth_pose on the take's joint trackers, drawn by the viewport as
 the translucent ghost (converted mocap takes have them; the synthetic golf swing not).
 --bvh adds a body.bvh_writer on the pose, disabled: enable it with
@@ -34,7 +42,20 @@ ap.add_argument("--training", action="store_true", help="add fitting targets, va
 ap.add_argument("--bvh", default="", help="add a disabled body.bvh_writer writing this file")
 ap.add_argument("--comment", default="")
 ap.add_argument("--truth", action="store_true", help="add body.truth_pose (the viewport's ghost): the take has all joint trackers")
+ap.add_argument("--foot-sensors", action="store_true", help="the take's left_ankle / right_ankle trackers feed the foot lock")
+ap.add_argument("--swivel", choices=["regression", "pole"], default="regression", help="the swivel estimator")
+ap.add_argument("--swivel-param", action="append", default=[], metavar="NAME=VALUE", help="a swivel node parameter")
 a = ap.parse_args()
+
+def param_value(text):
+    if text in ("true", "false"):
+        return text == "true"
+    for conv in (int, float):
+        try:
+            return conv(text)
+        except ValueError:
+            pass
+    return text
 
 nodes, links, pos = [], [], {}
 def node(name, type_, x, y, **params):
@@ -56,6 +77,9 @@ for i, s in enumerate(["shoulder", "waist", "tool"]):
     link(take, s, seg[s], "tracker"); link(body, "body", seg[s], "body")
 grip = node("grip", "body.tool_grip", 480, 220); link(seg["tool"], "segment", grip, "tool"); link(body, "body", grip, "body")
 feet = node("feet", "body.foot_lock", 480, 340); link(seg["waist"], "segment", feet, "waist"); link(body, "body", feet, "body")
+if a.foot_sensors:
+    for t in ["left_ankle", "right_ankle"]:
+        link(take, t, feet, t)
 if a.golf:
     upper = node("swing_phase", "body.swing_phase", 480, -120)
     link(seg["tool"], "segment", upper, "tool"); link(body, "body", upper, "body")
@@ -65,8 +89,14 @@ if a.golf:
     lower = upper   # golf: one swing phase drives arms and legs (METHOD.md, golf)
 else:
     lower = node("lower_state", "body.yaw_state", 480, 0); link(seg["waist"], "segment", lower, "segment")
-rp = {"source": "file", "file": a.regressions} if a.regressions else {"source": "paper"}
-sw = node("swivel", "body.regression_swivel", 720, -60, **rp)
+if a.swivel == "pole":
+    rp, sw_type = {}, "body.pole_swivel"
+else:
+    rp, sw_type = ({"source": "file", "file": a.regressions} if a.regressions else {"source": "paper"}), "body.regression_swivel"
+for kv in a.swivel_param:
+    k, _, v = kv.partition("=")
+    rp[k] = param_value(v)
+sw = node("swivel", sw_type, 720, -60, **rp)
 link(upper, "state", sw, "upper_state"); link(upper, "travel", sw, "upper_travel")
 link(lower, "state", sw, "lower_state"); link(lower, "travel", sw, "lower_travel")
 for s in ["shoulder", "waist", "tool"]:
@@ -74,7 +104,7 @@ for s in ["shoulder", "waist", "tool"]:
 # The IK's targets and the body (below), which the other swivel estimators read.
 for t in ["left_hand", "right_hand"]:
     link(grip, t, sw, t)
-for t in ["left_foot", "right_foot"]:
+for t in ["left_foot", "right_foot", "left_foot_frame", "right_foot_frame"]:
     link(feet, t, sw, t)
 link(body, "body", sw, "body")
 ik = {}
