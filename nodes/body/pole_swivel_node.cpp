@@ -193,7 +193,8 @@ NodeSpec<PoleSwivelNode> PoleSwivelNode::spec()
     using N = PoleSwivelNode;
     NodeSpec<N> spec("body.pole_swivel", "Pole Swivel", "Body",
                      "Geometric UA, no fitting: knees toward a direction between the foot's heading (the pelvis heading "
-                     "when the foot was placed) and the pelvis's forward axis; elbows hanging down, tilted outward.");
+                     "when the foot was placed, or the foot frame's forward axis) and the pelvis's forward axis; elbows "
+                     "hanging down, tilted outward.");
     declareSwivelPorts(spec, {In::shoulder, In::waist, In::leftHand, In::rightHand, In::leftFoot, In::rightFoot, In::body,
                               In::leftShoulder, In::rightShoulder, In::leftHip, In::rightHip, In::leftFootFrame,
                               In::rightFootFrame});
