@@ -89,6 +89,8 @@ int crossValidationCommand(const QCommandLineParser& p, const QStringList& track
     setup.trackers = trackers;
     setup.poseNode = p.value("pose");
     setup.sets = p.values("set");
+    setup.modelOut = p.value("model-out");
+    setup.setOut = p.value("set-out");
     for (const QString& kv : p.values("learned")) {
         const qsizetype eq = kv.indexOf('=');
         if (eq <= 0)
@@ -166,6 +168,8 @@ int evalCommand(const QStringList& args)
     p.addOption({"estimators", "With --cv: constant, heuristic, graph, paper, learned, smoothed (comma-separated; "
                                "default constant,heuristic,paper,learned).", "LIST", "constant,heuristic,paper,learned"});
     p.addOption({"sport", "With --cv: the paper estimator's cases (sword, bat, golf; default sword).", "S", "sword"});
+    p.addOption({"model-out", "With --cv: also save the learned model fitted on all the takes.", "FILE.json"});
+    p.addOption({"set-out", "With --cv: also save the paper's set fitted on all the takes.", "FILE.json"});
     p.addOption({"learned", "With --cv: a parameter of body.learned_swivel (repeatable), e.g. foot_heading=frame.",
                  "PARAM=VALUE"});
     if (!p.parse(args))

@@ -229,6 +229,30 @@ CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& set
         }
     }
 
+    if (!setup.modelOut.isEmpty()) {
+        if (!wantLearned)
+            throw CliError{QStringLiteral("eval --cv: --model-out needs the learned estimator in --estimators"), 2};
+        body::SwivelModel model = body::fitSwivelModel(learned, &r.allTakes);
+        model.note = QStringLiteral("kinegraph-cli eval --cv %1 (effectors %2): %3").arg(setup.graphPath, effectorsName(setup.effectors), model.note);
+        QString why;
+        if (!model.save(setup.modelOut, &why))
+            throw CliError{why};
+    }
+    if (!setup.setOut.isEmpty()) {
+        if (!setup.estimators.contains("paper"))
+            throw CliError{QStringLiteral("eval --cv: --set-out needs the paper estimator in --estimators"), 2};
+        std::vector<body::FitFrame> frames;
+        for (const auto& t : paper)
+            frames.insert(frames.end(), t.begin(), t.end());
+        std::vector<body::FitCaseResult> results;
+        body::RegressionSet set = body::fitRegressionSet(frames, cases, setup.sport, QStringLiteral("calibration"), &results);
+        set.note = QStringLiteral("kinegraph-cli eval --cv: the paper's cases fitted on %1 (arms on two-handed frames, legs on all)")
+                       .arg(r.takes.join(", "));
+        QString why;
+        if (!set.save(setup.setOut, &why))
+            throw CliError{why};
+    }
+
     // Cells and pooled.
     for (size_t e = 0; e < measured.size(); ++e) {
         std::vector<CvCell> row;
@@ -281,11 +305,10 @@ QJsonObject crossValidationJson(const CvResult& r, const CvSetup& setup)
             perTake.insert(r.takes[t], cellJson(r.cells[size_t(e)][size_t(t)]));
         estimators.insert(r.estimators[e], QJsonObject{{"takes", perTake}, {"pooled", cellJson(r.pooled[size_t(e)])}});
     }
-    QJsonArray folds;
-    for (const CvFold& f : r.folds) {
+    auto learnedJson = [&](const std::array<body::LimbSwivelFitReport, body::kLimbCount>& reports) {
         QJsonObject learned;
         for (int l = 0; l < body::kLimbCount; ++l) {
-            const body::LimbSwivelFitReport& rep = f.learned[size_t(l)];
+            const body::LimbSwivelFitReport& rep = reports[size_t(l)];
             QJsonArray cands;
             for (const body::SwivelCandidateScore& c : rep.candidates) {
                 QJsonArray errs;
@@ -298,8 +321,11 @@ QJsonObject crossValidationJson(const CvResult& r, const CvSetup& setup)
                                                                     {"note", rep.note},
                                                                     {"candidates", cands}});
         }
-        folds.append(QJsonObject{{"held_out", f.heldOut}, {"learned", learned}, {"paper_cases", f.paperNote}});
-    }
+        return learned;
+    };
+    QJsonArray folds;
+    for (const CvFold& f : r.folds)
+        folds.append(QJsonObject{{"held_out", f.heldOut}, {"learned", learnedJson(f.learned)}, {"paper_cases", f.paperNote}});
     return QJsonObject{{"graph", setup.graphPath},
                        {"effectors", effectorsName(setup.effectors)},
                        {"trackers", setup.trackers.isEmpty() ? QJsonValue("graph") : QJsonValue(QJsonArray::fromStringList(setup.trackers))},
@@ -307,7 +333,8 @@ QJsonObject crossValidationJson(const CvResult& r, const CvSetup& setup)
                        {"frames", "arms: two-handed frames; legs: all frames"},
                        {"takes", QJsonArray::fromStringList(r.takes)},
                        {"estimators", estimators},
-                       {"folds", folds}};
+                       {"folds", folds},
+                       {"all_takes", setup.modelOut.isEmpty() ? QJsonValue() : QJsonValue(learnedJson(r.allTakes))}};
 }
 
 } // namespace kg::cli

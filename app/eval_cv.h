@@ -52,6 +52,9 @@ struct CvSetup {
     QString poseNode;
     QStringList sets;                   // applied to every run (after the rewiring)
     QVariantMap learnedParams;          // extra parameters of body.learned_swivel (foot_heading...)
+    // When set: after the folds, the learned model / the paper's set fitted on ALL
+    // the takes is saved there (what a shipped graph uses; its note names the takes).
+    QString modelOut, setOut;
 };
 
 struct CvJoint {
@@ -72,6 +75,7 @@ struct CvResult {
     std::vector<std::vector<CvCell>> cells;   // [estimator][take]
     std::vector<CvCell> pooled;               // [estimator]
     std::vector<CvFold> folds;                // per held-out take (learned / paper only)
+    std::array<body::LimbSwivelFitReport, body::kLimbCount> allTakes;   // the modelOut fit's choices
 };
 
 // progress(text) is called before each run (may be empty).
