@@ -1,5 +1,5 @@
 // Acceptance of the BVH we write by Blender's own importer (Debian's blender, run
-// headless with tools/blender_import_bvh.py): a real graph (bat.kgraph) records
+// headless with tools/blender_import_bvh.py): a real graph (bat-paper.kgraph) records
 // its pose with a body.bvh_writer node; Blender must import it with our 17 joints
 // as bones, every frame, and put every bone's head where the pose put the joint.
 // Skipped, saying so, where blender is not installed (tools/setup-debian.sh
@@ -39,7 +39,7 @@ private slots:
         QTemporaryDir tmp;
         const QString bvh = tmp.filePath("bat.bvh");
         GraphDocument doc(registry);
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/bat.kgraph", doc).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/bat-paper.kgraph", doc).ok);
         QString why;
         const NodeId writer = doc.addNode("body.bvh_writer", "bvh", &why);
         QVERIFY2(writer != kInvalidNode, qPrintable(why));

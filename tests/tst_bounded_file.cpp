@@ -94,7 +94,7 @@ private slots:
     void everyCommandRefusesDevicesInOneLine()
     {
         const QStringList graph{"run", "/dev/zero", "--quiet"};
-        const QStringList take{"run", QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword.kgraph"), "--set",
+        const QStringList take{"run", QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword-paper.kgraph"), "--set",
                                "take.file=/dev/zero", "--frames", "1", "--quiet"};
         QTemporaryDir dir;
         const QString zeroBvh = dir.filePath("zero.bvh");

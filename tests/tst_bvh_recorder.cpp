@@ -186,14 +186,14 @@ private slots:
         QCOMPARE(rstripLines(readAll(path)), rstripLines(batchText(poses, 1.0 / 60.0, dims)));
     }
 
-    // The node in a real graph (bat.kgraph), offline: every frame arrives (the node
+    // The node in a real graph (bat-paper.kgraph), offline: every frame arrives (the node
     // waits for the writer), and the file is the batch export of the probed poses.
     void nodeInAGraphWritesEveryFrame()
     {
         QTemporaryDir tmp;
         const QString path = tmp.filePath("bat.bvh");
         GraphDocument doc(registry_);
-        QVERIFY(loadGraph(graph("bat.kgraph"), doc).ok);
+        QVERIFY(loadGraph(graph("bat-paper.kgraph"), doc).ok);
         QString why;
         const NodeId writer = doc.addNode("body.bvh_writer", "bvh", &why);
         QVERIFY2(writer != kInvalidNode, qPrintable(why));

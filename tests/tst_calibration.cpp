@@ -146,7 +146,7 @@ CalibrationInput inputOf(const Stance& s, int n, double sigmaM, double sigmaDeg,
     return in;
 }
 
-QString swordGraph() { return QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword.kgraph"); }
+QString swordGraph() { return QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword-paper.kgraph"); }
 
 // A take of the stance for `seconds` at 120 Hz: every tracker, with `validEvery`
 // (1: all valid; 3: every third frame valid) applied to the shoulder.

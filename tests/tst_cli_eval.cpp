@@ -4,6 +4,7 @@
 #include "support/cli_process.h"
 #include "support/mocap_data.h"
 #include "body/body_value.h"
+#include "body/swivel_model.h"
 #include "mocap/bvh_reader.h"
 #include "mocap/data_dir.h"
 #include "take/take.h"
@@ -20,6 +21,8 @@
 #include <QJsonObject>
 #include <QTemporaryDir>
 #include <QTest>
+
+#include <cmath>
 
 using namespace kg;
 
@@ -140,14 +143,14 @@ private slots:
     {
         QTemporaryDir tmp;
         const QString bvh = tmp.filePath("bat.bvh");
-        const CliResult r = runCli({"run", graph("bat.kgraph"), "--frames", "120", "--rate", "120", "--bvh-out", bvh});
+        const CliResult r = runCli({"run", graph("bat-paper.kgraph"), "--frames", "120", "--rate", "120", "--bvh-out", bvh});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains("bvh: 120 frames written"), qPrintable(r.out));
 
         NodeRegistry registry;
         nodes::registerBuiltinNodes(registry);
         GraphDocument doc(registry);
-        QVERIFY(loadGraph(graph("bat.kgraph"), doc).ok);
+        QVERIFY(loadGraph(graph("bat-paper.kgraph"), doc).ok);
         ProbeSet probes;
         auto ring = probes.add(doc.findNode("pose"), "pose", typeId<Pose>(), 256);
         Compiler compiler;
@@ -190,7 +193,7 @@ private slots:
         REQUIRE_MOCAP_DATA(dir);
         QTemporaryDir tmp;
         const QString json = tmp.filePath("eval.json");
-        const CliResult r = runCli({"eval", graph("bat.kgraph"), "--mocap", dir + "/124_08.amc", "--baseline", "oracle",
+        const CliResult r = runCli({"eval", graph("bat-paper.kgraph"), "--mocap", dir + "/124_08.amc", "--baseline", "oracle",
                                     "--frames-to", "299", "--json", json});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err));
         QVERIFY2(r.out.contains("baseline: oracle   effectors: mocap"), qPrintable(r.out));
@@ -198,7 +201,7 @@ private slots:
         QFile f(json);
         QVERIFY(f.open(QIODevice::ReadOnly));
         const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
-        QCOMPARE(o.value("graph").toString(), graph("bat.kgraph"));
+        QCOMPARE(o.value("graph").toString(), graph("bat-paper.kgraph"));
         QCOMPARE(o.value("mocap").toString(), dir + "/124_08.amc");
         QCOMPARE(o.value("baseline").toString(), QString("oracle"));
         QCOMPARE(o.value("effectors").toString(), QString("mocap"));
@@ -214,7 +217,7 @@ private slots:
         }
         // The other baselines and effectors run and differ from the oracle.
         for (const char* baseline : {"constant", "heuristic", "none"}) {
-            const CliResult b = runCli({"eval", graph("bat.kgraph"), "--mocap", dir + "/124_08.amc", "--baseline",
+            const CliResult b = runCli({"eval", graph("bat-paper.kgraph"), "--mocap", dir + "/124_08.amc", "--baseline",
                                         baseline, "--effectors", "pipeline", "--frames", "all", "--frames-to", "119",
                                         "--json", json});
             QVERIFY2(b.exitCode == 0, qPrintable(b.err));
@@ -227,23 +230,128 @@ private slots:
         }
     }
 
+    // Leave-one-take-out: each fold's learned model chose on the other takes only,
+    // the constant rows are what plain eval gives, pooled frames add up, the model
+    // fitted on all the takes loads, and bad options are refused by name.
+    void crossValidationHoldsEachTakeOut()
+    {
+        REQUIRE_MOCAP_DATA(dir);
+        QTemporaryDir tmp;
+        const QStringList files{"02_07_iclone.bvh", "02_08_iclone.bvh", "07_02_iclone.bvh", "124_08.amc"};
+        const QStringList labels{"02_07_iclone", "02_08_iclone", "07_02_iclone", "124_08"};
+        QStringList args{"eval", "--cv", graph("sword.kgraph"), "--quiet", "--json", tmp.filePath("cv.json"),
+                         "--model-out", tmp.filePath("model.json")};
+        for (const QString& f : files)
+            args << "--mocap" << dir + "/" + f;
+        const CliResult r = runCli(args);
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+        QFile f(tmp.filePath("cv.json"));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject o = QJsonDocument::fromJson(f.readAll()).object();
+        QCOMPARE(o.value("effectors").toString(), QString("mocap"));
+        QVERIFY(o.value("takes").toVariant().toStringList() == labels);
+        const QJsonObject est = o.value("estimators").toObject();
+        QCOMPARE(est.keys(), (QStringList{"constant", "heuristic", "learned", "paper"}));
+        for (const QString& e : est.keys()) {
+            const QJsonObject takes = est.value(e).toObject().value("takes").toObject();
+            const QJsonObject pooled = est.value(e).toObject().value("pooled").toObject();
+            for (const char* joint : {"left_elbow", "right_knee", "left_ankle"}) {
+                int sum = 0;
+                for (const QString& t : labels)
+                    sum += takes.value(t).toObject().value(joint).toObject().value("frames").toInt();
+                QCOMPARE(pooled.value(joint).toObject().value("frames").toInt(), sum);
+            }
+            // The walk has no two-handed frame: no arm numbers there, knees on every frame.
+            const QJsonObject walk = takes.value("07_02_iclone").toObject();
+            QCOMPARE(walk.value("left_elbow").toObject().value("frames").toInt(), 0);
+            QVERIFY(walk.value("left_elbow").toObject().value("mean_cm").isNull());
+            QVERIFY(walk.value("left_knee").toObject().value("frames").toInt() > 100);
+        }
+        // The constant rows are plain eval's: knees on all frames, elbows on the two-handed ones.
+        for (const char* frames : {"all", "two-handed"}) {
+            const CliResult c = runCli({"eval", graph("sword.kgraph"), "--mocap", dir + "/02_08_iclone.bvh", "--baseline",
+                                        "constant", "--frames", frames, "--quiet", "--json", tmp.filePath("c.json")});
+            QVERIFY2(c.exitCode == 0, qPrintable(c.err));
+            QFile cf(tmp.filePath("c.json"));
+            QVERIFY(cf.open(QIODevice::ReadOnly));
+            const QJsonObject plain = QJsonDocument::fromJson(cf.readAll()).object().value("joints").toObject();
+            const QJsonObject cv = est.value("constant").toObject().value("takes").toObject().value("02_08_iclone").toObject();
+            const QString joint = QString(frames) == "all" ? "right_knee" : "right_elbow";
+            QVERIFY2(std::abs(plain.value(joint).toObject().value("mean_cm").toDouble()
+                              - cv.value(joint).toObject().value("mean_cm").toDouble()) < 1e-3, qPrintable(joint));
+        }
+        // No fold's choice saw its held-out take.
+        const QJsonArray folds = o.value("folds").toArray();
+        QCOMPARE(folds.size(), 4);
+        for (const QJsonValue& v : folds) {
+            const QString held = v.toObject().value("held_out").toString();
+            const QJsonObject learned = v.toObject().value("learned").toObject();
+            QCOMPARE(learned.keys().size(), 4);
+            for (const QString& limb : learned.keys()) {
+                const QJsonObject rep = learned.value(limb).toObject();
+                QVERIFY(!rep.value("chosen").toString().isEmpty());
+                QVERIFY2(!rep.value("inner_folds").toVariant().toStringList().contains(held), qPrintable(held + " " + limb));
+            }
+            QVERIFY(v.toObject().value("paper_cases").toString().contains("frames"));
+        }
+        body::SwivelModel model;
+        QString why;
+        QVERIFY2(body::SwivelModel::load(tmp.filePath("model.json"), &model, &why), qPrintable(why));
+        QVERIFY(model.note.contains("124_08"));
+
+        // Refusals, one line each.
+        QVERIFY(oneLineError(runCli({"eval", "--cv", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh"}), "two takes", 2));
+        QVERIFY(oneLineError(runCli({"eval", "--cv", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh", "--mocap",
+                                     dir + "/02_08_iclone.bvh", "--estimators", "constant,magic"}), "magic", 2));
+        QVERIFY(oneLineError(runCli({"eval", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh", "--mocap",
+                                     dir + "/02_08_iclone.bvh"}), "--cv", 2));
+    }
+
+    // --trackers: the five-tracker graph without its foot sensors falls back to the
+    // foot lock (its ankles move off the truth); with them the ankles are the sensors'.
+    void trackersRestrictWhatThePipelineSees()
+    {
+        REQUIRE_MOCAP_DATA(dir);
+        QTemporaryDir tmp;
+        auto ankle = [&](const QStringList& extra) {
+            QStringList args{"eval", graph("sword-foot-sensors.kgraph"), "--mocap", dir + "/02_08_iclone.bvh", "--frames", "all",
+                             "--effectors", "pipeline", "--quiet", "--json", tmp.filePath("t.json")};
+            args << extra;
+            const CliResult r = runCli(args);
+            if (r.exitCode != 0)
+                return -1.0;
+            QFile f(tmp.filePath("t.json"));
+            if (!f.open(QIODevice::ReadOnly))
+                return -1.0;
+            return QJsonDocument::fromJson(f.readAll()).object().value("joints").toObject().value("right_ankle").toObject()
+                .value("mean_cm").toDouble(-1);
+        };
+        const double five = ankle({"--trackers", "shoulder,waist,tool,left_ankle,right_ankle"});
+        const double three = ankle({"--trackers", "shoulder,waist,tool"});
+        QVERIFY2(five >= 0 && five < 0.01, qPrintable(QString::number(five)));
+        QVERIFY2(three > 5.0, qPrintable(QString::number(three)));
+        QCOMPARE(ankle({}), five);
+        QVERIFY(oneLineError(runCli({"eval", graph("sword.kgraph"), "--mocap", dir + "/02_08_iclone.bvh", "--trackers",
+                                     "shoulder,hat"}), "hat", 2));
+    }
+
     void errorsAreOneLineNamingTheCulprit()
     {
         REQUIRE_MOCAP_DATA(dir);
         QTemporaryDir tmp;
         const QString amc = dir + "/124_08.amc";
-        QVERIFY(oneLineError(runCli({"eval", graph("bat.kgraph")}), "--mocap", 2));
-        QVERIFY(oneLineError(runCli({"eval", graph("bat.kgraph"), "--mocap", tmp.filePath("none.bvh")}), "none.bvh"));
+        QVERIFY(oneLineError(runCli({"eval", graph("bat-paper.kgraph")}), "--mocap", 2));
+        QVERIFY(oneLineError(runCli({"eval", graph("bat-paper.kgraph"), "--mocap", tmp.filePath("none.bvh")}), "none.bvh"));
         QVERIFY(oneLineError(runCli({"eval", tmp.filePath("none.kgraph"), "--mocap", amc}), "none.kgraph"));
         QVERIFY(oneLineError(runCli({"eval", graph("muladd-chain.kgraph"), "--mocap", amc, "--frames-to", "9"}),
                              "muladd-chain.kgraph: the graph has no source.take node"));
-        QVERIFY(oneLineError(runCli({"eval", graph("bat.kgraph"), "--mocap", amc, "--baseline", "best"}), "best", 2));
-        QVERIFY(oneLineError(runCli({"eval", graph("bat.kgraph"), "--mocap", amc, "--effectors", "x"}), "--effectors", 2));
-        QVERIFY(oneLineError(runCli({"eval", graph("bat.kgraph"), "--mocap", amc, "--pose", "grip", "--frames-to", "9"}),
+        QVERIFY(oneLineError(runCli({"eval", graph("bat-paper.kgraph"), "--mocap", amc, "--baseline", "best"}), "best", 2));
+        QVERIFY(oneLineError(runCli({"eval", graph("bat-paper.kgraph"), "--mocap", amc, "--effectors", "x"}), "--effectors", 2));
+        QVERIFY(oneLineError(runCli({"eval", graph("bat-paper.kgraph"), "--mocap", amc, "--pose", "grip", "--frames-to", "9"}),
                              "node 'grip' is a body.tool_grip, not a body.pose"));
-        QVERIFY(oneLineError(runCli({"eval", graph("bat.kgraph"), "--mocap", amc, "--rig", "cmu-cgspeed-bvh"}),
+        QVERIFY(oneLineError(runCli({"eval", graph("bat-paper.kgraph"), "--mocap", amc, "--rig", "cmu-cgspeed-bvh"}),
                              "rig 'cmu-cgspeed-bvh' does not fit"));
-        QVERIFY(oneLineError(runCli({"eval", graph("bat.kgraph"), "--mocap", amc, "--two-handed-threshold", "0.01",
+        QVERIFY(oneLineError(runCli({"eval", graph("bat-paper.kgraph"), "--mocap", amc, "--two-handed-threshold", "0.01",
                                      "--frames-to", "9"}),
                              "no two-handed frame"));
         QVERIFY(oneLineError(runCli({"convert", amc, "--take", tmp.filePath("t.csv"), "--frames-to", "900"}), "0..785"));
@@ -309,7 +417,7 @@ private slots:
         QCOMPARE(convert.err.trimmed(), "kinegraph-cli: " + tmp.filePath(copy) + expected);
         QCOMPARE(convert.exitCode, 1);
         QVERIFY(!QFile::exists(tmp.filePath("t.csv")) && !QFile::exists(tmp.filePath("b.json")));
-        const CliResult eval = runCli({"eval", graph("sword.kgraph"), "--mocap", mocap, "--frames-to", "9"});
+        const CliResult eval = runCli({"eval", graph("sword-paper.kgraph"), "--mocap", mocap, "--frames-to", "9"});
         QCOMPARE(eval.err.trimmed(), "kinegraph-cli: " + tmp.filePath(copy) + expected);
         QCOMPARE(eval.exitCode, 1);
     }

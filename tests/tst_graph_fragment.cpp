@@ -19,7 +19,7 @@ class TestGraphFragment : public QObject {
     Q_OBJECT
     NodeRegistry registry_;
 
-    // take -> shoulder -> upper_state of sword.kgraph: two links among them, more to
+    // take -> shoulder -> upper_state of sword-paper.kgraph: two links among them, more to
     // the rest of the graph.
     QList<NodeId> chain(const GraphDocument& doc)
     {
@@ -32,7 +32,7 @@ private slots:
     void fragmentHoldsTheNodesAndTheirInternalLinks()
     {
         GraphDocument doc(registry_);
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword.kgraph", doc).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-paper.kgraph", doc).ok);
         QVERIFY(doc.setBypassed(doc.findNode("upper_state"), true));
         const QJsonObject f = graphFragmentToJson(doc, chain(doc));
         QCOMPARE(f.value("format").toString(), QString("kinegraph-graph"));
@@ -61,7 +61,7 @@ private slots:
     void pasteIntoTheSameDocument()
     {
         GraphDocument doc(registry_);
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword.kgraph", doc).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-paper.kgraph", doc).ok);
         const QList<NodeId> copied = chain(doc);
         QVERIFY(doc.setBypassed(copied[1], true));
         // Through the clipboard's bytes, as the editor does.
@@ -125,7 +125,7 @@ private slots:
     void pasteIntoAnotherDocumentKeepsFreeNames()
     {
         GraphDocument doc(registry_);
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword.kgraph", doc).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-paper.kgraph", doc).ok);
         GraphDocument other(registry_);
         QVERIFY(test::buildGraph(other, "shoulder=math.muladd", {}));
         const QList<NodeId> pasted = pasteGraphFragment(other, graphFragmentToJson(doc, chain(doc)), {});
@@ -160,7 +160,7 @@ private slots:
         QFETCH(QString, what);
         QFETCH(QString, path);
         GraphDocument doc(registry_);
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword.kgraph", doc).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-paper.kgraph", doc).ok);
         QJsonObject f = graphFragmentToJson(doc, chain(doc));
         QJsonArray nodes = f.value("nodes").toArray();
         QJsonArray links = f.value("links").toArray();
@@ -202,7 +202,7 @@ private slots:
     // fragment writer is the same code with comments and probes left out).
     void wholeGraphWriterUnchanged()
     {
-        for (const char* name : {"sword.kgraph", "turning-tracker.kgraph"}) {
+        for (const char* name : {"sword-paper.kgraph", "turning-tracker.kgraph"}) {
             const QString path = QString(KG_SOURCE_DIR "/examples/graphs/") + name;
             GraphDocument doc(registry_);
             QVERIFY(loadGraph(path, doc).ok);

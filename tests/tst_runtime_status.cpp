@@ -28,7 +28,7 @@ private slots:
         QVERIFY(length > 10.0);
 
         GraphDocument doc(registry_);
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword.kgraph", doc).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-paper.kgraph", doc).ok);
         GraphRuntime rt(doc, 60.0);
         rt.refreshStatus();
         QCOMPARE(rt.status()->sourceDuration, -1.0);   // nothing runs yet

@@ -393,7 +393,7 @@ private slots:
     void transportSeeksATake()
     {
         GraphDocument doc(registry_);
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword.kgraph", doc).ok);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-paper.kgraph", doc).ok);
         ProbeSet probes;
         auto frame = probes.add(doc.findNode("take"), "take_frame", typeId<Scalar>(), 1024);
         std::vector<double> offline;

@@ -191,9 +191,9 @@ private slots:
             c.drag(c.port(segments[i], PortSide::Input, "body"), c.port(performer, PortSide::Output, "body"));
         }
         QCOMPARE(int(doc.links().size()), 6);
-        // The same wiring as examples/graphs/sword.kgraph's first five nodes.
+        // The same wiring as examples/graphs/sword-paper.kgraph's first five nodes.
         GraphDocument example(registry_);
-        QVERIFY(loadGraph(examplePath("sword.kgraph"), example).ok);
+        QVERIFY(loadGraph(examplePath("sword-paper.kgraph"), example).ok);
         for (const Link& l : example.links()) {
             const QString from = example.node(l.fromNode)->name, to = example.node(l.toNode)->name;
             if (!names.contains(from) || !names.contains(to))

@@ -256,13 +256,13 @@ private slots:
         {
             MainWindow w(registry_, optionsIn(dir.path(), answers));
             QVERIFY(w.openFile(example("golf.kgraph")));
-            QVERIFY(w.openFile(example("sword.kgraph")));
+            QVERIFY(w.openFile(example("sword-paper.kgraph")));
             w.close();
         }
         MainWindow again(registry_, optionsIn(dir.path(), answers));
         const QStringList recent = again.recentFiles();
         QVERIFY(recent.size() >= 2);
-        QVERIFY(recent[0].endsWith("/sword.kgraph"));
+        QVERIFY(recent[0].endsWith("/sword-paper.kgraph"));
         QVERIFY(recent[1].endsWith("/golf.kgraph"));
         QMenu* examples = nullptr;
         for (QMenu* m : again.menuBar()->findChildren<QMenu*>())

@@ -1,6 +1,6 @@
 // Virtual capture (capture/): the segment frames, trackers -> segments ->
 // truth consistency, two-handed counts and dimensions on the CMU takes; the oracle
-// through the real pipeline graph (examples/graphs/sword.kgraph) reproduces elbows
+// through the real pipeline graph (examples/graphs/sword-paper.kgraph) reproduces elbows
 // and knees on every take; the metrics on cases with a known error; Pose clips
 // written as BVH read back exactly.
 #include "support/mocap_data.h"
@@ -77,7 +77,7 @@ const TrackerSample& tracker(const capture::VirtualCapture& c, const char* name,
 bool near(const Vec3& a, const Vec3& b, double tol) { return (a - b).norm() <= tol; }
 bool nearRot(const Quat& a, const Quat& b, double tol) { return a.angularDistance(b) <= tol; }
 
-QString sword() { return QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword.kgraph"); }
+QString sword() { return QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword-paper.kgraph"); }
 
 } // namespace
 

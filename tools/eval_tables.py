@@ -36,7 +36,7 @@ def table(title, take, extra, rows):
     for graph, eff, base in rows:
         d = ev(graph, take, base, eff, extra)
         j = d["joints"]
-        label = base if base != "none" else ("paper Table 3" if graph in ("sword.kgraph", "bat.kgraph") else "fitted set")
+        label = base if base != "none" else ("paper Table 3" if graph in ("sword-paper.kgraph", "bat-paper.kgraph") else "fitted set")
         print(f"| {graph} | {eff} | {label} | " + " | ".join(f"{j[k]['mean_cm']:.1f}" for k in JOINTS)
               + f" | {d['frames']} |")
 
@@ -48,11 +48,11 @@ def rows(fitted, paper, effectors=("mocap", "pipeline"), baselines=("none", "con
     return out
 
 table("Sword set on 02_08 (held out: neither group trained on it)", "02_08_iclone.bvh", [],
-      rows("sword-fitted.kgraph", "sword.kgraph"))
+      rows("sword-fitted.kgraph", "sword-paper.kgraph"))
 table("Sword set on 02_07 (arms trained on it; legs held out)", "02_07_iclone.bvh", [],
-      rows("sword-fitted.kgraph", "sword.kgraph", effectors=("mocap",), baselines=("none", "constant", "heuristic")))
+      rows("sword-fitted.kgraph", "sword-paper.kgraph", effectors=("mocap",), baselines=("none", "constant", "heuristic")))
 table("Bat set on 124_08 frames 393-785 (held out: the arms trained on frames 0-392)", "124_08.amc",
-      ["--frames-from", "393"], rows("bat-fitted.kgraph", "bat.kgraph"))
+      ["--frames-from", "393"], rows("bat-fitted.kgraph", "bat-paper.kgraph"))
 for take in ["07_02_iclone.bvh", "13_32.bvh", "13_42.bvh"]:
     table(f"The sword set's legs on {take} (held out, all frames)", take, ["--frames", "all"],
-          rows("sword-fitted.kgraph", "sword.kgraph", effectors=("mocap",), baselines=("none", "constant", "heuristic")))
+          rows("sword-fitted.kgraph", "sword-paper.kgraph", effectors=("mocap",), baselines=("none", "constant", "heuristic")))

@@ -3,12 +3,13 @@
 
 Usage: tools/make_pipeline_graph.py OUT.kgraph --take REL.csv [--body REL.json]
        [--regressions REL.json | --paper] [--golf] [--training] [--truth] [--bvh REL.bvh] [--comment TEXT]
-       [--foot-sensors] [--swivel regression|pole] [--swivel-param NAME=VALUE ...]
+       [--foot-sensors] [--swivel regression|pole|learned] [--swivel-param NAME=VALUE ...]
 --foot-sensors feeds the take's left_ankle / right_ankle trackers (a tracker on
 each shoe; converted mocap takes have them at the ankle joints) to body.foot_lock's
 foot sensor inputs. The foot lock's left/right_foot_frame outputs always drive the
 swivel node's frame inputs (body.pole_swivel reads them with foot_heading=frame).
---swivel pole makes the swivel node a body.pole_swivel (no regressions) instead of
+--swivel pole makes the swivel node a body.pole_swivel (no regressions), --swivel
+learned a body.learned_swivel (its model: --swivel-param file=REL.json), instead of
 a body.regression_swivel; --swivel-param sets one of its parameters (repeatable;
 numbers are written as numbers, true/false as booleans).
 --truth adds body.truth_pose on the take's joint trackers, drawn by the viewport as
@@ -43,7 +44,7 @@ ap.add_argument("--bvh", default="", help="add a disabled body.bvh_writer writin
 ap.add_argument("--comment", default="")
 ap.add_argument("--truth", action="store_true", help="add body.truth_pose (the viewport's ghost): the take has all joint trackers")
 ap.add_argument("--foot-sensors", action="store_true", help="the take's left_ankle / right_ankle trackers feed the foot lock")
-ap.add_argument("--swivel", choices=["regression", "pole"], default="regression", help="the swivel estimator")
+ap.add_argument("--swivel", choices=["regression", "pole", "learned"], default="regression", help="the swivel estimator")
 ap.add_argument("--swivel-param", action="append", default=[], metavar="NAME=VALUE", help="a swivel node parameter")
 a = ap.parse_args()
 
@@ -91,6 +92,8 @@ else:
     lower = node("lower_state", "body.yaw_state", 480, 0); link(seg["waist"], "segment", lower, "segment")
 if a.swivel == "pole":
     rp, sw_type = {}, "body.pole_swivel"
+elif a.swivel == "learned":
+    rp, sw_type = {}, "body.learned_swivel"   # its model: --swivel-param file=REL.json
 else:
     rp, sw_type = ({"source": "file", "file": a.regressions} if a.regressions else {"source": "paper"}), "body.regression_swivel"
 for kv in a.swivel_param:

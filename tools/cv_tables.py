@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""Prints the leave-one-take-out section of docs/accuracy.md as markdown.
+
+Usage: tools/cv_tables.py [--cli build/ci/app/kinegraph-cli] [--mocap ../shared/data/mocap]
+Runs `kinegraph-cli eval --cv` over every take in the shared mocap folder for each
+set-up below (three trackers with mocap and with pipeline effectors; five trackers,
+foot sensors, with pipeline effectors) and prints, per set-up, the mean error per
+take and pooled for elbows (two-handed frames), knees and ankles (all frames), the
+pooled p95 and jitter, the issue's targets checked against the constant baseline,
+and what the learned estimator chose in each fold. Every fit and choice is made on
+the training folds (the other takes) only.
+"""
+import argparse, json, os, subprocess, sys, tempfile
+
+ap = argparse.ArgumentParser()
+ap.add_argument("--cli", default="build/ci/app/kinegraph-cli")
+ap.add_argument("--mocap", default="../shared/data/mocap")
+a = ap.parse_args()
+
+TAKES = ["02_06_iclone.bvh", "02_07_iclone.bvh", "02_08_iclone.bvh", "06_10_iclone.bvh", "07_02_iclone.bvh",
+         "13_32.bvh", "13_42.bvh", "124_08.amc"]
+SETUPS = [
+    ("Three trackers, mocap effectors (the swivel alone)", "sword.kgraph", "mocap",
+     "constant,heuristic,paper,learned,smoothed", []),
+    ("Three trackers, pipeline effectors (the grip and the foot lock place hands and feet)", "sword.kgraph", "pipeline",
+     "constant,heuristic,paper,learned", []),
+    ("Five trackers (foot sensors), pipeline effectors", "sword-foot-sensors.kgraph", "pipeline",
+     "constant,heuristic,graph,learned", ["--learned", "foot_heading=frame"]),
+]
+NAMES = {"constant": "constant", "heuristic": "pole (heuristic)", "paper": "paper, refitted", "learned": "learned",
+         "smoothed": "learned + One-Euro", "graph": "pole, foot frames"}
+
+def run(graph, effectors, estimators, extra):
+    with tempfile.TemporaryDirectory() as d:
+        out = os.path.join(d, "cv.json")
+        cmd = [a.cli, "eval", "--cv", f"examples/graphs/{graph}", "--effectors", effectors, "--estimators", estimators,
+               "--json", out, "--quiet"] + extra
+        for t in TAKES:
+            cmd += ["--mocap", os.path.join(a.mocap, t)]
+        r = subprocess.run(cmd, capture_output=True, text=True)
+        if r.returncode != 0:
+            sys.exit(f"failed: {' '.join(cmd)}\n{r.stderr}")
+        with open(out) as f:
+            return json.load(f), cmd
+
+def cell(c, joint):
+    v = c[joint]["mean_cm"]
+    return "-" if v is None or c[joint]["frames"] == 0 else f"{v:.2f}"
+
+def pair_table(d, ests, left, right, title):
+    print(f"\n{title} (cells: left / right, mean cm; POOLED over every take's frames)\n")
+    print("| take | " + " | ".join(NAMES[e] for e in ests) + " |")
+    print("|---|" + "---:|" * len(ests))
+    for t in d["takes"] + ["POOLED"]:
+        cells = []
+        for e in ests:
+            c = d["estimators"][e]["pooled"] if t == "POOLED" else d["estimators"][e]["takes"][t]
+            cells.append(f"{cell(c, left)} / {cell(c, right)}")
+        if all(x == "- / -" for x in cells):
+            continue
+        print(f"| {t} | " + " | ".join(cells) + " |")
+
+def pooled_table(d, ests, joints):
+    print("\nPooled p95 (cm) and jitter (mm/frame², the reconstruction's minus the truth's):\n")
+    print("| estimator | " + " | ".join(f"{j} p95 / jitter" for j in joints) + " |")
+    print("|---|" + "---:|" * len(joints))
+    for e in ests:
+        p = d["estimators"][e]["pooled"]
+        print(f"| {NAMES[e]} | " + " | ".join(
+            "-" if p[j]["p95_cm"] is None else f"{p[j]['p95_cm']:.1f} / {p[j]['jitter_mm']:.2f}" for j in joints) + " |")
+
+def targets(d, ests, joints, reference=None):
+    ref = reference or d
+    print("\nAgainst the constant baseline" + (" with mocap effectors" if reference else "")
+          + ": worst take (ratio, take) and pooled ratio; the issue's bar is worst <= 1.10 and pooled <= 0.90:\n")
+    print("| estimator | " + " | ".join(joints) + " |")
+    print("|---|" + "---|" * len(joints))
+    for e in ests:
+        if e == "constant" and not reference:
+            continue
+        cells = []
+        for j in joints:
+            worst, where = 0.0, "-"
+            for t in d["takes"]:
+                v, b = d["estimators"][e]["takes"][t][j]["mean_cm"], ref["estimators"]["constant"]["takes"][t][j]["mean_cm"]
+                if v is None or b is None or b <= 0:
+                    continue
+                if v / b > worst:
+                    worst, where = v / b, t
+            pv, pb = d["estimators"][e]["pooled"][j]["mean_cm"], ref["estimators"]["constant"]["pooled"][j]["mean_cm"]
+            cells.append(f"worst {worst:.2f} ({where}), pooled {pv / pb:.2f}")
+        print(f"| {NAMES[e]} | " + " | ".join(cells) + " |")
+
+def choices(d):
+    print("\nWhat the learned estimator chose per fold (on the other seven takes; "
+          "`eval --cv --json` has every candidate's inner-fold errors):\n")
+    print("| held out | left arm | right arm | left leg | right leg |")
+    print("|---|---|---|---|---|")
+    for f in d["folds"]:
+        L = f["learned"]
+        print(f"| {f['held_out']} | " + " | ".join(L[k]["chosen"] for k in ("left_arm", "right_arm", "left_leg", "right_leg")) + " |")
+
+mocap_ref = None
+for title, graph, eff, ests, extra in SETUPS:
+    d, cmd = run(graph, eff, ests, extra)
+    el = ests.split(",")
+    print(f"\n### {title}\n")
+    shown = " ".join(x if not x.startswith(a.mocap) else os.path.basename(x) for x in cmd[1:] if x != "--quiet")
+    print(f"`kinegraph-cli {shown}`")
+    if eff == "mocap" or graph == "sword.kgraph":
+        pair_table(d, el, "left_elbow", "right_elbow", "Elbows, two-handed frames")
+    pair_table(d, el, "left_knee", "right_knee", "Knees, all frames")
+    if eff == "pipeline":
+        pair_table(d, el, "left_ankle", "right_ankle", "Ankles, all frames")
+    joints = ["left_elbow", "right_elbow", "left_knee", "right_knee"] + (["left_ankle", "right_ankle"] if eff == "pipeline" else [])
+    pooled_table(d, el, joints)
+    targets(d, el, ["left_elbow", "right_elbow", "left_knee", "right_knee"] if graph == "sword.kgraph" else ["left_knee", "right_knee"])
+    if eff == "mocap":
+        mocap_ref = d
+    if graph != "sword.kgraph" and mocap_ref:
+        targets(d, el, ["left_knee", "right_knee"], reference=mocap_ref)
+    if "learned" in el:
+        choices(d)
