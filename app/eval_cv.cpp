@@ -5,6 +5,7 @@
 #include "fit_training.h"
 
 #include "body/fit_set.h"
+#include "body/swivel.h"
 #include "graph/resource_cache.h"
 #include "take/take.h"
 

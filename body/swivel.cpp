@@ -82,6 +82,16 @@ bool poleSwivelAngle(Limb limb, const Vec3& root, const Vec3& end, const Vec3& p
     return true;
 }
 
+double limbRadius(double upper, double lower, double reach)
+{
+    if (!(upper > 0) || !(lower > 0) || !(reach > 1e-9) || reach >= upper + lower || reach <= std::abs(upper - lower))
+        return 0.0;
+    // Heron: the triangle's area, then its height over the reach side.
+    const double s = 0.5 * (upper + lower + reach);
+    const double area2 = s * (s - upper) * (s - lower) * (s - reach);
+    return area2 > 0 ? 2.0 * std::sqrt(area2) / reach : 0.0;
+}
+
 double swivelAngle(const Pose& pose, Limb limb)
 {
     const LimbJoints j = limbJoints(limb);

@@ -55,6 +55,12 @@ double swivelAngle(const Vec3& root, const Vec3& mid, const Vec3& end, const Vec
 bool poleSwivelAngle(Limb limb, const Vec3& root, const Vec3& end, const Vec3& pole, const Quat& segmentRotation,
                      double* phi);
 
+// The mid joint's distance from the root -> effector axis of a two-bone limb with
+// bones `upper` and `lower` and the effector `reach` from the root (metres; 0 for a
+// straight, out-of-reach or degenerate limb): how far a swivel error moves the mid
+// joint (2 r sin(error / 2)), and how well a swivel is defined at all.
+double limbRadius(double upper, double lower, double reach);
+
 // Convenience: phi of `limb` in `pose`, the references taken from the pose's chest or
 // waist rotation.
 double swivelAngle(const Pose& pose, Limb limb);

@@ -32,12 +32,15 @@ struct CueSlot {
     double& zero;
     double& last;
     bool& set;
-    double update(bool defined, double phiRad)
+    // radius: the limb's swivel radius this frame; absoluteZero: the body's
+    // calibration swivel (degrees), the zero when the limb is too straight to
+    // calibrate on (kMinCalibrationRadius).
+    double update(bool defined, double phiRad, double radius, double absoluteZero)
     {
         if (!defined)
             return last;
         if (!set) {
-            zero = phiRad * kDeg;
+            zero = radius >= kMinCalibrationRadius ? phiRad * kDeg : absoluteZero;
             set = true;
         }
         last = std::remainder(phiRad * kDeg - zero, 360.0);
@@ -101,6 +104,8 @@ void SwivelFeatureExtractor::compute(const SwivelInputs& in, const BodyDimension
         const Vec3& root = in.root[size_t(l)];
         const Vec3& end = in.end[size_t(l)];
         const double length = std::max(1e-6, body.upperLength(limb) + body.lowerLength(limb));
+        const double radius = limbRadius(body.upperLength(limb), body.lowerLength(limb), (end - root).norm());
+        const double absZero = body.calibrationSwivel[size_t(l)];
         SwivelFeatures& f = (*out)[size_t(l)];
         double phi = 0.0;
         // Absolute: phi minus the body's calibration swivel (held where undefined).
@@ -113,7 +118,7 @@ void SwivelFeatureExtractor::compute(const SwivelInputs& in, const BodyDimension
             const Vec3 out_ws = seg.rotation * Vec3(outward, 0, 0);
             const Vec3 pole = -up + kArmOut * out_ws;
             const bool defined = poleSwivelAngle(limb, root, end, pole, seg.rotation, &phi);
-            f[0] = CueSlot{cueZero_[size_t(l)], cueLast_[size_t(l)], cueSet_[size_t(l)]}.update(defined, phi);
+            f[0] = CueSlot{cueZero_[size_t(l)], cueLast_[size_t(l)], cueSet_[size_t(l)]}.update(defined, phi, radius, absZero);
             f[1] = absolute(defined, absLast_[size_t(l)]);
             const Vec3 hand = seg.rotation.conjugate() * (end - root) / length;
             const Vec3 shaft = seg.rotation.conjugate() * (in.tool.rotation * Vec3::UnitY());
@@ -129,10 +134,10 @@ void SwivelFeatureExtractor::compute(const SwivelInputs& in, const BodyDimension
             f[11] = in.waist.position.y() - heightZero_;
         } else {
             bool defined = poleSwivelAngle(limb, root, end, footForward[size_t(side)], seg.rotation, &phi);
-            f[0] = CueSlot{cueZero_[size_t(l)], cueLast_[size_t(l)], cueSet_[size_t(l)]}.update(defined, phi);
+            f[0] = CueSlot{cueZero_[size_t(l)], cueLast_[size_t(l)], cueSet_[size_t(l)]}.update(defined, phi, radius, absZero);
             f[2] = absolute(defined, absLast_[size_t(l)]);
             defined = poleSwivelAngle(limb, root, end, pelvisForward, seg.rotation, &phi);
-            f[1] = CueSlot{pelvisZero_[size_t(side)], pelvisLast_[size_t(side)], pelvisSet_[size_t(side)]}.update(defined, phi);
+            f[1] = CueSlot{pelvisZero_[size_t(side)], pelvisLast_[size_t(side)], pelvisSet_[size_t(side)]}.update(defined, phi, radius, absZero);
             f[3] = absolute(defined, pelvisAbsLast_[size_t(side)]);
             const Vec3 ankle = headingFrame.conjugate() * (end - root) / length;
             f[4] = outward * ankle.x();

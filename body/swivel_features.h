@@ -29,9 +29,10 @@
 //   8 foot_yaw         foot heading relative to the pelvis heading, degrees, positive outward
 //   9 chest_yaw        chest yaw relative to the waist, degrees, positive toward this side
 //   10 pelvis_pitch, 11 pelvis_roll (outward up), degrees
-// Calibrated cues drift with nothing but count from the first frame, so a first frame
-// whose limb is straight (a T-pose: no plane) makes them meaningless; absolute cues
-// depend on the body's calibration swivel instead. The fit chooses.
+// Calibrated cues count from the first frame. A limb nearly straight there (swivel
+// radius under kMinCalibrationRadius, body::limbRadius: a T-pose) has no swivel to
+// calibrate on -- 1 cm at the knee would be 20 degrees -- so its calibrated cues
+// count from the body's calibration swivel instead, as the absolute ones do.
 // The first call after reset() is the calibration frame (the run starts in the
 // calibration pose, as body.regression_inputs assumes). A cue whose pole runs along
 // the limb axis holds its last value (0 until it is first defined, which is its zero).
@@ -51,6 +52,7 @@
 namespace kg::body {
 
 inline constexpr int kSwivelFeatureCount = 12;
+inline constexpr double kMinCalibrationRadius = 0.03;   // metres
 using SwivelFeatures = std::array<double, kSwivelFeatureCount>;
 
 // The feature's short name ("cue_hanging", "hand_x", ...), for reports and model files.

@@ -42,7 +42,7 @@ inline constexpr double kMaxFoldRatio = 1.1;
 // One training take: per limb, per frame, the features, the measured UA (degrees,
 // relative to the calibration swivel; NaN: not usable, e.g. arms off the tool) and
 // the swivel radius: the mid joint's distance from the root -> effector axis
-// (metres; limbRadius), which turns a UA error into the mid joint's displacement.
+// (metres; body::limbRadius of swivel.h), which turns a UA error into the mid joint's displacement.
 struct SwivelTrainingTake {
     QString label;
     std::array<std::vector<SwivelFeatures>, kLimbCount> x;
@@ -50,10 +50,6 @@ struct SwivelTrainingTake {
     std::array<std::vector<double>, kLimbCount> radius;
 };
 
-// The mid joint's distance from the root -> effector axis of a two-bone limb with
-// bones `upper` and `lower` and the effector `reach` from the root (metres; 0 for
-// an out-of-reach or degenerate limb).
-double limbRadius(double upper, double lower, double reach);
 
 struct SwivelCandidateScore {
     QString name;              // "residual mix, lambda 0.01"
