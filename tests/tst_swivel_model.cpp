@@ -37,7 +37,7 @@ SwivelInputs standing(const BodyDimensions& b, double turnDeg = 0.0)
         in.root[size_t(l)] = (isArm(limb) ? in.chest : in.waist).apply(b.limbRoot_ls(limb));
     }
     in.end[0] = yaw * Vec3(0.05, 1.1, 0.35);
-    in.end[1] = yaw * Vec3(-0.03, 1.1, 0.40);
+    in.end[1] = yaw * Vec3(-0.03, 1.25, 0.25);
     in.end[2] = in.root[2] + yaw * Vec3(0, -0.85, 0.02);
     in.end[3] = in.root[3] + yaw * Vec3(0, -0.85, 0.02);
     return in;
@@ -88,10 +88,23 @@ private slots:
         std::array<SwivelFeatures, kLimbCount> x;
         SwivelInputs in = standing(b);
         ex.compute(in, b, &x);
-        // Calibrated cues are 0 on the first frame; absolute ones are phi - calibration.
-        QCOMPARE(x[0][0], 0.0);
-        QCOMPARE(x[2][0], 0.0);
-        QCOMPARE(x[3][1], 0.0);
+        // Calibrated cues are 0 on the first frame where the limb is bent enough to
+        // calibrate on; a nearly straight limb's count from the body's calibration
+        // swivel, as the absolute ones do. This pose has both.
+        int bent = 0, straight = 0;
+        for (int l = 0; l < kLimbCount; ++l) {
+            const Limb limb = Limb(l);
+            const double r = limbRadius(b.upperLength(limb), b.lowerLength(limb), (in.end[size_t(l)] - in.root[size_t(l)]).norm());
+            const int absIndex = isArm(limb) ? 1 : 2;
+            if (r >= kMinCalibrationRadius) {
+                QCOMPARE(x[size_t(l)][0], 0.0);
+                ++bent;
+            } else {
+                QVERIFY(std::abs(x[size_t(l)][0] - x[size_t(l)][size_t(absIndex)]) < 1e-9);
+                ++straight;
+            }
+        }
+        QVERIFY(bent > 0 && straight > 0);
         double phi = 0;
         QVERIFY(poleSwivelAngle(Limb::LeftLeg, in.root[2], in.end[2], in.waist.rotation * Vec3::UnitZ(), in.waist.rotation, &phi));
         QVERIFY(std::abs(x[2][3] - std::remainder(phi / kDeg - b.calibrationSwivel[2], 360.0)) < 1e-9);

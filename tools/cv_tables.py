@@ -105,7 +105,8 @@ for title, graph, eff, ests, extra in SETUPS:
     d, cmd = run(graph, eff, ests, extra)
     el = ests.split(",")
     print(f"\n### {title}\n")
-    shown = " ".join(x if not x.startswith(a.mocap) else os.path.basename(x) for x in cmd[1:] if x != "--quiet")
+    args = [x for i, x in enumerate(cmd[1:]) if x not in ("--quiet", "--json") and cmd[i] != "--json"]
+    shown = " ".join(os.path.basename(x) if x.startswith(a.mocap) else x for x in args)
     print(f"`kinegraph-cli {shown}`")
     if eff == "mocap" or graph == "sword.kgraph":
         pair_table(d, el, "left_elbow", "right_elbow", "Elbows, two-handed frames")
