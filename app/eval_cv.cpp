@@ -113,7 +113,7 @@ body::SwivelTrainingTake learnedTraining(const CvTake& t, const CvSetup& s, cons
     EvalSetup e = baseSetup(s);
     e.estimatorType = QStringLiteral("body.learned_swivel");
     e.estimatorParams = s.learnedParams;
-    e.estimatorParams.insert("file", QString());   // no model: what it reads does not depend on it
+    e.estimatorParams.insert("model", QString());   // no model: what it reads does not depend on it
     e.collectSwivelInputs = true;
     const EvalRun run = runEvaluation(t.capture, e, registry);
     body::SwivelTrainingTake out;
@@ -224,7 +224,7 @@ CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& set
             } else if (isLearned(name)) {
                 es.estimatorType = QStringLiteral("body.learned_swivel");
                 es.estimatorParams = learnedParams(setup, name);
-                es.estimatorParams.insert("file", learnedModel->name());
+                es.estimatorParams.insert("model", learnedModel->name());
             }
             measured[size_t(e)].push_back(measure(takes[h].capture, runEvaluation(takes[h].capture, es, registry)));
         }

@@ -52,25 +52,6 @@ int main(int argc, char** argv)
     }
     constexpr double kRate = 120.0;
     Compiler compiler;
-    auto run = [&](std::int64_t frames) {
-        CompileResult c = compiler.compile(doc, nullptr, PrepareContext{kRate});
-        if (!c.ok()) {
-            std::fprintf(stderr, "%s\n", qPrintable(c.errorText()));
-            std::exit(1);
-        }
-        Scheduler s;
-        s.submit(std::move(c.plan));
-        const auto t0 = std::chrono::steady_clock::now();
-        s.runOffline(frames, kRate);
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    };
-    run(2000);   // warm-up
-    std::vector<double> perFrame;
-    for (int trial = 0; trial < 9; ++trial)
-        perFrame.push_back(run(24000) / 24000.0 * 1e9);
-    std::vector<double> hour;
-    for (int trial = 0; trial < 3; ++trial)
-        hour.push_back(run(std::int64_t(3600 * kRate)));
     // The sword graphs, interleaved trials so drift hits each alike.
     const char* swords[] = {"sword.kgraph", "sword-paper.kgraph", "sword-fitted.kgraph"};
     std::vector<std::unique_ptr<GraphDocument>> docs;
@@ -95,6 +76,13 @@ int main(int argc, char** argv)
         s.runOffline(frames, kRate);
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     };
+    runDoc(doc, 2000);   // warm-up
+    std::vector<double> perFrame;
+    for (int trial = 0; trial < 9; ++trial)
+        perFrame.push_back(runDoc(doc, 24000) / 24000.0 * 1e9);
+    std::vector<double> hour;
+    for (int trial = 0; trial < 3; ++trial)
+        hour.push_back(runDoc(doc, std::int64_t(3600 * kRate)));
     std::vector<std::vector<double>> swordNs(3);
     for (int trial = 0; trial < 9; ++trial)
         for (size_t g = 0; g < 3; ++g)

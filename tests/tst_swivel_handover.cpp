@@ -237,6 +237,56 @@ private slots:
         QVERIFY2(offset > 1.0, qPrintable(QString::number(offset)));
     }
 
+    // The recommended estimator takes over too: a regression swivel replaced by a
+    // body.learned_swivel keeps no `file` (its model parameter is `model`, so it is
+    // never handed a regression set), and with its model set blends from the
+    // regression's last outputs; the reference is a learned node added at the swap,
+    // calibrating on the same frame.
+    void regressionToLearnedBlends()
+    {
+        GraphDocument doc(registry_);
+        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph", doc).ok);
+        const NodeId swivel = doc.findNode("swivel");
+        constexpr std::int64_t frames = 400, k = 300;
+        constexpr int blend = 5;
+        GraphRuntime rt(doc, kRate);
+        Recorder rec(rt, frames);
+        probeSwivels(doc, rec, "out", swivel);
+        QVERIFY(rt.sync());
+        bool swapped = false;
+        rt.scheduler().runOffline(frames, kRate, [&](std::int64_t f) {
+            rec.afterFrame(f);
+            if (f != k - 1)
+                return;
+            QVERIFY(doc.replacementTypes(swivel).contains("body.learned_swivel"));
+            QString why;
+            QVERIFY2(doc.replaceNode(swivel, "body.learned_swivel", &why), qPrintable(why));
+            QVERIFY(!doc.node(swivel)->params.contains("file"));
+            QVERIFY(doc.setParam(swivel, "model", "../models/three-trackers.json"));
+            for (const QString& port : {QStringLiteral("upper_blend"), QStringLiteral("lower_blend")}) {
+                QVERIFY(doc.addProbe(swivel, port));
+                rec.watch(port, swivel, port);
+            }
+            const NodeId ref = doc.addNode("body.learned_swivel", "ref");
+            QVERIFY(wireLike(doc, ref, swivel));
+            QVERIFY(doc.setParam(ref, "model", "../models/three-trackers.json"));
+            QVERIFY(doc.setParam(ref, "blend_frames", 0));
+            probeSwivels(doc, rec, "ref", ref);
+            swapped = rt.sync();
+        });
+        QVERIFY(swapped);
+        QCOMPARE(doc.node(swivel)->type, QString("body.learned_swivel"));
+        for (int j = 0; j <= blend; ++j) {
+            QCOMPARE(rec.at("upper_blend", k + j), double(j) / blend);
+            QCOMPARE(rec.at("lower_blend", k + j), double(j) / blend);
+        }
+        double offset = 0.0;
+        checkBlend(rec, k, blend, frames, &offset);
+        if (QTest::currentTestFailed())
+            return;
+        QVERIFY2(offset > 1.0, qPrintable(QString::number(offset)));
+    }
+
     // A regression node whose set changes (sword.json -> bat.json: another signature)
     // blends from its last output into the new set's formulas, over its blend length;
     // the reference is a bat.json node with no blending that ran from frame 0 (the

@@ -284,7 +284,7 @@ private slots:
         m.limb[2].weight[3] = 1.0;    // cue_pelvis_abs
         QString why;
         QVERIFY(m.save(dir.filePath("m.json"), &why));
-        test::Harness h(registry_, "body.learned_swivel", {{"file", dir.filePath("m.json")}});
+        test::Harness h(registry_, "body.learned_swivel", {{"model", dir.filePath("m.json")}});
         QVERIFY2(h.configured(), qPrintable(h.error()));
         BodyDimensions b;
         const SwivelInputs in = standing(b);
@@ -320,7 +320,7 @@ private slots:
         QVERIFY(bad.open(QIODevice::WriteOnly));
         bad.write(R"({"format": "kinegraph-swivel-model", "version": 1, "limbs": {"left_arm": {"kind": "x"}}})");
         bad.close();
-        test::Harness broken(registry_, "body.learned_swivel", {{"file", dir.filePath("bad.json")}});
+        test::Harness broken(registry_, "body.learned_swivel", {{"model", dir.filePath("bad.json")}});
         QVERIFY(!broken.configured());
         QVERIFY2(broken.error().contains("bad.json") && broken.error().contains("$.limbs.left_arm.kind"), qPrintable(broken.error()));
     }

@@ -9,7 +9,7 @@ each shoe; converted mocap takes have them at the ankle joints) to body.foot_loc
 foot sensor inputs. The foot lock's left/right_foot_frame outputs always drive the
 swivel node's frame inputs (body.pole_swivel reads them with foot_heading=frame).
 --swivel pole makes the swivel node a body.pole_swivel (no regressions), --swivel
-learned a body.learned_swivel (its model: --swivel-param file=REL.json), instead of
+learned a body.learned_swivel (its model: --swivel-param model=REL.json), instead of
 a body.regression_swivel; --swivel-param sets one of its parameters (repeatable;
 numbers are written as numbers, true/false as booleans).
 --truth adds body.truth_pose on the take's joint trackers, drawn by the viewport as
@@ -93,7 +93,7 @@ else:
 if a.swivel == "pole":
     rp, sw_type = {}, "body.pole_swivel"
 elif a.swivel == "learned":
-    rp, sw_type = {}, "body.learned_swivel"   # its model: --swivel-param file=REL.json
+    rp, sw_type = {}, "body.learned_swivel"   # its model: --swivel-param model=REL.json
 else:
     rp, sw_type = ({"source": "file", "file": a.regressions} if a.regressions else {"source": "paper"}), "body.regression_swivel"
 for kv in a.swivel_param:

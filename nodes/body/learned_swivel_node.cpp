@@ -14,7 +14,8 @@
 // Calibration: the first frame cooked (after reset) is the calibration pose; the
 // cues count from it. Smoothing (optional): a One-Euro filter per limb on the UA
 // (min_cutoff Hz, beta per deg/s); off by default.
-// Model file: empty = every limb zero (outputs 0, the calibration swivel), and the
+// Model file (`model`; not `file`, so replacing a regression node does not hand it a
+// regression set): empty = every limb zero (outputs 0, the calibration swivel), and the
 // node's problem says so; an unreadable or invalid file fails the configuration with
 // the file and JSON path. A new model while running (another file) blends from the
 // last outputs, as does replacing another swivel estimator (SwivelBlend, blend
@@ -53,10 +54,8 @@ struct LearnedState {
     body::SwivelFeatureExtractor extractor;
     bool started = false;
     std::array<double, 4> output{0, 0, 0, 0};
-    std::array<SwivelBlend, 4> blend{};
     std::array<body::OneEuroFilter, 4> smooth{};
-    bool blendPending = false;
-    std::array<double, 4> blendFrom{0, 0, 0, 0};
+    SwivelHandOver handOver;   // from a replaced estimator's or the last model's outputs
 };
 
 class LearnedSwivelNode final : public SpecNode<LearnedSwivelNode, LearnedState>, public SwivelEstimator {
@@ -68,19 +67,10 @@ public:
     void adoptState(Node& previous) override
     {
         SpecNode::adoptState(previous);
-        if (static_cast<LearnedSwivelNode&>(previous).signature_ != signature_ && state_.started) {
-            state_.blendFrom = state_.output;   // a new model: blend from the last outputs
-            state_.blendPending = true;
-        }
+        if (static_cast<LearnedSwivelNode&>(previous).signature_ != signature_ && state_.started)
+            state_.handOver.startFrom(state_.output);   // a new model: blend from the last outputs
     }
-    void adoptForeignState(Node& previous) override
-    {
-        const auto* other = dynamic_cast<const SwivelEstimator*>(&previous);
-        if (!other || !other->hasSwivels())
-            return;
-        state_.blendFrom = other->lastSwivels();
-        state_.blendPending = true;
-    }
+    void adoptForeignState(Node& previous) override { state_.handOver.adopt(previous); }
     std::array<double, 4> lastSwivels() const noexcept override { return state_.output; }
     bool hasSwivels() const noexcept override { return state_.started; }
 
@@ -117,18 +107,15 @@ public:
                 s.beta = beta_;
                 ua = s.filter(ua, in.dt);
             }
-            SwivelBlend& blend = state_.blend[size_t(l)];
-            if (state_.blendPending)
-                blend.start(state_.blendFrom[size_t(l)], ua, blendLength_);
             double w = 0.0;
-            state_.output[size_t(l)] = blend.apply(ua, blendLength_, byTime_ ? f.dt : 1.0, &w);
+            state_.output[size_t(l)] = state_.handOver.apply(l, ua, blendLength_, byTime_ ? f.dt : 1.0, &w);
             const int group = body::isArm(body::Limb(l)) ? 0 : 1;
             progress[group] = std::min(progress[group], 1.0 - w);
             io.output<Scalar>(Out::leftArm + l) = state_.output[size_t(l)];
         }
         io.output<Scalar>(Out::upperBlend) = progress[0];
         io.output<Scalar>(Out::lowerBlend) = progress[1];
-        state_.blendPending = false;
+        state_.handOver.frameDone();
         state_.started = true;
         if (!finite)
             reportProblem("non-finite input: holding the last swivel");
@@ -146,7 +133,7 @@ private:
         if (!emptyModel_) {
             const auto file = ResourceCache::global().load<body::SwivelModel>(path_, body::SwivelModel::load, error);
             if (!file) {
-                *error = QStringLiteral("file: %1").arg(*error);
+                *error = QStringLiteral("model: %1").arg(*error);
                 return false;
             }
             model_ = *file;
@@ -182,7 +169,7 @@ NodeSpec<LearnedSwivelNode> LearnedSwivelNode::spec()
     declareSwivelPorts(spec, {In::shoulder, In::waist, In::tool, In::leftHand, In::rightHand, In::leftFoot, In::rightFoot,
                               In::body, In::leftShoulder, In::rightShoulder, In::leftHip, In::rightHip,
                               In::leftFootFrame, In::rightFootFrame});
-    return spec.file("file", &N::path_, "Swivel model JSON (kinegraph-swivel-model); empty: hold the calibration swivel.")
+    return spec.file("model", &N::path_, "Swivel model JSON (kinegraph-swivel-model, e.g. examples/models/three-trackers.json); empty: hold the calibration swivel.")
         .choice("foot_heading", &N::footHeading_, kFootHeadings, FootHeading::Memory,
                 "The foot's forward axis: remembered from the pelvis, or the foot frame inputs (foot lock, foot sensors).")
         .choice("smoothing", &N::smoothing_, kSmoothings, Smoothing::Off, "One-Euro filter on each UA.")

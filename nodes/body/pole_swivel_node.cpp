@@ -78,9 +78,7 @@ struct PoleState {
     std::array<double, 4> phi0{0, 0, 0, 0};     // zero = first_frame: the rule's first phi, degrees
     std::array<bool, 4> havePhi0{false, false, false, false};
     std::array<double, 4> output{0, 0, 0, 0};   // what was output: ua, blended after a swap
-    std::array<SwivelBlend, 4> blend{};
-    bool blendPending = false;                  // start the blends from blendFrom next frame
-    std::array<double, 4> blendFrom{0, 0, 0, 0};
+    SwivelHandOver handOver;                    // from a replaced estimator's last outputs
 };
 
 class PoleSwivelNode final : public SpecNode<PoleSwivelNode, PoleState>, public SwivelEstimator {
@@ -90,14 +88,7 @@ public:
     using Out = SwivelOut;
     static NodeSpec<PoleSwivelNode> spec();
 
-    void adoptForeignState(Node& previous) override
-    {
-        const auto* other = dynamic_cast<const SwivelEstimator*>(&previous);
-        if (!other || !other->hasSwivels())
-            return;
-        state_.blendFrom = other->lastSwivels();
-        state_.blendPending = true;
-    }
+    void adoptForeignState(Node& previous) override { state_.handOver.adopt(previous); }
     std::array<double, 4> lastSwivels() const noexcept override { return state_.output; }
     bool hasSwivels() const noexcept override { return state_.initialised; }
 
@@ -152,17 +143,14 @@ public:
                     state_.ua[size_t(l)] = std::remainder(phi / kDeg - b.calibrationSwivel[size_t(l)], 360.0);
                 }
             }
-            SwivelBlend& blend = state_.blend[size_t(l)];
-            if (state_.blendPending)
-                blend.start(state_.blendFrom[size_t(l)], state_.ua[size_t(l)], blendLength_);
             double w = 0.0;
-            state_.output[size_t(l)] = blend.apply(state_.ua[size_t(l)], blendLength_, byTime_ ? f.dt : 1.0, &w);
+            state_.output[size_t(l)] = state_.handOver.apply(l, state_.ua[size_t(l)], blendLength_, byTime_ ? f.dt : 1.0, &w);
             progress[arm ? 0 : 1] = std::min(progress[arm ? 0 : 1], 1.0 - w);
             io.output<Scalar>(Out::leftArm + l) = state_.output[size_t(l)];
         }
         io.output<Scalar>(Out::upperBlend) = progress[0];
         io.output<Scalar>(Out::lowerBlend) = progress[1];
-        state_.blendPending = false;
+        state_.handOver.frameDone();
     }
 
 private:

@@ -21,6 +21,7 @@
 #pragma once
 
 #include "body/body_value.h"
+#include "graph/node.h"
 #include "graph/node_spec.h"
 #include "graph/param_binding.h"
 
@@ -145,6 +146,39 @@ struct SwivelBlend {
             *weight = w;
         return w > 0 ? target + offset * w : target;
     }
+};
+
+// The hand-over blend of a swivel estimator's four outputs: after it replaced another
+// estimator (adopt) or got a new model or set (startFrom), the next frame starts each
+// limb's SwivelBlend from those outputs. Lives in the node's state (carried across
+// plan swaps). Scheduler thread; no allocation.
+struct SwivelHandOver {
+    std::array<SwivelBlend, 4> blend{};
+    bool pending = false;
+    std::array<double, 4> from{0, 0, 0, 0};
+
+    void startFrom(const std::array<double, 4>& outputs) noexcept
+    {
+        from = outputs;
+        pending = true;
+    }
+    // From the replaced node's last outputs, when it is a swivel estimator that cooked.
+    void adopt(const Node& previous) noexcept
+    {
+        const auto* other = dynamic_cast<const SwivelEstimator*>(&previous);
+        if (other && other->hasSwivels())
+            startFrom(other->lastSwivels());
+    }
+    // Limb l's output this frame for the estimator's own value `target` (SwivelBlend::apply).
+    double apply(int l, double target, double length, double step, double* weight) noexcept
+    {
+        SwivelBlend& b = blend[size_t(l)];
+        if (pending)
+            b.start(from[size_t(l)], target, length);
+        return b.apply(target, length, step, weight);
+    }
+    // Call once every limb has been applied this frame.
+    void frameDone() noexcept { pending = false; }
 };
 
 } // namespace kg::nodes
