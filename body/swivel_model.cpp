@@ -15,7 +15,7 @@ namespace kg::body {
 namespace {
 
 const char* const kLimbKeys[kLimbCount] = {"left_arm", "right_arm", "left_leg", "right_leg"};
-const QStringList kKinds{"zero", "constant", "cue", "residual", "ridge"};
+const QStringList kKinds{"zero", "constant", "cue", "residual", "ridge", "poly"};
 
 int featureIndex(bool arm, const QString& name)
 {
@@ -40,15 +40,19 @@ QJsonObject SwivelModel::toJson() const
     QJsonObject limbs;
     for (int l = 0; l < kLimbCount; ++l) {
         const LimbSwivelModel& m = limb[size_t(l)];
-        QJsonObject weights;
-        for (int k = 0; k < kSwivelFeatureCount; ++k)
+        QJsonObject weights, square;
+        for (int k = 0; k < kSwivelFeatureCount; ++k) {
+            const QLatin1String name(swivelFeatureName(isArm(Limb(l)), k));
             if (m.weight[size_t(k)] != 0.0)
-                weights.insert(QLatin1String(swivelFeatureName(isArm(Limb(l)), k)), m.weight[size_t(k)]);
-        limbs.insert(QLatin1String(kLimbKeys[l]), QJsonObject{{"kind", m.kind},
-                                                             {"intercept", m.intercept},
-                                                             {"weights", weights},
-                                                             {"lambda", m.lambda},
-                                                             {"frames", m.frames}});
+                weights.insert(name, m.weight[size_t(k)]);
+            if (m.square[size_t(k)] != 0.0)
+                square.insert(name, m.square[size_t(k)]);
+        }
+        QJsonObject lo{{"kind", m.kind}, {"intercept", m.intercept}, {"weights", weights}, {"lambda", m.lambda},
+                       {"frames", m.frames}};
+        if (!square.isEmpty())
+            lo.insert("square", square);
+        limbs.insert(QLatin1String(kLimbKeys[l]), lo);
     }
     return QJsonObject{{"format", "kinegraph-swivel-model"},
                        {"version", 1},
@@ -94,18 +98,21 @@ bool SwivelModel::fromJson(const QJsonObject& o, SwivelModel* out, QString* erro
         lm.intercept = lo.value("intercept").toDouble(0.0);
         lm.lambda = lo.value("lambda").toDouble(0.0);
         lm.frames = lo.value("frames").toInt(0);
-        if (lo.contains("weights") && !lo.value("weights").isObject())
-            return fail(path + ".weights", QStringLiteral("expected an object of feature: weight"));
-        const QJsonObject w = lo.value("weights").toObject();
         const bool arm = isArm(Limb(l));
-        for (auto wi = w.begin(); wi != w.end(); ++wi) {
-            const QString wpath = QStringLiteral("%1.weights.%2").arg(path, io::quoteInput(wi.key()));
-            const int k = featureIndex(arm, wi.key());
-            if (k < 0)
-                return fail(wpath, QStringLiteral("not a feature of the %1 (%2)").arg(arm ? "arms" : "legs", featureList(arm)));
-            if (!wi.value().isDouble() || !std::isfinite(wi.value().toDouble()))
-                return fail(wpath, QStringLiteral("expected a finite number"));
-            lm.weight[size_t(k)] = wi.value().toDouble();
+        for (const char* key : {"weights", "square"}) {
+            if (lo.contains(key) && !lo.value(key).isObject())
+                return fail(path + "." + key, QStringLiteral("expected an object of feature: weight"));
+            const QJsonObject w = lo.value(key).toObject();
+            SwivelFeatures& into = QLatin1String(key) == QLatin1String("weights") ? lm.weight : lm.square;
+            for (auto wi = w.begin(); wi != w.end(); ++wi) {
+                const QString wpath = QStringLiteral("%1.%2.%3").arg(path, QLatin1String(key), io::quoteInput(wi.key()));
+                const int k = featureIndex(arm, wi.key());
+                if (k < 0)
+                    return fail(wpath, QStringLiteral("not a feature of the %1 (%2)").arg(arm ? "arms" : "legs", featureList(arm)));
+                if (!wi.value().isDouble() || !std::isfinite(wi.value().toDouble()))
+                    return fail(wpath, QStringLiteral("expected a finite number"));
+                into[size_t(k)] = wi.value().toDouble();
+            }
         }
     }
     *out = m;

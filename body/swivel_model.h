@@ -8,12 +8,15 @@
 //   cue       a geometric cue as it is (weights 1 or 0.5 on the cues, intercept 0)
 //   residual  a cue plus a ridge correction on the other features
 //   ridge     ridge on every feature, cues included
+//   poly      the paper's form on a body-relative input: c0 + c1 x + c2 x^2 of one
+//             feature (the squared term in `square`, the linear in `weights`)
 //
 // File (JSON, version 1):
 //   {"format": "kinegraph-swivel-model", "version": 1, "note": "...",
 //    "limbs": {"left_arm": {"kind": "ridge", "intercept": 3.1,
 //                           "weights": {"cue_hanging": 0.8, "hand_x": -12.0, ...},
 //                           "lambda": 0.01, "frames": 1500}, ...}}
+// and, for a polynomial, "square": {"tool_y": -8.0} (weights of x^2).
 // Weights are keyed by feature name (swivelFeatureName); a missing feature weighs 0;
 // a missing limb is "zero". Errors name the JSON path ("$.limbs.left_arm.weights.hand_q:
 // not a feature of the arms (cue_hanging, hand_x, ...)").
@@ -33,13 +36,19 @@ struct LimbSwivelModel {
     SwivelFeatures weight{};
     double lambda = 0.0;      // ridge penalty it was fitted with (reports only)
     int frames = 0;           // training frames (reports only)
+    SwivelFeatures square{};  // weights of the features' squares (poly)
 
     double evaluate(const SwivelFeatures& x) const noexcept
     {
         double v = intercept;
         for (int k = 0; k < kSwivelFeatureCount; ++k)
+        {
+            const double xk = x[size_t(k)];
             if (weight[size_t(k)] != 0.0)   // an unused feature cannot poison the sum (0 * NaN)
-                v += weight[size_t(k)] * x[size_t(k)];
+                v += weight[size_t(k)] * xk;
+            if (square[size_t(k)] != 0.0)
+                v += square[size_t(k)] * xk * xk;
+        }
         return v;
     }
 };

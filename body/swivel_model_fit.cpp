@@ -15,8 +15,9 @@ struct Candidate {
     QString kind;
     SwivelFeatures fixedWeight{};           // cue weights held fixed
     std::array<bool, kSwivelFeatureCount> free{};   // features the ridge fits
-    bool intercept = false;                 // fit a mean (constant, residual, ridge)
+    bool intercept = false;                 // fit a mean (constant, residual, ridge, poly)
     double lambda = 0.0;
+    int square = -1;                        // poly: the feature whose square is fitted too
 };
 
 std::vector<Candidate> candidates(bool arm)
@@ -52,6 +53,13 @@ std::vector<Candidate> candidates(bool arm)
                 r.free[size_t(k)] = true;
             out.push_back(r);
         }
+    }
+    // The paper's form on body-relative inputs: a quadratic in one non-cue feature.
+    for (int k = firstFree; k < kSwivelFeatureCount; ++k) {
+        Candidate q{QStringLiteral("poly %1").arg(QLatin1String(swivelFeatureName(arm, k))), "poly", {}, {}, true, 1e-4};
+        q.free[size_t(k)] = true;
+        q.square = k;
+        out.push_back(q);
     }
     for (double lambda : {0.001, 0.01, 0.1, 1.0}) {
         Candidate g{QStringLiteral("ridge, lambda %1").arg(lambda), "ridge", {}, {}, true, lambda};
@@ -105,7 +113,8 @@ LimbSwivelModel fitCandidate(const Candidate& c, const Rows& rows)
         if (c.free[size_t(k)])
             freeCols.push_back(k);
     const Eigen::Index n = Eigen::Index(rows.ua.size());
-    Eigen::MatrixXd X(n, Eigen::Index(freeCols.size()));
+    const Eigen::Index cols = Eigen::Index(freeCols.size()) + (c.square >= 0 ? 1 : 0);
+    Eigen::MatrixXd X(n, cols);
     Eigen::VectorXd y(n), w(n);
     for (Eigen::Index i = 0; i < n; ++i) {
         const SwivelFeatures& x = *rows.x[size_t(i)];
@@ -116,6 +125,8 @@ LimbSwivelModel fitCandidate(const Candidate& c, const Rows& rows)
         w[i] = rows.weight[size_t(i)];
         for (size_t j = 0; j < freeCols.size(); ++j)
             X(i, Eigen::Index(j)) = x[size_t(freeCols[j])];
+        if (c.square >= 0)
+            X(i, cols - 1) = x[size_t(c.square)] * x[size_t(c.square)];
     }
     const fitting::RidgeFit fit = fitting::fitRidge(X, y, c.lambda, w);
     if (!fit.ok)
@@ -123,6 +134,8 @@ LimbSwivelModel fitCandidate(const Candidate& c, const Rows& rows)
     m.intercept = fit.intercept;
     for (size_t j = 0; j < freeCols.size(); ++j)
         m.weight[size_t(freeCols[j])] += fit.slopes[Eigen::Index(j)];
+    if (c.square >= 0)
+        m.square[size_t(c.square)] = fit.slopes[cols - 1];
     return m;
 }
 

@@ -8,7 +8,10 @@
 //     0.5), pelvis, and the same three absolute (body/swivel_features.h);
 //   residual CUE: that cue with weight 1 plus ridge on the non-cue features;
 //   ridge: every feature, cues included;
-//   each residual and ridge at lambda 0.001, 0.01, 0.1 and 1.
+//   poly FEATURE: the paper's single-variable form, c0 + c1 x + c2 x^2, on each
+//     non-cue (body-relative) feature;
+//   each residual and ridge at lambda 0.001, 0.01, 0.1 and 1 (poly: 1e-4, which
+//   only steadies a near-constant x).
 // Rows are weighted r^2 (least squares in displacement, not in degrees) / the
 // take's usable frames: each training take weighs the same, so a long take does not
 // outvote a short one. Inner folds: each training take with at

@@ -173,6 +173,8 @@ private slots:
         QVERIFY(error(head + R"({"left_leg": {"kind": "ridge", "weights": {"ankle_x": "1"}}}})")
                     .startsWith("$.limbs.left_leg.weights.ankle_x: expected a finite number"));
         QVERIFY(error(head + R"({"left_leg": {"kind": "ridge", "intercept": null}}})").startsWith("$.limbs.left_leg.intercept"));
+        QVERIFY(error(head + R"({"left_leg": {"kind": "poly", "square": {"hand_y": 1}}}})")
+                    .startsWith("$.limbs.left_leg.square.hand_y: not a feature of the legs"));
         QCOMPARE(error(head + R"({"left_leg": {"kind": "ridge", "weights": {"ankle_x": 1}}}})"), QString("ok"));
 
         QTemporaryDir dir;
@@ -235,6 +237,25 @@ private slots:
             }
             QVERIFY2(err <= kMaxFoldRatio * zero, qPrintable(QStringLiteral("limb %1: %2 vs %3 (%4)").arg(l).arg(err).arg(zero).arg(report[size_t(l)].chosen)));
         }
+
+        // A quadratic in one body-relative input (the paper's form) is found as such.
+        auto quadratic = [](int l, const SwivelFeatures& x) {
+            const double h = x[size_t(isArm(Limb(l)) ? 3 : 5)];   // hand_y / ankle_y
+            return 4.0 + 30.0 * h + 60.0 * h * h;
+        };
+        std::vector<SwivelTrainingTake> quads;
+        for (unsigned s = 1; s <= 5; ++s)
+            quads.push_back(syntheticTake(QStringLiteral("q%1").arg(s), 300, s, quadratic, 0.2));
+        const SwivelModel qm = fitSwivelModel(quads, &report);
+        QCOMPARE(report[0].chosen, QString("poly hand_y"));
+        QVERIFY(std::abs(qm.limb[0].square[3] - 60.0) < 3.0);
+        const SwivelTrainingTake unseenQuad = syntheticTake("unseen", 300, 13, quadratic, 0.0);
+        for (size_t f = 0; f < unseenQuad.ua[0].size(); f += 37)
+            QVERIFY(std::abs(qm.limb[0].evaluate(unseenQuad.x[0][f]) - unseenQuad.ua[0][f]) < 0.5);
+        SwivelModel back;
+        QString why;
+        QVERIFY2(SwivelModel::fromJson(qm.toJson(), &back, &why), qPrintable(why));
+        QCOMPARE(back.limb[0].square[3], qm.limb[0].square[3]);
 
         // Two takes: too few folds to choose anything but zero.
         const SwivelModel two = fitSwivelModel({takes[0], takes[1]}, &report);
