@@ -320,6 +320,30 @@ private slots:
         QCOMPARE(h.out<Scalar>(2), 1.0);
     }
 
+    // stance_turns = false: a re-planted foot lands at the stance offset as it was
+    // calibrated in the world, not turned with the pelvis.
+    void footLockStanceFixedInTheWorld()
+    {
+        for (const bool turns : {true, false}) {
+            Harness h(r_, "body.foot_lock", {{"step_time", 0.1}, {"stance_turns", turns}});
+            body::BodyDimensions b;
+            b.stanceOffset = {Vec3(0.05, 0.0, 0.20), Vec3(-0.02, 0.01, -0.15)};
+            h.in<body::BodyDimensions>(1) = b;
+            h.in<Transform>(0) = Transform{Vec3(0, 0.95, 0), Quat::Identity()};
+            h.run(0, 100.0);
+            // Turn 90 degrees left and move 1 m: the left foot steps.
+            const Quat turn(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitY()));
+            const Transform waist{Vec3(1.0, 0.95, 0), turn};
+            h.in<Transform>(0) = waist;
+            for (int f = 1; f < 40; ++f)
+                h.run(f, 100.0);
+            const Vec3 hipL = waist.apply(b.leftHip_ps);
+            const Vec3 below(hipL.x(), b.ankleHeight, hipL.z());
+            const Vec3 expect = below + (turns ? turn * b.stanceOffset[0] : b.stanceOffset[0]);
+            QVERIFY2(h.out<Vec3>(0).isApprox(expect, 1e-9), turns ? "turned" : "world");
+        }
+    }
+
     void ikNodeUsesCalibrationSwivelAndFlagsReach()
     {
         Harness h(r_, "body.two_bone_ik", {{"limb", "left_arm"}});

@@ -11,8 +11,10 @@
 // whose calibrated stance is already that far (a staggered rear foot), than its
 // calibrated distance + margin -- the foot steps: it
 // moves over step_time seconds (smoothstep) to the point below the hip plus its
-// calibrated offset from the hip, turned with the waist's yaw. While stepping the
-// foot is reported not planted.
+// calibrated offset from the hip, turned with the waist's yaw (stance_turns, the
+// default) or as calibrated in the world (stance_turns = false: better on a turn in
+// place, worse on a lunge; docs/accuracy.md). While stepping the foot is reported
+// not planted.
 //
 // Foot sensors (optional inputs left_ankle / right_ankle, TrackerSample, world): a
 // usable sample (valid, finite: body/foot_sensor.h) gives the ankle target
@@ -61,6 +63,7 @@ struct FootLockState {
     std::array<double, 2> stepLeft{0, 0}, limit{0, 0};
     std::array<Quat, 2> heading{Quat::Identity(), Quat::Identity()}, headingFrom{Quat::Identity(), Quat::Identity()};
     std::array<body::FootSensorTrack, 2> sensor{};
+    Quat calibrationYaw = Quat::Identity();   // the pelvis heading on the first frame
 };
 
 class FootLockNode final : public SpecNode<FootLockNode, FootLockState> {
@@ -91,6 +94,7 @@ public:
                 state_.offset[size_t(s)] = yawOnly.conjugate() * (state_.planted[size_t(s)] - below);
                 state_.stepLeft[size_t(s)] = 0;
                 state_.heading[size_t(s)] = yawOnly;
+                state_.calibrationYaw = yawOnly;
                 // A stance that already stretches the leg (a staggered rear foot)
                 // must not step at once: the foot steps only when the hip gets
                 // `margin` farther than it was in the stance.
@@ -109,7 +113,7 @@ public:
                 body::loseFootSensor(state_.sensor[size_t(s)]);
                 if (state_.stepLeft[size_t(s)] <= 0 && replant_ && (hip - state_.planted[size_t(s)]).norm() > state_.limit[size_t(s)]) {
                     state_.from[size_t(s)] = state_.planted[size_t(s)];
-                    state_.to[size_t(s)] = below + yawOnly * state_.offset[size_t(s)];
+                    state_.to[size_t(s)] = below + (stanceTurns_ ? yawOnly : state_.calibrationYaw) * state_.offset[size_t(s)];
                     state_.headingFrom[size_t(s)] = state_.heading[size_t(s)];
                     state_.stepLeft[size_t(s)] = std::max(stepTime_, 1e-6);
                 }
@@ -144,7 +148,7 @@ private:
 
     Mode mode_ = Mode::Calibrate;
     Vec3 leftFoot_ = Vec3::Zero(), rightFoot_ = Vec3::Zero();
-    bool calibrate_ = true, replant_ = true;
+    bool calibrate_ = true, replant_ = true, stanceTurns_ = true;
     std::array<Vec3, 2> fixed_{};
     Vec3 sensorOffset_ = Vec3::Zero();
     double floorY_ = 0, reach_ = 0.97, stepTime_ = 0.3, margin_ = 0.03, plantedSpeed_ = 0.3;
@@ -181,6 +185,8 @@ NodeSpec<FootLockNode> FootLockNode::spec()
                 "A foot whose stance already exceeds reach steps when the hip gets this much farther.")
         .scalar("step_time", &N::stepTime_, 0.3, {0.0, 2.0}, "s", "Duration of a step.")
         .boolean("replant", &N::replant_, true, "Step when a hip gets out of reach.")
+        .boolean("stance_turns", &N::stanceTurns_, true,
+                 "A re-planted foot lands at its calibrated offset from the hip turned with the pelvis (else as calibrated, in the world).")
         .vec3("sensor_offset", &N::sensorOffset_, Vec3::Zero(), {-1.0, 1.0}, "m",
               "The left ankle in the left foot sensor's frame (the right foot mirrors x). 0: the sensor on the ankle "
               "joint (virtual capture); a real sensor on the shoe needs its offset measured.")
