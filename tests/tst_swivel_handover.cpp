@@ -132,15 +132,12 @@ class TestSwivelHandover : public QObject {
     Q_OBJECT
     NodeRegistry registry_;
 
-private slots:
-    void initTestCase() { test::registerTestNodes(registry_); }
-
     // The swap: the node replaced between frames k - 1 and k (the estimators share
-    // one port interface, and the example wires what the pole reads, so every wire
-    // stays and nothing else changes); a reference pole swivel added at the same time
-    // gives its own value. The pole's upper_blend and lower_blend show the
-    // hand-over's progress.
-    void regressionToPoleBlends()
+    // one port interface, and the example wires what they read, so every wire stays
+    // and nothing else changes); a reference estimator of the new type added at the
+    // same time (calibrating on the same frame) gives its own value. The new node's
+    // upper_blend and lower_blend show the hand-over's progress.
+    void regressionTo(const QString& type, const QVariantMap& params)
     {
         GraphDocument doc(registry_);
         QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph", doc).ok);
@@ -156,21 +153,25 @@ private slots:
             rec.afterFrame(f);
             if (f != k - 1)
                 return;
-            QVERIFY(doc.replacementTypes(swivel).contains("body.pole_swivel"));
+            QVERIFY(doc.replacementTypes(swivel).contains(type));
             QString why;
-            QVERIFY2(doc.replaceNode(swivel, "body.pole_swivel", &why), qPrintable(why));
+            QVERIFY2(doc.replaceNode(swivel, type, &why), qPrintable(why));
+            // Neither takes the regression's `file` (the learned model is `model`).
+            QVERIFY(!doc.node(swivel)->params.contains("file"));
             QCOMPARE(doc.paramValue(swivel, "blend_frames").toInt(), blend);   // the default
+            const NodeId ref = doc.addNode(type, "ref");
+            for (auto it = params.begin(); it != params.end(); ++it)
+                QVERIFY(doc.setParam(swivel, it.key(), it.value()) && doc.setParam(ref, it.key(), it.value()));
             for (const QString& port : {QStringLiteral("upper_blend"), QStringLiteral("lower_blend")}) {
                 QVERIFY(doc.addProbe(swivel, port));
                 rec.watch(port, swivel, port);
             }
-            const NodeId ref = doc.addNode("body.pole_swivel", "ref");
             QVERIFY(wireLike(doc, ref, swivel));
             probeSwivels(doc, rec, "ref", ref);
             swapped = rt.sync();
         });
         QVERIFY(swapped);
-        QCOMPARE(doc.node(swivel)->type, QString("body.pole_swivel"));
+        QCOMPARE(doc.node(swivel)->type, type);
         for (int j = 0; j <= blend; ++j) {
             QCOMPARE(rec.at("upper_blend", k + j), double(j) / blend);
             QCOMPARE(rec.at("lower_blend", k + j), double(j) / blend);
@@ -183,6 +184,13 @@ private slots:
         // The estimators disagree at the swap (else the test would show nothing).
         QVERIFY2(offset > 1.0, qPrintable(QString::number(offset)));
     }
+
+private slots:
+    void initTestCase() { test::registerTestNodes(registry_); }
+
+    void regressionToPoleBlends() { regressionTo("body.pole_swivel", {}); }
+    // The recommended estimator takes over too, once its model is set.
+    void regressionToLearnedBlends() { regressionTo("body.learned_swivel", {{"model", "../models/three-trackers.json"}}); }
 
     // And back: a pole swivel replaced by a regression swivel blends over the
     // regression node's blend length (here 8 frames). The reference is a regression
@@ -232,56 +240,6 @@ private slots:
         }
         double offset = 0.0;
         checkBlend(rec, k, blend, k + blend + 1, &offset);
-        if (QTest::currentTestFailed())
-            return;
-        QVERIFY2(offset > 1.0, qPrintable(QString::number(offset)));
-    }
-
-    // The recommended estimator takes over too: a regression swivel replaced by a
-    // body.learned_swivel keeps no `file` (its model parameter is `model`, so it is
-    // never handed a regression set), and with its model set blends from the
-    // regression's last outputs; the reference is a learned node added at the swap,
-    // calibrating on the same frame.
-    void regressionToLearnedBlends()
-    {
-        GraphDocument doc(registry_);
-        QVERIFY(loadGraph(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph", doc).ok);
-        const NodeId swivel = doc.findNode("swivel");
-        constexpr std::int64_t frames = 400, k = 300;
-        constexpr int blend = 5;
-        GraphRuntime rt(doc, kRate);
-        Recorder rec(rt, frames);
-        probeSwivels(doc, rec, "out", swivel);
-        QVERIFY(rt.sync());
-        bool swapped = false;
-        rt.scheduler().runOffline(frames, kRate, [&](std::int64_t f) {
-            rec.afterFrame(f);
-            if (f != k - 1)
-                return;
-            QVERIFY(doc.replacementTypes(swivel).contains("body.learned_swivel"));
-            QString why;
-            QVERIFY2(doc.replaceNode(swivel, "body.learned_swivel", &why), qPrintable(why));
-            QVERIFY(!doc.node(swivel)->params.contains("file"));
-            QVERIFY(doc.setParam(swivel, "model", "../models/three-trackers.json"));
-            for (const QString& port : {QStringLiteral("upper_blend"), QStringLiteral("lower_blend")}) {
-                QVERIFY(doc.addProbe(swivel, port));
-                rec.watch(port, swivel, port);
-            }
-            const NodeId ref = doc.addNode("body.learned_swivel", "ref");
-            QVERIFY(wireLike(doc, ref, swivel));
-            QVERIFY(doc.setParam(ref, "model", "../models/three-trackers.json"));
-            QVERIFY(doc.setParam(ref, "blend_frames", 0));
-            probeSwivels(doc, rec, "ref", ref);
-            swapped = rt.sync();
-        });
-        QVERIFY(swapped);
-        QCOMPARE(doc.node(swivel)->type, QString("body.learned_swivel"));
-        for (int j = 0; j <= blend; ++j) {
-            QCOMPARE(rec.at("upper_blend", k + j), double(j) / blend);
-            QCOMPARE(rec.at("lower_blend", k + j), double(j) / blend);
-        }
-        double offset = 0.0;
-        checkBlend(rec, k, blend, frames, &offset);
         if (QTest::currentTestFailed())
             return;
         QVERIFY2(offset > 1.0, qPrintable(QString::number(offset)));
