@@ -464,6 +464,38 @@ private slots:
         QCOMPARE(frame->out<Scalar>(nodes::SwivelOut::leftArm), memory->out<Scalar>(nodes::SwivelOut::leftArm));
     }
 
+    // body.pole_swivel memory mode, max_foot_turn: a planted foot keeps its heading
+    // while the pelvis turns, but never farther than the bound from the pelvis's.
+    void poleMemoryHeadingBound()
+    {
+        using I = nodes::SwivelIn;
+        body::BodyDimensions b;
+        for (const double bound : {180.0, 30.0}) {
+            Harness h(r_, "body.pole_swivel", QVariantMap{{"foot_weight", 1.0}, {"max_foot_turn", bound}});
+            QVERIFY(h.configured());
+            h.in<body::BodyDimensions>(I::body) = b;
+            h.in<Transform>(I::shoulder) = Transform{Vec3(0, 1.35, 0), Quat::Identity()};
+            const Vec3 ankleL(0.12, 0.08, 0.05), ankleR(-0.12, 0.08, 0.02);   // planted: never move
+            h.in<Vec3>(I::leftFoot) = ankleL;
+            h.in<Vec3>(I::rightFoot) = ankleR;
+            Transform waist{Vec3(0, 0.90, 0), Quat::Identity()};
+            h.in<Transform>(I::waist) = waist;
+            h.run(0);
+            waist.rotation = yaw(60);   // the pelvis turns 60 deg left over the planted feet
+            h.in<Transform>(I::waist) = waist;
+            h.run(1);
+            const Vec3 pelvis = waist.rotation * Vec3::UnitZ();
+            // Unbounded: the feet still point where they did (+z); bounded: 30 deg from the pelvis.
+            const Vec3 heading = bound >= 180 ? Vec3(Vec3::UnitZ()) : Vec3(yaw(-30) * pelvis);
+            const body::Limb limb = body::Limb::LeftLeg;
+            double phi = 0;
+            QVERIFY(body::poleSwivelAngle(limb, waist.apply(b.limbRoot_ls(limb)), ankleL, heading, waist.rotation, &phi));
+            const double want = std::remainder(phi / kDeg - b.calibrationSwivel[size_t(limb)], 360.0);
+            const double got = h.out<Scalar>(nodes::SwivelOut::leftLeg);
+            QVERIFY2(std::abs(got - want) < 1e-9, qPrintable(QString("bound %1: %2 vs %3").arg(bound).arg(got).arg(want)));
+        }
+    }
+
     // zero = first_frame: every limb's UA is 0 on frame 0 and afterwards the rule's
     // phi minus its phi on frame 0 (the zero = body output shifted by its frame-0
     // value), whatever the body's calibration swivel.

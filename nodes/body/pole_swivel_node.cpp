@@ -11,7 +11,8 @@
 //     outward by toe_out, as it was when the foot was last placed. A foot counts as
 //     moving while its target moves faster than step_speed; then its heading turns
 //     toward the pelvis's with time constant follow_time (continuous: no jump when a
-//     step starts). (The three trackers carry no foot orientation, so the foot's
+//     step starts), and it is kept within max_foot_turn of the pelvis heading
+//     (180: unbounded, the default). (The three trackers carry no foot orientation, so the foot's
 //     forward axis is the heading the pelvis had when the foot landed.) That is
 //     foot_heading = memory, the default. With foot_heading = frame the foot is the
 //     +z axis of the left_foot_frame / right_foot_frame input (body.foot_lock's foot
@@ -110,6 +111,10 @@ public:
                 const double k = followTime_ > 0 ? 1.0 - std::exp(-f.dt / followTime_) : 1.0;
                 heading = horizontal(heading + k * (turned - heading), turned);
             }
+            // Never farther from the pelvis heading than max_foot_turn (180: no bound).
+            const double away = std::atan2(turned.cross(heading).y(), turned.dot(heading));
+            if (std::abs(away) > maxFootTurn_)
+                heading = Quat(Eigen::AngleAxisd(away > 0 ? maxFootTurn_ : -maxFootTurn_, Vec3::UnitY())) * turned;
             state_.lastFoot[size_t(s)] = foot;
         }
         state_.initialised = true;
@@ -157,6 +162,7 @@ private:
     bool configured(QString*) override
     {
         toeOut_ = toeOutDeg_ * kDeg;
+        maxFootTurn_ = maxFootTurnDeg_ * kDeg;
         byTime_ = blendUnit_ == BlendUnit::Ms;
         frameHeading_ = footHeading_ == FootHeading::Frame;
         zeroFirstFrame_ = zero_ == Zero::FirstFrame;
@@ -169,7 +175,7 @@ private:
     double blendMs_ = 100;
     bool byTime_ = false;
     double blendLength_ = 5;   // frames, or seconds with byTime_
-    double footWeight_ = 0.5, toeOutDeg_ = 0, toeOut_ = 0, stepSpeed_ = 0.25, followTime_ = 0.1, armOut_ = 0.3;
+    double footWeight_ = 0.5, toeOutDeg_ = 0, toeOut_ = 0, maxFootTurnDeg_ = 180.0, maxFootTurn_ = std::numbers::pi, stepSpeed_ = 0.25, followTime_ = 0.1, armOut_ = 0.3;
     RootFrom rootFrom_ = RootFrom::Segment;
     FootHeading footHeading_ = FootHeading::Memory;
     Zero zero_ = Zero::Body;
@@ -197,6 +203,8 @@ NodeSpec<PoleSwivelNode> PoleSwivelNode::spec()
         .scalar("toe_out", &N::toeOutDeg_, 0.0, {-45.0, 45.0}, "deg", "Foot heading turned outward from the pelvis's.")
         .scalar("step_speed", &N::stepSpeed_, 0.25, {0.0, 10.0}, "m/s", "A foot target faster than this is stepping.")
         .scalar("follow_time", &N::followTime_, 0.1, {0.0, 5.0}, "s", "How fast a moving foot's heading turns to the pelvis's.")
+        .scalar("max_foot_turn", &N::maxFootTurnDeg_, 180.0, {0.0, 180.0}, "deg",
+                "The remembered foot heading is kept within this of the pelvis heading (memory mode; 180: no bound).")
         .scalar("arm_out", &N::armOut_, 0.3, {-2.0, 2.0}, {}, "Elbow pole: outward tilt added to world down.")
         .choice("root_from", &N::rootFrom_, kRootFrom, RootFrom::Segment,
                 "Limb roots from the segments and body offsets, or from the root inputs.")
