@@ -235,11 +235,7 @@ int evalCommand(const QStringList& args)
                     "(mm/frame^2) minus the truth's\n");
     }
     if (p.isSet("json")) {
-        QSaveFile f(p.value("json"));
-        const QByteArray text =
-            QJsonDocument(reportJson(setup, p.value("mocap"), run)).toJson(QJsonDocument::Indented);
-        if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size() || !f.commit())
-            throw CliError{QStringLiteral("%1: cannot write: %2").arg(p.value("json"), f.errorString())};
+        writeJson(p.value("json"), reportJson(setup, p.value("mocap"), run));
     }
     return 0;
 }

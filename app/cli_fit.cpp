@@ -60,19 +60,8 @@ TrainingTake mocapTake(const QString& path, const QCommandLineParser& p, bool al
     QString why;
     if (!capture::makeVirtualCapture(in.clip, in.binding, options, &c, &why))
         throw CliError{why};
-    TrainingTake t;
-    t.label = path;
-    t.rate = c.take.rate;
     c.take.source = QStringLiteral("kinegraph-cli fit: %1").arg(c.take.source);
-    auto dims = std::make_shared<body::BodyDimensions>();
-    if (!body::BodyDimensions::fromJson(c.dims.toJson(), dims.get(), &why))
-        throw CliError{QStringLiteral("fit: %1: body dimensions: %2").arg(path, why)};
-    t.takeInput = std::make_shared<const ScopedMemoryResource>(
-        QStringLiteral("fit-take"), std::make_shared<const take::Take>(take::canonicalTake(c.take)));
-    t.bodyInput = std::make_shared<const ScopedMemoryResource>(QStringLiteral("fit-body"),
-                                                               std::shared_ptr<const body::BodyDimensions>(dims));
-    t.takePath = t.takeInput->name();
-    t.bodyPath = t.bodyInput->name();
+    TrainingTake t = trainingTakeFromCapture(c, path);
     if (!allFrames) {
         if (c.twoHandedCount == 0)
             throw CliError{QStringLiteral("fit: %1: no two-handed frame (wrists closer than %2 m; use --frames all or a "

@@ -67,16 +67,7 @@ double p95(std::vector<double> v)
 // arms' UA only on two-handed frames.
 std::vector<body::FitFrame> paperFrames(const CvTake& t, const QString& sport)
 {
-    TrainingTake tt;
-    tt.label = t.label;
-    tt.rate = t.capture.take.rate;
-    auto dims = std::make_shared<body::BodyDimensions>(t.capture.dims);
-    tt.takeInput = std::make_shared<const ScopedMemoryResource>(
-        QStringLiteral("cv-take"), std::make_shared<const take::Take>(take::canonicalTake(t.capture.take)));
-    tt.bodyInput = std::make_shared<const ScopedMemoryResource>(QStringLiteral("cv-body"),
-                                                                std::shared_ptr<const body::BodyDimensions>(dims));
-    tt.takePath = tt.takeInput->name();
-    tt.bodyPath = tt.bodyInput->name();
+    const TrainingTake tt = trainingTakeFromCapture(t.capture, t.label);
     std::vector<body::FitFrame> frames = runTraining(tt, sport, {}).frames;
     for (size_t f = 0; f < frames.size(); ++f)
         if (f >= t.capture.twoHanded.size() || !t.capture.twoHanded[f])

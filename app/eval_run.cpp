@@ -136,14 +136,16 @@ public:
     {
         NodeId est = kInvalidNode;
         for (NodeId ik : p_.ik) {
-            const std::optional<Link> driven = g_.driver(ik, "ua");
-            if (!required && (!driven || (est != kInvalidNode && driven->fromNode != est)))
+            const std::optional<Link> l = g_.driver(ik, "ua");
+            const bool fits = l && (est == kInvalidNode || l->fromNode == est);
+            if (!fits && !required)
                 return kInvalidNode;
-            const Link l = requireDriver(g_, ik, "ua");
-            if (est != kInvalidNode && l.fromNode != est)
+            if (!l)
+                requireDriver(g_, ik, "ua");   // throws, naming the port
+            if (!fits)
                 throw CliError{QStringLiteral("%1: the IKs' ua inputs come from several nodes (%2, %3): expected one "
-                                              "swivel estimator").arg(g_.path(), g_.name(est), g_.name(l.fromNode))};
-            est = l.fromNode;
+                                              "swivel estimator").arg(g_.path(), g_.name(est), g_.name(l->fromNode))};
+            est = l->fromNode;
         }
         return est;
     }

@@ -6,6 +6,7 @@
 #include "offline_run.h"
 
 #include "graph/graph_document.h"
+#include "take/take.h"
 
 #include <QFileInfo>
 
@@ -36,6 +37,24 @@ void wire(GraphDocument& doc, NodeId a, const char* ap, NodeId b, const char* bp
 }
 
 } // namespace
+
+TrainingTake trainingTakeFromCapture(const capture::VirtualCapture& c, const QString& label)
+{
+    TrainingTake t;
+    t.label = label;
+    t.rate = c.take.rate;
+    auto dims = std::make_shared<body::BodyDimensions>();
+    QString why;
+    if (!body::BodyDimensions::fromJson(c.dims.toJson(), dims.get(), &why))
+        throw CliError{QStringLiteral("fit: %1: body dimensions: %2").arg(label, why)};
+    t.takeInput = std::make_shared<const ScopedMemoryResource>(
+        QStringLiteral("fit-take"), std::make_shared<const take::Take>(take::canonicalTake(c.take)));
+    t.bodyInput = std::make_shared<const ScopedMemoryResource>(QStringLiteral("fit-body"),
+                                                               std::shared_ptr<const body::BodyDimensions>(dims));
+    t.takePath = t.takeInput->name();
+    t.bodyPath = t.bodyInput->name();
+    return t;
+}
 
 TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
                            const std::function<void(std::int64_t, std::int64_t)>& progress)

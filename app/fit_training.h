@@ -10,6 +10,7 @@
 #pragma once
 
 #include "body/fit_set.h"
+#include "capture/virtual_capture.h"
 #include "graph/resource_cache.h"
 
 #include <QString>
@@ -35,6 +36,12 @@ struct TrainingFrames {
     std::vector<body::FitFrame> frames;
     int usable = 0;                   // frames with a measured UA
 };
+
+// A virtual capture's take and body as a training take, handed to the training
+// graph in memory as files would read back (the body round-trips its JSON); every
+// frame usable. `label` names it in messages. Throws CliError on a body that does
+// not read back.
+TrainingTake trainingTakeFromCapture(const capture::VirtualCapture& capture, const QString& label);
 
 // progress(frame, frames) is called now and then during the run (may be empty).
 TrainingFrames runTraining(const TrainingTake& take, const QString& sport,

@@ -13,13 +13,6 @@ namespace {
 constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr double kStepSpeed = 0.25, kFollowTime = 0.1, kArmOut = 0.3;
 
-Vec3 horizontal(const Vec3& v, const Vec3& fallback)
-{
-    const Vec3 h(v.x(), 0.0, v.z());
-    const double n = h.norm();
-    return n > 1e-9 ? Vec3(h / n) : fallback;
-}
-
 double yawOf(const Quat& q) { return eulerYXZFromQuat(q).ry; }
 
 // Signed angle from a to b about +y (both horizontal), radians.
@@ -50,6 +43,22 @@ struct CueSlot {
 
 } // namespace
 
+Vec3 horizontalUnit(const Vec3& v, const Vec3& fallback)
+{
+    const Vec3 h(v.x(), 0.0, v.z());
+    const double n = h.norm();
+    return n > 1e-9 ? Vec3(h / n) : fallback;
+}
+
+Vec3 followFootHeading(const Vec3& heading, const Vec3& toward, double ankleStep, double dt, double stepSpeed,
+                       double followTime)
+{
+    if (!(dt > 0) || ankleStep / dt <= stepSpeed)
+        return heading;
+    const double k = followTime > 0 ? 1.0 - std::exp(-dt / followTime) : 1.0;
+    return horizontalUnit(heading + k * (toward - heading), toward);
+}
+
 const char* swivelFeatureName(bool arm, int k)
 {
     static const char* const kArm[kSwivelFeatureCount] = {
@@ -66,7 +75,7 @@ void SwivelFeatureExtractor::compute(const SwivelInputs& in, const BodyDimension
 {
     const bool first = !calibrated_;
     const Vec3 up = Vec3::UnitY();
-    const Vec3 pelvisForward = horizontal(in.waist.rotation * Vec3::UnitZ(), Vec3::UnitZ());
+    const Vec3 pelvisForward = horizontalUnit(in.waist.rotation * Vec3::UnitZ(), Vec3::UnitZ());
     const double waistYaw = yawOf(in.waist.rotation);
     const Quat headingFrame(Eigen::AngleAxisd(waistYaw, up));
     const double chestYawRel = std::remainder(yawOf(in.chest.rotation) - waistYaw, 2 * std::numbers::pi);
@@ -85,12 +94,9 @@ void SwivelFeatureExtractor::compute(const SwivelInputs& in, const BodyDimension
     std::array<Vec3, 2> footForward;
     for (int s = 0; s < 2; ++s) {
         const Vec3& ankle = in.end[size_t(2 + s)];
-        if (first) {
-            heading_[size_t(s)] = pelvisForward;
-        } else if (in.dt > 0 && (ankle - lastAnkle_[size_t(s)]).norm() / in.dt > kStepSpeed) {
-            const double k = 1.0 - std::exp(-in.dt / kFollowTime);
-            heading_[size_t(s)] = horizontal(heading_[size_t(s)] + k * (pelvisForward - heading_[size_t(s)]), pelvisForward);
-        }
+        heading_[size_t(s)] = first ? pelvisForward
+                                    : followFootHeading(heading_[size_t(s)], pelvisForward, (ankle - lastAnkle_[size_t(s)]).norm(),
+                                                        in.dt, kStepSpeed, kFollowTime);
         lastAnkle_[size_t(s)] = ankle;
         footForward[size_t(s)] = in.footFrames ? Vec3(in.foot[size_t(s)].rotation * Vec3::UnitZ()) : heading_[size_t(s)];
     }
@@ -144,7 +150,7 @@ void SwivelFeatureExtractor::compute(const SwivelInputs& in, const BodyDimension
             f[5] = ankle.y();
             f[6] = ankle.z();
             f[7] = in.waist.position.y() - heightZero_;
-            f[8] = outward * turnAboutUp(pelvisForward, horizontal(footForward[size_t(side)], pelvisForward)) * kDeg;
+            f[8] = outward * turnAboutUp(pelvisForward, horizontalUnit(footForward[size_t(side)], pelvisForward)) * kDeg;
             f[9] = outward * chestYawRel * kDeg;
             f[10] = asinClamped((seg.rotation * Vec3::UnitZ()).dot(up)) * kDeg;
             f[11] = asinClamped((seg.rotation * Vec3(outward, 0, 0)).dot(up)) * kDeg;

@@ -67,6 +67,16 @@ struct SwivelInputs {
     double dt = 0.0;                         // seconds since the last frame (0 on the first)
 };
 
+// v with its vertical part removed, unit; `fallback` when v is (nearly) vertical.
+Vec3 horizontalUnit(const Vec3& v, const Vec3& fallback);
+
+// The remembered heading of a foot no tracker sees (horizontal, unit): while its
+// ankle target moves faster than stepSpeed (m/s; ankleStep metres this frame of dt
+// seconds) it turns toward `toward` with time constant followTime (s; 0: at once);
+// otherwise it is kept. body.pole_swivel's memory mode and this extractor both use it.
+Vec3 followFootHeading(const Vec3& heading, const Vec3& toward, double ankleStep, double dt, double stepSpeed,
+                       double followTime);
+
 class SwivelFeatureExtractor {
 public:
     void reset() { calibrated_ = false; }

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Renders, under Xvfb (no display needed), the editor with the sword example playing
+# Renders, under Xvfb (no display needed), the editor with the recommended sword example playing
 # to docs/images/editor.png and the viewport's image of the sword take with its
 # truth ghost (kinegraph-cli render, frame 620) to docs/images/viewport.png and the
 # Scopes dock with the swivel node's four UA traces and the two yaw state machines'
@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out="${1:-docs/images/editor.png}"
-graph="${2:-examples/graphs/sword-fitted.kgraph}"
+graph="${2:-examples/graphs/sword.kgraph}"
 
 bash tools/setup-debian.sh
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/runtime-$(id -u)}"
@@ -23,13 +23,13 @@ QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
   "build/$preset/app/kinegraph" "$graph" --rate 120 --select swivel --screenshot "$out" --after-ms 4000
 
 frames="$(mktemp -d)"
-xvfb-run -a "build/$preset/app/kinegraph-cli" render examples/graphs/sword-fitted.kgraph \
+xvfb-run -a "build/$preset/app/kinegraph-cli" render examples/graphs/sword.kgraph \
   --frames 620:620 --size 1100x760 --out "$frames"
 mv "$frames/frame_000620.png" docs/images/viewport.png
 rmdir "$frames"
 
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
-  "build/$preset/app/kinegraph" examples/graphs/sword-fitted.kgraph --rate 120 \
+  "build/$preset/app/kinegraph" examples/graphs/sword.kgraph --rate 120 \
   --probe swivel.left_arm --probe swivel.right_arm --probe swivel.left_leg --probe swivel.right_leg \
   --probe upper_state.state --probe lower_state.state \
   --screenshot docs/images/scopes.png --screenshot-dock scopeDock --after-ms 12000

@@ -49,6 +49,7 @@
 
 #include "body/body_value.h"
 #include "body/swivel.h"
+#include "body/swivel_features.h"
 #include "graph/node_spec.h"
 #include "root_from.h"
 
@@ -64,13 +65,6 @@ enum class FootHeading { Memory, Frame };
 constexpr EnumName<FootHeading> kFootHeadings[] = {{FootHeading::Memory, "memory"}, {FootHeading::Frame, "frame"}};
 enum class Zero { Body, FirstFrame };
 constexpr EnumName<Zero> kZeros[] = {{Zero::Body, "body"}, {Zero::FirstFrame, "first_frame"}};
-
-Vec3 horizontal(const Vec3& v, const Vec3& fallback)
-{
-    const Vec3 h(v.x(), 0.0, v.z());
-    const double n = h.norm();
-    return n > 1e-9 ? Vec3(h / n) : fallback;
-}
 
 struct PoleState {
     bool initialised = false;
@@ -98,19 +92,15 @@ public:
         const Transform& chest = io.input<Transform>(In::shoulder);
         const Transform& waist = io.input<Transform>(In::waist);
         const auto& b = io.input<body::BodyDimensions>(In::body);
-        const Vec3 pelvis = horizontal(waist.rotation * Vec3::UnitZ(), Vec3::UnitZ());
+        const Vec3 pelvis = body::horizontalUnit(waist.rotation * Vec3::UnitZ(), Vec3::UnitZ());
         for (int s = 0; s < 2; ++s) {
             const Vec3& foot = io.input<Vec3>(In::leftFoot + s);
             const double out = s == 0 ? toeOut_ : -toeOut_;   // left foot turns to +x (left)
             const Vec3 turned = Quat(Eigen::AngleAxisd(out, Vec3::UnitY())) * pelvis;
-            const bool moving = state_.initialised && f.dt > 0 && (foot - state_.lastFoot[size_t(s)]).norm() / f.dt > stepSpeed_;
             Vec3& heading = state_.footHeading[size_t(s)];
-            if (!state_.initialised) {
-                heading = turned;
-            } else if (moving) {
-                const double k = followTime_ > 0 ? 1.0 - std::exp(-f.dt / followTime_) : 1.0;
-                heading = horizontal(heading + k * (turned - heading), turned);
-            }
+            heading = !state_.initialised ? turned
+                                          : body::followFootHeading(heading, turned, (foot - state_.lastFoot[size_t(s)]).norm(),
+                                                                    f.dt, stepSpeed_, followTime_);
             // Never farther from the pelvis heading than max_foot_turn (180: no bound).
             const double away = std::atan2(turned.cross(heading).y(), turned.dot(heading));
             if (std::abs(away) > maxFootTurn_)
