@@ -194,7 +194,7 @@ CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& set
             for (size_t t = 0; t < takes.size(); ++t)
                 if (t != h)
                     train.push_back(learned[t]);
-            auto model = std::make_shared<body::SwivelModel>(body::fitSwivelModel(train, &fold.learned));
+            auto model = std::make_shared<body::SwivelModel>(body::fitSwivelModel(train, &fold.learned, setup.learnedFit));
             learnedModel = std::make_shared<const ScopedMemoryResource>(QStringLiteral("cv-model"),
                                                                         std::shared_ptr<const body::SwivelModel>(model));
         }
@@ -224,7 +224,7 @@ CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& set
     if (!setup.modelOut.isEmpty()) {
         if (!wantLearned)
             throw CliError{QStringLiteral("eval --cv: --model-out needs the learned estimator in --estimators"), 2};
-        body::SwivelModel model = body::fitSwivelModel(learned, &r.allTakes);
+        body::SwivelModel model = body::fitSwivelModel(learned, &r.allTakes, setup.learnedFit);
         model.note = QStringLiteral("kinegraph-cli eval --cv %1 (effectors %2): %3").arg(setup.graphPath, effectorsName(setup.effectors), model.note);
         QString why;
         if (!model.save(setup.modelOut, &why))
@@ -308,10 +308,18 @@ QJsonObject crossValidationJson(const CvResult& r, const CvSetup& setup)
                     errs.append(number(v));
                 cands.append(QJsonObject{{"name", c.name}, {"score", number(c.score)}, {"eligible", c.eligible}, {"fold_error_cm", errs}});
             }
-            learned.insert(QLatin1String(kLimbKeys[l]), QJsonObject{{"chosen", rep.chosen},
-                                                                    {"inner_folds", QJsonArray::fromStringList(rep.folds)},
-                                                                    {"note", rep.note},
-                                                                    {"candidates", cands}});
+            QJsonObject limb{{"chosen", rep.chosen},
+                             {"inner_folds", QJsonArray::fromStringList(rep.folds)},
+                             {"note", rep.note},
+                             {"candidates", cands}};
+            if (!rep.members.isEmpty()) {
+                QJsonArray errs;
+                for (double v : rep.averageFoldErrorCm)
+                    errs.append(number(v));
+                limb.insert("members", QJsonArray::fromStringList(rep.members));
+                limb.insert("average_fold_error_cm", errs);
+            }
+            learned.insert(QLatin1String(kLimbKeys[l]), limb);
         }
         return learned;
     };
@@ -319,6 +327,8 @@ QJsonObject crossValidationJson(const CvResult& r, const CvSetup& setup)
     for (const CvFold& f : r.folds)
         folds.append(QJsonObject{{"held_out", f.heldOut}, {"learned", learnedJson(f.learned)}, {"paper_cases", f.paperNote}});
     return QJsonObject{{"graph", setup.graphPath},
+                       {"learned_fit", QJsonObject{{"sides", setup.learnedFit.mirrored ? "mirrored" : "separate"},
+                                                   {"choose", setup.learnedFit.average ? "average" : "best"}}},
                        {"effectors", effectorsName(setup.effectors)},
                        {"trackers", setup.trackers.isEmpty() ? QJsonValue("graph") : QJsonValue(QJsonArray::fromStringList(setup.trackers))},
                        {"sport", setup.sport},

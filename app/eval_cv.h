@@ -52,6 +52,7 @@ struct CvSetup {
     QString poseNode;
     QStringList sets;                   // applied to every run (after the rewiring)
     QVariantMap learnedParams;          // extra parameters of body.learned_swivel (foot_heading...)
+    body::SwivelFitOptions learnedFit;  // how its model is fitted (sides, choice)
     // When set: after the folds, the learned model / the paper's set fitted on ALL
     // the takes is saved there (what a shipped graph uses; its note names the takes).
     QString modelOut, setOut;

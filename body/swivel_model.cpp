@@ -15,7 +15,7 @@ namespace kg::body {
 namespace {
 
 const char* const kLimbKeys[kLimbCount] = {"left_arm", "right_arm", "left_leg", "right_leg"};
-const QStringList kKinds{"zero", "constant", "cue", "residual", "ridge", "poly"};
+const QStringList kKinds{"zero", "constant", "cue", "residual", "ridge", "poly", "average"};
 
 int featureIndex(bool arm, const QString& name)
 {
@@ -52,6 +52,8 @@ QJsonObject SwivelModel::toJson() const
                        {"frames", m.frames}};
         if (!square.isEmpty())
             lo.insert("square", square);
+        if (!m.members.isEmpty())
+            lo.insert("members", QJsonArray::fromStringList(m.members));
         limbs.insert(QLatin1String(kLimbKeys[l]), lo);
     }
     return QJsonObject{{"format", "kinegraph-swivel-model"},
@@ -112,6 +114,17 @@ bool SwivelModel::fromJson(const QJsonObject& o, SwivelModel* out, QString* erro
                 if (!wi.value().isDouble() || !std::isfinite(wi.value().toDouble()))
                     return fail(wpath, QStringLiteral("expected a finite number"));
                 into[size_t(k)] = wi.value().toDouble();
+            }
+        }
+        if (lo.contains("members")) {
+            const QJsonValue mv = lo.value("members");
+            if (!mv.isArray())
+                return fail(path + ".members", QStringLiteral("expected an array of candidate names"));
+            const QJsonArray ma = mv.toArray();
+            for (qsizetype i = 0; i < ma.size(); ++i) {
+                if (!ma[i].isString())
+                    return fail(QStringLiteral("%1.members[%2]").arg(path).arg(i), QStringLiteral("expected a string"));
+                lm.members << ma[i].toString();
             }
         }
     }

@@ -10,13 +10,16 @@
 //   ridge     ridge on every feature, cues included
 //   poly      the paper's form on a body-relative input: c0 + c1 x + c2 x^2 of one
 //             feature (the squared term in `square`, the linear in `weights`)
+//   average   the mean of several of the above (`members` names them): still one
+//             intercept, weights and squares, since every kind is linear in them
 //
 // File (JSON, version 1):
 //   {"format": "kinegraph-swivel-model", "version": 1, "note": "...",
 //    "limbs": {"left_arm": {"kind": "ridge", "intercept": 3.1,
 //                           "weights": {"cue_hanging": 0.8, "hand_x": -12.0, ...},
 //                           "lambda": 0.01, "frames": 1500}, ...}}
-// and, for a polynomial, "square": {"tool_y": -8.0} (weights of x^2).
+// and, for a polynomial, "square": {"tool_y": -8.0} (weights of x^2); for an average,
+// "members": ["residual pelvis abs, lambda 1", ...] (reports only).
 // Weights are keyed by feature name (swivelFeatureName); a missing feature weighs 0;
 // a missing limb is "zero". Errors name the JSON path ("$.limbs.left_arm.weights.hand_q:
 // not a feature of the arms (cue_hanging, hand_x, ...)").
@@ -27,6 +30,7 @@
 
 #include <QJsonObject>
 #include <QString>
+#include <QStringList>
 
 namespace kg::body {
 
@@ -37,6 +41,7 @@ struct LimbSwivelModel {
     double lambda = 0.0;      // ridge penalty it was fitted with (reports only)
     int frames = 0;           // training frames (reports only)
     SwivelFeatures square{};  // weights of the features' squares (poly)
+    QStringList members{};    // average: the candidates averaged (reports only)
 
     double evaluate(const SwivelFeatures& x) const noexcept
     {

@@ -3,6 +3,7 @@
 #include "fitting/ridge.h"
 
 #include <cmath>
+#include <algorithm>
 #include <functional>
 #include <limits>
 
@@ -71,30 +72,35 @@ std::vector<Candidate> candidates(bool arm)
 
 double wrapDeg(double d) { return std::remainder(d, 360.0); }
 
-// The frames of `takes[t]` usable for limb l: (take, frame) pairs.
+// The usable frames of the takes that useTake accepts, of each limb in `limbs`
+// (one, or a mirrored pair).
 struct Rows {
     std::vector<const SwivelFeatures*> x;
     std::vector<double> ua, radius, weight;
 };
 
-Rows rowsOf(const std::vector<SwivelTrainingTake>& takes, int l, const std::function<bool(size_t)>& useTake)
+using Limbs = std::vector<int>;
+
+Rows rowsOf(const std::vector<SwivelTrainingTake>& takes, const Limbs& limbs, const std::function<bool(size_t)>& useTake)
 {
     Rows r;
     for (size_t t = 0; t < takes.size(); ++t) {
         if (!useTake(t))
             continue;
-        const auto& ua = takes[t].ua[size_t(l)];
-        int n = 0;
-        for (double u : ua)
-            n += std::isfinite(u);
-        for (size_t f = 0; f < ua.size(); ++f)
-            if (std::isfinite(ua[f])) {
-                const double radius = takes[t].radius[size_t(l)][f];
-                r.x.push_back(&takes[t].x[size_t(l)][f]);
-                r.ua.push_back(ua[f]);
-                r.radius.push_back(radius);
-                r.weight.push_back(radius * radius / n);
-            }
+        for (int l : limbs) {
+            const auto& ua = takes[t].ua[size_t(l)];
+            int n = 0;
+            for (double u : ua)
+                n += std::isfinite(u);
+            for (size_t f = 0; f < ua.size(); ++f)
+                if (std::isfinite(ua[f])) {
+                    const double radius = takes[t].radius[size_t(l)][f];
+                    r.x.push_back(&takes[t].x[size_t(l)][f]);
+                    r.ua.push_back(ua[f]);
+                    r.radius.push_back(radius);
+                    r.weight.push_back(radius * radius / n);
+                }
+        }
     }
     return r;
 }
@@ -148,77 +154,159 @@ double meanErrorCm(const LimbSwivelModel& m, const Rows& rows)
     return rows.ua.empty() ? std::numeric_limits<double>::quiet_NaN() : sum / double(rows.ua.size());
 }
 
-int usableFrames(const SwivelTrainingTake& t, int l)
+int usableFrames(const SwivelTrainingTake& t, const Limbs& limbs)
 {
     int n = 0;
-    for (double u : t.ua[size_t(l)])
-        n += std::isfinite(u);
+    for (int l : limbs)
+        for (double u : t.ua[size_t(l)])
+            n += std::isfinite(u);
     return n;
+}
+
+// The mean of several models (every kind is linear in its intercept, weights and squares).
+LimbSwivelModel averageOf(const std::vector<LimbSwivelModel>& models)
+{
+    LimbSwivelModel avg;
+    avg.kind = QStringLiteral("average");
+    const double w = 1.0 / double(models.size());
+    for (const LimbSwivelModel& m : models) {
+        avg.intercept += w * m.intercept;
+        for (int k = 0; k < kSwivelFeatureCount; ++k) {
+            avg.weight[size_t(k)] += w * m.weight[size_t(k)];
+            avg.square[size_t(k)] += w * m.square[size_t(k)];
+        }
+        avg.frames = std::max(avg.frames, m.frames);
+    }
+    return avg;
+}
+
+// One limb (or mirrored pair): choose and fit on `takes`.
+LimbSwivelModel fitLimb(const std::vector<SwivelTrainingTake>& takes, const Limbs& limbs, bool average, LimbSwivelFitReport* rep)
+{
+    std::vector<size_t> folds;
+    for (size_t t = 0; t < takes.size(); ++t)
+        if (usableFrames(takes[t], limbs) >= kMinFoldFrames) {
+            folds.push_back(t);
+            rep->folds << takes[t].label;
+        }
+    const std::vector<Candidate> cands = candidates(isArm(Limb(limbs.front())));
+    const Rows all = rowsOf(takes, limbs, [&](size_t t) { return usableFrames(takes[t], limbs) > 0; });
+    if (int(folds.size()) < kMinFolds)
+        rep->note = QStringLiteral("%1 training takes with %2 usable frames (fewer than %3): zero unless a candidate "
+                                   "is eligible, and none is without %3 folds")
+                        .arg(folds.size()).arg(kMinFoldFrames).arg(kMinFolds);
+    size_t best = 0;
+    std::vector<size_t> eligible;
+    std::vector<std::vector<LimbSwivelModel>> foldModels(cands.size());   // [candidate][fold]
+    std::vector<Rows> test;
+    if (folds.size() >= 2) {
+        std::vector<Rows> train;
+        for (size_t f : folds) {
+            train.push_back(rowsOf(takes, limbs, [&](size_t t) { return t != f && usableFrames(takes[t], limbs) > 0; }));
+            test.push_back(rowsOf(takes, limbs, [&](size_t t) { return t == f; }));
+        }
+        double bestScore = std::numeric_limits<double>::infinity();
+        for (size_t c = 0; c < cands.size(); ++c) {
+            SwivelCandidateScore s;
+            s.name = cands[c].name;
+            double ratio = 0.0;
+            for (size_t i = 0; i < folds.size(); ++i) {
+                foldModels[c].push_back(fitCandidate(cands[c], train[i]));
+                const double e = meanErrorCm(foldModels[c].back(), test[i]);
+                s.foldErrorCm.push_back(e);
+                if (c == 0)
+                    rep->zeroErrorCm.push_back(e);
+                ratio += e / std::max(0.5, rep->zeroErrorCm[i]);
+            }
+            s.score = ratio / double(folds.size());
+            // Eligible: never more than kMaxFoldRatio of zero's error on any inner
+            // fold (zero itself always is), and with kMinFolds folds at least.
+            s.eligible = c == 0;
+            if (c > 0 && int(folds.size()) >= kMinFolds) {
+                s.eligible = true;
+                for (size_t i = 0; i < folds.size(); ++i)
+                    s.eligible = s.eligible && s.foldErrorCm[i] <= kMaxFoldRatio * std::max(0.5, rep->zeroErrorCm[i]);
+            }
+            if (s.eligible && c > 0)
+                eligible.push_back(c);
+            if (s.eligible && s.score < bestScore - 1e-12) {
+                bestScore = s.score;
+                best = c;
+            }
+            rep->candidates.push_back(s);
+        }
+    }
+    // The members: the eligible candidates the folds cannot tell from the best, whose
+    // mean excess ratio over it is within one standard error of that excess.
+    std::vector<size_t> close;
+    for (size_t c : eligible) {
+        const std::vector<double>& ec = rep->candidates[c].foldErrorCm;
+        const std::vector<double>& eb = rep->candidates[best].foldErrorCm;
+        const size_t n = ec.size();
+        std::vector<double> d(n);
+        double mean = 0.0;
+        for (size_t i = 0; i < n; ++i) {
+            const double z = std::max(0.5, rep->zeroErrorCm[i]);
+            d[i] = (ec[i] - eb[i]) / z;
+            mean += d[i] / double(n);
+        }
+        double var = 0.0;
+        for (double v : d)
+            var += (v - mean) * (v - mean) / double(n - 1);
+        if (mean <= std::sqrt(var / double(n)) + 1e-12)
+            close.push_back(c);
+    }
+    if (!average || close.size() < 2) {
+        rep->chosen = cands[best].name;
+        return fitCandidate(cands[best], all);
+    }
+    eligible = close;
+    std::vector<LimbSwivelModel> members;
+    for (size_t c : eligible) {
+        members.push_back(fitCandidate(cands[c], all));
+        rep->members << cands[c].name;
+    }
+    for (size_t i = 0; i < test.size(); ++i) {
+        std::vector<LimbSwivelModel> atFold;
+        for (size_t c : eligible)
+            atFold.push_back(foldModels[c][i]);
+        rep->averageFoldErrorCm.push_back(meanErrorCm(averageOf(atFold), test[i]));
+    }
+    LimbSwivelModel m = averageOf(members);
+    m.members = rep->members;
+    rep->chosen = QStringLiteral("average of %1 (best alone: %2)").arg(eligible.size()).arg(cands[best].name);
+    return m;
 }
 
 } // namespace
 
-SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes, std::array<LimbSwivelFitReport, kLimbCount>* report)
+SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes, std::array<LimbSwivelFitReport, kLimbCount>* report,
+                           const SwivelFitOptions& options)
 {
     SwivelModel model;
     QStringList labels;
     for (const SwivelTrainingTake& t : takes)
         labels << t.label;
     model.note = QStringLiteral("fitted by leave-one-take-out selection on: %1").arg(labels.join(", "));
+    if (options.mirrored)
+        model.note += QStringLiteral("; each limb pair fitted together, mirrored");
+    if (options.average)
+        model.note += QStringLiteral("; the mean of the eligible candidates");
+    // Limbs are ordered left, right per pair (left_arm, right_arm, left_leg, right_leg).
+    static_assert(int(Limb::LeftArm) + 1 == int(Limb::RightArm) && int(Limb::LeftLeg) + 1 == int(Limb::RightLeg));
     for (int l = 0; l < kLimbCount; ++l) {
-        const bool arm = isArm(Limb(l));
+        if (options.mirrored && l % 2 == 1)
+            continue;   // fitted with its left twin
+        const Limbs limbs = options.mirrored ? Limbs{l, l + 1} : Limbs{l};
         LimbSwivelFitReport rep;
-        std::vector<size_t> folds;
-        for (size_t t = 0; t < takes.size(); ++t)
-            if (usableFrames(takes[t], l) >= kMinFoldFrames) {
-                folds.push_back(t);
-                rep.folds << takes[t].label;
-            }
-        const std::vector<Candidate> cands = candidates(arm);
-        const Rows all = rowsOf(takes, l, [&](size_t t) { return usableFrames(takes[t], l) > 0; });
-        size_t best = 0;
-        if (int(folds.size()) < kMinFolds)
-            rep.note = QStringLiteral("%1 training takes with %2 usable frames (fewer than %3): zero unless a candidate "
-                                      "is eligible, and none is without %3 folds")
-                           .arg(folds.size()).arg(kMinFoldFrames).arg(kMinFolds);
-        if (folds.size() >= 2) {
-            std::vector<Rows> train, test;
-            for (size_t f : folds) {
-                train.push_back(rowsOf(takes, l, [&](size_t t) { return t != f && usableFrames(takes[t], l) > 0; }));
-                test.push_back(rowsOf(takes, l, [&](size_t t) { return t == f; }));
-            }
-            double bestScore = std::numeric_limits<double>::infinity();
-            for (size_t c = 0; c < cands.size(); ++c) {
-                SwivelCandidateScore s;
-                s.name = cands[c].name;
-                double ratio = 0.0;
-                for (size_t i = 0; i < folds.size(); ++i) {
-                    const double e = meanErrorCm(fitCandidate(cands[c], train[i]), test[i]);
-                    s.foldErrorCm.push_back(e);
-                    if (c == 0)
-                        rep.zeroErrorCm.push_back(e);
-                    ratio += e / std::max(0.5, rep.zeroErrorCm[i]);
-                }
-                s.score = ratio / double(folds.size());
-                // Eligible: never more than kMaxFoldRatio of zero's error on any inner
-                // fold (zero itself always is), and with kMinFolds folds at least.
-                s.eligible = c == 0;
-                if (c > 0 && int(folds.size()) >= kMinFolds) {
-                    s.eligible = true;
-                    for (size_t i = 0; i < folds.size(); ++i)
-                        s.eligible = s.eligible && s.foldErrorCm[i] <= kMaxFoldRatio * std::max(0.5, rep.zeroErrorCm[i]);
-                }
-                if (s.eligible && s.score < bestScore - 1e-12) {
-                    bestScore = s.score;
-                    best = c;
-                }
-                rep.candidates.push_back(s);
-            }
+        const LimbSwivelModel m = fitLimb(takes, limbs, options.average, &rep);
+        if (options.mirrored)
+            rep.note += QStringLiteral("%1both sides fitted together (mirrored features): one model").arg(rep.note.isEmpty() ? "" : "; ");
+        for (int side : limbs) {
+            model.limb[size_t(side)] = m;
+            if (report)
+                (*report)[size_t(side)] = rep;
         }
-        model.limb[size_t(l)] = fitCandidate(cands[best], all);
-        rep.chosen = cands[best].name;
-        if (report)
-            (*report)[size_t(l)] = rep;
     }
     return model;
 }

@@ -12,19 +12,31 @@
 //     non-cue (body-relative) feature;
 //   each residual and ridge at lambda 0.001, 0.01, 0.1 and 1 (poly: 1e-4, which
 //   only steadies a near-constant x).
+// Sides (SwivelFitOptions::mirrored, the default): the features are mirrored
+// (x outward, yaw and roll toward the limb's own side), so the left and the right
+// limb of a pair are fitted together, on both sides' rows, as one model for both:
+// twice the frames for every candidate, and one side's choice is not made on half
+// the evidence. mirrored = false fits each limb on its own rows.
 // Rows are weighted r^2 (least squares in displacement, not in degrees) / the
-// take's usable frames: each training take weighs the same, so a long take does not
-// outvote a short one. Inner folds: each training take with at
-// least kMinFoldFrames usable frames is predicted by the candidate fitted on the
+// take's usable frames of that side: each training take (and side) weighs the same,
+// so a long take does not outvote a short one. Inner folds: each training take with
+// at least kMinFoldFrames usable frames is predicted by the candidate fitted on the
 // others; its error is the mean displacement of the mid joint that the UA error
 // causes, 2 r |sin(error / 2)| (r: the swivel radius), in centimetres: what eval
 // measures, so errors on a straight limb, which move nothing, do not count; and
-// // the candidate's score the mean over folds of (its error / the zero candidate's
+// the candidate's score the mean over folds of (its error / the zero candidate's
 // error on that fold, at least 0.5 cm). A candidate other than zero is eligible
 // only with at least kMinFolds inner folds and an error within kMaxFoldRatio of
 // zero's on every one of them (never much worse than holding the calibration swivel
-// on any training take); the lowest score among the eligible wins (zero when none
-// is) and is refitted on all training takes.
+// on any training take).
+// Choice (SwivelFitOptions::average, the default): the model is the mean of every
+// eligible candidate, each refitted on all training takes (kind "average"; zero when
+// none is eligible). With a handful of takes the inner folds cannot tell the
+// eligible candidates apart reliably (their scores differ by less than the spread
+// between folds), and one picked on its score alone carries its own fit's error to
+// the take never seen; the mean of them all hedges that. Its inner-fold errors (the
+// mean of the members' fold models) are reported. average = false: the lowest score
+// among the eligible alone.
 //
 // Thread: pure, any thread; allocates (not for the frame path).
 #pragma once
@@ -66,10 +78,17 @@ struct LimbSwivelFitReport {
     QStringList folds;                       // the inner folds' takes
     std::vector<double> zeroErrorCm;         // the zero candidate's error per fold
     std::vector<SwivelCandidateScore> candidates;
-    QString note;                            // no folds, too few takes...
+    std::vector<double> averageFoldErrorCm;  // average: the mean model's error per fold
+    QStringList members;                     // average: the candidates averaged
+    QString note;                            // no folds, too few takes, sides fitted together...
+};
+
+struct SwivelFitOptions {
+    bool mirrored = true;   // a limb pair fitted together on both sides' rows
+    bool average = true;    // the mean of the eligible candidates (false: the best alone)
 };
 
 SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes,
-                           std::array<LimbSwivelFitReport, kLimbCount>* report);
+                           std::array<LimbSwivelFitReport, kLimbCount>* report, const SwivelFitOptions& options = {});
 
 } // namespace kg::body

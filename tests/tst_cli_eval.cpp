@@ -293,7 +293,14 @@ private slots:
                 QVERIFY2(!rep.value("inner_folds").toVariant().toStringList().contains(held), qPrintable(held + " " + limb));
             }
             QVERIFY(v.toObject().value("paper_cases").toString().contains("frames"));
+            // Mirrored sides (the default): one model, one report per limb pair.
+            for (const auto& [left, right] : {std::pair{"left_leg", "right_leg"}, std::pair{"left_arm", "right_arm"}})
+                QCOMPARE(learned.value(left).toObject().value("chosen").toString(),
+                         learned.value(right).toObject().value("chosen").toString());
         }
+        const QJsonObject fit = o.value("learned_fit").toObject();
+        QCOMPARE(fit.value("sides").toString(), QString("mirrored"));
+        QCOMPARE(fit.value("choose").toString(), QString("average"));
         body::SwivelModel model;
         QString why;
         QVERIFY2(body::SwivelModel::load(tmp.filePath("model.json"), &model, &why), qPrintable(why));
@@ -303,6 +310,8 @@ private slots:
         QVERIFY(oneLineError(runCli({"eval", "--cv", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh"}), "two takes", 2));
         QVERIFY(oneLineError(runCli({"eval", "--cv", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh", "--mocap",
                                      dir + "/02_08_iclone.bvh", "--estimators", "constant,magic"}), "magic", 2));
+        QVERIFY(oneLineError(runCli({"eval", "--cv", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh", "--mocap",
+                                     dir + "/02_08_iclone.bvh", "--learned-fit", "sides=both"}), "sides=both", 2));
         QVERIFY(oneLineError(runCli({"eval", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh", "--mocap",
                                      dir + "/02_08_iclone.bvh"}), "--cv", 2));
     }

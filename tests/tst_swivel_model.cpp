@@ -9,6 +9,7 @@
 #include "support/node_harness.h"
 #include "support/test_nodes.h"
 
+#include <algorithm>
 #include <QJsonDocument>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -246,7 +247,7 @@ private slots:
         std::vector<SwivelTrainingTake> quads;
         for (unsigned s = 1; s <= 5; ++s)
             quads.push_back(syntheticTake(QStringLiteral("q%1").arg(s), 300, s, quadratic, 0.2));
-        const SwivelModel qm = fitSwivelModel(quads, &report);
+        const SwivelModel qm = fitSwivelModel(quads, &report, SwivelFitOptions{true, false});
         QCOMPARE(report[0].chosen, QString("poly hand_y"));
         QVERIFY(std::abs(qm.limb[0].square[3] - 60.0) < 3.0);
         const SwivelTrainingTake unseenQuad = syntheticTake("unseen", 300, 13, quadratic, 0.0);
@@ -262,6 +263,97 @@ private slots:
         QCOMPARE(report[0].chosen, QString("zero"));
         QVERIFY(!report[0].note.isEmpty());
         QCOMPARE(two.limb[0].evaluate(takes[0].x[0][5]), 0.0);
+    }
+
+    // Mirrored sides: a pair is one model fitted on both sides' frames, so a side
+    // that alone has too few takes to choose on is fitted on its twin's as well.
+    void mirroredSidesShareTheirTakes()
+    {
+        auto truth = [](int l, const SwivelFeatures& x) { return isArm(Limb(l)) ? 40.0 * x[2] + 5.0 : x[2] + 30.0 * x[6]; };
+        std::vector<SwivelTrainingTake> takes;
+        for (unsigned s = 1; s <= 5; ++s) {
+            SwivelTrainingTake t = syntheticTake(QStringLiteral("t%1").arg(s), 300, s, truth, 1.0);
+            const int hidden = s <= 2 ? 1 : 0;   // takes 1-2: left side only; 3-5: right only
+            for (int l : {hidden, hidden + 2})
+                std::fill(t.ua[size_t(l)].begin(), t.ua[size_t(l)].end(), std::nan(""));
+            takes.push_back(t);
+        }
+        std::array<LimbSwivelFitReport, kLimbCount> separate, mirrored;
+        const SwivelModel a = fitSwivelModel(takes, &separate, SwivelFitOptions{false, false});
+        for (int l : {0, 2})
+            QCOMPARE(separate[size_t(l)].chosen, QString("zero"));   // the left sides: 2 takes, under kMinFolds
+        QCOMPARE(separate[0].folds.size(), 2);
+        QCOMPARE(separate[1].folds.size(), 3);
+        const SwivelModel m = fitSwivelModel(takes, &mirrored);
+        const SwivelTrainingTake unseen = syntheticTake("unseen", 300, 11, truth, 0.0);
+        for (int l = 0; l < kLimbCount; ++l) {
+            QCOMPARE(mirrored[size_t(l)].folds.size(), 5);
+            QVERIFY(mirrored[size_t(l)].note.contains("both sides"));
+            QCOMPARE(m.limb[size_t(l)].weight, m.limb[size_t(l ^ 1)].weight);   // one model for the pair
+            double err = 0, zero = 0;
+            for (size_t f = 0; f < unseen.ua[size_t(l)].size(); ++f) {
+                err += std::abs(m.limb[size_t(l)].evaluate(unseen.x[size_t(l)][f]) - unseen.ua[size_t(l)][f]);
+                zero += std::abs(unseen.ua[size_t(l)][f]);
+            }
+            QVERIFY2(err < 0.1 * zero, qPrintable(QStringLiteral("limb %1: %2 vs %3 (%4)").arg(l).arg(err).arg(zero).arg(mirrored[size_t(l)].chosen)));
+        }
+        (void)a;
+    }
+
+    // The default choice is the mean of the eligible candidates the folds cannot tell
+    // from the best (mean excess within one standard error): kind "average", its
+    // members named, its inner-fold errors those of the mean of the members' fold
+    // models. Where the folds do tell (a clean relation), the best stands nearly alone.
+    void averageIsTheMeanOfTheEligible()
+    {
+        // Two inputs together (only the ridge family fits the arms; the legs: a cue plus
+        // a residual), noisy: the ridge / residual variants differ by less than the folds
+        // can tell, the single-input ones by more.
+        auto truth = [](int l, const SwivelFeatures& x) {
+            return isArm(Limb(l)) ? 20.0 * x[2] + 15.0 * x[3] + 5.0 : x[2] + 30.0 * x[6];
+        };
+        std::vector<SwivelTrainingTake> takes;
+        for (unsigned s = 1; s <= 5; ++s)
+            takes.push_back(syntheticTake(QStringLiteral("t%1").arg(s), 300, s, truth, 1.0));
+        std::array<LimbSwivelFitReport, kLimbCount> best, avg;
+        const SwivelModel b = fitSwivelModel(takes, &best, SwivelFitOptions{true, false});
+        const SwivelModel m = fitSwivelModel(takes, &avg);
+        for (int l = 0; l < kLimbCount; ++l) {
+            const LimbSwivelFitReport& r = avg[size_t(l)];
+            int eligible = 0;
+            for (const SwivelCandidateScore& c : r.candidates)
+                eligible += c.eligible && c.name != "zero";
+            QVERIFY(eligible >= 2);
+            QCOMPARE(m.limb[size_t(l)].kind, QString("average"));
+            QVERIFY(r.members.size() >= 2 && r.members.size() < eligible);   // not every eligible one
+            for (const QString& name : r.members) {
+                const auto c = std::find_if(r.candidates.begin(), r.candidates.end(),
+                                            [&](const SwivelCandidateScore& x) { return x.name == name; });
+                QVERIFY(c != r.candidates.end() && c->eligible);
+            }
+            QVERIFY(r.members.contains(best[size_t(l)].chosen));
+            QCOMPARE(m.limb[size_t(l)].members, r.members);
+            QVERIFY(r.chosen.contains(best[size_t(l)].chosen));   // "average of N (best alone: X)"
+            QCOMPARE(int(r.averageFoldErrorCm.size()), int(r.folds.size()));
+            // Every member is within kMaxFoldRatio of zero on every fold; so is their mean
+            // here (the error is convex in the prediction).
+            for (size_t i = 0; i < r.averageFoldErrorCm.size(); ++i)
+                QVERIFY(r.averageFoldErrorCm[i] <= kMaxFoldRatio * std::max(0.5, r.zeroErrorCm[i]));
+        }
+        SwivelModel back;
+        QString why;
+        QVERIFY2(SwivelModel::fromJson(m.toJson(), &back, &why), qPrintable(why));
+        QCOMPARE(back.limb[2].kind, QString("average"));
+        QCOMPARE(back.limb[2].members, m.limb[2].members);
+        const SwivelTrainingTake unseen = syntheticTake("unseen", 300, 11, truth, 0.0);
+        for (size_t f = 0; f < unseen.ua[2].size(); f += 29)
+            QCOMPARE(back.limb[2].evaluate(unseen.x[2][f]), m.limb[2].evaluate(unseen.x[2][f]));
+        QVERIFY(std::abs(b.limb[0].evaluate(unseen.x[0][7]) - unseen.ua[0][7]) < 2.0);
+        QVERIFY(std::abs(m.limb[0].evaluate(unseen.x[0][7]) - unseen.ua[0][7]) < 2.0);
+
+        const QByteArray bad = R"({"format": "kinegraph-swivel-model", "version": 1, "limbs": {"left_leg": {"kind": "average", "members": ["a", 3]}}})";
+        QVERIFY(!SwivelModel::fromJson(QJsonDocument::fromJson(bad).object(), &back, &why));
+        QVERIFY2(why.startsWith("$.limbs.left_leg.members[1]: expected a string"), qPrintable(why));
     }
 
     void oneEuroSmoothsRestAndFollowsMotion()
