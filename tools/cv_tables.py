@@ -91,15 +91,54 @@ def targets(d, ests, joints, reference=None):
             cells.append(f"worst {worst:.2f} ({where}), pooled {pv / pb:.2f}")
         print(f"| {NAMES[e]} | " + " | ".join(cells) + " |")
 
+def chosen(rep):
+    c = rep["chosen"]
+    if "members" in rep:
+        best = c.split("best alone: ", 1)[1].rstrip(")")
+        return f"mean of {len(rep['members'])} (best alone: {best})"
+    return c
+
 def choices(d):
-    print("\nWhat the learned estimator chose per fold (on the other seven takes; "
-          "`eval --cv --json` has every candidate's inner-fold errors):\n")
-    print("| held out | left arm | right arm | left leg | right leg |")
-    print("|---|---|---|---|---|")
+    print("\nWhat the learned estimator chose per fold (on the other seven takes; each limb pair one model, "
+          "fitted on both sides; `eval --cv --json` has every candidate's inner-fold errors and the members "
+          "of each mean):\n")
+    print("| held out | arms | legs |")
+    print("|---|---|---|")
     for f in d["folds"]:
         L = f["learned"]
-        print(f"| {f['held_out']} | " + " | ".join(L[k]["chosen"] for k in ("left_arm", "right_arm", "left_leg", "right_leg")) + " |")
+        print(f"| {f['held_out']} | {chosen(L['left_arm'])} | {chosen(L['left_leg'])} |")
 
+RULES = [("separate sides, best alone", ["--learned-fit", "sides=separate", "--learned-fit", "choose=best"]),
+         ("mirrored sides, best alone", ["--learned-fit", "choose=best"]),
+         ("mirrored sides, mean of the close (default)", [])]
+
+def rules_table():
+    print("\n### How the learned model is fitted: the three rules, three trackers, mocap effectors\n")
+    print("`kinegraph-cli eval --cv examples/graphs/sword.kgraph --effectors mocap --estimators constant,learned "
+          "[--learned-fit sides=separate|mirrored] [--learned-fit choose=best|average]` over the eight takes. "
+          "Knees, all frames (cells: left / right, mean cm); the elbows are the constant under every rule "
+          "(no rule lets an arm candidate through with two training takes holding the tool).\n")
+    runs = [run("sword.kgraph", "mocap", "constant,learned", extra)[0] for _, extra in RULES]
+    print("| take | constant | " + " | ".join(n for n, _ in RULES) + " |")
+    print("|---|---:|" + "---:|" * len(RULES))
+    for t in runs[0]["takes"] + ["POOLED"]:
+        def pick(d, e):
+            return d["estimators"][e]["pooled"] if t == "POOLED" else d["estimators"][e]["takes"][t]
+        c = pick(runs[0], "constant")
+        print(f"| {t} | {cell(c, 'left_knee')} / {cell(c, 'right_knee')} | "
+              + " | ".join(f"{cell(pick(d, 'learned'), 'left_knee')} / {cell(pick(d, 'learned'), 'right_knee')}" for d in runs) + " |")
+    cells = []
+    for d in runs:
+        parts = []
+        for j in ("left_knee", "right_knee"):
+            worst = max(d["estimators"]["learned"]["takes"][t][j]["mean_cm"] / d["estimators"]["constant"]["takes"][t][j]["mean_cm"]
+                        for t in d["takes"])
+            pooled = d["estimators"]["learned"]["pooled"][j]["mean_cm"] / d["estimators"]["constant"]["pooled"][j]["mean_cm"]
+            parts.append(f"{worst:.2f} / {pooled:.2f}")
+        cells.append(" ; ".join(parts))
+    print("| worst / pooled ratio (L ; R) | | " + " | ".join(cells) + " |")
+
+rules_table()
 mocap_ref = None
 for title, graph, eff, ests, extra in SETUPS:
     d, cmd = run(graph, eff, ests, extra)
