@@ -12,12 +12,40 @@ bool footSensorUsable(const TrackerSample& s) noexcept
     return n > 1e-6;
 }
 
-FootSensorFrame followFootSensor(FootSensorTrack& t, const Transform& pose, const Vec3& offset, const Quat& heading,
+Vec3 calibratedFootSensorOffset(FootSensorCalibration mode, const Transform& pose, const Vec3& given,
+                                const Vec3& stanceAnkle, double ankleY) noexcept
+{
+    const Quat sensor = pose.rotation.normalized();
+    switch (mode) {
+    case FootSensorCalibration::None:
+        break;
+    case FootSensorCalibration::Floor: {
+        const double rise = ankleY - (sensor * given + pose.position).y();
+        return given + sensor.conjugate() * Vec3(0.0, rise, 0.0);
+    }
+    case FootSensorCalibration::Stance:
+        return sensor.conjugate() * (stanceAnkle - pose.position);
+    }
+    return given;
+}
+
+void updateFootSensorOffset(FootSensorTrack& t, FootSensorCalibration mode, const Transform& pose, const Vec3& given,
+                            const Vec3& stanceAnkle, double ankleY) noexcept
+{
+    if (!t.calibrated) {
+        t.offset = calibratedFootSensorOffset(mode, pose, given, stanceAnkle, ankleY);
+        t.correction = t.offset - given;
+    } else if (mode != FootSensorCalibration::Stance) {
+        t.offset = given + t.correction;
+    }
+}
+
+FootSensorFrame followFootSensor(FootSensorTrack& t, const Transform& pose, const Quat& heading,
                                  const Vec3& heldAnkle, const Quat& heldRotation, bool blendIn, double dt,
                                  double blendTime, double plantedSpeed) noexcept
 {
     const Quat sensor = pose.rotation.normalized();
-    const Vec3 ankle = sensor * offset + pose.position;
+    const Vec3 ankle = sensor * t.offset + pose.position;
     if (!t.calibrated) {
         t.rotationOffset = (sensor.conjugate() * heading).normalized();
         t.calibrated = true;

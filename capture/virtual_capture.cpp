@@ -37,6 +37,24 @@ constexpr JointTracker kJointTrackers[] = {
     {"left_hip", BodyJoint::LeftHip},           {"right_hip", BodyJoint::RightHip},
 };
 
+// A sensor on the shoe of side s (0 left): virtual_capture.h.
+Transform shoeSensorPose(const mocap::BodyPose& b, int s, const Vec3& mountLeft)
+{
+    const Vec3 ankle = b.position(s == 0 ? BodyJoint::LeftAnkle : BodyJoint::RightAnkle);
+    const Vec3 toe = b.position(s == 0 ? BodyJoint::LeftToe : BodyJoint::RightToe);
+    Vec3 z = toe - ankle;
+    z = z.norm() > 1e-6 ? z.normalized() : Vec3::UnitZ();
+    Vec3 y = Vec3::UnitY() - Vec3::UnitY().dot(z) * z;
+    y = y.norm() > 1e-6 ? y.normalized() : Vec3::UnitX().cross(z).normalized();
+    Eigen::Matrix3d m;
+    m.col(0) = y.cross(z);
+    m.col(1) = y;
+    m.col(2) = z;
+    const Quat q(m);
+    const Vec3 mount = s == 0 ? mountLeft : Vec3(-mountLeft.x(), mountLeft.y(), mountLeft.z());
+    return Transform{ankle + q * mount, q.normalized()};
+}
+
 double median(std::vector<double> v)
 {
     if (v.empty())
@@ -231,7 +249,10 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         int col = 3;
         for (const JointTracker& jt : kJointTrackers) {
             const Transform& w = b[jt.joint];
-            t.samples[size_t(col++)].back() = take::validSample(Transform{w.position, w.rotation.normalized()}, time);
+            Transform pose{w.position, w.rotation.normalized()};
+            if (options.shoeSensor && (jt.joint == BodyJoint::LeftAnkle || jt.joint == BodyJoint::RightAnkle))
+                pose = shoeSensorPose(b, jt.joint == BodyJoint::LeftAnkle ? 0 : 1, *options.shoeSensor);
+            t.samples[size_t(col++)].back() = take::validSample(pose, time);
         }
         c.truth[size_t(i)] = truthPose(b, waist, chest, tool, d.toolLength);
     }

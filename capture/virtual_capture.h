@@ -27,6 +27,11 @@
 //   right_knee, left_wrist, right_wrist, left_ankle, right_ankle, left_shoulder,
 //   right_shoulder, left_hip, right_hip: position = the mocap joint; rotation = the
 //   mocap joint's world rotation (rig-dependent, see rig_binding.h).
+//   With options.shoeSensor (a sensor on each shoe, as a real foot tracker is worn):
+//   left_ankle / right_ankle are instead at ankle + F * mount, rotation F, the foot
+//   frame: +z = unit(toe - ankle) (pitched with the foot), +y the world up made
+//   orthogonal to it, +x = y x z; mount = options.shoeSensor for the left foot (x
+//   outward, y up, z forward, metres), x mirrored for the right.
 //
 // Truth: one kg::Pose per take frame in body::Joint order, using the SAME waist,
 // chest and tool frames as the trackers (so an oracle fed by the trackers is exact):
@@ -70,6 +75,8 @@
 
 #include <QString>
 
+#include <optional>
+
 #include <vector>
 
 namespace kg::capture {
@@ -81,6 +88,7 @@ struct VirtualOptions {
     int lastFrame = -1;                              // -1 = the clip's last frame
     double gripLeft = 0.05;                          // m, left hand from the tool's butt
     double toolLength = body::BodyDimensions{}.toolLength;
+    std::optional<Vec3> shoeSensor;                  // ankle trackers on the shoes (above)
 };
 
 struct VirtualCapture {

@@ -148,6 +148,72 @@ private slots:
         QVERIFY((h.out<Vec3>(fl::rightFoot) - (qr * offset + Vec3(-0.1, 0.09, -0.2 * 119 / 60.0))).norm() > 0.05);
     }
 
+    // sensor_calibration on the first sample (the calibration pose), a sensor on the
+    // laces 10 cm in front of the ankle and 4 cm above it, tilted with the instep:
+    //   floor: the ankle lands at floor_y + the body's ankle height; the horizontal
+    //          lever stays as given (here measured: exact then; 0: off by the lever);
+    //   stance: the ankle lands on the calibration stance, whatever sensor_offset says;
+    // and the offset found is kept in the sensor's frame as the foot moves.
+    void sensorOffsetCalibratedOnTheFirstSample()
+    {
+        body::BodyDimensions b;
+        b.stanceOffset[0] = Vec3(0.02, 0.0, 0.12);
+        b.stanceOffset[1] = Vec3(-0.03, 0.0, -0.10);
+        const double floorY = 0.015;
+        const Transform waist{Vec3(0.1, 0.92, -0.2), yaw(25)};
+        const Quat heading = yaw(25);
+        const Vec3 lever(0.0, 0.04, 0.10);                     // sensor minus ankle, foot frame (left)
+        const Quat tilt = heading * euler(25, 0, 0);           // the instep's slope
+        auto trueAnkle = [&](int s, int f) {                   // the stance, then a step forward
+            const Vec3 hip = waist.apply(b.limbRoot_ls(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
+            const Vec3 step(0.0, f > 20 ? 0.05 : 0.0, 0.3 * std::min(1.0, f / 40.0));
+            Vec3 a(hip.x(), floorY + b.ankleHeight, hip.z());
+            a += heading * b.stanceOffset[size_t(s)];
+            a += heading * step;
+            return a;
+        };
+        auto sensorAt = [&](int s, int f) {
+            const Quat q = tilt * euler(f > 20 ? -10.0 : 0.0, 0, 0);
+            Vec3 l = lever;
+            if (s == 1)
+                l.x() = -l.x();
+            const Vec3 inSensor = tilt.conjugate() * (heading * l);
+            const Vec3 p = trueAnkle(s, f) + q * inSensor;
+            return sample(p, q);
+        };
+        struct Case { const char* mode; Vec3 given; double maxErr, minErr; };
+        // The given offset in the sensor's frame: the ankle is `lever` behind / below.
+        const Vec3 measured = tilt.conjugate() * (heading * -lever);
+        const Vec3 horizontalOnly = tilt.conjugate() * (heading * Vec3(0, 0, -lever.z()));
+        for (const Case& c : {Case{"none", measured, 1e-9, 0.0}, Case{"none", Vec3::Zero(), 0.2, 0.09},
+                              Case{"floor", horizontalOnly, 1e-9, 0.0}, Case{"floor", Vec3::Zero(), 0.11, 0.09},
+                              Case{"stance", Vec3(0.3, 0.3, 0.3), 1e-9, 0.0}}) {
+            Harness h(r_, "body.foot_lock", {{"sensor_calibration", c.mode}, {"floor_y", floorY},
+                                             {"sensor_offset", QVariantList{c.given.x(), c.given.y(), c.given.z()}}});
+            QVERIFY(h.configured());
+            h.in<body::BodyDimensions>(fl::body) = b;
+            h.in<Transform>(fl::waist) = waist;
+            double worst = 0.0, first = 0.0;
+            for (int f = 0; f < 60; ++f) {
+                h.in<TrackerSample>(fl::leftAnkle) = sensorAt(0, f);
+                h.in<TrackerSample>(fl::rightAnkle) = sensorAt(1, f);
+                h.run(f, 100.0);
+                for (int s = 0; s < 2; ++s) {
+                    const double e = (h.out<Vec3>(fl::leftFoot + s) - trueAnkle(s, f)).norm();
+                    worst = std::max(worst, e);
+                    if (f == 0)
+                        first = std::max(first, std::abs(h.out<Vec3>(fl::leftFoot + s).y() - (floorY + b.ankleHeight)));
+                }
+            }
+            const QString what = QStringLiteral("%1 (%2, %3, %4): worst %5 m").arg(c.mode).arg(c.given.x()).arg(c.given.y())
+                                     .arg(c.given.z()).arg(worst);
+            QVERIFY2(worst <= c.maxErr && worst >= c.minErr, qPrintable(what));
+            if (QByteArray(c.mode) != "none")
+                QVERIFY2(first < 1e-9, qPrintable(what + " (height at calibration)"));
+        }
+        QVERIFY(r_.find("body.foot_lock")->create);
+    }
+
     // Planted with a sensor: 1 while the sensed ankle is slower than planted_speed.
     void plantedFromTheSensedSpeed()
     {
@@ -304,7 +370,8 @@ private slots:
         const double nan = std::numeric_limits<double>::quiet_NaN();
         Harness h(r_, "body.foot_lock");
         body::BodyDimensions b;
-        b.stanceOffset = {Vec3(0.02, 0.0, 0.12), Vec3(-0.03, 0.0, -0.10)};
+        b.stanceOffset[0] = Vec3(0.02, 0.0, 0.12);
+        b.stanceOffset[1] = Vec3(-0.03, 0.0, -0.10);
         h.in<body::BodyDimensions>(fl::body) = b;
         TrackerSample bad;   // kind 0: the default, as an unconnected input gets
         if (kind == 1)

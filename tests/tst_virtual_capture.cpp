@@ -203,6 +203,62 @@ private slots:
         QCOMPARE(back.samples[2][100].pose.rotation.coeffs(), c->take.samples[2][100].pose.rotation.coeffs());
     }
 
+    // --shoe-sensor: the ankle trackers sit on the shoes (ankle + F * mount, F the foot
+    // frame with +z toward the toe and +y up), mirrored on the right; everything
+    // else is as without it; and body.foot_lock recovers the true ankle from them
+    // with the mount as its sensor_offset (none) or the forward lever alone (floor).
+    void shoeSensorsSitOnTheShoes()
+    {
+        REQUIRE_MOCAP_DATA(dir);
+        const auto in = load(dir, "02_07_iclone.bvh");
+        QVERIFY(in);
+        capture::VirtualOptions o;
+        const Vec3 mount(0.01, 0.04, 0.10);
+        o.shoeSensor = mount;
+        const auto plain = captureOf(*in);
+        const auto shoe = captureOf(*in, o);
+        QVERIFY(plain && shoe);
+        for (int f = 0; f < shoe->frameCount(); f += 7) {
+            for (int s = 0; s < 2; ++s) {
+                const Joint aj = s == 0 ? Joint::LeftAnkle : Joint::RightAnkle;
+                const TrackerSample& t = tracker(*shoe, body::jointName(aj), f);
+                const Vec3 ankle = joint(shoe->truth[size_t(f)], aj).position;
+                const Vec3 m = s == 0 ? mount : Vec3(-mount.x(), mount.y(), mount.z());
+                QVERIFY(near(t.pose.position, ankle + t.pose.rotation * m, 1e-12));
+                QVERIFY(std::abs((t.pose.rotation * Vec3::UnitX()).y()) < 1e-9);   // no roll: x horizontal
+                QVERIFY((t.pose.rotation * Vec3::UnitY()).y() > 0.3);               // up is up
+                QVERIFY(std::abs((t.pose.rotation.norm()) - 1.0) < 1e-12);
+            }
+            QCOMPARE(tracker(*shoe, "left_knee", f).pose.position, tracker(*plain, "left_knee", f).pose.position);
+            QCOMPARE(tracker(*shoe, "waist", f).pose.position, tracker(*plain, "waist", f).pose.position);
+        }
+        // The sensor is ahead of the ankle, toward the toes, by about the mount's z.
+        const Vec3 toeward = tracker(*shoe, "left_ankle", 0).pose.position - joint(shoe->truth[0], Joint::LeftAnkle).position;
+        QVERIFY(toeward.norm() > 0.09 && toeward.norm() < 0.12);
+
+        cli::EvalSetup e;
+        e.graphPath = QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword-foot-sensors.kgraph");
+        e.effectors = cli::Effectors::Pipeline;
+        e.allFrames = true;
+        auto ankleError = [&](const QStringList& sets) {
+            e.sets = sets;
+            const cli::EvalRun run = cli::runEvaluation(*shoe, e, registry_);
+            double worst = 0.0;
+            for (size_t f = 0; f < run.poses.size(); ++f)
+                for (Joint j : {Joint::LeftAnkle, Joint::RightAnkle})
+                    worst = std::max(worst, (joint(run.poses[f], j).position - joint(shoe->truth[f], j).position).norm());
+            return worst;
+        };
+        try {
+            QVERIFY(ankleError({}) > 0.09);   // the mount ignored: off by the lever
+            QVERIFY(ankleError({"feet.sensor_offset=-0.01,-0.04,-0.10"}) < 1e-9);
+            const double floor = ankleError({"feet.sensor_calibration=floor", "feet.sensor_offset=-0.01,0,-0.10"});
+            QVERIFY2(floor < 0.03, qPrintable(QString::number(floor)));
+        } catch (const cli::CliError& err) {
+            QFAIL(qPrintable(err.message));
+        }
+    }
+
     void twoHandedCounts()
     {
         REQUIRE_MOCAP_DATA(dir);

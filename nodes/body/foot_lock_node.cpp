@@ -20,7 +20,11 @@
 // usable sample (valid, finite: body/foot_sensor.h) gives the ankle target
 // directly, sensor pose applied to sensor_offset (metres in the sensor's frame, the
 // left foot's; the right foot mirrors x; 0 for the virtual capture, whose sensors
-// sit on the ankle joint; a real sensor on a shoe needs its offset measured). The
+// sit on the ankle joint), calibrated on the sensor's first usable sample (the
+// calibration pose) as sensor_calibration says (body/foot_sensor.h): none (as
+// given), floor (moved vertically so the ankle is at floor_y + the body's ankle
+// height: a sensor on the shoe, its horizontal lever measured or 0) or stance (the
+// ankle where the calibration stance puts it: nothing measured). The
 // foot then counts as planted while the sensed ankle is slower than planted_speed.
 // A sensor present on the first frame also gives the calibration stance (the offset
 // from the hip and the step limit above). Unconnected, invalid or not finite: the
@@ -55,6 +59,9 @@ namespace {
 
 enum class Mode { Calibrate, Fixed };
 constexpr EnumName<Mode> kModes[] = {{Mode::Calibrate, "calibrate"}, {Mode::Fixed, "fixed"}};
+using body::FootSensorCalibration;
+constexpr EnumName<FootSensorCalibration> kSensorCalibrations[] = {
+    {FootSensorCalibration::None, "none"}, {FootSensorCalibration::Floor, "floor"}, {FootSensorCalibration::Stance, "stance"}};
 
 struct FootLockState {
     bool initialised = false;
@@ -86,10 +93,14 @@ public:
             const TrackerSample& sample = io.input<TrackerSample>(In::leftAnkle + s);
             const bool sensed = body::footSensorUsable(sample);
             poisoned = poisoned || (sample.valid && !sensed);
-            const Vec3 sensorOffset = body::footSensorOffset(sensorOffset_, s);
+            const Vec3 stance = below + yawOnly * b.stanceOffset[size_t(s)];
+            body::FootSensorTrack& track = state_.sensor[size_t(s)];
+            if (sensed)
+                body::updateFootSensorOffset(track, sensorCalibration_, sample.pose, body::footSensorOffset(sensorOffset_, s),
+                                             stance, floorY_ + b.ankleHeight);
             if (!state_.initialised) {
-                state_.planted[size_t(s)] = sensed ? sample.pose.rotation.normalized() * sensorOffset + sample.pose.position
-                                          : calibrate_ ? below + yawOnly * b.stanceOffset[size_t(s)]
+                state_.planted[size_t(s)] = sensed ? sample.pose.rotation.normalized() * track.offset + sample.pose.position
+                                          : calibrate_ ? stance
                                                        : fixed_[size_t(s)];
                 state_.offset[size_t(s)] = yawOnly.conjugate() * (state_.planted[size_t(s)] - below);
                 state_.stepLeft[size_t(s)] = 0;
@@ -103,14 +114,14 @@ public:
             bool planted = true;
             if (sensed) {
                 const body::FootSensorFrame r = body::followFootSensor(
-                    state_.sensor[size_t(s)], sample.pose, sensorOffset, yawOnly, state_.planted[size_t(s)],
+                    track, sample.pose, yawOnly, state_.planted[size_t(s)],
                     state_.heading[size_t(s)], state_.initialised, f.dt, stepTime_, plantedSpeed_);
                 state_.planted[size_t(s)] = r.ankle;
                 state_.heading[size_t(s)] = r.rotation;
                 state_.stepLeft[size_t(s)] = 0;
                 planted = r.planted;
             } else {
-                body::loseFootSensor(state_.sensor[size_t(s)]);
+                body::loseFootSensor(track);
                 if (state_.stepLeft[size_t(s)] <= 0 && replant_ && (hip - state_.planted[size_t(s)]).norm() > state_.limit[size_t(s)]) {
                     state_.from[size_t(s)] = state_.planted[size_t(s)];
                     state_.to[size_t(s)] = below + (stanceTurns_ ? yawOnly : state_.calibrationYaw) * state_.offset[size_t(s)];
@@ -151,6 +162,7 @@ private:
     bool calibrate_ = true, replant_ = true, stanceTurns_ = true;
     std::array<Vec3, 2> fixed_{};
     Vec3 sensorOffset_ = Vec3::Zero();
+    FootSensorCalibration sensorCalibration_ = FootSensorCalibration::None;
     double floorY_ = 0, reach_ = 0.97, stepTime_ = 0.3, margin_ = 0.03, plantedSpeed_ = 0.3;
 };
 
@@ -189,7 +201,11 @@ NodeSpec<FootLockNode> FootLockNode::spec()
                  "A re-planted foot lands at its calibrated offset from the hip turned with the pelvis (else as calibrated, in the world).")
         .vec3("sensor_offset", &N::sensorOffset_, Vec3::Zero(), {-1.0, 1.0}, "m",
               "The left ankle in the left foot sensor's frame (the right foot mirrors x). 0: the sensor on the ankle "
-              "joint (virtual capture); a real sensor on the shoe needs its offset measured.")
+              "joint (virtual capture); a real sensor on the shoe needs its offset measured, or sensor_calibration.")
+        .choice("sensor_calibration", &N::sensorCalibration_, kSensorCalibrations, FootSensorCalibration::None,
+                "How a foot sensor's offset is set on its first sample (the calibration pose): none (sensor_offset as "
+                "given), floor (moved vertically so the ankle is at floor_y + the body's ankle height; the horizontal "
+                "lever as given), stance (the ankle where the calibration stance puts it).")
         .scalar("planted_speed", &N::plantedSpeed_, 0.3, {0.0, 10.0}, "m/s",
                 "With a sensor: the foot is planted while the sensed ankle is slower than this.");
 }
