@@ -97,16 +97,9 @@ int crossValidationCommand(const QCommandLineParser& p, const QStringList& track
             throw CliError{QStringLiteral("eval --cv: --learned '%1': expected PARAM=VALUE").arg(kv), 2};
         setup.learnedParams.insert(kv.left(eq), kv.mid(eq + 1));
     }
-    for (const QString& kv : p.values("learned-fit")) {
-        const QString why = QStringLiteral("eval --cv: --learned-fit '%1': expected sides=mirrored|separate or "
-                                           "choose=average|best").arg(kv);
-        if (kv == "sides=mirrored" || kv == "sides=separate")
-            setup.learnedFit.mirrored = kv.endsWith("mirrored");
-        else if (kv == "choose=average" || kv == "choose=best")
-            setup.learnedFit.average = kv.endsWith("average");
-        else
-            throw CliError{why, 2};
-    }
+    if (!body::parseSwivelFitRule(p.value("learned-rule"), &setup.learnedFit.rule))
+        throw CliError{QStringLiteral("eval --cv: --learned-rule '%1': expected auto, separate-best, mirrored-best or "
+                                      "mirrored-mean").arg(p.value("learned-rule")), 2};
     const capture::VirtualOptions options = virtualOptionsFrom(p, "eval");
     std::vector<CvTake> takes;
     for (const QString& path : p.values("mocap")) {
@@ -182,10 +175,9 @@ int evalCommand(const QStringList& args)
     p.addOption({"set-out", "With --cv: also save the paper's set fitted on all the takes.", "FILE.json"});
     p.addOption({"learned", "With --cv: a parameter of body.learned_swivel (repeatable), e.g. foot_heading=frame.",
                  "PARAM=VALUE"});
-    p.addOption({"learned-fit", "With --cv: how the learned model is fitted (repeatable): sides=mirrored (default: a "
-                                "limb pair as one model on both sides' frames) or separate; choose=average (default: "
-                                "the mean of every candidate the inner folds let through) or best (the best alone).",
-                 "KEY=VALUE"});
+    p.addOption({"learned-rule", "With --cv: the rule the learned model is fitted by (body/swivel_model_fit.h): auto "
+                                 "(default: chosen per limb pair by leave-one-take-out), separate-best, mirrored-best, "
+                                 "mirrored-mean.", "RULE", "auto"});
     if (!p.parse(args))
         throw CliError{QStringLiteral("eval: %1").arg(p.errorText()), 2};
     if (p.isSet("help")) {

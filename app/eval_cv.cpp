@@ -312,6 +312,14 @@ QJsonObject crossValidationJson(const CvResult& r, const CvSetup& setup)
                              {"inner_folds", QJsonArray::fromStringList(rep.folds)},
                              {"note", rep.note},
                              {"candidates", cands}};
+            limb.insert("rule", rep.rule);
+            if (!rep.ruleScores.empty()) {
+                QJsonObject scores;
+                const char* const fixed[] = {"separate-best", "mirrored-best", "mirrored-mean"};
+                for (size_t i = 0; i < rep.ruleScores.size() && i < 3; ++i)
+                    scores.insert(QLatin1String(fixed[i]), number(rep.ruleScores[i]));
+                limb.insert("rule_scores", scores);
+            }
             if (!rep.members.isEmpty()) {
                 QJsonArray errs;
                 for (double v : rep.averageFoldErrorCm)
@@ -327,8 +335,7 @@ QJsonObject crossValidationJson(const CvResult& r, const CvSetup& setup)
     for (const CvFold& f : r.folds)
         folds.append(QJsonObject{{"held_out", f.heldOut}, {"learned", learnedJson(f.learned)}, {"paper_cases", f.paperNote}});
     return QJsonObject{{"graph", setup.graphPath},
-                       {"learned_fit", QJsonObject{{"sides", setup.learnedFit.mirrored ? "mirrored" : "separate"},
-                                                   {"choose", setup.learnedFit.average ? "average" : "best"}}},
+                       {"learned_rule", QLatin1String(body::swivelFitRuleName(setup.learnedFit.rule))},
                        {"effectors", effectorsName(setup.effectors)},
                        {"trackers", setup.trackers.isEmpty() ? QJsonValue("graph") : QJsonValue(QJsonArray::fromStringList(setup.trackers))},
                        {"sport", setup.sport},

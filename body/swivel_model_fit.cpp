@@ -280,6 +280,88 @@ LimbSwivelModel fitLimb(const std::vector<SwivelTrainingTake>& takes, const Limb
 
 } // namespace
 
+namespace {
+
+const char* const kRuleNames[] = {"auto", "separate-best", "mirrored-best", "mirrored-mean"};
+constexpr SwivelFitRule kFixedRules[] = {SwivelFitRule::SeparateBest, SwivelFitRule::MirroredBest, SwivelFitRule::MirroredMean};
+
+// The limb pair starting at `left` (0 arms, 2 legs), fitted by a fixed rule; both
+// sides' models (and reports) in `models` / `reports` at their limb indices.
+void fitPair(const std::vector<SwivelTrainingTake>& takes, int left, SwivelFitRule rule,
+             std::array<LimbSwivelModel, kLimbCount>* models, std::array<LimbSwivelFitReport, kLimbCount>* reports)
+{
+    const bool mean = rule == SwivelFitRule::MirroredMean;
+    if (rule == SwivelFitRule::SeparateBest) {
+        for (int side : {left, left + 1}) {
+            LimbSwivelFitReport rep;
+            (*models)[size_t(side)] = fitLimb(takes, Limbs{side}, false, &rep);
+            rep.rule = QLatin1String(swivelFitRuleName(rule));
+            if (reports)
+                (*reports)[size_t(side)] = rep;
+        }
+        return;
+    }
+    LimbSwivelFitReport rep;
+    const LimbSwivelModel m = fitLimb(takes, Limbs{left, left + 1}, mean, &rep);
+    rep.note += QStringLiteral("%1both sides fitted together (mirrored features): one model").arg(rep.note.isEmpty() ? "" : "; ");
+    rep.rule = QLatin1String(swivelFitRuleName(rule));
+    for (int side : {left, left + 1}) {
+        (*models)[size_t(side)] = m;
+        if (reports)
+            (*reports)[size_t(side)] = rep;
+    }
+}
+
+// Auto: each fixed rule's leave-one-take-out score for the pair (header).
+std::vector<double> ruleScores(const std::vector<SwivelTrainingTake>& takes, int left, int* folds)
+{
+    const Limbs pair{left, left + 1};
+    std::vector<size_t> held;
+    for (size_t t = 0; t < takes.size(); ++t)
+        if (usableFrames(takes[t], pair) >= kMinFoldFrames)
+            held.push_back(t);
+    *folds = int(held.size());
+    std::vector<double> scores;
+    if (int(held.size()) < kMinFolds)
+        return scores;
+    const LimbSwivelModel zero;
+    for (SwivelFitRule rule : kFixedRules) {
+        double sum = 0.0;
+        int n = 0;
+        for (size_t h : held) {
+            std::vector<SwivelTrainingTake> others;
+            for (size_t t = 0; t < takes.size(); ++t)
+                if (t != h)
+                    others.push_back(takes[t]);
+            std::array<LimbSwivelModel, kLimbCount> models{};
+            fitPair(others, left, rule, &models, nullptr);
+            for (int side : pair) {
+                const Rows rows = rowsOf(takes, Limbs{side}, [&](size_t t) { return t == h; });
+                if (rows.ua.empty())
+                    continue;
+                sum += meanErrorCm(models[size_t(side)], rows) / std::max(0.5, meanErrorCm(zero, rows));
+                ++n;
+            }
+        }
+        scores.push_back(n ? sum / n : std::numeric_limits<double>::infinity());
+    }
+    return scores;
+}
+
+} // namespace
+
+const char* swivelFitRuleName(SwivelFitRule r) { return kRuleNames[int(r)]; }
+
+bool parseSwivelFitRule(const QString& name, SwivelFitRule* out)
+{
+    for (int i = 0; i < 4; ++i)
+        if (name == QLatin1String(kRuleNames[i])) {
+            *out = SwivelFitRule(i);
+            return true;
+        }
+    return false;
+}
+
 SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes, std::array<LimbSwivelFitReport, kLimbCount>* report,
                            const SwivelFitOptions& options)
 {
@@ -287,26 +369,31 @@ SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes, std::ar
     QStringList labels;
     for (const SwivelTrainingTake& t : takes)
         labels << t.label;
-    model.note = QStringLiteral("fitted by leave-one-take-out selection on: %1").arg(labels.join(", "));
-    if (options.mirrored)
-        model.note += QStringLiteral("; each limb pair fitted together, mirrored");
-    if (options.average)
-        model.note += QStringLiteral("; the mean of the eligible candidates");
+    model.note = QStringLiteral("fitted by leave-one-take-out selection on: %1; rule %2")
+                     .arg(labels.join(", "), QLatin1String(swivelFitRuleName(options.rule)));
     // Limbs are ordered left, right per pair (left_arm, right_arm, left_leg, right_leg).
     static_assert(int(Limb::LeftArm) + 1 == int(Limb::RightArm) && int(Limb::LeftLeg) + 1 == int(Limb::RightLeg));
-    for (int l = 0; l < kLimbCount; ++l) {
-        if (options.mirrored && l % 2 == 1)
-            continue;   // fitted with its left twin
-        const Limbs limbs = options.mirrored ? Limbs{l, l + 1} : Limbs{l};
-        LimbSwivelFitReport rep;
-        const LimbSwivelModel m = fitLimb(takes, limbs, options.average, &rep);
-        if (options.mirrored)
-            rep.note += QStringLiteral("%1both sides fitted together (mirrored features): one model").arg(rep.note.isEmpty() ? "" : "; ");
-        for (int side : limbs) {
-            model.limb[size_t(side)] = m;
-            if (report)
-                (*report)[size_t(side)] = rep;
+    for (int left : {0, 2}) {
+        SwivelFitRule rule = options.rule;
+        std::vector<double> scores;
+        if (rule == SwivelFitRule::Auto) {
+            int folds = 0;
+            scores = ruleScores(takes, left, &folds);
+            rule = SwivelFitRule::MirroredMean;
+            double best = std::numeric_limits<double>::infinity();
+            for (size_t i = 0; i < scores.size(); ++i)
+                if (scores[i] <= best + 1e-12) {   // ties: the later (more pooled)
+                    best = scores[i];
+                    rule = kFixedRules[i];
+                }
         }
+        fitPair(takes, left, rule, &model.limb, report);
+        if (report)
+            for (int side : {left, left + 1}) {
+                (*report)[size_t(side)].ruleScores = scores;
+                if (options.rule == SwivelFitRule::Auto)
+                    (*report)[size_t(side)].rule = QStringLiteral("auto: %1").arg(QLatin1String(swivelFitRuleName(rule)));
+            }
     }
     return model;
 }

@@ -12,11 +12,11 @@
 //     non-cue (body-relative) feature;
 //   each residual and ridge at lambda 0.001, 0.01, 0.1 and 1 (poly: 1e-4, which
 //   only steadies a near-constant x).
-// Sides (SwivelFitOptions::mirrored, the default): the features are mirrored
+// Sides (mirrored, SwivelFitRule::Mirrored*): the features are mirrored
 // (x outward, yaw and roll toward the limb's own side), so the left and the right
 // limb of a pair are fitted together, on both sides' rows, as one model for both:
 // twice the frames for every candidate, and one side's choice is not made on half
-// the evidence. mirrored = false fits each limb on its own rows.
+// the evidence. SeparateBest fits each limb on its own rows.
 // Rows are weighted r^2 (least squares in displacement, not in degrees) / the
 // take's usable frames of that side: each training take (and side) weighs the same,
 // so a long take does not outvote a short one. Inner folds: each training take with
@@ -29,14 +29,16 @@
 // only with at least kMinFolds inner folds and an error within kMaxFoldRatio of
 // zero's on every one of them (never much worse than holding the calibration swivel
 // on any training take).
-// Choice (SwivelFitOptions::average, the default): the model is the mean of every
-// eligible candidate, each refitted on all training takes (kind "average"; zero when
-// none is eligible). With a handful of takes the inner folds cannot tell the
-// eligible candidates apart reliably (their scores differ by less than the spread
-// between folds), and one picked on its score alone carries its own fit's error to
-// the take never seen; the mean of them all hedges that. Its inner-fold errors (the
-// mean of the members' fold models) are reported. average = false: the lowest score
-// among the eligible alone.
+// Choice, *Best: the lowest score among the eligible (zero when none is). *Mean:
+// the mean of the eligible candidates the folds cannot tell from that best, those
+// whose mean excess ratio over it (per fold, (error - best's) / zero's) is within
+// one standard error of that excess, each refitted on all training takes (kind
+// "average"; the best alone when it has no such company). With a handful of takes
+// the inner folds cannot rank close candidates reliably, and one picked on its
+// score alone carries its own fit's error to the take never seen; the mean of the
+// close ones hedges that, while a candidate the folds do rank first by a clear
+// margin stands alone. Its inner-fold errors (the mean of the members' fold models)
+// are reported.
 //
 // Thread: pure, any thread; allocates (not for the frame path).
 #pragma once
@@ -80,12 +82,24 @@ struct LimbSwivelFitReport {
     std::vector<SwivelCandidateScore> candidates;
     std::vector<double> averageFoldErrorCm;  // average: the mean model's error per fold
     QStringList members;                     // average: the candidates averaged
+    QString rule;                            // the rule it was fitted by (swivelFitRuleName)
+    std::vector<double> ruleScores;          // Auto: each fixed rule's score, in enum order from SeparateBest
     QString note;                            // no folds, too few takes, sides fitted together...
 };
 
+// The rule a limb pair is fitted by: sides separate or mirrored (together), the best
+// candidate alone or the mean of the close ones; Auto (the default) chooses among
+// the three below per limb pair by leave-one-take-out over the training takes: each
+// rule fitted (with its own inner folds) on all but one take and scored on that one,
+// as the mean over takes and sides of its error / zero's (at least 0.5 cm); the
+// lowest wins (ties: the later in the list, the more pooled), and with fewer than
+// kMinFolds takes it is MirroredMean.
+enum class SwivelFitRule { Auto, SeparateBest, MirroredBest, MirroredMean };
+const char* swivelFitRuleName(SwivelFitRule r);   // "auto", "separate-best", ...
+bool parseSwivelFitRule(const QString& name, SwivelFitRule* out);
+
 struct SwivelFitOptions {
-    bool mirrored = true;   // a limb pair fitted together on both sides' rows
-    bool average = true;    // the mean of the eligible candidates (false: the best alone)
+    SwivelFitRule rule = SwivelFitRule::Auto;
 };
 
 SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes,

@@ -298,9 +298,7 @@ private slots:
                 QCOMPARE(learned.value(left).toObject().value("chosen").toString(),
                          learned.value(right).toObject().value("chosen").toString());
         }
-        const QJsonObject fit = o.value("learned_fit").toObject();
-        QCOMPARE(fit.value("sides").toString(), QString("mirrored"));
-        QCOMPARE(fit.value("choose").toString(), QString("average"));
+        QCOMPARE(o.value("learned_rule").toString(), QString("auto"));
         body::SwivelModel model;
         QString why;
         QVERIFY2(body::SwivelModel::load(tmp.filePath("model.json"), &model, &why), qPrintable(why));
@@ -311,7 +309,7 @@ private slots:
         QVERIFY(oneLineError(runCli({"eval", "--cv", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh", "--mocap",
                                      dir + "/02_08_iclone.bvh", "--estimators", "constant,magic"}), "magic", 2));
         QVERIFY(oneLineError(runCli({"eval", "--cv", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh", "--mocap",
-                                     dir + "/02_08_iclone.bvh", "--learned-fit", "sides=both"}), "sides=both", 2));
+                                     dir + "/02_08_iclone.bvh", "--learned-rule", "magic-rule"}), "magic-rule", 2));
         QVERIFY(oneLineError(runCli({"eval", graph("sword.kgraph"), "--mocap", dir + "/02_07_iclone.bvh", "--mocap",
                                      dir + "/02_08_iclone.bvh"}), "--cv", 2));
     }

@@ -247,7 +247,7 @@ private slots:
         std::vector<SwivelTrainingTake> quads;
         for (unsigned s = 1; s <= 5; ++s)
             quads.push_back(syntheticTake(QStringLiteral("q%1").arg(s), 300, s, quadratic, 0.2));
-        const SwivelModel qm = fitSwivelModel(quads, &report, SwivelFitOptions{true, false});
+        const SwivelModel qm = fitSwivelModel(quads, &report, SwivelFitOptions{SwivelFitRule::MirroredBest});
         QCOMPARE(report[0].chosen, QString("poly hand_y"));
         QVERIFY(std::abs(qm.limb[0].square[3] - 60.0) < 3.0);
         const SwivelTrainingTake unseenQuad = syntheticTake("unseen", 300, 13, quadratic, 0.0);
@@ -279,12 +279,12 @@ private slots:
             takes.push_back(t);
         }
         std::array<LimbSwivelFitReport, kLimbCount> separate, mirrored;
-        const SwivelModel a = fitSwivelModel(takes, &separate, SwivelFitOptions{false, false});
+        const SwivelModel a = fitSwivelModel(takes, &separate, SwivelFitOptions{SwivelFitRule::SeparateBest});
         for (int l : {0, 2})
             QCOMPARE(separate[size_t(l)].chosen, QString("zero"));   // the left sides: 2 takes, under kMinFolds
         QCOMPARE(separate[0].folds.size(), 2);
         QCOMPARE(separate[1].folds.size(), 3);
-        const SwivelModel m = fitSwivelModel(takes, &mirrored);
+        const SwivelModel m = fitSwivelModel(takes, &mirrored, SwivelFitOptions{SwivelFitRule::MirroredMean});
         const SwivelTrainingTake unseen = syntheticTake("unseen", 300, 11, truth, 0.0);
         for (int l = 0; l < kLimbCount; ++l) {
             QCOMPARE(mirrored[size_t(l)].folds.size(), 5);
@@ -316,8 +316,8 @@ private slots:
         for (unsigned s = 1; s <= 5; ++s)
             takes.push_back(syntheticTake(QStringLiteral("t%1").arg(s), 300, s, truth, 1.0));
         std::array<LimbSwivelFitReport, kLimbCount> best, avg;
-        const SwivelModel b = fitSwivelModel(takes, &best, SwivelFitOptions{true, false});
-        const SwivelModel m = fitSwivelModel(takes, &avg);
+        const SwivelModel b = fitSwivelModel(takes, &best, SwivelFitOptions{SwivelFitRule::MirroredBest});
+        const SwivelModel m = fitSwivelModel(takes, &avg, SwivelFitOptions{SwivelFitRule::MirroredMean});
         for (int l = 0; l < kLimbCount; ++l) {
             const LimbSwivelFitReport& r = avg[size_t(l)];
             int eligible = 0;
@@ -354,6 +354,46 @@ private slots:
         const QByteArray bad = R"({"format": "kinegraph-swivel-model", "version": 1, "limbs": {"left_leg": {"kind": "average", "members": ["a", 3]}}})";
         QVERIFY(!SwivelModel::fromJson(QJsonDocument::fromJson(bad).object(), &back, &why));
         QVERIFY2(why.startsWith("$.limbs.left_leg.members[1]: expected a string"), qPrintable(why));
+    }
+
+    // Auto: the rule is chosen per limb pair by leave-one-take-out. Sides that follow
+    // the same mirrored law are pooled; sides that do not (the right arm's swivel
+    // against its hand height, the left's against its outward reach) are fitted
+    // apart, and each law carries to a take never seen.
+    void autoRuleChoosesPerPair()
+    {
+        auto truth = [](int l, const SwivelFeatures& x) {
+            if (l == 0)
+                return 40.0 * x[2];        // left arm: hand_x
+            if (l == 1)
+                return 40.0 * x[3];        // right arm: hand_y, another law
+            return x[2] + 30.0 * x[6];     // legs: the same mirrored law
+        };
+        std::vector<SwivelTrainingTake> takes;
+        for (unsigned s = 1; s <= 5; ++s)
+            takes.push_back(syntheticTake(QStringLiteral("t%1").arg(s), 300, s, truth, 1.0));
+        std::array<LimbSwivelFitReport, kLimbCount> report;
+        const SwivelModel m = fitSwivelModel(takes, &report);
+        for (int l = 0; l < kLimbCount; ++l) {
+            QCOMPARE(int(report[size_t(l)].ruleScores.size()), 3);
+            QVERIFY(report[size_t(l)].rule.startsWith("auto: "));
+        }
+        QCOMPARE(report[0].rule, QString("auto: separate-best"));
+        QVERIFY2(report[2].rule != "auto: separate-best", qPrintable(report[2].rule));
+        QVERIFY(report[0].ruleScores[0] < report[0].ruleScores[1]);   // apart beats pooled for the arms
+        const SwivelTrainingTake unseen = syntheticTake("unseen", 300, 11, truth, 0.0);
+        for (int l = 0; l < kLimbCount; ++l) {
+            double err = 0, zero = 0;
+            for (size_t f = 0; f < unseen.ua[size_t(l)].size(); ++f) {
+                err += std::abs(m.limb[size_t(l)].evaluate(unseen.x[size_t(l)][f]) - unseen.ua[size_t(l)][f]);
+                zero += std::abs(unseen.ua[size_t(l)][f]);
+            }
+            QVERIFY2(err < 0.1 * zero, qPrintable(QStringLiteral("limb %1: %2 vs %3 (%4)").arg(l).arg(err).arg(zero).arg(report[size_t(l)].rule)));
+        }
+        SwivelFitRule r{};
+        QVERIFY(parseSwivelFitRule("mirrored-mean", &r) && r == SwivelFitRule::MirroredMean);
+        QVERIFY(!parseSwivelFitRule("mirrored", &r));
+        QCOMPARE(QString(swivelFitRuleName(SwivelFitRule::Auto)), QString("auto"));
     }
 
     void oneEuroSmoothsRestAndFollowsMotion()

@@ -95,27 +95,29 @@ def chosen(rep):
     c = rep["chosen"]
     if "members" in rep:
         best = c.split("best alone: ", 1)[1].rstrip(")")
-        return f"mean of {len(rep['members'])} (best alone: {best})"
-    return c
+        c = f"mean of {len(rep['members'])} (best alone: {best})"
+    rule = rep.get("rule", "")
+    return f"{rule[6:]}: {c}" if rule.startswith("auto: ") else c
 
 def choices(d):
-    print("\nWhat the learned estimator chose per fold (on the other seven takes; each limb pair one model, "
-          "fitted on both sides; `eval --cv --json` has every candidate's inner-fold errors and the members "
-          "of each mean):\n")
+    print("\nWhat the learned estimator chose per fold (on the other seven takes: the rule, then the candidate; "
+          "`eval --cv --json` has every rule's and every candidate's inner-fold scores and the members of each "
+          "mean):\n")
     print("| held out | arms | legs |")
     print("|---|---|---|")
     for f in d["folds"]:
         L = f["learned"]
         print(f"| {f['held_out']} | {chosen(L['left_arm'])} | {chosen(L['left_leg'])} |")
 
-RULES = [("separate sides, best alone", ["--learned-fit", "sides=separate", "--learned-fit", "choose=best"]),
-         ("mirrored sides, best alone", ["--learned-fit", "choose=best"]),
-         ("mirrored sides, mean of the close (default)", [])]
+RULES = [("separate sides, best alone", ["--learned-rule", "separate-best"]),
+         ("mirrored sides, best alone", ["--learned-rule", "mirrored-best"]),
+         ("mirrored sides, mean of the close", ["--learned-rule", "mirrored-mean"]),
+         ("auto: chosen per fold (default)", [])]
 
 def rules_table():
     print("\n### How the learned model is fitted: the three rules, three trackers, mocap effectors\n")
     print("`kinegraph-cli eval --cv examples/graphs/sword.kgraph --effectors mocap --estimators constant,learned "
-          "[--learned-fit sides=separate|mirrored] [--learned-fit choose=best|average]` over the eight takes. "
+          "[--learned-rule separate-best|mirrored-best|mirrored-mean]` over the eight takes. "
           "Knees, all frames (cells: left / right, mean cm); the elbows are the constant under every rule "
           "(no rule lets an arm candidate through with two training takes holding the tool).\n")
     runs = [run("sword.kgraph", "mocap", "constant,learned", extra)[0] for _, extra in RULES]
