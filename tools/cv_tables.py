@@ -10,15 +10,12 @@ pooled p95 and jitter, the issue's targets checked against the constant baseline
 and what the learned estimator chose in each fold. Every fit and choice is made on
 the training folds (the other takes) only.
 """
-import argparse, json, os, subprocess, sys, tempfile
+import os, sys
 
-ap = argparse.ArgumentParser()
-ap.add_argument("--cli", default="build/ci/app/kinegraph-cli")
-ap.add_argument("--mocap", default="../shared/data/mocap")
-a = ap.parse_args()
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cv_common import parse_args, run_cv
 
-TAKES = ["02_06_iclone.bvh", "02_07_iclone.bvh", "02_08_iclone.bvh", "06_10_iclone.bvh", "07_02_iclone.bvh",
-         "13_32.bvh", "13_42.bvh", "124_08.amc"]
+a = parse_args()
 SETUPS = [
     ("Three trackers, mocap effectors (the swivel alone)", "sword.kgraph", "mocap",
      "constant,heuristic,paper,learned,smoothed", []),
@@ -31,17 +28,7 @@ NAMES = {"constant": "constant", "heuristic": "pole (heuristic)", "paper": "pape
          "smoothed": "learned + One-Euro", "graph": "pole, foot frames"}
 
 def run(graph, effectors, estimators, extra):
-    with tempfile.TemporaryDirectory() as d:
-        out = os.path.join(d, "cv.json")
-        cmd = [a.cli, "eval", "--cv", f"examples/graphs/{graph}", "--effectors", effectors, "--estimators", estimators,
-               "--json", out, "--quiet"] + extra
-        for t in TAKES:
-            cmd += ["--mocap", os.path.join(a.mocap, t)]
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit(f"failed: {' '.join(cmd)}\n{r.stderr}")
-        with open(out) as f:
-            return json.load(f), cmd
+    return run_cv(a, graph, effectors, estimators, extra)
 
 def cell(c, joint):
     v = c[joint]["mean_cm"]

@@ -8,15 +8,13 @@ frames, and the learned one refitted per fold), for each way the foot sensor is 
 and its offset set (body.foot_lock's sensor_calibration and sensor_offset; the virtual
 sensors put on the shoes by --shoe-sensor). Pooled mean error, cm, left / right.
 """
-import argparse, json, os, subprocess, sys, tempfile
+import os, sys
 
-ap = argparse.ArgumentParser()
-ap.add_argument("--cli", default="build/ci/app/kinegraph-cli")
-ap.add_argument("--mocap", default="../shared/data/mocap")
-a = ap.parse_args()
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from cv_common import parse_args, run_cv
 
-TAKES = ["02_06_iclone.bvh", "02_07_iclone.bvh", "02_08_iclone.bvh", "06_10_iclone.bvh", "07_02_iclone.bvh",
-         "13_32.bvh", "13_42.bvh", "124_08.amc"]
+a = parse_args()
+
 MOUNT = "0,0.04,0.10"   # on the laces: 10 cm toward the toe, 4 cm up from the ankle joint
 ROWS = [
     ("on the ankle joint (the virtual default)", "none", "0", []),
@@ -32,18 +30,8 @@ ROWS = [
 ]
 
 def run(extra):
-    with tempfile.TemporaryDirectory() as d:
-        out = os.path.join(d, "cv.json")
-        cmd = [a.cli, "eval", "--cv", "examples/graphs/sword-foot-sensors.kgraph", "--effectors", "pipeline",
-               "--trackers", "shoulder,waist,tool,left_ankle,right_ankle", "--estimators", "graph,learned",
-               "--learned", "foot_heading=frame", "--json", out, "--quiet"] + extra
-        for t in TAKES:
-            cmd += ["--mocap", os.path.join(a.mocap, t)]
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        if r.returncode != 0:
-            sys.exit(f"failed: {' '.join(cmd)}\n{r.stderr}")
-        with open(out) as f:
-            return json.load(f)
+    return run_cv(a, "sword-foot-sensors.kgraph", "pipeline", "graph,learned",
+                  ["--trackers", "shoulder,waist,tool,left_ankle,right_ankle", "--learned", "foot_heading=frame"] + extra)[0]
 
 def pair(p, l, r):
     return f"{p[l]['mean_cm']:.2f} / {p[r]['mean_cm']:.2f}"
