@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <functional>
 #include <limits>
+#include <map>
+#include <tuple>
 
 namespace kg::body {
 
@@ -19,6 +21,7 @@ struct Candidate {
     bool intercept = false;                 // fit a mean (constant, residual, ridge, poly)
     double lambda = 0.0;
     int square = -1;                        // poly: the feature whose square is fitted too
+    int variant = 0;                        // which fixed part (0: none; cue j: j + 1), for the moments
 };
 
 std::vector<Candidate> candidates(bool arm)
@@ -41,6 +44,7 @@ std::vector<Candidate> candidates(bool arm)
     const int firstFree = arm ? 2 : 4;   // the features after the cues
     for (const Cue& cue : cues) {
         Candidate c{QStringLiteral("cue %1").arg(QLatin1String(cue.name)), "cue", {}, {}, false, 0.0};
+        c.variant = int(&cue - cues.data()) + 1;
         for (const auto& [k, w] : cue.weights)
             c.fixedWeight[size_t(k)] += w;
         out.push_back(c);
@@ -72,76 +76,133 @@ std::vector<Candidate> candidates(bool arm)
 
 double wrapDeg(double d) { return std::remainder(d, 360.0); }
 
-// The usable frames of the takes that useTake accepts, of each limb in `limbs`
-// (one, or a mirrored pair).
-struct Rows {
-    std::vector<const SwivelFeatures*> x;
-    std::vector<double> ua, radius, weight;
-};
-
+using TakeList = std::vector<const SwivelTrainingTake*>;
 using Limbs = std::vector<int>;
 
-Rows rowsOf(const std::vector<SwivelTrainingTake>& takes, const Limbs& limbs, const std::function<bool(size_t)>& useTake)
+// The usable frames of the takes that useTake accepts, of each limb in `limbs`
+// (one, or a mirrored pair): what a candidate's error is measured on.
+struct Rows {
+    std::vector<const SwivelFeatures*> x;
+    std::vector<double> ua, radius;
+};
+
+Rows rowsOf(const TakeList& takes, const Limbs& limbs, const std::function<bool(size_t)>& useTake)
 {
     Rows r;
     for (size_t t = 0; t < takes.size(); ++t) {
         if (!useTake(t))
             continue;
         for (int l : limbs) {
-            const auto& ua = takes[t].ua[size_t(l)];
-            int n = 0;
-            for (double u : ua)
-                n += std::isfinite(u);
+            const auto& ua = takes[t]->ua[size_t(l)];
             for (size_t f = 0; f < ua.size(); ++f)
                 if (std::isfinite(ua[f])) {
-                    const double radius = takes[t].radius[size_t(l)][f];
-                    r.x.push_back(&takes[t].x[size_t(l)][f]);
+                    r.x.push_back(&takes[t]->x[size_t(l)][f]);
                     r.ua.push_back(ua[f]);
-                    r.radius.push_back(radius);
-                    r.weight.push_back(radius * radius / n);
+                    r.radius.push_back(takes[t]->radius[size_t(l)][f]);
                 }
         }
     }
     return r;
 }
 
-LimbSwivelModel fitCandidate(const Candidate& c, const Rows& rows)
+// What a candidate is fitted from: the weighted moments (fitting::fitRidgeMoments)
+// of v = (1, features, their squares, y) over a take's usable frames of one limb,
+// y = UA minus the candidate's fixed part (wrapped), weight r^2 / the usable frames.
+// Moments add over takes and sides, so a fold's training set is a sum, and each
+// (take, limb, fixed part) is computed once per fitSwivelModel call.
+constexpr int kMomentSize = 2 * kSwivelFeatureCount + 2;
+using Moments = Eigen::Matrix<double, kMomentSize, kMomentSize>;
+
+struct MomentSum {
+    Moments m = Moments::Zero();
+    int frames = 0;
+};
+
+class MomentCache {
+public:
+    const MomentSum& get(const SwivelTrainingTake* t, int limb, int variant, const SwivelFeatures& fixed)
+    {
+        const auto key = std::make_tuple(t, limb, variant);
+        auto it = cache_.find(key);
+        if (it != cache_.end())
+            return it->second;
+        MomentSum s;
+        const auto& ua = t->ua[size_t(limb)];
+        for (double u : ua)
+            s.frames += std::isfinite(u);
+        Eigen::Matrix<double, kMomentSize, 1> v;
+        for (size_t f = 0; f < ua.size(); ++f) {
+            if (!std::isfinite(ua[f]))
+                continue;
+            const SwivelFeatures& x = t->x[size_t(limb)][f];
+            double fixedPart = 0.0;
+            for (int k = 0; k < kSwivelFeatureCount; ++k)
+                fixedPart += fixed[size_t(k)] * x[size_t(k)];
+            v[0] = 1.0;
+            for (int k = 0; k < kSwivelFeatureCount; ++k) {
+                v[1 + k] = x[size_t(k)];
+                v[1 + kSwivelFeatureCount + k] = x[size_t(k)] * x[size_t(k)];
+            }
+            v[kMomentSize - 1] = wrapDeg(ua[f] - fixedPart);
+            const double r = t->radius[size_t(limb)][f];
+            s.m.selfadjointView<Eigen::Upper>().rankUpdate(v, r * r / s.frames);
+        }
+        s.m.triangularView<Eigen::StrictlyLower>() = s.m.transpose();
+        return cache_.emplace(key, s).first->second;
+    }
+
+private:
+    std::map<std::tuple<const SwivelTrainingTake*, int, int>, MomentSum> cache_;
+};
+
+// The moments of candidate c's fixed part over the takes useTake accepts, limbs `limbs`.
+MomentSum momentsOf(MomentCache& cache, const Candidate& c, const TakeList& takes, const Limbs& limbs,
+                    const std::function<bool(size_t)>& useTake)
+{
+    MomentSum sum;
+    for (size_t t = 0; t < takes.size(); ++t)
+        if (useTake(t))
+            for (int l : limbs) {
+                const MomentSum& one = cache.get(takes[t], l, c.variant, c.fixedWeight);
+                sum.m += one.m;
+                sum.frames += one.frames;
+            }
+    return sum;
+}
+
+LimbSwivelModel fitCandidate(const Candidate& c, const MomentSum& rows)
 {
     LimbSwivelModel m;
     m.kind = c.kind;
     m.weight = c.fixedWeight;
     m.lambda = c.lambda;
-    m.frames = int(rows.ua.size());
-    if (!c.intercept || rows.ua.empty())
+    m.frames = rows.frames;
+    if (!c.intercept || rows.frames == 0)
         return m;
     std::vector<int> freeCols;
     for (int k = 0; k < kSwivelFeatureCount; ++k)
         if (c.free[size_t(k)])
             freeCols.push_back(k);
-    const Eigen::Index n = Eigen::Index(rows.ua.size());
-    const Eigen::Index cols = Eigen::Index(freeCols.size()) + (c.square >= 0 ? 1 : 0);
-    Eigen::MatrixXd X(n, cols);
-    Eigen::VectorXd y(n), w(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        const SwivelFeatures& x = *rows.x[size_t(i)];
-        double fixed = 0.0;
-        for (int k = 0; k < kSwivelFeatureCount; ++k)
-            fixed += c.fixedWeight[size_t(k)] * x[size_t(k)];
-        y[i] = wrapDeg(rows.ua[size_t(i)] - fixed);
-        w[i] = rows.weight[size_t(i)];
-        for (size_t j = 0; j < freeCols.size(); ++j)
-            X(i, Eigen::Index(j)) = x[size_t(freeCols[j])];
-        if (c.square >= 0)
-            X(i, cols - 1) = x[size_t(c.square)] * x[size_t(c.square)];
-    }
-    const fitting::RidgeFit fit = fitting::fitRidge(X, y, c.lambda, w);
+    // The moment rows of (1, the free features, the square, y).
+    std::vector<int> index{0};
+    for (int k : freeCols)
+        index.push_back(1 + k);
+    if (c.square >= 0)
+        index.push_back(1 + kSwivelFeatureCount + c.square);
+    index.push_back(kMomentSize - 1);
+    const Eigen::Index n = Eigen::Index(index.size());
+    Eigen::MatrixXd sub(n, n);
+    for (Eigen::Index a = 0; a < n; ++a)
+        for (Eigen::Index b = 0; b < n; ++b)
+            sub(a, b) = rows.m(index[size_t(a)], index[size_t(b)]);
+    const fitting::RidgeFit fit = fitting::fitRidgeMoments(sub, c.lambda);
     if (!fit.ok)
         return m;   // keeps the fixed part (a cue, or zero): never worse-defined than that
     m.intercept = fit.intercept;
     for (size_t j = 0; j < freeCols.size(); ++j)
         m.weight[size_t(freeCols[j])] += fit.slopes[Eigen::Index(j)];
     if (c.square >= 0)
-        m.square[size_t(c.square)] = fit.slopes[cols - 1];
+        m.square[size_t(c.square)] = fit.slopes[Eigen::Index(freeCols.size())];
     return m;
 }
 
@@ -181,16 +242,16 @@ LimbSwivelModel averageOf(const std::vector<LimbSwivelModel>& models)
 }
 
 // One limb (or mirrored pair): choose and fit on `takes`.
-LimbSwivelModel fitLimb(const std::vector<SwivelTrainingTake>& takes, const Limbs& limbs, bool average, LimbSwivelFitReport* rep)
+LimbSwivelModel fitLimb(MomentCache& cache, const TakeList& takes, const Limbs& limbs, bool average, LimbSwivelFitReport* rep)
 {
     std::vector<size_t> folds;
     for (size_t t = 0; t < takes.size(); ++t)
-        if (usableFrames(takes[t], limbs) >= kMinFoldFrames) {
+        if (usableFrames(*takes[t], limbs) >= kMinFoldFrames) {
             folds.push_back(t);
-            rep->folds << takes[t].label;
+            rep->folds << takes[t]->label;
         }
     const std::vector<Candidate> cands = candidates(isArm(Limb(limbs.front())));
-    const Rows all = rowsOf(takes, limbs, [&](size_t t) { return usableFrames(takes[t], limbs) > 0; });
+    auto all = [&](const Candidate& c) { return momentsOf(cache, c, takes, limbs, [](size_t) { return true; }); };
     if (int(folds.size()) < kMinFolds)
         rep->note = QStringLiteral("%1 training takes with %2 usable frames (fewer than %3): zero unless a candidate "
                                    "is eligible, and none is without %3 folds")
@@ -200,18 +261,17 @@ LimbSwivelModel fitLimb(const std::vector<SwivelTrainingTake>& takes, const Limb
     std::vector<std::vector<LimbSwivelModel>> foldModels(cands.size());   // [candidate][fold]
     std::vector<Rows> test;
     if (folds.size() >= 2) {
-        std::vector<Rows> train;
-        for (size_t f : folds) {
-            train.push_back(rowsOf(takes, limbs, [&](size_t t) { return t != f && usableFrames(takes[t], limbs) > 0; }));
+        for (size_t f : folds)
             test.push_back(rowsOf(takes, limbs, [&](size_t t) { return t == f; }));
-        }
         double bestScore = std::numeric_limits<double>::infinity();
         for (size_t c = 0; c < cands.size(); ++c) {
             SwivelCandidateScore s;
             s.name = cands[c].name;
             double ratio = 0.0;
             for (size_t i = 0; i < folds.size(); ++i) {
-                foldModels[c].push_back(fitCandidate(cands[c], train[i]));
+                const size_t f = folds[i];
+                foldModels[c].push_back(fitCandidate(cands[c], momentsOf(cache, cands[c], takes, limbs,
+                                                                         [&](size_t t) { return t != f; })));
                 const double e = meanErrorCm(foldModels[c].back(), test[i]);
                 s.foldErrorCm.push_back(e);
                 if (c == 0)
@@ -258,12 +318,12 @@ LimbSwivelModel fitLimb(const std::vector<SwivelTrainingTake>& takes, const Limb
     }
     if (!average || close.size() < 2) {
         rep->chosen = cands[best].name;
-        return fitCandidate(cands[best], all);
+        return fitCandidate(cands[best], all(cands[best]));
     }
     eligible = close;
     std::vector<LimbSwivelModel> members;
     for (size_t c : eligible) {
-        members.push_back(fitCandidate(cands[c], all));
+        members.push_back(fitCandidate(cands[c], all(cands[c])));
         rep->members << cands[c].name;
     }
     for (size_t i = 0; i < test.size(); ++i) {
@@ -287,14 +347,14 @@ constexpr SwivelFitRule kFixedRules[] = {SwivelFitRule::SeparateBest, SwivelFitR
 
 // The limb pair starting at `left` (0 arms, 2 legs), fitted by a fixed rule; both
 // sides' models (and reports) in `models` / `reports` at their limb indices.
-void fitPair(const std::vector<SwivelTrainingTake>& takes, int left, SwivelFitRule rule,
+void fitPair(MomentCache& cache, const TakeList& takes, int left, SwivelFitRule rule,
              std::array<LimbSwivelModel, kLimbCount>* models, std::array<LimbSwivelFitReport, kLimbCount>* reports)
 {
     const bool mean = rule == SwivelFitRule::MirroredMean;
     if (rule == SwivelFitRule::SeparateBest) {
         for (int side : {left, left + 1}) {
             LimbSwivelFitReport rep;
-            (*models)[size_t(side)] = fitLimb(takes, Limbs{side}, false, &rep);
+            (*models)[size_t(side)] = fitLimb(cache, takes, Limbs{side}, false, &rep);
             rep.rule = QLatin1String(swivelFitRuleName(rule));
             if (reports)
                 (*reports)[size_t(side)] = rep;
@@ -302,7 +362,7 @@ void fitPair(const std::vector<SwivelTrainingTake>& takes, int left, SwivelFitRu
         return;
     }
     LimbSwivelFitReport rep;
-    const LimbSwivelModel m = fitLimb(takes, Limbs{left, left + 1}, mean, &rep);
+    const LimbSwivelModel m = fitLimb(cache, takes, Limbs{left, left + 1}, mean, &rep);
     rep.note += QStringLiteral("%1both sides fitted together (mirrored features): one model").arg(rep.note.isEmpty() ? "" : "; ");
     rep.rule = QLatin1String(swivelFitRuleName(rule));
     for (int side : {left, left + 1}) {
@@ -313,12 +373,12 @@ void fitPair(const std::vector<SwivelTrainingTake>& takes, int left, SwivelFitRu
 }
 
 // Auto: each fixed rule's leave-one-take-out score for the pair (header).
-std::vector<double> ruleScores(const std::vector<SwivelTrainingTake>& takes, int left, int* folds)
+std::vector<double> ruleScores(MomentCache& cache, const TakeList& takes, int left, int* folds)
 {
     const Limbs pair{left, left + 1};
     std::vector<size_t> held;
     for (size_t t = 0; t < takes.size(); ++t)
-        if (usableFrames(takes[t], pair) >= kMinFoldFrames)
+        if (usableFrames(*takes[t], pair) >= kMinFoldFrames)
             held.push_back(t);
     *folds = int(held.size());
     std::vector<double> scores;
@@ -329,12 +389,12 @@ std::vector<double> ruleScores(const std::vector<SwivelTrainingTake>& takes, int
         double sum = 0.0;
         int n = 0;
         for (size_t h : held) {
-            std::vector<SwivelTrainingTake> others;
+            TakeList others;
             for (size_t t = 0; t < takes.size(); ++t)
                 if (t != h)
                     others.push_back(takes[t]);
             std::array<LimbSwivelModel, kLimbCount> models{};
-            fitPair(others, left, rule, &models, nullptr);
+            fitPair(cache, others, left, rule, &models, nullptr);
             for (int side : pair) {
                 const Rows rows = rowsOf(takes, Limbs{side}, [&](size_t t) { return t == h; });
                 if (rows.ua.empty())
@@ -373,12 +433,16 @@ SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes, std::ar
                      .arg(labels.join(", "), QLatin1String(swivelFitRuleName(options.rule)));
     // Limbs are ordered left, right per pair (left_arm, right_arm, left_leg, right_leg).
     static_assert(int(Limb::LeftArm) + 1 == int(Limb::RightArm) && int(Limb::LeftLeg) + 1 == int(Limb::RightLeg));
+    TakeList list;
+    for (const SwivelTrainingTake& t : takes)
+        list.push_back(&t);
+    MomentCache cache;
     for (int left : {0, 2}) {
         SwivelFitRule rule = options.rule;
         std::vector<double> scores;
         if (rule == SwivelFitRule::Auto) {
             int folds = 0;
-            scores = ruleScores(takes, left, &folds);
+            scores = ruleScores(cache, list, left, &folds);
             rule = SwivelFitRule::MirroredMean;
             double best = std::numeric_limits<double>::infinity();
             for (size_t i = 0; i < scores.size(); ++i)
@@ -387,7 +451,7 @@ SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes, std::ar
                     rule = kFixedRules[i];
                 }
         }
-        fitPair(takes, left, rule, &model.limb, report);
+        fitPair(cache, list, left, rule, &model.limb, report);
         if (report)
             for (int side : {left, left + 1}) {
                 (*report)[size_t(side)].ruleScores = scores;

@@ -40,6 +40,10 @@
 // margin stands alone. Its inner-fold errors (the mean of the members' fold models)
 // are reported.
 //
+// Fits come from weighted moments (fitting::fitRidgeMoments) summed over a fold's
+// takes and sides; each (take, limb, cue) is accumulated once per fitSwivelModel
+// call, so the nested choice of the rule costs about as much as one fit per fold.
+//
 // Thread: pure, any thread; allocates (not for the frame path).
 #pragma once
 

@@ -88,6 +88,66 @@ RidgeFit fitRidge(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, double lam
     return fit;
 }
 
+RidgeFit fitRidgeMoments(const Eigen::MatrixXd& M, double lambda)
+{
+    RidgeFit fit;
+    fit.lambda = lambda;
+    const Eigen::Index k = M.rows() - 2;
+    if (k < 0 || M.cols() != M.rows()) {
+        fit.error = QStringLiteral("ridge: moments of %1 x %2, expected (k + 2) square").arg(M.rows()).arg(M.cols());
+        return fit;
+    }
+    fit.slopes = Eigen::VectorXd::Zero(k);
+    if (!(lambda >= 0) || !std::isfinite(lambda)) {
+        fit.error = QStringLiteral("ridge: lambda %1 is not a finite value >= 0").arg(lambda);
+        return fit;
+    }
+    if (!M.allFinite()) {
+        fit.error = QStringLiteral("ridge: the moments have a non-finite value");
+        return fit;
+    }
+    const double sw = M(0, 0);
+    if (!(sw > 0)) {
+        fit.error = QStringLiteral("ridge: no rows");
+        return fit;
+    }
+    const Eigen::Index yi = k + 1;
+    const double ym = M(0, yi) / sw;
+    Eigen::VectorXd mean(k), sd(k);
+    for (Eigen::Index j = 0; j < k; ++j) {
+        mean[j] = M(0, 1 + j) / sw;
+        sd[j] = std::sqrt(std::max(0.0, M(1 + j, 1 + j) / sw - mean[j] * mean[j]));
+    }
+    std::vector<Eigen::Index> used;
+    for (Eigen::Index c = 0; c < k; ++c)
+        if (sd[c] > 1e-12 * (1.0 + std::abs(mean[c])))
+            used.push_back(c);
+    const Eigen::Index u = Eigen::Index(used.size());
+    if (u > 0) {
+        Eigen::MatrixXd A(u, u);
+        Eigen::VectorXd b(u);
+        for (Eigen::Index a = 0; a < u; ++a) {
+            const Eigen::Index ja = used[size_t(a)];
+            for (Eigen::Index c = 0; c < u; ++c) {
+                const Eigen::Index jc = used[size_t(c)];
+                A(a, c) = (M(1 + ja, 1 + jc) / sw - mean[ja] * mean[jc]) / (sd[ja] * sd[jc]);
+            }
+            A(a, a) += lambda;
+            b[a] = (M(1 + ja, yi) / sw - mean[ja] * ym) / sd[ja];
+        }
+        const Eigen::VectorXd z = A.ldlt().solve(b);
+        if (!z.allFinite()) {
+            fit.error = QStringLiteral("ridge: the solve failed (collinear columns with lambda 0?)");
+            return fit;
+        }
+        for (Eigen::Index a = 0; a < u; ++a)
+            fit.slopes[used[size_t(a)]] = z[a] / sd[used[size_t(a)]];
+    }
+    fit.intercept = ym - mean.dot(fit.slopes);
+    fit.ok = true;
+    return fit;
+}
+
 double evaluateRidge(const RidgeFit& fit, const Eigen::VectorXd& x) { return fit.intercept + x.dot(fit.slopes); }
 
 } // namespace kg::fitting

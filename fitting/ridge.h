@@ -34,6 +34,17 @@ struct RidgeFit {
 RidgeFit fitRidge(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, double lambda,
                   const Eigen::VectorXd& weights = {});
 
+// The same problem from its weighted moments, for fitting many column subsets of
+// the same rows (body/swivel_model_fit.h sums them per take): with v_i = (1, x_i,
+// y_i) (k + 2 entries), M = sum_i w_i v_i v_i^T ((k + 2) x (k + 2), symmetric).
+// Means, spreads and the standardised cross-products come from M; the penalised
+// normal equations (C + lambda I) z = c_y (C the columns' correlation matrix) are
+// solved by a Cholesky factorisation (LDLT), which with standardised columns and
+// lambda > 0 is well conditioned; for lambda = 0 prefer fitRidge. The result
+// equals fitRidge's on the same rows to rounding (tst_fitting). n is not known
+// here and is left 0.
+RidgeFit fitRidgeMoments(const Eigen::MatrixXd& moments, double lambda);
+
 // intercept + x . slopes.
 double evaluateRidge(const RidgeFit& fit, const Eigen::VectorXd& x);
 

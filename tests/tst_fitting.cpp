@@ -435,6 +435,30 @@ void TestFitting::ridgeMatchesItsDefinition()
     QVERIFY(kg::fitting::fitRidge(X, bad, lambda).error.contains("row 3"));
     QVERIFY(!kg::fitting::fitRidge(X, y, -1.0).ok);
     QVERIFY(!kg::fitting::fitRidge(X, y, 1.0, Eigen::VectorXd::Zero(rows)).ok);
+
+    // From moments: the same fit as from the rows, summed in two parts (as the
+    // swivel fit sums takes), for several lambdas and with the constant column.
+    auto moments = [&](const Eigen::MatrixXd& Xm, const Eigen::VectorXd& ym_, const Eigen::VectorXd& wm, int from, int to) {
+        Eigen::MatrixXd M = Eigen::MatrixXd::Zero(Xm.cols() + 2, Xm.cols() + 2);
+        for (int i = from; i < to; ++i) {
+            Eigen::VectorXd v(Xm.cols() + 2);
+            v << 1.0, Xm.row(i).transpose(), ym_[i];
+            M += wm[i] * v * v.transpose();
+        }
+        return M;
+    };
+    for (double l : {1e-4, 0.001, 0.3, 1.0}) {
+        const kg::fitting::RidgeFit q = kg::fitting::fitRidge(X, y, l, w);
+        const kg::fitting::RidgeFit m = kg::fitting::fitRidgeMoments(moments(X, y, w, 0, 80) + moments(X, y, w, 80, rows), l);
+        QVERIFY2(m.ok, qPrintable(m.error));
+        QVERIFY2((m.slopes - q.slopes).norm() < 1e-8 * (1.0 + q.slopes.norm()), qPrintable(QString::number(l)));
+        QVERIFY(std::abs(m.intercept - q.intercept) < 1e-8 * (1.0 + std::abs(q.intercept)));
+    }
+    const kg::fitting::RidgeFit m3 = kg::fitting::fitRidgeMoments(moments(X3, y, Eigen::VectorXd::Ones(rows), 0, rows), lambda);
+    QVERIFY(m3.ok && m3.slopes[1] == 0.0 && (m3.slopes - r3.slopes).norm() < 1e-8);
+    QVERIFY(!kg::fitting::fitRidgeMoments(Eigen::MatrixXd::Zero(5, 5), lambda).ok);   // no rows
+    QVERIFY(!kg::fitting::fitRidgeMoments(Eigen::MatrixXd::Zero(5, 4), lambda).ok);
+    QVERIFY(!kg::fitting::fitRidgeMoments(moments(X, y, w, 0, rows), -1.0).ok);
 }
 
 QTEST_GUILESS_MAIN(TestFitting)
