@@ -18,6 +18,27 @@ namespace kg::cli {
 
 namespace {
 
+// The virtual capture's options, with eval's own --shoe-sensor (foot sensors on the
+// shoes, capture/virtual_capture.h).
+capture::VirtualOptions evalVirtualOptions(const QCommandLineParser& p)
+{
+    capture::VirtualOptions o = virtualOptionsFrom(p, "eval");
+    if (p.isSet("shoe-sensor")) {
+        const QStringList parts = p.value("shoe-sensor").split(',');
+        Vec3 v;
+        bool ok = parts.size() == 3;
+        for (int i = 0; ok && i < 3; ++i) {
+            v[i] = parts[i].trimmed().toDouble(&ok);
+            ok = ok && std::isfinite(v[i]) && std::abs(v[i]) <= 0.5;
+        }
+        if (!ok)
+            throw CliError{QStringLiteral("eval: --shoe-sensor '%1': expected X,Y,Z in metres, each within 0.5")
+                               .arg(p.value("shoe-sensor")), 2};
+        o.shoeSensor = v;
+    }
+    return o;
+}
+
 QJsonValue number(double v) { return std::isfinite(v) ? QJsonValue(std::round(v * 1e4) / 1e4) : QJsonValue(); }
 
 QString cell(double v, int width)
@@ -100,7 +121,7 @@ int crossValidationCommand(const QCommandLineParser& p, const QStringList& track
     if (!body::parseSwivelFitRule(p.value("learned-rule"), &setup.learnedFit.rule))
         throw CliError{QStringLiteral("eval --cv: --learned-rule '%1': expected auto, separate-best, mirrored-best or "
                                       "mirrored-mean").arg(p.value("learned-rule")), 2};
-    const capture::VirtualOptions options = virtualOptionsFrom(p, "eval");
+    const capture::VirtualOptions options = evalVirtualOptions(p);
     std::vector<CvTake> takes;
     for (const QString& path : p.values("mocap")) {
         const MocapInput in = loadMocap(path, p);
@@ -175,6 +196,11 @@ int evalCommand(const QStringList& args)
     p.addOption({"set-out", "With --cv: also save the paper's set fitted on all the takes.", "FILE.json"});
     p.addOption({"learned", "With --cv: a parameter of body.learned_swivel (repeatable), e.g. foot_heading=frame.",
                  "PARAM=VALUE"});
+    p.addOption({"shoe-sensor", "Virtual foot sensors on the shoes, as real ones are worn: the left one at X,Y,Z "
+                                "metres from the ankle joint in the foot's frame (x outward, y up, z toward the toe; "
+                                "mirrored for the right), e.g. 0,0.04,0.10 on the laces. The graph's take then plays "
+                                "them as left_ankle / right_ankle; the measurement keeps the joints (default: the "
+                                "sensors on the ankle joints).", "X,Y,Z"});
     p.addOption({"learned-rule", "With --cv: the rule the learned model is fitted by (body/swivel_model_fit.h): auto "
                                  "(default: chosen per limb pair by leave-one-take-out), separate-best, mirrored-best, "
                                  "mirrored-mean.", "RULE", "auto"});
@@ -210,7 +236,7 @@ int evalCommand(const QStringList& args)
     setup.sets = p.values("set");
     setup.variantPath = p.value("write-graph");
     setup.trackers = trackers;
-    const capture::VirtualOptions options = virtualOptionsFrom(p, "eval");
+    const capture::VirtualOptions options = evalVirtualOptions(p);
 
     const MocapInput in = loadMocap(p.value("mocap"), p);
     capture::VirtualCapture capture;

@@ -7,8 +7,6 @@
 #include <QDir>
 #include <QFileInfo>
 
-#include <cmath>
-
 namespace kg::cli {
 
 MocapInput loadMocap(const QString& path, const QString& asf, const QString& rigName, const QString& rigFile)
@@ -59,10 +57,6 @@ void addMocapOptions(QCommandLineParser& p)
     p.addOption({"calibration-frame", "Mocap frame of the calibration pose (default: the first two-handed one).", "N"});
     p.addOption({"frames-from", "First mocap frame used (0-based, default 0).", "A", "0"});
     p.addOption({"frames-to", "Last mocap frame used (inclusive; default: the last).", "B", "-1"});
-    p.addOption({"shoe-sensor", "Put the virtual left_ankle / right_ankle trackers on the shoes, as real foot sensors "
-                                "are worn: the left one at X,Y,Z metres from the ankle joint in the foot's frame (x "
-                                "outward, y up, z toward the toe; mirrored for the right), e.g. 0,0.04,0.10 on the "
-                                "laces (default: on the ankle joint).", "X,Y,Z"});
 }
 
 MocapInput loadMocap(const QString& path, const QCommandLineParser& p)
@@ -90,20 +84,6 @@ capture::VirtualOptions virtualOptionsFrom(const QCommandLineParser& p, const QS
     o.lastFrame = integer("frames-to", -1);
     if (p.isSet("calibration-frame"))
         o.calibrationFrame = integer("calibration-frame", 0);
-    if (p.isSet("shoe-sensor")) {
-        const QStringList parts = p.value("shoe-sensor").split(',');
-        Vec3 v;
-        bool all = parts.size() == 3;
-        for (int i = 0; all && i < 3; ++i) {
-            v[i] = parts[i].trimmed().toDouble(&ok);
-            all = ok && std::isfinite(v[i]) && std::abs(v[i]) <= 0.5;
-        }
-        if (!all)
-            throw CliError{QStringLiteral("%1: --shoe-sensor '%2': expected X,Y,Z in metres, each within 0.5")
-                               .arg(command, p.value("shoe-sensor")),
-                           2};
-        o.shoeSensor = v;
-    }
     return o;
 }
 

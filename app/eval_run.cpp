@@ -70,16 +70,18 @@ Link requireDriver(GraphEditor& g, NodeId node, const QString& port)
 
 class Rewirer {
 public:
-    Rewirer(GraphEditor& g, const Pipeline& p) : g_(g), p_(p) {}
+    // truth: the source.take whose joint trackers sit on the true joints (the
+    // graph's own take, or eval's second one when the graph's plays shoe sensors).
+    Rewirer(GraphEditor& g, const Pipeline& p, NodeId truth) : g_(g), p_(p), truth_(truth) {}
 
-    // A tracker.split of the take's `tracker` output (made once per tracker).
+    // A tracker.split of the truth take's `tracker` output (made once per tracker).
     NodeId split(const QString& tracker)
     {
         auto it = splits_.find(tracker);
         if (it != splits_.end())
             return it->second;
         const NodeId id = g_.add("tracker.split", "eval_" + tracker);
-        g_.connect(p_.take, tracker, id, "sample");
+        g_.connect(truth_, tracker, id, "sample");
         splits_[tracker] = id;
         return id;
     }
@@ -209,24 +211,44 @@ public:
 private:
     GraphEditor& g_;
     const Pipeline& p_;
+    NodeId truth_;
     std::map<QString, NodeId> splits_;
 };
 
+// The take the graph plays when the capture has shoe sensors (left_shoe /
+// right_shoe, capture/virtual_capture.h): theirs in the left_ankle / right_ankle
+// columns, where a real capture's foot sensors are; the capture's own take stays
+// the truth.
+take::Take withShoeSensors(const take::Take& t)
+{
+    take::Take out = t;
+    for (const char* side : {"left", "right"}) {
+        const int shoe = t.trackerIndex(QStringLiteral("%1_shoe").arg(QLatin1String(side)));
+        const int ankle = t.trackerIndex(QStringLiteral("%1_ankle").arg(QLatin1String(side)));
+        if (shoe >= 0 && ankle >= 0)
+            out.samples[size_t(ankle)] = t.samples[size_t(shoe)];
+    }
+    return out;
+}
+
 // Saves the evaluated graph at `path` (see EvalSetup::variantPath); the take and
 // performer files go back to what they were (the in-memory capture) afterwards.
-void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, const capture::VirtualCapture& capture,
-                  const QString& path)
+void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, NodeId truthTake,
+                  const capture::VirtualCapture& capture, const QString& path)
 {
     const QFileInfo info(path);
     const QString takeFile = info.completeBaseName() + QStringLiteral(".take.csv");
+    const QString truthFile = info.completeBaseName() + QStringLiteral(".truth.take.csv");
     const QString bodyFile = info.completeBaseName() + QStringLiteral(".body.json");
+    const bool shoes = truthTake != p.take;
     QString why;
-    if (!take::saveTake(info.dir().filePath(takeFile), capture.take, &why)
+    if (!take::saveTake(info.dir().filePath(takeFile), shoes ? withShoeSensors(capture.take) : capture.take, &why)
+        || (shoes && !take::saveTake(info.dir().filePath(truthFile), capture.take, &why))
         || !body::saveBodyFile(info.dir().filePath(bodyFile), capture.dims, &why))
         throw CliError{QStringLiteral("--write-graph: %1").arg(why)};
     for (NodeId id : doc.nodeIds()) {
         const NodeTypeInfo* t = doc.typeOf(id);
-        if (!t || id == p.take || id == p.performer)
+        if (!t || id == p.take || id == truthTake || id == p.performer)
             continue;
         for (const ParamSpec& spec : t->params) {
             const QString v = doc.paramValue(id, spec.name).toString();
@@ -235,11 +257,16 @@ void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, const c
         }
     }
     const QVariant takeInput = g.param(p.take, "file"), bodyInput = g.param(p.performer, "file");
+    const QVariant truthInput = g.param(truthTake, "file");
     g.setParam(p.take, "file", takeFile);
+    if (shoes)
+        g.setParam(truthTake, "file", truthFile);
     g.setParam(p.performer, "file", bodyFile);
     if (!saveGraph(path, doc, &why))
         throw CliError{QStringLiteral("--write-graph: %1").arg(why)};
     g.setParam(p.take, "file", takeInput);
+    if (shoes)
+        g.setParam(truthTake, "file", truthInput);
     g.setParam(p.performer, "file", bodyInput);
 }
 
@@ -265,8 +292,14 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
                                       "--two-handed-threshold)")
                            .arg(capture.take.source)};
     // The capture goes to the graph in memory, as a file would (no temporary files).
+    const bool shoes = capture.take.trackerIndex(QStringLiteral("left_shoe")) >= 0;
     const ScopedMemoryResource takeInput(QStringLiteral("eval-take"),
-                                         std::make_shared<const take::Take>(take::canonicalTake(capture.take)));
+                                         std::make_shared<const take::Take>(take::canonicalTake(
+                                             shoes ? withShoeSensors(capture.take) : capture.take)));
+    std::optional<ScopedMemoryResource> truthInput;
+    if (shoes)
+        truthInput.emplace(QStringLiteral("eval-truth-take"),
+                           std::make_shared<const take::Take>(take::canonicalTake(capture.take)));
     auto dims = std::make_shared<body::BodyDimensions>();
     QString why;
     if (!body::BodyDimensions::fromJson(capture.dims.toJson(), dims.get(), &why))
@@ -285,9 +318,27 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     g.setParam(p.take, "loop", false);
     g.setParam(p.performer, "file", bodyPath);
 
-    Rewirer rewire(g, p);
+    // With shoe sensors, eval's measurement and the graph's truth (the ghost) read a
+    // second take source playing the joints; the graph's take plays the sensors.
+    NodeId truthTake = p.take;
+    if (truthInput) {
+        truthTake = g.add("source.take", "eval_truth_take");
+        g.setParam(truthTake, "file", truthInput->name());
+        g.setParam(truthTake, "start", 0.0);
+        g.setParam(truthTake, "loop", false);
+        std::vector<Link> ghost;
+        for (const Link& l : doc.links())
+            if (l.fromNode == p.take && doc.typeOf(l.toNode)->typeName == QLatin1String("body.truth_pose"))
+                ghost.push_back(l);
+        for (const Link& l : ghost) {
+            g.disconnect(l.toNode, l.toPort);
+            g.connect(truthTake, l.fromPort, l.toNode, l.toPort);
+        }
+    }
+    Rewirer rewire(g, p, truthTake);
     if (!setup.trackers.isEmpty())
         rewire.restrictTrackers(setup.trackers);
+
     const bool swapEstimator = !setup.estimatorType.isEmpty();
     NodeId est = kInvalidNode;
     if (swapEstimator || setup.collectSwivelInputs || setup.baseline == Baseline::None)
@@ -316,7 +367,7 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     }
     g.applySets(setup.sets);
     if (!setup.variantPath.isEmpty())
-        writeVariant(doc, g, p, capture, setup.variantPath);
+        writeVariant(doc, g, p, truthTake, capture, setup.variantPath);
 
     constexpr std::int64_t kDrainEvery = 256;
     ProbeSet probes;

@@ -232,6 +232,9 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
                    .arg(clip.sourceFile, c.rig).arg(first).arg(last);
     for (const QString& name : virtualTrackerNames())
         t.addTracker(name);
+    if (options.shoeSensor)
+        for (const char* name : {"left_shoe", "right_shoe"})
+            t.addTracker(QLatin1String(name));
     c.truth.resize(size_t(n));
     const Transform shoulderOffsetInv = d.shoulderTrackerToChest.inverse();
     const Transform waistOffsetInv = d.waistTrackerToWaist.inverse();
@@ -249,11 +252,11 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         int col = 3;
         for (const JointTracker& jt : kJointTrackers) {
             const Transform& w = b[jt.joint];
-            Transform pose{w.position, w.rotation.normalized()};
-            if (options.shoeSensor && (jt.joint == BodyJoint::LeftAnkle || jt.joint == BodyJoint::RightAnkle))
-                pose = shoeSensorPose(b, jt.joint == BodyJoint::LeftAnkle ? 0 : 1, *options.shoeSensor);
-            t.samples[size_t(col++)].back() = take::validSample(pose, time);
+            t.samples[size_t(col++)].back() = take::validSample(Transform{w.position, w.rotation.normalized()}, time);
         }
+        if (options.shoeSensor)
+            for (int s = 0; s < 2; ++s)
+                t.samples[size_t(col++)].back() = take::validSample(shoeSensorPose(b, s, *options.shoeSensor), time);
         c.truth[size_t(i)] = truthPose(b, waist, chest, tool, d.toolLength);
     }
 

@@ -28,10 +28,12 @@
 //   right_shoulder, left_hip, right_hip: position = the mocap joint; rotation = the
 //   mocap joint's world rotation (rig-dependent, see rig_binding.h).
 //   With options.shoeSensor (a sensor on each shoe, as a real foot tracker is worn):
-//   left_ankle / right_ankle are instead at ankle + F * mount, rotation F, the foot
-//   frame: +z = unit(toe - ankle) (pitched with the foot), +y the world up made
-//   orthogonal to it, +x = y x z; mount = options.shoeSensor for the left foot (x
-//   outward, y up, z forward, metres), x mirrored for the right.
+//   two more trackers after those, left_shoe / right_shoe, at ankle + F * mount,
+//   rotation F, the foot frame: +z = unit(toe - ankle) (pitched with the foot), +y
+//   the world up made orthogonal to it, +x = y x z; mount = options.shoeSensor for
+//   the left foot (x outward, y up, z forward, metres), x mirrored for the right.
+//   The joint trackers stay on the joints: they are the truth eval measures by
+//   (eval feeds the shoe trackers to the graph's body.foot_lock sensor inputs).
 //
 // Truth: one kg::Pose per take frame in body::Joint order, using the SAME waist,
 // chest and tool frames as the trackers (so an oracle fed by the trackers is exact):

@@ -203,10 +203,11 @@ private slots:
         QCOMPARE(back.samples[2][100].pose.rotation.coeffs(), c->take.samples[2][100].pose.rotation.coeffs());
     }
 
-    // --shoe-sensor: the ankle trackers sit on the shoes (ankle + F * mount, F the foot
-    // frame with +z toward the toe and +y up), mirrored on the right; everything
-    // else is as without it; and body.foot_lock recovers the true ankle from them
-    // with the mount as its sensor_offset (none) or the forward lever alone (floor).
+    // --shoe-sensor: two more trackers on the shoes (ankle + F * mount, F the foot
+    // frame with +z toward the toe and +y up), mirrored on the right; the joint
+    // trackers (the truth) as without it; and eval feeds the shoe trackers to the
+    // foot lock, which recovers the true ankle from them with the mount as its
+    // sensor_offset (none) or the forward lever alone (floor).
     void shoeSensorsSitOnTheShoes()
     {
         REQUIRE_MOCAP_DATA(dir);
@@ -221,7 +222,7 @@ private slots:
         for (int f = 0; f < shoe->frameCount(); f += 7) {
             for (int s = 0; s < 2; ++s) {
                 const Joint aj = s == 0 ? Joint::LeftAnkle : Joint::RightAnkle;
-                const TrackerSample& t = tracker(*shoe, body::jointName(aj), f);
+                const TrackerSample& t = tracker(*shoe, s == 0 ? "left_shoe" : "right_shoe", f);
                 const Vec3 ankle = joint(shoe->truth[size_t(f)], aj).position;
                 const Vec3 m = s == 0 ? mount : Vec3(-mount.x(), mount.y(), mount.z());
                 QVERIFY(near(t.pose.position, ankle + t.pose.rotation * m, 1e-12));
@@ -229,11 +230,13 @@ private slots:
                 QVERIFY((t.pose.rotation * Vec3::UnitY()).y() > 0.3);               // up is up
                 QVERIFY(std::abs((t.pose.rotation.norm()) - 1.0) < 1e-12);
             }
+            QCOMPARE(tracker(*shoe, "left_ankle", f).pose.position, tracker(*plain, "left_ankle", f).pose.position);
             QCOMPARE(tracker(*shoe, "left_knee", f).pose.position, tracker(*plain, "left_knee", f).pose.position);
             QCOMPARE(tracker(*shoe, "waist", f).pose.position, tracker(*plain, "waist", f).pose.position);
         }
         // The sensor is ahead of the ankle, toward the toes, by about the mount's z.
-        const Vec3 toeward = tracker(*shoe, "left_ankle", 0).pose.position - joint(shoe->truth[0], Joint::LeftAnkle).position;
+        QCOMPARE(shoe->take.trackers.size(), plain->take.trackers.size() + 2);
+        const Vec3 toeward = tracker(*shoe, "left_shoe", 0).pose.position - joint(shoe->truth[0], Joint::LeftAnkle).position;
         QVERIFY(toeward.norm() > 0.09 && toeward.norm() < 0.12);
 
         cli::EvalSetup e;
@@ -254,6 +257,19 @@ private slots:
             QVERIFY(ankleError({"feet.sensor_offset=-0.01,-0.04,-0.10"}) < 1e-9);
             const double floor = ankleError({"feet.sensor_calibration=floor", "feet.sensor_offset=-0.01,0,-0.10"});
             QVERIFY2(floor < 0.03, qPrintable(QString::number(floor)));
+            // The measurement keeps the joints: the oracle (the true swivel, measured by
+            // eval about the IKs' axes) with the true effectors puts the knees on the
+            // truth, although the graph's left_ankle / right_ankle are the shoes.
+            cli::EvalSetup o = e;
+            o.effectors = cli::Effectors::Mocap;
+            o.baseline = cli::Baseline::Oracle;
+            o.sets = {};
+            const cli::EvalRun run = cli::runEvaluation(*shoe, o, registry_);
+            double knee = 0.0;
+            for (size_t f = 0; f < run.poses.size(); ++f)
+                for (Joint j : {Joint::LeftKnee, Joint::RightKnee})
+                    knee = std::max(knee, (joint(run.poses[f], j).position - joint(shoe->truth[f], j).position).norm());
+            QVERIFY2(knee < 1e-6, qPrintable(QString::number(knee)));
         } catch (const cli::CliError& err) {
             QFAIL(qPrintable(err.message));
         }
