@@ -147,7 +147,7 @@ public:
             const double r = t->radius[size_t(limb)][f];
             s.m.selfadjointView<Eigen::Upper>().rankUpdate(v, r * r / s.frames);
         }
-        s.m.triangularView<Eigen::StrictlyLower>() = s.m.transpose();
+        s.m.triangularView<Eigen::StrictlyLower>() = s.m.transpose().eval();
         return cache_.emplace(key, s).first->second;
     }
 
