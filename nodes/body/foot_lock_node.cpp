@@ -206,7 +206,7 @@ NodeSpec<FootLockNode> FootLockNode::spec()
                 "How a foot sensor's offset is set on its first sample (the calibration pose): none (sensor_offset as "
                 "given), floor (moved vertically so the ankle is at floor_y + the body's ankle height; the horizontal "
                 "lever as given), stance (the ankle where the calibration stance puts it). Taken at the run's start: "
-                "a change applies from the next calibration (rewind).")
+                "a change applies from the next run (stop and start it).")
         .scalar("planted_speed", &N::plantedSpeed_, 0.3, {0.0, 10.0}, "m/s",
                 "With a sensor: the foot is planted while the sensed ankle is slower than this.");
 }
