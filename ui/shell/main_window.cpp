@@ -153,6 +153,10 @@ void MainWindow::buildDocks()
     dock(tr("Inspector"), QStringLiteral("inspectorDock"), inspector_, Qt::RightDockWidgetArea);
     QDockWidget* viewportDock = addViewport();
     splitDockWidget(viewportDock, findChild<QDockWidget*>(QStringLiteral("inspectorDock")), Qt::Vertical);
+    // The side columns run the window's full height (the inspector is not squeezed
+    // above the bottom panels); the bottom panels sit under the canvas only.
+    setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
     problems_ = new ProblemsPanel(doc_, this);
     QDockWidget* problemsDock = dock(tr("Problems and Log"), QStringLiteral("problemsDock"), problems_, Qt::BottomDockWidgetArea);
     QObject::connect(problems_, &ProblemsPanel::nodeActivated, this, [this](NodeId id) {
@@ -180,7 +184,9 @@ void MainWindow::buildDocks()
             resizeDocks({findChild<QDockWidget*>(QStringLiteral("paletteDock")),
                          findChild<QDockWidget*>(QStringLiteral("inspectorDock"))},
                         {230, 420}, Qt::Horizontal);
-            resizeDocks({findChild<QDockWidget*>(QStringLiteral("viewportDock"))}, {height() / 2}, Qt::Vertical);
+            resizeDocks({findChild<QDockWidget*>(QStringLiteral("viewportDock")),
+                         findChild<QDockWidget*>(QStringLiteral("inspectorDock"))},
+                        {height() * 9 / 20, height() * 11 / 20}, Qt::Vertical);   // the inspector's rows visible
         }
         // Once the docks have their sizes (the next pass of the event loop).
         QTimer::singleShot(0, view_, [this] { view_->frameAll(); });
