@@ -5,6 +5,36 @@
 
 namespace kg::fitting {
 
+namespace {
+
+// The columns with spread (the others get slope 0).
+std::vector<Eigen::Index> columnsWithSpread(const Eigen::VectorXd& mean, const Eigen::VectorXd& sd)
+{
+    std::vector<Eigen::Index> used;
+    for (Eigen::Index c = 0; c < mean.size(); ++c)
+        if (sd[c] > 1e-12 * (1.0 + std::abs(mean[c])))
+            used.push_back(c);
+    return used;
+}
+
+// z, the standardised solution over `used`, back in the original units; false (with
+// the error set) when the solve failed.
+bool unstandardise(const Eigen::VectorXd& z, const std::vector<Eigen::Index>& used, const Eigen::VectorXd& mean,
+                   const Eigen::VectorXd& sd, double ym, RidgeFit* fit)
+{
+    if (!z.allFinite()) {
+        fit->error = QStringLiteral("ridge: the solve failed (collinear columns with lambda 0?)");
+        return false;
+    }
+    for (size_t j = 0; j < used.size(); ++j)
+        fit->slopes[used[j]] = z[Eigen::Index(j)] / sd[used[j]];
+    fit->intercept = ym - mean.dot(fit->slopes);
+    fit->ok = true;
+    return true;
+}
+
+} // namespace
+
 RidgeFit fitRidge(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, double lambda, const Eigen::VectorXd& weights)
 {
     RidgeFit fit;
@@ -54,11 +84,9 @@ RidgeFit fitRidge(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, double lam
             sd += w[i] * (X.row(i).transpose() - mean).cwiseAbs2();
     sd = (sd / sw).cwiseSqrt();
 
-    std::vector<Eigen::Index> used;
-    for (Eigen::Index c = 0; c < cols; ++c)
-        if (sd[c] > 1e-12 * (1.0 + std::abs(mean[c])))
-            used.push_back(c);
+    const std::vector<Eigen::Index> used = columnsWithSpread(mean, sd);
     const Eigen::Index k = Eigen::Index(used.size());
+    Eigen::VectorXd z;
     if (k > 0) {
         Eigen::MatrixXd A = Eigen::MatrixXd::Zero(fit.n + k, k);
         Eigen::VectorXd b = Eigen::VectorXd::Zero(fit.n + k);
@@ -75,16 +103,9 @@ RidgeFit fitRidge(const Eigen::MatrixXd& X, const Eigen::VectorXd& y, double lam
         const double penalty = std::sqrt(lambda * sw);
         for (Eigen::Index j = 0; j < k; ++j)
             A(fit.n + j, j) = penalty;
-        const Eigen::VectorXd z = A.colPivHouseholderQr().solve(b);
-        if (!z.allFinite()) {
-            fit.error = QStringLiteral("ridge: the solve failed (collinear columns with lambda 0?)");
-            return fit;
-        }
-        for (Eigen::Index j = 0; j < k; ++j)
-            fit.slopes[used[size_t(j)]] = z[j] / sd[used[size_t(j)]];
+        z = A.colPivHouseholderQr().solve(b);
     }
-    fit.intercept = ym - mean.dot(fit.slopes);
-    fit.ok = true;
+    unstandardise(z, used, mean, sd, ym, &fit);
     return fit;
 }
 
@@ -118,11 +139,9 @@ RidgeFit fitRidgeMoments(const Eigen::MatrixXd& M, double lambda)
         mean[j] = M(0, 1 + j) / sw;
         sd[j] = std::sqrt(std::max(0.0, M(1 + j, 1 + j) / sw - mean[j] * mean[j]));
     }
-    std::vector<Eigen::Index> used;
-    for (Eigen::Index c = 0; c < k; ++c)
-        if (sd[c] > 1e-12 * (1.0 + std::abs(mean[c])))
-            used.push_back(c);
+    const std::vector<Eigen::Index> used = columnsWithSpread(mean, sd);
     const Eigen::Index u = Eigen::Index(used.size());
+    Eigen::VectorXd z;
     if (u > 0) {
         Eigen::MatrixXd A(u, u);
         Eigen::VectorXd b(u);
@@ -135,16 +154,9 @@ RidgeFit fitRidgeMoments(const Eigen::MatrixXd& M, double lambda)
             A(a, a) += lambda;
             b[a] = (M(1 + ja, yi) / sw - mean[ja] * ym) / sd[ja];
         }
-        const Eigen::VectorXd z = A.ldlt().solve(b);
-        if (!z.allFinite()) {
-            fit.error = QStringLiteral("ridge: the solve failed (collinear columns with lambda 0?)");
-            return fit;
-        }
-        for (Eigen::Index a = 0; a < u; ++a)
-            fit.slopes[used[size_t(a)]] = z[a] / sd[used[size_t(a)]];
+        z = A.ldlt().solve(b);
     }
-    fit.intercept = ym - mean.dot(fit.slopes);
-    fit.ok = true;
+    unstandardise(z, used, mean, sd, ym, &fit);
     return fit;
 }
 
