@@ -2,7 +2,7 @@
 add_library(kg_cli STATIC cli_common.h cli_common.cpp cli_commands.h cli_run.cpp cli_nodes.cpp
   cli_mocap.h cli_mocap.cpp graph_edit.h graph_edit.cpp eval_run.h eval_run.cpp eval_cv.h eval_cv.cpp cli_convert.cpp cli_eval.cpp
   cli_fit.h cli_fit.cpp cli_fit_csv.cpp fit_training.h fit_training.cpp fit_report.h fit_report.cpp offline_run.h offline_run.cpp cli_format.cpp
-  cli_devices.cpp cli_performer.cpp cli_calibrate.cpp calibration_run.h source_capture.h source_capture.cpp)
+  cli_devices.cpp cli_performer.cpp cli_calibrate.cpp cli_foot_pivot.cpp calibration_run.h source_capture.h source_capture.cpp)
 target_link_libraries(kg_cli PUBLIC kg_nodes kg_capture kg_fitting kg_io kg_devices PRIVATE kg_warnings)
 target_compile_definitions(kg_cli PUBLIC KINEGRAPH_VERSION="${PROJECT_VERSION}")
 

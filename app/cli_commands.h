@@ -15,6 +15,7 @@ int formatCommand(const QStringList& args);
 int devicesCommand(const QStringList& args);
 int performerCommand(const QStringList& args);   // app/cli_performer.cpp
 int calibrateCommand(const QStringList& args);   // app/cli_calibrate.cpp
+int footPivotCommand(const QStringList& args);   // app/cli_foot_pivot.cpp
 int renderCommand(const QStringList& args);   // app/cli_render.cpp, linked into kinegraph-cli (needs QtGui)
 
 } // namespace kg::cli

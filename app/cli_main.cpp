@@ -33,6 +33,8 @@ const char* kUsage =
     "                and any measured lengths\n"
     "  calibrate GRAPH  measure tracker offsets, heading and calibration swivels from a\n"
     "                still pose on the graph's tracker source; write the body\n"
+    "  foot-pivot GRAPH  a foot sensor's offset to the ankle, from the foot circled about\n"
+    "                it with the shank still (pivot calibration)\n"
     "\n"
     "Any command: --max-input-mb N raises the size cap of recordings (takes, BVH, AMC,\n"
     "CSV tables; default 1024 MiB, or KINEGRAPH_MAX_INPUT_MB).\n"
@@ -99,6 +101,8 @@ int main(int argc, char** argv)
             return kg::cli::performerCommand(args);
         if (command == "calibrate")
             return kg::cli::calibrateCommand(args);
+        if (command == "foot-pivot")
+            return kg::cli::footPivotCommand(args);
         if (command == "render")
             return kg::cli::renderCommand(args);
         if (command == "devices")

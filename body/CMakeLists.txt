@@ -15,6 +15,7 @@ add_library(kg_body STATIC
   swivel_model_fit.h swivel_model_fit.cpp
   one_euro.h
   foot_sensor.h foot_sensor.cpp
+  pivot_calibration.h pivot_calibration.cpp
   anthropometry.h anthropometry.cpp
   tracker_calibration.h tracker_calibration.cpp
   two_bone_ik.h two_bone_ik.cpp

@@ -425,6 +425,49 @@ private slots:
         QVERIFY2(run.exitCode == 0, qPrintable(run.err));
     }
 
+    // foot-pivot: each foot sensor circled about its ankle in a take gives the ankle
+    // in its frame; the printed sensor_offset is the left foot's convention (the
+    // right's x mirrored, the two averaged); a foot turned about one axis is refused.
+    void footPivotCli()
+    {
+        QTemporaryDir tmp;
+        const Vec3 offsetLeft(0.012, -0.045, -0.095);
+        auto pivotTake = [&](double sideDeg) {
+            take::Take t;
+            t.rate = 120.0;
+            t.addTracker("left_ankle");
+            t.addTracker("right_ankle");
+            for (int i = 0; i < 600; ++i) {
+                const double time = i / 120.0;
+                t.addFrame(time);
+                for (int s = 0; s < 2; ++s) {
+                    const Vec3 pivot(s == 0 ? 0.1 : -0.1, 0.08, 0.0);
+                    const Vec3 offset = s == 0 ? offsetLeft : Vec3(-offsetLeft.x(), offsetLeft.y(), offsetLeft.z());
+                    const Quat q = (Quat(Eigen::AngleAxisd((s ? 20.0 : -20.0) * M_PI / 180, Vec3::UnitY()))
+                                    * rotX(25.0 + 30.0 * std::sin(2.0 * time)) * rotZ(sideDeg * std::cos(2.0 * time)))
+                                       .normalized();
+                    t.samples[size_t(s)].back() = take::validSample(Transform{pivot - q * offset, q}, time);
+                }
+            }
+            return t;
+        };
+        QString why;
+        QVERIFY2(take::saveTake(tmp.filePath("pivot.csv"), pivotTake(20.0), &why), qPrintable(why));
+        QVERIFY2(take::saveTake(tmp.filePath("hinge.csv"), pivotTake(0.0), &why), qPrintable(why));
+        const CliResult r = runCli({"foot-pivot", swordGraph(), "--set", "take.file=" + tmp.filePath("pivot.csv"),
+                                    "--seconds", "4"});
+        QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
+        QVERIFY2(r.out.contains("left_ankle: ankle 0.0120,-0.0450,-0.0950 m in the sensor's frame"), qPrintable(r.out));
+        QVERIFY2(r.out.contains("right_ankle: ankle -0.0120,-0.0450,-0.0950 m"), qPrintable(r.out));
+        QVERIFY2(r.out.contains("sensor_offset: 0.0120,-0.0450,-0.0950"), qPrintable(r.out));
+        QVERIFY(r.out.contains("the feet differ by 0.00 cm"));
+        const CliResult hinge = runCli({"foot-pivot", swordGraph(), "--set", "take.file=" + tmp.filePath("hinge.csv"),
+                                        "--seconds", "4"});
+        QVERIFY(hinge.exitCode != 0);
+        QVERIFY2((hinge.err + hinge.out).contains("one axis"), qPrintable(hinge.err + hinge.out));
+        QVERIFY(!hinge.err.trimmed().contains('\n'));
+    }
+
     void cliRefusals()
     {
         QTemporaryDir tmp;

@@ -4,6 +4,7 @@
 // dropouts and the blend back, non-finite samples; body.pole_swivel's knee pole
 // from the foot frames (foot_heading = frame) and zero = first_frame.
 #include "body/euler.h"
+#include "body/pivot_calibration.h"
 #include "body/swivel.h"
 #include "nodes/body/swivel_estimator.h"
 #include "nodes/builtin_library.h"
@@ -13,6 +14,8 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <vector>
 
 using namespace kg;
 using kg::test::Harness;
@@ -212,6 +215,54 @@ private slots:
                 QVERIFY2(first < 1e-9, qPrintable(what + " (height at calibration)"));
         }
         QVERIFY(r_.find("body.foot_lock")->create);
+    }
+
+    // Pivot calibration: a sensor on the laces turning about the ankle (the shank still,
+    // the foot circled) gives its offset to the ankle; noise costs millimetres; a
+    // turn about one axis, too small a turn, a wandering pivot and too few samples are
+    // refused with what to do.
+    void pivotCalibrationFindsTheAnkle()
+    {
+        const Vec3 pivot(0.2, 0.1, 0.3), offset(0.01, -0.04, -0.10);
+        const Quat base = yaw(30) * euler(25, 0, 0);
+        auto recording = [&](double pitchDeg, double sideDeg, double noiseMm, double noiseDeg, double wanderM) {
+            std::mt19937 rng(3);
+            std::normal_distribution<double> n(0.0, 1.0);
+            std::vector<TrackerSample> out;
+            for (int i = 0; i < 400; ++i) {
+                const double t = i / 120.0;
+                const Quat circle = euler(pitchDeg * std::sin(2.0 * t), sideDeg * std::cos(2.0 * t), 0.5 * sideDeg * std::sin(2.0 * t));
+                const Quat noise = euler(noiseDeg * n(rng), noiseDeg * n(rng), noiseDeg * n(rng));
+                const Quat q = (noise * base * circle).normalized();
+                const Vec3 moved = pivot + Vec3(wanderM * std::sin(7.0 * t), 0.0, wanderM * std::cos(5.0 * t));
+                const Vec3 p = moved - q * offset + 0.001 * noiseMm * Vec3(n(rng), n(rng), n(rng));
+                out.push_back(sample(p, q, i % 50 != 7));   // a few invalid samples
+            }
+            return out;
+        };
+        const std::vector<TrackerSample> clean = recording(30, 20, 0.0, 0.0, 0.0);
+        const body::PivotFit exact = body::fitPivot(clean);
+        QVERIFY2(exact.ok, qPrintable(exact.error));
+        QVERIFY((exact.offset - offset).norm() < 1e-9 && (exact.pivot - pivot).norm() < 1e-9);
+        QCOMPARE(exact.total, 400);
+        QCOMPARE(exact.used, 392);
+        QVERIFY(exact.mainAxisDeg > 15.0 && exact.secondAxisDeg > 5.0);
+
+        const body::PivotFit noisy = body::fitPivot(recording(30, 20, 0.5, 0.2, 0.0));
+        QVERIFY2(noisy.ok, qPrintable(noisy.error));
+        QVERIFY2((noisy.offset - offset).norm() < 0.003, qPrintable(QString::number((noisy.offset - offset).norm())));
+        QVERIFY(noisy.rmsM < 0.002);
+
+        const body::PivotFit hinge = body::fitPivot(recording(30, 0, 0.5, 0.2, 0.0));
+        QVERIFY(!hinge.ok);
+        QVERIFY2(hinge.error.contains("one axis") && hinge.error.contains("circle"), qPrintable(hinge.error));
+        const body::PivotFit still = body::fitPivot(recording(5, 3, 0.5, 0.2, 0.0));
+        QVERIFY(!still.ok && still.error.contains("turned"));
+        const body::PivotFit wander = body::fitPivot(recording(30, 20, 0.0, 0.0, 0.04));
+        QVERIFY(!wander.ok);
+        QVERIFY2(wander.error.contains("wanders"), qPrintable(wander.error));
+        const body::PivotFit few = body::fitPivot(std::span<const TrackerSample>(clean.data(), 20));
+        QVERIFY(!few.ok && few.error.contains("usable samples"));
     }
 
     // Planted with a sensor: 1 while the sensed ankle is slower than planted_speed.
