@@ -78,11 +78,7 @@ double floorY(const GraphEditor& g)
 
 double number(const QCommandLineParser& p, const QString& option, const QString& what)
 {
-    bool ok = false;
-    const double v = p.value(option).toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw CliError{QStringLiteral("calibrate: --%1 '%2' is not %3").arg(option, p.value(option), what), 2};
-    return v;
+    return numberOption(p, option, what, QStringLiteral("calibrate"));
 }
 
 // Which heading a body.yaw_state node gets: that of the segment its input comes from.
@@ -273,10 +269,7 @@ int calibrateCommand(const QStringList& args)
         "assumption: the trunk segments upright, facing the heading the base body's offsets give them.");
     p.addHelpOption();
     p.addPositionalArgument("graph", "The .kgraph file with the tracker source.");
-    p.addOption({"seconds", "Length of the calibration window (default 2).", "S", "2"});
-    p.addOption({"start", "Graph time the window starts at (default 0).", "S", "0"});
-    p.addOption({"rate", "Graph rate while capturing, Hz (default 120; a live source runs at its device's rate).", "HZ", "120"});
-    p.addOption({"source", "The tracker source node (when the graph has several).", "NODE"});
+    addCaptureOptions(p, QStringLiteral("2"));
     p.addOption({"height", "Base body from this height (kinegraph-cli performer's ratios).", "M"});
     p.addOption({"body", "Base body file.", "BASE.json"});
     p.addOption({"set", "Override a parameter (repeatable).", "NODE.PARAM=VALUE"});
@@ -302,9 +295,7 @@ int calibrateCommand(const QStringList& args)
     if (p.isSet("height") == p.isSet("body"))
         throw CliError{QStringLiteral("calibrate: give the base body: --height M or --body BASE.json (one of them)"), 2};
     CalibrationRequest request;
-    request.capture.seconds = number(p, "seconds", "a duration in seconds");
-    request.capture.start = number(p, "start", "a time in seconds");
-    request.capture.rate = number(p, "rate", "a rate in Hz");
+    request.capture = captureOptionsFrom(p, QStringLiteral("calibrate"));
     request.limits.maxPositionRmsM = number(p, "max-position-spread", "a distance in metres");
     request.limits.maxRotationRmsDeg = number(p, "max-rotation-spread", "an angle in degrees");
     if (!(request.limits.maxPositionRmsM > 0) || !(request.limits.maxRotationRmsDeg > 0))

@@ -22,15 +22,6 @@ namespace kg::cli {
 
 namespace {
 
-double number(const QCommandLineParser& p, const QString& option, const QString& what)
-{
-    bool ok = false;
-    const double v = p.value(option).toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw CliError{QStringLiteral("foot-pivot: --%1 '%2' is not %3").arg(option, p.value(option), what), 2};
-    return v;
-}
-
 QString vec(const Vec3& v) { return QString::asprintf("%.4f,%.4f,%.4f", v.x(), v.y(), v.z()); }
 
 } // namespace
@@ -46,10 +37,7 @@ int footPivotCommand(const QStringList& args)
         "both feet are there).");
     p.addHelpOption();
     p.addPositionalArgument("graph", "The .kgraph file with the tracker source.");
-    p.addOption({"seconds", "Length of the window (default 5).", "S", "5"});
-    p.addOption({"start", "Graph time the window starts at (default 0).", "S", "0"});
-    p.addOption({"rate", "Graph rate while capturing, Hz (default 120; a live source runs at its device's rate).", "HZ", "120"});
-    p.addOption({"source", "The tracker source node (when the graph has several).", "NODE"});
+    addCaptureOptions(p, QStringLiteral("5"));
     p.addOption({"set", "Override a parameter (repeatable).", "NODE.PARAM=VALUE"});
     p.addOption({"max-wander", "Refuse when the fitted ankle wanders more than this, metres RMS (default 0.015).", "M", "0.015"});
     p.addOption({"plugins", "Also load node plugins from this folder (repeatable).", "DIR"});
@@ -61,12 +49,9 @@ int footPivotCommand(const QStringList& args)
     }
     if (p.positionalArguments().size() != 1)
         throw CliError{QStringLiteral("foot-pivot: expected one GRAPH file (try foot-pivot --help)"), 2};
-    SourceCaptureOptions capture;
-    capture.seconds = number(p, "seconds", "a duration in seconds");
-    capture.start = number(p, "start", "a time in seconds");
-    capture.rate = number(p, "rate", "a rate in Hz");
+    const SourceCaptureOptions capture = captureOptionsFrom(p, QStringLiteral("foot-pivot"));
     body::PivotLimits limits;
-    limits.maxRmsM = number(p, "max-wander", "a distance in metres");
+    limits.maxRmsM = numberOption(p, "max-wander", "a distance in metres", QStringLiteral("foot-pivot"));
     if (!(capture.seconds > 0) || !(capture.rate > 0) || !(limits.maxRmsM > 0))
         throw CliError{QStringLiteral("foot-pivot: --seconds, --rate and --max-wander must be above 0"), 2};
 

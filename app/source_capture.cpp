@@ -146,4 +146,30 @@ SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptu
     return out;
 }
 
+void addCaptureOptions(QCommandLineParser& p, const QString& defaultSeconds)
+{
+    p.addOption({"seconds", QStringLiteral("Length of the window (default %1).").arg(defaultSeconds), "S", defaultSeconds});
+    p.addOption({"start", "Graph time the window starts at (default 0).", "S", "0"});
+    p.addOption({"rate", "Graph rate while capturing, Hz (default 120; a live source runs at its device's rate).", "HZ", "120"});
+    p.addOption({"source", "The tracker source node (when the graph has several).", "NODE"});
+}
+
+double numberOption(const QCommandLineParser& p, const QString& option, const QString& what, const QString& command)
+{
+    bool ok = false;
+    const double v = p.value(option).toDouble(&ok);
+    if (!ok || !std::isfinite(v))
+        throw CliError{QStringLiteral("%1: --%2 '%3' is not %4").arg(command, option, p.value(option), what), 2};
+    return v;
+}
+
+SourceCaptureOptions captureOptionsFrom(const QCommandLineParser& p, const QString& command)
+{
+    SourceCaptureOptions o;
+    o.seconds = numberOption(p, "seconds", "a duration in seconds", command);
+    o.start = numberOption(p, "start", "a time in seconds", command);
+    o.rate = numberOption(p, "rate", "a rate in Hz", command);
+    return o;
+}
+
 } // namespace kg::cli

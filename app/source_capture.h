@@ -18,6 +18,7 @@
 
 #include "graph/probe.h"
 
+#include <QCommandLineParser>
 #include <QString>
 
 #include <map>
@@ -73,6 +74,14 @@ struct SourceCapture {
     bool live = false;                                   // captured in real time from a device
     std::map<QString, std::vector<TrackerSample>> samples;   // by tracker (output port)
 };
+
+// The capture window's options (--seconds, --start, --rate, --source) of a command
+// that captures a graph's tracker source (calibrate, foot-pivot), and their values;
+// a bad one throws CliError (code 2) naming `command` and the option.
+void addCaptureOptions(QCommandLineParser& p, const QString& defaultSeconds);
+SourceCaptureOptions captureOptionsFrom(const QCommandLineParser& p, const QString& command);
+// A finite number option; else CliError (code 2): "COMMAND: --OPTION 'TEXT' is not WHAT".
+double numberOption(const QCommandLineParser& p, const QString& option, const QString& what, const QString& command);
 
 // `label` is the graph file, first in messages. Modifies `doc` (see above).
 SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptureOptions& options,
