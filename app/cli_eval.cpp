@@ -5,6 +5,8 @@
 #include "eval_cv.h"
 #include "eval_run.h"
 
+#include "graph/params.h"
+
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <QJsonDocument>
@@ -24,17 +26,18 @@ capture::VirtualOptions evalVirtualOptions(const QCommandLineParser& p)
 {
     capture::VirtualOptions o = virtualOptionsFrom(p, "eval");
     if (p.isSet("shoe-sensor")) {
-        const QStringList parts = p.value("shoe-sensor").split(',');
-        Vec3 v;
-        bool ok = parts.size() == 3;
-        for (int i = 0; ok && i < 3; ++i) {
-            v[i] = parts[i].trimmed().toDouble(&ok);
-            ok = ok && std::isfinite(v[i]) && std::abs(v[i]) <= 0.5;
-        }
-        if (!ok)
-            throw CliError{QStringLiteral("eval: --shoe-sensor '%1': expected X,Y,Z in metres, each within 0.5")
-                               .arg(p.value("shoe-sensor")), 2};
-        o.shoeSensor = v;
+        // Read as a vec3 parameter is (graph/params.h), within half a metre.
+        ParamSpec spec;
+        spec.type = ParamType::Vec3;
+        spec.min = -0.5;
+        spec.max = 0.5;
+        spec.unit = QStringLiteral("m");
+        QString why;
+        const std::optional<QVariant> v = checkParamValue(spec, p.value("shoe-sensor"), &why);
+        if (!v)
+            throw CliError{QStringLiteral("eval: --shoe-sensor '%1': %2").arg(p.value("shoe-sensor"), why), 2};
+        const QVariantList xyz = v->toList();
+        o.shoeSensor = Vec3(xyz[0].toDouble(), xyz[1].toDouble(), xyz[2].toDouble());
     }
     return o;
 }

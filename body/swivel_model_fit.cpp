@@ -373,14 +373,13 @@ void fitPair(MomentCache& cache, const TakeList& takes, int left, SwivelFitRule 
 }
 
 // Auto: each fixed rule's leave-one-take-out score for the pair (header).
-std::vector<double> ruleScores(MomentCache& cache, const TakeList& takes, int left, int* folds)
+std::vector<double> ruleScores(MomentCache& cache, const TakeList& takes, int left)
 {
     const Limbs pair{left, left + 1};
     std::vector<size_t> held;
     for (size_t t = 0; t < takes.size(); ++t)
         if (usableFrames(*takes[t], pair) >= kMinFoldFrames)
             held.push_back(t);
-    *folds = int(held.size());
     std::vector<double> scores;
     if (int(held.size()) < kMinFolds)
         return scores;
@@ -441,8 +440,7 @@ SwivelModel fitSwivelModel(const std::vector<SwivelTrainingTake>& takes, std::ar
         SwivelFitRule rule = options.rule;
         std::vector<double> scores;
         if (rule == SwivelFitRule::Auto) {
-            int folds = 0;
-            scores = ruleScores(cache, list, left, &folds);
+            scores = ruleScores(cache, list, left);
             rule = SwivelFitRule::MirroredMean;
             double best = std::numeric_limits<double>::infinity();
             for (size_t i = 0; i < scores.size(); ++i)
