@@ -244,6 +244,40 @@ private slots:
         QVERIFY2(arm.contains(QRectF(where)), qPrintable(QStringLiteral("changed %1,%2 %3x%4").arg(where.x()).arg(where.y()).arg(where.width()).arg(where.height())));
     }
 
+    // The camera moved between two frames of one renderer draws what a fresh renderer
+    // draws from the new camera: the skeleton, not only the grid (the live window showed
+    // an upright figure from Top; OpenGL's uniforms are per program, and the skeleton's
+    // programs were left with the first frame's camera).
+    void glCameraChangeRedrawsTheSkeleton()
+    {
+        if (!haveDisplay())
+            QSKIP("OpenGL needs an X display (run under xvfb-run)");
+        ViewFrame v = restFrame();
+        v.ghost = v.pose;
+        v.ghost.joints[size_t(body::idx(Joint::RightWrist))].position += Vec3(-0.4, 0.3, 0.0);
+        QString error;
+        auto topOf = [&](ui::OffscreenViewport& vp) {
+            vp.camera().setPreset(ui::OrbitCamera::Preset::Top);
+            vp.scene().build(v, vp.options());   // framed on the same bounds in both
+            QVector3D c;
+            float r = 0;
+            vp.scene().bounds(&c, &r);
+            vp.camera().frame(c, r);
+            return vp.render(v, &error);
+        };
+        ui::OffscreenViewport fresh;
+        QVERIFY(makeGl(fresh));
+        const QImage expected = topOf(fresh);
+        ui::OffscreenViewport reused;
+        QVERIFY(makeGl(reused));
+        const QImage front = reused.render(v, &error);
+        QVERIFY2(!front.isNull(), qPrintable(error));
+        const QImage top = topOf(reused);
+        QVERIFY(differingPixels(front, expected) > 500);   // the two views differ
+        const int n = differingPixels(top, expected);
+        QVERIFY2(n == 0, qPrintable(QStringLiteral("%1 pixels differ from a fresh renderer's Top").arg(n)));
+    }
+
     void glGhostDiffersWhereThePoseDiffers()
     {
         if (!haveDisplay())

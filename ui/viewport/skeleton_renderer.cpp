@@ -126,7 +126,11 @@ struct SkeletonRenderer::Resources {
     std::unique_ptr<QRhiBuffer> grid;
     quint32 gridVertices = 0;
     std::unique_ptr<QRhiBuffer> uniforms;
-    std::unique_ptr<QRhiShaderResourceBindings> bindings;
+    // One set of bindings per pipeline, all on the same uniform buffer. Qt 6.4's
+    // OpenGL backend sets a program's uniforms only when the bindings set on the
+    // command buffer change (or are new to that pipeline): with one shared set the
+    // second and third programs kept the first frame's camera while the grid moved.
+    std::unique_ptr<QRhiShaderResourceBindings> solidBindings, ghostBindings, lineBindings;
     std::unique_ptr<QRhiGraphicsPipeline> solid, ghost, lines;
     // HUD
     std::unique_ptr<QRhiBuffer> hudQuad, hudUniforms;
@@ -191,11 +195,13 @@ bool SkeletonRenderer::initialize(QRhi* rhi, QRhiRenderPassDescriptor* pass, int
     if (!r->instances->create() || !r->grid->create() || !r->uniforms->create())
         return fail("buffers");
 
-    r->bindings.reset(rhi->newShaderResourceBindings());
-    r->bindings->setBindings({QRhiShaderResourceBinding::uniformBuffer(
-        0, QRhiShaderResourceBinding::VertexStage | QRhiShaderResourceBinding::FragmentStage, r->uniforms.get())});
-    if (!r->bindings->create())
-        return fail("shader bindings");
+    for (auto* bindings : {&r->solidBindings, &r->ghostBindings, &r->lineBindings}) {
+        bindings->reset(rhi->newShaderResourceBindings());
+        (*bindings)->setBindings({QRhiShaderResourceBinding::uniformBuffer(
+            0, QRhiShaderResourceBinding::VertexStage | QRhiShaderResourceBinding::FragmentStage, r->uniforms.get())});
+        if (!(*bindings)->create())
+            return fail("shader bindings");
+    }
 
     QRhiGraphicsPipeline::TargetBlend premultiplied;
     premultiplied.enable = true;
@@ -217,7 +223,7 @@ bool SkeletonRenderer::initialize(QRhi* rhi, QRhiRenderPassDescriptor* pass, int
         QRhiGraphicsPipeline* p = rhi->newGraphicsPipeline();
         p->setShaderStages({{QRhiShaderStage::Vertex, skelVert}, {QRhiShaderStage::Fragment, skelFrag}});
         p->setVertexInputLayout(solidLayout);
-        p->setShaderResourceBindings(r->bindings.get());
+        p->setShaderResourceBindings(translucent ? r->ghostBindings.get() : r->solidBindings.get());
         p->setRenderPassDescriptor(pass);
         p->setSampleCount(sampleCount);
         p->setDepthTest(true);
@@ -236,7 +242,7 @@ bool SkeletonRenderer::initialize(QRhi* rhi, QRhiRenderPassDescriptor* pass, int
     lineLayout.setAttributes({{0, 0, QRhiVertexInputAttribute::Float3, 0}, {0, 1, QRhiVertexInputAttribute::Float4, 3 * sizeof(float)}});
     r->lines->setShaderStages({{QRhiShaderStage::Vertex, lineVert}, {QRhiShaderStage::Fragment, lineFrag}});
     r->lines->setVertexInputLayout(lineLayout);
-    r->lines->setShaderResourceBindings(r->bindings.get());
+    r->lines->setShaderResourceBindings(r->lineBindings.get());
     r->lines->setRenderPassDescriptor(pass);
     r->lines->setSampleCount(sampleCount);
     r->lines->setTopology(QRhiGraphicsPipeline::Lines);
