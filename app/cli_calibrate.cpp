@@ -14,6 +14,7 @@
 #include "body/euler.h"
 #include "body/tracker_calibration.h"
 
+#include "graph/file_paths.h"
 #include "graph/graph_file.h"
 #include "graph/params.h"
 
@@ -118,24 +119,12 @@ QStringList writeCalibratedGraph(GraphEditor& g, const body::CalibrationResult& 
                      .arg(heading, 0, 'f', 2)
                      .arg(trunk == Trunk::Shoulder ? "shoulder" : "waist");
     }
-    for (NodeId id : doc.nodeIds()) {
-        const NodeTypeInfo* t = doc.typeOf(id);
-        if (!t)
-            continue;
-        for (const ParamSpec& spec : t->params) {
-            if (!spec.isFilePath)
-                continue;
-            const bool performer = doc.node(id)->type == QLatin1String("body.performer") && spec.name == QLatin1String("file");
-            const QString v = performer ? QFileInfo(bodyPath).absoluteFilePath()
-                                        : resolveFilePath(doc.paramValue(id, spec.name).toString(), doc.baseDirectory());
-            if (v.isEmpty() || v.startsWith(QLatin1String("memory:")))
-                continue;
-            const QString rel = QFileInfo(v).isAbsolute() ? outDir.relativeFilePath(v) : v;
-            if (rel != doc.paramValue(id, spec.name).toString())
-                g.setParam(id, spec.name, rel);
-            if (performer)
-                lines << QStringLiteral("%1: file %2").arg(g.name(id), rel);
-        }
+    moveToDirectory(doc, outDir.absolutePath());   // relative file parameters: the same files from there
+    const QString bodyFile = storedFilePath(bodyPath, outDir.absolutePath());
+    for (NodeId id : g.nodesOfType(QStringLiteral("body.performer"))) {
+        if (bodyFile != doc.paramValue(id, QStringLiteral("file")).toString())
+            g.setParam(id, QStringLiteral("file"), bodyFile);
+        lines << QStringLiteral("%1: file %2").arg(g.name(id), bodyFile);
     }
     QString why;
     if (!saveGraph(path, doc, &why))

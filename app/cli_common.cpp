@@ -1,6 +1,7 @@
 #include "cli_common.h"
 
 #include "graph/graph_file.h"
+#include "graph/graph_rate.h"
 #include "graph/plugin_loader.h"
 #include "nodes/builtin_library.h"
 
@@ -37,6 +38,24 @@ void printBodyDimensions(const body::BodyDimensions& d)
     std::printf("  ankle_height     %.4f m\n", d.ankleHeight);
     std::printf("  calibration_swivel %.2f %.2f %.2f %.2f deg (left_arm, right_arm, left_leg, right_leg)\n",
                 d.calibrationSwivel[0], d.calibrationSwivel[1], d.calibrationSwivel[2], d.calibrationSwivel[3]);
+}
+
+double graphRateOption(const QCommandLineParser& p, const GraphDocument& doc, const QString& command)
+{
+    if (!p.isSet(QStringLiteral("rate")))
+        return doc.rate();
+    QString why;
+    const std::optional<double> hz = parseGraphRate(p.value(QStringLiteral("rate")), &why);
+    if (!hz)
+        throw CliError{QStringLiteral("%1: --rate: %2").arg(command, why), 2};
+    return *hz;
+}
+
+QString graphRateHelp()
+{
+    return QStringLiteral("Graph rate in Hz, %1 (default: the graph file's \"rate\", else %2).")
+        .arg(graphRateRule())
+        .arg(kDefaultGraphRate);
 }
 
 void loadGraphOrThrow(const QString& path, GraphDocument& doc, const QString& context)

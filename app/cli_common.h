@@ -5,6 +5,7 @@
 #include "graph/node_registry.h"
 #include "body/skeleton.h"
 
+#include <QCommandLineParser>
 #include <QStringList>
 
 namespace kg::cli {
@@ -31,6 +32,13 @@ void printErr(const QString& line);
 // prefixed by `context` when given ("format: ...").
 void loadGraphOrThrow(const QString& path, GraphDocument& doc, const QString& context = {});
 bool stderrIsTerminal();
+
+// --rate HZ as every command reads it (graph_rate.h): the option's value when given
+// (refused with CliError, naming `command`, when it is not a graph rate), else the
+// graph file's rate (GraphDocument::rate: its "rate", or the default).
+double graphRateOption(const QCommandLineParser& p, const GraphDocument& doc, const QString& command);
+// The --rate option's help line, the same for every command.
+QString graphRateHelp();
 
 // Prints the body dimensions (lengths, offsets, grip, tool, ankle height, calibration
 // swivels) to stdout, as convert, performer and calibrate report them.

@@ -52,8 +52,8 @@ int footPivotCommand(const QStringList& args)
     const SourceCaptureOptions capture = captureOptionsFrom(p, QStringLiteral("foot-pivot"));
     body::PivotLimits limits;
     limits.maxRmsM = numberOption(p, "max-wander", "a distance in metres", QStringLiteral("foot-pivot"));
-    if (!(capture.seconds > 0) || !(capture.rate > 0) || !(limits.maxRmsM > 0))
-        throw CliError{QStringLiteral("foot-pivot: --seconds, --rate and --max-wander must be above 0"), 2};
+    if (!(capture.seconds > 0) || !(limits.maxRmsM > 0))
+        throw CliError{QStringLiteral("foot-pivot: --seconds and --max-wander must be above 0"), 2};
 
     const QString path = p.positionalArguments().first();
     NodeRegistry registry;

@@ -62,7 +62,7 @@ int renderCommand(const QStringList& args)
     p.addPositionalArgument("graph", "The .kgraph file to run.");
     p.addOption({"frames", "Graph frames to render, A:B inclusive (default 0:0).", "A:B", "0:0"});
     p.addOption({"out", "Folder for the PNGs (made if missing).", "DIR"});
-    p.addOption({"rate", "Frame rate in Hz (default 60).", "HZ", "60"});
+    p.addOption({"rate", graphRateHelp(), "HZ"});
     p.addOption({"size", "Image size in pixels (default 960x720).", "WxH", "960x720"});
     p.addOption({"channel", "Pose channel (default: the graph's Skeleton Render node's).", "NAME"});
     p.addOption({"camera", "front, side, top or three-quarter (default).", "VIEW", "three-quarter"});
@@ -83,10 +83,6 @@ int renderCommand(const QStringList& args)
         throw CliError{QStringLiteral("render: --out DIR is required"), 2};
     const FrameRange frames = parseFrames(p.value("frames"));
     const QSize size = parseSize(p.value("size"));
-    bool ok = false;
-    const double rate = p.value("rate").toDouble(&ok);
-    if (!ok || !(rate > 0) || rate > 1e6)
-        throw CliError{QStringLiteral("render: --rate '%1' is not a rate in Hz (0 < rate <= 1e6)").arg(p.value("rate")), 2};
     const QString view = p.value("camera");
     if (!QStringList{"front", "side", "top", "three-quarter"}.contains(view))
         throw CliError{QStringLiteral("render: --camera '%1' is not front, side, top or three-quarter").arg(view), 2};
@@ -96,6 +92,7 @@ int renderCommand(const QStringList& args)
     GraphDocument doc(registry);
     const QString path = p.positionalArguments().first();
     loadGraphOrThrow(path, doc);
+    const double rate = graphRateOption(p, doc, QStringLiteral("render"));
     GraphEditor g(doc, path);
     g.applySets(p.values("set"));
     QString channel = p.value("channel");

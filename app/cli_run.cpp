@@ -147,7 +147,7 @@ int runCommand(const QStringList& args)
     p.addHelpOption();
     p.addPositionalArgument("graph", "The .kgraph file to run.");
     p.addOption({"frames", "Number of frames to run (default 600).", "N", "600"});
-    p.addOption({"rate", "Frame rate in Hz (default 60).", "HZ", "60"});
+    p.addOption({"rate", graphRateHelp(), "HZ"});
     p.addOption({"set", "Override a parameter (repeatable).", "NODE.PARAM=VALUE"});
     p.addOption({"probe", "Tap an output port (repeatable), besides the probes the graph saves.", "NODE.PORT"});
     p.addOption({"probe-out", "Write the probed signals (the graph's saved probes and --probe) to a CSV file.", "FILE.csv"});
@@ -173,15 +173,13 @@ int runCommand(const QStringList& args)
     const qint64 frames = p.value("frames").toLongLong(&ok);
     if (!ok || frames < 0)
         throw CliError{QStringLiteral("run: --frames '%1' is not a non-negative integer").arg(p.value("frames")), 2};
-    double rate = p.value("rate").toDouble(&ok);
-    if (!ok || !(rate > 0) || rate > 1e6)
-        throw CliError{QStringLiteral("run: --rate '%1' is not a rate in Hz (0 < rate <= 1e6)").arg(p.value("rate")), 2};
 
     NodeRegistry registry;
     setUpRegistry(registry, p.values("plugins"));
     GraphDocument doc(registry);
     const QString path = p.positionalArguments().first();
     loadGraphOrThrow(path, doc);
+    double rate = graphRateOption(p, doc, QStringLiteral("run"));
     GraphEditor(doc, path).applySets(p.values("set"));
 
     // Ring capacity covers a full drain interval with room to spare.

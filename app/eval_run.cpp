@@ -1,5 +1,7 @@
 #include "eval_run.h"
 
+#include "graph/file_paths.h"
+
 #include "cli_common.h"
 #include "graph_edit.h"
 
@@ -246,16 +248,7 @@ void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, NodeId 
         || (shoes && !take::saveTake(info.dir().filePath(truthFile), capture.take, &why))
         || !body::saveBodyFile(info.dir().filePath(bodyFile), capture.dims, &why))
         throw CliError{QStringLiteral("--write-graph: %1").arg(why)};
-    for (NodeId id : doc.nodeIds()) {
-        const NodeTypeInfo* t = doc.typeOf(id);
-        if (!t || id == p.take || id == truthTake || id == p.performer)
-            continue;
-        for (const ParamSpec& spec : t->params) {
-            const QString v = doc.paramValue(id, spec.name).toString();
-            if (spec.isFilePath && resolveFilePath(v, doc.baseDirectory()) != v)
-                g.setParam(id, spec.name, resolveFilePath(v, doc.baseDirectory()));
-        }
-    }
+    moveToDirectory(doc, info.absolutePath());   // the other files: the same, from the variant's folder
     const QVariant takeInput = g.param(p.take, "file"), bodyInput = g.param(p.performer, "file");
     const QVariant truthInput = g.param(truthTake, "file");
     g.setParam(p.take, "file", takeFile);

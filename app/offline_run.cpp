@@ -55,6 +55,8 @@ void finishRun(Scheduler& scheduler, const OfflineRunOptions& o, OfflineRunResul
 
 OfflineRunResult runPlanOffline(std::unique_ptr<Plan> plan, const OfflineRunOptions& o)
 {
+    if (!isGraphRate(o.rate))
+        throw CliError{QStringLiteral("%1 Hz is not a graph rate: expected %2").arg(o.rate).arg(graphRateRule()), 2};
     OfflineRunResult result;
     Scheduler scheduler;
     scheduler.submit(std::move(plan));

@@ -3,6 +3,8 @@
 // Control (main) thread; errors throw CliError with one line naming the graph.
 #pragma once
 
+#include "graph/graph_rate.h"
+
 #include "cli_common.h"
 
 #include "graph/plan.h"
@@ -31,7 +33,7 @@ std::unique_ptr<Plan> compileForRun(const GraphDocument& doc, const ProbeSet* pr
 
 struct OfflineRunOptions {
     std::int64_t frames = 0;
-    double rate = 120.0;
+    double rate = kDefaultGraphRate;   // a graph rate (graph_rate.h); the runners refuse others
     // Called every `drainEvery` frames and once at the end: the caller drains its
     // probe rings (size them for at least drainEvery samples, or some are dropped).
     std::int64_t drainEvery = 256;

@@ -1,5 +1,7 @@
 #include "source_capture.h"
 
+#include "graph/graph_rate.h"
+
 #include "nodes/sources/live_source.h"
 
 #include "offline_run.h"
@@ -76,8 +78,10 @@ std::uint64_t TrackerCollector::dropped() const
 SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptureOptions& optionsIn, const QString& label)
 {
     SourceCaptureOptions o = optionsIn;
-    if (!(o.rate > 0) || o.rate > 1e6)
-        throw CliError{QStringLiteral("--rate %1: not a rate in Hz (0 < rate <= 1e6)").arg(o.rate), 2};
+    if (o.rate == 0)
+        o.rate = doc.rate();
+    if (!isGraphRate(o.rate))
+        throw CliError{QStringLiteral("--rate %1: not a graph rate: expected %2").arg(o.rate).arg(graphRateRule()), 2};
     if (!std::isfinite(o.start) || o.start < 0 || o.start > 1e6)
         throw CliError{QStringLiteral("--start %1: not a time in seconds (0 to 1e6)").arg(o.start), 2};
     if (!std::isfinite(o.seconds) || o.seconds <= 0 || o.seconds > 3600)
@@ -150,7 +154,7 @@ void addCaptureOptions(QCommandLineParser& p, const QString& defaultSeconds)
 {
     p.addOption({"seconds", QStringLiteral("Length of the window (default %1).").arg(defaultSeconds), "S", defaultSeconds});
     p.addOption({"start", "Graph time the window starts at (default 0).", "S", "0"});
-    p.addOption({"rate", "Graph rate while capturing, Hz (default 120; a live source runs at its device's rate).", "HZ", "120"});
+    p.addOption({"rate", graphRateHelp() + QStringLiteral(" A live source runs at its device's rate."), "HZ"});
     p.addOption({"source", "The tracker source node (when the graph has several).", "NODE"});
 }
 
@@ -168,7 +172,13 @@ SourceCaptureOptions captureOptionsFrom(const QCommandLineParser& p, const QStri
     SourceCaptureOptions o;
     o.seconds = numberOption(p, "seconds", "a duration in seconds", command);
     o.start = numberOption(p, "start", "a time in seconds", command);
-    o.rate = numberOption(p, "rate", "a rate in Hz", command);
+    if (p.isSet("rate")) {
+        QString why;
+        const std::optional<double> hz = parseGraphRate(p.value("rate"), &why);
+        if (!hz)
+            throw CliError{QStringLiteral("%1: --rate: %2").arg(command, why), 2};
+        o.rate = *hz;
+    }
     return o;
 }
 

@@ -64,7 +64,7 @@ private:
 struct SourceCaptureOptions {
     double start = 0.0;      // s, graph time of the first sample kept
     double seconds = 2.0;    // s, the window's length
-    double rate = 120.0;     // Hz, the graph's (a live source's own rate replaces it)
+    double rate = 0;         // Hz; 0: the graph's (GraphDocument::rate); a live source's own rate replaces it
 };
 
 struct SourceCapture {

@@ -12,6 +12,7 @@ add_library(kg_graph SHARED
   document_commands.h document_commands.cpp
   editor_layout.h
   graph_file.h graph_file.cpp
+  file_paths.h file_paths.cpp
   graph_fragment.h graph_fragment.cpp
   probe.h probe.cpp
   plan.h plan.cpp
@@ -29,6 +30,7 @@ add_library(kg_graph SHARED
   frame_clock.h frame_clock.cpp
   transport_clock.h transport_clock.cpp
   scheduler.h scheduler.cpp
+  graph_rate.h graph_rate.cpp
   graph_runtime.h graph_runtime.cpp
   probe_csv.h probe_csv.cpp
 )

@@ -168,6 +168,11 @@ SetBypassCommand::SetBypassCommand(GraphDocument& doc, NodeId id, bool bypassed)
     setText(QStringLiteral("%1 %2").arg(bypassed ? QStringLiteral("Bypass") : QStringLiteral("Enable"), doc.node(id)->name));
 }
 
+SetRateCommand::SetRateCommand(GraphDocument& doc, double hz) : doc_(doc), old_(doc.hasRate() ? doc.rate() : 0.0), new_(hz)
+{
+    setText(QStringLiteral("Graph rate %1 Hz").arg(hz, 0, 'g', 6));
+}
+
 MoveNodesCommand::MoveNodesCommand(GraphDocument& doc, QHash<NodeId, QPointF> positions)
     : doc_(doc), new_(std::move(positions))
 {

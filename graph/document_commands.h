@@ -146,6 +146,17 @@ private:
     bool bypassed_;
 };
 
+class SetRateCommand : public QUndoCommand {
+public:
+    SetRateCommand(GraphDocument& doc, double hz);
+    void redo() override { doc_.applySetRate(new_); }
+    void undo() override { doc_.applySetRate(old_); }
+
+private:
+    GraphDocument& doc_;
+    double old_, new_;   // 0: none given
+};
+
 // New positions for a set of nodes. Successive moves of the same set of nodes merge
 // into one undo step (a drag); a move of a different set starts a new one.
 class MoveNodesCommand : public QUndoCommand {

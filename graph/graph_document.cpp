@@ -1,5 +1,7 @@
 #include "graph_document.h"
 
+#include "graph_rate.h"
+
 #include "io/bounded_file.h"
 
 #include "document_commands.h"
@@ -493,6 +495,31 @@ bool GraphDocument::setBypassed(NodeId id, bool bypassed)
     return true;
 }
 
+double GraphDocument::rate() const { return rate_ > 0 ? rate_ : kDefaultGraphRate; }
+
+bool GraphDocument::setRate(double hz, QString* error)
+{
+    if (!isGraphRate(hz)) {
+        if (error)
+            *error = QStringLiteral("%1 Hz is not a graph rate: expected %2").arg(hz).arg(graphRateRule());
+        return false;
+    }
+    if (hasRate() && rate_ == hz)
+        return false;
+    undo_.push(new SetRateCommand(*this, hz));
+    return true;
+}
+
+void GraphDocument::applySetRate(double hzOrZero)
+{
+    const double before = rate();
+    rate_ = hzOrZero > 0 ? hzOrZero : 0.0;
+    if (rate() != before) {
+        emit rateChanged();
+        emit changed();
+    }
+}
+
 void GraphDocument::applySetBypassed(NodeId id, bool bypassed)
 {
     auto it = nodes_.find(id);
@@ -573,6 +600,7 @@ void GraphDocument::applyRemoveProbe(const ProbeRef& which)
 void GraphDocument::clear()
 {
     undo_.clear();
+    applySetRate(0);
     while (!probes_.isEmpty())
         applyRemoveProbe(probes_.last());
     while (!layout_.comments.isEmpty())
@@ -583,6 +611,7 @@ void GraphDocument::clear()
     for (NodeId id : nodeIds())
         applyRemoveNode(id);   // drops positions
     nextId_ = 1;
+    emit documentReset();
 }
 
 } // namespace kg

@@ -94,6 +94,10 @@ public:
     bool renameNode(NodeId id, const QString& name, QString* error = nullptr);
     // One undo step; false when the node does not exist or already is so.
     bool setBypassed(NodeId id, bool bypassed);
+    // The graph rate the file saves (graph_rate.h), one undo step ("Graph rate 120
+    // Hz"). False (nothing pushed) when it is not a graph rate (*error says so) or
+    // is the rate already in effect.
+    bool setRate(double hz, QString* error = nullptr);
     // Swaps the node's type in one undo step ("Replace <name> with <type>"). The node
     // keeps its id, name, position, bypass flag and every link; it gets newType at
     // its registered version; it keeps each parameter the new type declares whose
@@ -145,6 +149,11 @@ public:
     static bool isValidNodeName(const QString& name);
     QString describePort(NodeId id, const QString& port) const;   // "name.port"
     NodeId nextId() const { return nextId_; }
+    // The graph rate in Hz: the one the file gave or the user set, else
+    // kDefaultGraphRate. hasRate(): one was given (saved only then, so a file without
+    // "rate" reads and writes as before).
+    double rate() const;
+    bool hasRate() const { return rate_ > 0; }
     // Folder that relative file parameters are resolved against: the graph file's
     // folder once loaded or saved; empty (the working directory) for a new graph.
     QString baseDirectory() const { return baseDirectory_; }
@@ -169,6 +178,7 @@ public:
     void applySetParam(NodeId id, const QString& param, const QVariant& valueOrInvalid);
     void applyRename(NodeId id, const QString& name);
     void applySetBypassed(NodeId id, bool bypassed);
+    void applySetRate(double hzOrZero);   // 0: none given (the default applies)
     // nullopt removes the position. The node must exist when pos is set.
     void applySetPosition(NodeId id, std::optional<QPointF> pos);
     void applyInsertComment(int index, const LayoutComment& comment);   // 0 <= index <= size
@@ -178,7 +188,9 @@ public:
     // The node must exist; the port is not checked (the loader keeps unknown ones).
     bool applyInsertProbe(const ProbeRef& probe, int index = -1);
     void applyRemoveProbe(const ProbeRef& probe);
-    // Empties everything (nodes, links, layout, probes) and the undo stack.
+    // Empties everything (nodes, links, layout, probes, rate) and the undo stack, then
+    // emits documentReset(): what follows is another graph (ids are reused), so views
+    // and runtimes forget what they showed of this one. The file loader starts here.
     void clear();
 
 signals:
@@ -196,6 +208,8 @@ signals:
     void layoutChanged();                      // after any position or comment change
     void probeAdded(kg::NodeId node, const QString& port);
     void probeRemoved(kg::NodeId node, const QString& port);
+    void rateChanged();                        // rate() changed (changed() follows)
+    void documentReset();                      // clear(): the graph is another one now
     void changed();                            // the plan may need recompiling
 
 private:
@@ -208,6 +222,7 @@ private:
     QList<Link> links_;
     NodeId nextId_ = 1;
     QString baseDirectory_;
+    double rate_ = 0;   // 0: none given
     EditorLayout layout_;
     QList<ProbeRef> probes_;
     QUndoStack undo_;

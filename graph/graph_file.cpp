@@ -1,11 +1,15 @@
 #include "graph_file.h"
 
+#include "file_paths.h"
+#include "graph_rate.h"
+
 #include "io/bounded_file.h"
 
 #include "json_file.h"
 
 #include "node_registry.h"
 
+#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
@@ -74,6 +78,14 @@ public:
                                    .arg(v, 0, 'f', 0)
                                    .arg(kGraphFormatVersion));
             return finish();
+        }
+        if (root.contains("rate")) {
+            const QJsonValue rate = root.value("rate");
+            if (!rate.isDouble() || !isGraphRate(rate.toDouble())) {
+                error("$.rate", QStringLiteral("expected the graph rate, %1").arg(graphRateRule()));
+                return finish();
+            }
+            doc_.applySetRate(rate.toDouble());
         }
         readNodes(root.value("nodes"));
         if (result_.errors.isEmpty())
@@ -465,11 +477,14 @@ QJsonObject graphToJsonObject(const GraphDocument& doc, const QList<NodeId>& whi
         if (!probes.isEmpty())
             layoutJson["probes"] = probes;
     }
-    return QJsonObject{{"format", "kinegraph-graph"},
-                       {"version", kGraphFormatVersion},
-                       {"nodes", nodes},
-                       {"links", links},
-                       {"layout", layoutJson}};
+    QJsonObject root{{"format", "kinegraph-graph"},
+                     {"version", kGraphFormatVersion},
+                     {"nodes", nodes},
+                     {"links", links},
+                     {"layout", layoutJson}};
+    if (parts == GraphParts::WholeDocument && doc.hasRate())
+        root["rate"] = doc.rate();
+    return root;
 }
 
 QByteArray graphToJson(const GraphDocument& doc)
@@ -477,22 +492,49 @@ QByteArray graphToJson(const GraphDocument& doc)
     return QJsonDocument(graphToJsonObject(doc, doc.nodeIds(), GraphParts::WholeDocument)).toJson(QJsonDocument::Indented);
 }
 
-bool saveGraph(const QString& path, GraphDocument& doc, QString* error)
+bool saveGraph(const QString& path, GraphDocument& doc, QString* error, int* rebased)
 {
+    const QString folder = QFileInfo(path).absolutePath();
+    const bool moves = QDir::cleanPath(folder) != QDir::cleanPath(QFileInfo(doc.baseDirectory()).absoluteFilePath())
+                       || doc.baseDirectory().isEmpty();
+    const QList<FilePathRebase> rebases = moves ? filePathRebases(doc, folder) : QList<FilePathRebase>{};
+    QJsonObject root = graphToJsonObject(doc, doc.nodeIds(), GraphParts::WholeDocument);
+    if (!rebases.isEmpty()) {
+        QJsonArray nodes = root.value("nodes").toArray();
+        for (QJsonValueRef n : nodes) {
+            QJsonObject o = n.toObject();
+            const NodeId id = NodeId(o.value("id").toInt());
+            QJsonObject params = o.value("params").toObject();
+            bool touched = false;
+            for (const FilePathRebase& r : rebases)
+                if (r.node == id) {
+                    params[r.param] = r.to;
+                    touched = true;
+                }
+            if (!touched)
+                continue;
+            o["params"] = params;
+            n = o;
+        }
+        root["nodes"] = nodes;
+    }
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly)) {
         if (error)
             *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
         return false;
     }
-    f.write(graphToJson(doc));
+    f.write(QJsonDocument(root).toJson(QJsonDocument::Indented));
     if (!f.commit()) {
         if (error)
             *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());
         return false;
     }
-    doc.setBaseDirectory(QFileInfo(path).absolutePath());
+    applyFilePathRebases(doc, rebases);
+    doc.setBaseDirectory(folder);
     doc.undoStack()->setClean();
+    if (rebased)
+        *rebased = int(rebases.size());
     return true;
 }
 

@@ -1,6 +1,6 @@
 // Graph files (.kgraph): versioned JSON holding nodes, links and the editor layout.
 //
-//   { "format": "kinegraph-graph", "version": 1,
+//   { "format": "kinegraph-graph", "version": 1, "rate": 120,
 //     "nodes":  [ {"id": 1, "type": "math.muladd", "name": "muladd1", "params": {"b": 2}},
 //                 {"id": 2, "type": "my.osc", "name": "osc1", "typeVersion": 2, "params": {...}} ],
 //     "links":  [ {"from": {"node": 1, "port": "out"}, "to": {"node": 2, "port": "a"}} ],
@@ -18,6 +18,10 @@
 // the params before they are checked (no hook: they load as written); an upgrade
 // that fails, or a version newer than the registered one, is an error naming the
 // node and both versions. A node of unknown type keeps the version it was saved with.
+//
+// "rate" (optional, Hz in (0, 10000]; absent = 60, graph_rate.h) is the graph rate
+// the runners and the editor run at unless a command line's --rate overrides it;
+// saved only when the document has one (GraphDocument::hasRate).
 //
 // "bypass" (optional, true or false; absent = false) marks a bypassed node
 // (NodeRecord::bypassed); saving writes it only when true.
@@ -79,7 +83,10 @@ GraphLoadResult loadGraphFromObject(const QJsonObject& root, const QString& file
                                     const GraphReadOptions& options = {});
 // Writes atomically; on failure the old file is untouched, doc is unchanged and *error
 // names the file. On success the file's folder becomes doc's base directory and doc's
-// undo stack is marked clean (saved).
-bool saveGraph(const QString& path, GraphDocument& doc, QString* error);
+// undo stack is marked clean (saved). Saved into another folder than doc's base
+// directory, the relative file parameters are rebased onto it (file_paths.h), in the
+// file and then in doc, so the saved graph opens the same files; *rebased (when
+// given) gets how many were.
+bool saveGraph(const QString& path, GraphDocument& doc, QString* error, int* rebased = nullptr);
 
 } // namespace kg

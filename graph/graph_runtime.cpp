@@ -1,14 +1,20 @@
 #include "graph_runtime.h"
 
 #include "graph_document.h"
+#include "graph_rate.h"
 
 #include <algorithm>
 
 namespace kg {
 
-GraphRuntime::GraphRuntime(GraphDocument& doc, double rate, QObject* parent)
-    : QObject(parent), doc_(doc), rate_(rate > 0 ? rate : 60.0), status_(std::make_shared<NodeStatusSnapshot>())
+GraphRuntime::GraphRuntime(GraphDocument& doc, double rateOverride, QObject* parent)
+    : QObject(parent), doc_(doc), status_(std::make_shared<NodeStatusSnapshot>())
 {
+    Q_ASSERT(rateOverride == 0 || isGraphRate(rateOverride));
+    rateOverride_ = isGraphRate(rateOverride) ? rateOverride : 0.0;
+    lastRate_ = rate();
+    connect(&doc_, &GraphDocument::rateChanged, this, &GraphRuntime::rateMayHaveChanged);
+    connect(&doc_, &GraphDocument::documentReset, this, &GraphRuntime::documentReset);
     worker_ = std::make_unique<CompileWorker>([this](std::uint64_t generation, CompileResult result) {
         // Worker thread: hand the result to this object's thread.
         auto shared = std::make_shared<CompileResult>(std::move(result));
@@ -31,6 +37,53 @@ GraphRuntime::GraphRuntime(GraphDocument& doc, double rate, QObject* parent)
         drainProbes();
         refreshStatus();
     });
+}
+
+double GraphRuntime::rate() const { return rateOverride_ > 0 ? rateOverride_ : doc_.rate(); }
+
+bool GraphRuntime::setRate(double hz, QString* error)
+{
+    if (!isGraphRate(hz)) {
+        if (error)
+            *error = QStringLiteral("%1 Hz is not a graph rate: expected %2").arg(hz).arg(graphRateRule());
+        return false;
+    }
+    rateOverride_ = 0;
+    doc_.setRate(hz);
+    rateMayHaveChanged();   // the document's rate may have been hz already (the override dropped)
+    return true;
+}
+
+void GraphRuntime::rateMayHaveChanged()
+{
+    const double now = rate();
+    if (now == lastRate_)
+        return;
+    lastRate_ = now;
+    scheduleCompile();
+    emit rateChanged(now);
+}
+
+void GraphRuntime::documentReset()
+{
+    ++generation_;            // a compile of the previous graph on its way must not land
+    inFlight_ = false;
+    latestSubmitted_ = nullptr;
+    haveSubmitted_ = false;   // the same graph opened again compiles again
+    awaitingPlan_ = true;
+    status_ = std::make_shared<NodeStatusSnapshot>();
+    errors_.clear();
+    emit statusChanged();
+}
+
+const Plan* GraphRuntime::statusPlan()
+{
+    const Plan* current = scheduler_.currentPlan();
+    if (awaitingPlan_ && current && current == latestSubmitted_)
+        awaitingPlan_ = false;   // the new graph's plan runs
+    if (awaitingPlan_ || !scheduler_.running())
+        return latestSubmitted_;
+    return current;
 }
 
 GraphRuntime::~GraphRuntime()
@@ -162,7 +215,7 @@ void GraphRuntime::requestCompile()
     compileQueued_ = false;
     flushProbeSync();
     scheduler_.collectRetired();
-    GraphSnapshot now = GraphSnapshot::of(doc_, &probes_, PrepareContext{rate_});
+    GraphSnapshot now = GraphSnapshot::of(doc_, &probes_, PrepareContext{rate()});
     if (haveSubmitted_ && now.samePlanAs(submitted_)) {
         ++generation_;     // a compile in flight (of an edit since undone) must not land
         inFlight_ = false;
@@ -187,7 +240,7 @@ bool GraphRuntime::sync()
     scheduler_.collectRetired();
     ++generation_;     // a worker compile in flight is overtaken
     inFlight_ = false;
-    requested_ = GraphSnapshot::of(doc_, &probes_, PrepareContext{rate_});
+    requested_ = GraphSnapshot::of(doc_, &probes_, PrepareContext{rate()});
     if (haveSubmitted_ && requested_.samePlanAs(submitted_)) {
         if (!errors_.isEmpty()) {
             errors_.clear();
@@ -235,6 +288,7 @@ void GraphRuntime::takeResult(std::uint64_t generation, CompileResult result)
                 bits |= std::uint64_t(1) << o;
         served_.emplace_back(plan.opInfo(i).id, bits);
     }
+    latestSubmitted_ = result.plan.get();
     scheduler_.submit(std::move(result.plan));
     emit compiled();
 }
@@ -247,8 +301,9 @@ void GraphRuntime::refreshStatus()
     s->lastFrameNs = scheduler_.lastFrameNs();
     s->maxFrameNs = scheduler_.maxFrameNs();
     s->lateFrames = scheduler_.lateFrames();
-    // currentPlan() stays alive until this thread's next collectRetired().
-    if (const Plan* plan = scheduler_.currentPlan()) {
+    // Both the current plan and the latest submitted one stay alive until this
+    // thread's next submit() or collectRetired().
+    if (const Plan* plan = statusPlan()) {
         readPlanStatus(*plan, *s);
         std::vector<NodeId> bypassed;
         if (haveSubmitted_)

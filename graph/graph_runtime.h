@@ -13,6 +13,17 @@
 // While the document does not compile the last good plan keeps running and
 // lastErrors() says why the new one was refused.
 //
+// The rate (graph_rate.h): the runtime is the one owner of the rate a graph runs at.
+// It is the document's (saved with the graph) unless the runtime was made with an
+// override (a command line's --rate); setRate() changes the document's and drops the
+// override. A change recompiles (queued) like any edit: the probes, their rings and
+// histories and the running stream are kept, and rateChanged() tells the clock that
+// paces the run (ui/shell/transport.h), which takes the new rate at its next frame.
+//
+// Opening another graph (the document cleared or reloaded, documentReset()): the
+// status snapshot is emptied at once and statusChanged() fires, so no view shows the
+// previous graph's node problems, duration or frame while the new plan compiles.
+//
 // Node status for the UI: refreshStatus() (or a timer, setStatusInterval, which also
 // drains the probes) reads the running plan (node status, source duration), the
 // scheduler's statistics (frames, frame times, late frames) and the probe histories
@@ -38,12 +49,19 @@ class GraphDocument;
 class GraphRuntime : public QObject {
     Q_OBJECT
 public:
-    GraphRuntime(GraphDocument& doc, double rate, QObject* parent = nullptr);
+    // rateOverride: a graph rate (isGraphRate) runs at it whatever the document says;
+    // 0 follows the document's rate. Callers parse it with parseGraphRate; anything
+    // else is not a rate and is ignored (asserted in debug builds).
+    explicit GraphRuntime(GraphDocument& doc, double rateOverride = 0, QObject* parent = nullptr);
     ~GraphRuntime() override;
 
     Scheduler& scheduler() { return scheduler_; }
     const GraphDocument& document() const { return doc_; }
-    double rate() const { return rate_; }
+    double rate() const;                                  // Hz: the override, else the document's
+    double rateOverride() const { return rateOverride_; }  // 0: none
+    // The document's rate (one undo step), the override dropped. False with *error for
+    // a value that is not a graph rate (nothing changes).
+    bool setRate(double hz, QString* error = nullptr);
 
     // ---- probes: the document's probe list is the one model -------------------------
     // Every probe the document lists on an output its type has gets a ring (made when
@@ -105,8 +123,16 @@ signals:
     // nothing was compiled, and lastErrors() is now empty.
     void upToDate();
     void statusChanged();
+    void rateChanged(double hz);   // rate() changed; the plan at the new rate follows
 
 private:
+    void rateMayHaveChanged();
+    void documentReset();
+    // The plan whose node status refreshStatus() reads: the running one; but while the
+    // scheduler is stopped, and after documentReset() until the new graph's plan runs,
+    // the one submitted last (what the next frame runs; nullptr before any), so no view
+    // shows the status of a plan that is not the graph's.
+    const Plan* statusPlan();
     void scheduleCompile();
     void takeResult(std::uint64_t generation, CompileResult result);
     void syncProbes();   // rings and histories for exactly the document's probes
@@ -120,7 +146,8 @@ private:
     const Tap* findTap(NodeId node, const QString& port) const;
 
     GraphDocument& doc_;
-    double rate_ = 60.0;
+    double rateOverride_ = 0;
+    double lastRate_ = 0;              // rate() when rateChanged() last fired (or at start)
     std::vector<Tap> taps_;            // in the document's probe order
     std::vector<ProbeEntry> extraTaps_;   // setExtraTaps: after the document's
     std::vector<std::pair<NodeId, std::uint64_t>> served_;   // of the last submitted plan, per op
@@ -134,6 +161,8 @@ private:
     bool haveSubmitted_ = false;
     GraphSnapshot requested_;          // the latest request's snapshot
     bool inFlight_ = false;            // requested_ is being compiled by the worker
+    const Plan* latestSubmitted_ = nullptr;   // owned by the scheduler (see statusPlan)
+    bool awaitingPlan_ = false;        // documentReset() until the new graph's plan runs
     std::uint64_t generation_ = 0;
     std::uint64_t dropped_ = 0;
     QList<CompileError> errors_;

@@ -1,5 +1,7 @@
 #include "scheduler.h"
 
+#include "graph_rate.h"
+
 #include "cycle_clock.h"
 
 #include <algorithm>
@@ -65,10 +67,8 @@ void Scheduler::collectRetired()
 
 std::int64_t Scheduler::runOffline(std::int64_t frames, double rate, const std::function<void(std::int64_t)>& afterFrame)
 {
-    if (running())
+    if (running() || !isGraphRate(rate))
         return -1;
-    if (rate <= 0)
-        rate = 60.0;
     beginRun();
     FrameContext ctx;
     ctx.rate = rate;

@@ -47,7 +47,8 @@ public:
     // The clock pacing the real-time run (e.g. a TransportClock to control), owned by
     // the scheduler from start() to stop(); nullptr when not running. Control thread.
     FrameClock* clock() const { return clock_.get(); }
-    // Runs `frames` frames on this thread (refused while real-time runs: returns -1).
+    // Runs `frames` frames on this thread at `rate` Hz. Refused (returns -1) while
+    // real-time runs or when rate is not a graph rate (graph_rate.h).
     // afterFrame(frame), if set, is called after each frame (e.g. to drain probes).
     std::int64_t runOffline(std::int64_t frames, double rate,
                             const std::function<void(std::int64_t)>& afterFrame = {});

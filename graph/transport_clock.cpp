@@ -1,5 +1,7 @@
 #include "transport_clock.h"
 
+#include "graph_rate.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -10,8 +12,16 @@ namespace kg {
 static_assert(std::atomic<double>::is_always_lock_free, "TransportClock's controls must be lock-free");
 
 TransportClock::TransportClock(double rate, bool playing)
-    : rate_(rate > 0 && std::isfinite(rate) ? rate : 60.0), playing_(playing)
+    : rate_(rate > 0 && std::isfinite(rate) ? rate : 60.0), wantRate_(rate_.load()), playing_(playing)
 {
+}
+
+void TransportClock::setRate(double hz)
+{
+    if (!isGraphRate(hz))
+        return;
+    if (wantRate_.exchange(hz, std::memory_order_acq_rel) != hz)
+        notify(true);
 }
 
 void TransportClock::notify(bool restartsSchedule)
@@ -75,7 +85,7 @@ void TransportClock::restartSchedule(Clock::time_point now)
 double TransportClock::advance()
 {
     ++count_;
-    double t = base_ + double(count_) / rate_;
+    double t = base_ + double(count_) / rate_.load(std::memory_order_relaxed);
     const double length = loopLength_.load(std::memory_order_acquire);
     if (loop_.load(std::memory_order_acquire) && length > 0 && t >= length - 1e-9) {
         base_ = 0.0;   // the playhead wraps to the start
@@ -96,9 +106,17 @@ bool TransportClock::cook(FrameContext& frame, double t)
 bool TransportClock::waitForFrame(FrameContext& frame, const std::atomic<bool>& stop)
 {
     using namespace std::chrono;
-    frame.rate = rate_;
-    frame.dt = 1.0 / rate_;
     for (;;) {
+        const double want = wantRate_.load(std::memory_order_acquire);
+        if (want != rate_.load(std::memory_order_relaxed)) {
+            // Counted on from the last cooked frame: its time becomes the base.
+            base_ = base_ + double(count_) / rate_.load(std::memory_order_relaxed);
+            count_ = 0;
+            rate_.store(want, std::memory_order_relaxed);
+        }
+        const double rate = rate_.load(std::memory_order_relaxed);
+        frame.rate = rate;
+        frame.dt = 1.0 / rate;
         // Loaded first: a control call after this load makes the paused wait return.
         const std::uint32_t events = events_.load(std::memory_order_acquire);
         if (stop.load(std::memory_order_relaxed))
@@ -130,7 +148,7 @@ bool TransportClock::waitForFrame(FrameContext& frame, const std::atomic<bool>& 
             seenEpoch_ = epoch;
             restartSchedule(now);
         }
-        const duration<double> period(1.0 / (rate_ * speed_.load(std::memory_order_acquire)));
+        const duration<double> period(1.0 / (rate * speed_.load(std::memory_order_acquire)));
         const auto due = anchor_ + duration_cast<Clock::duration>(period * double(scheduled_ + 1));
         if (now >= due) {
             if (now - due > period) {

@@ -23,6 +23,9 @@
 //    at once, paused or playing (paused: the user sees the frame; seek(time())
 //    re-cooks the current one). Playback, if on, goes on from there.
 //  - setSpeed(s) (s > 0 and finite; else ignored): wall pacing only, as above.
+//  - setRate(hz) (a graph rate; else ignored): from the next frame on, frames are
+//    1/hz apart, counted on from the last cooked frame's time (the playhead does not
+//    jump), and the schedule restarts from now.
 //  - setLoop(on, length): while on with length > 0, a frame whose time would be at or
 //    past `length` plays at time 0 instead, and counting starts again from 0.
 //  - Late ("dropped") frames, lateFrames(): while playing, a frame that begins more
@@ -47,7 +50,7 @@ public:
     explicit TransportClock(double rate, bool playing = false);
 
     // ---- FrameClock (scheduler thread, except wake and lateFrames) ----------------
-    double rate() const override { return rate_; }
+    double rate() const override { return rate_.load(std::memory_order_relaxed); }
     bool waitForFrame(FrameContext& frame, const std::atomic<bool>& stop) override;
     void wake() override;
     std::uint64_t lateFrames() const override { return late_.load(std::memory_order_relaxed); }
@@ -58,6 +61,7 @@ public:
     void step();
     void seek(double seconds);
     void setSpeed(double speed);
+    void setRate(double hz);
     void setLoop(bool loop, double lengthSeconds);
 
     // ---- queries: any thread -------------------------------------------------------
@@ -77,7 +81,8 @@ private:
     double advance();                          // scheduler thread: the next frame's time
     void restartSchedule(Clock::time_point now);
 
-    const double rate_;
+    std::atomic<double> rate_;          // written by the scheduler thread (from wantRate_)
+    std::atomic<double> wantRate_;      // setRate
     // Controls (written by any thread).
     std::atomic<bool> playing_;
     std::atomic<int> steps_{0};                  // step() calls not yet cooked

@@ -388,7 +388,7 @@ private slots:
         const CliResult r = runCli({"calibrate", swordGraph(), "--set", "take.file=" + tmp.filePath("stance.csv"),
                                     "--set", "performer.file=" + tmp.filePath("base.json"), "--set",
                                     QStringLiteral("feet.floor_y=%1").arg(s.floorY), "--body", tmp.filePath("base.json"),
-                                    "--start", "0.5", "--seconds", "2", "--out", out, "--graph-out", graphOut});
+                                    "--start", "0.5", "--seconds", "2", "--rate", "120", "--out", out, "--graph-out", graphOut});
         QVERIFY2(r.exitCode == 0, qPrintable(r.err + r.out));
         QVERIFY2(r.out.contains("source: take (source.take), 240 frames at 120 Hz from 0.500 s"), qPrintable(r.out));
         QVERIFY(r.out.contains("left_elbow   240/240"));
@@ -490,8 +490,13 @@ private slots:
         QVERIFY(oneLineError(calib(stance, {"--height", "1.7", "--source", "performer"}),
                              "--source NODE 'performer': a body.performer is not a tracker source", 1));
         // A third of the shoulder's samples valid.
-        QVERIFY(oneLineError(calib(tmp.filePath("sparse.csv"), {"--height", "1.7", "--seconds", "1"}),
+        QVERIFY(oneLineError(calib(tmp.filePath("sparse.csv"), {"--height", "1.7", "--seconds", "1", "--rate", "120"}),
                              "take: shoulder: 40 of 120 samples valid, at least 50% are needed", 1));
+        // Without --rate the capture runs at the graph's rate (the file has none: 60 Hz).
+        QVERIFY(oneLineError(calib(tmp.filePath("sparse.csv"), {"--height", "1.7", "--seconds", "1"}),
+                             "take: shoulder: 20 of 60 samples valid", 1));
+        QVERIFY(oneLineError(calib(stance, {"--height", "1.7", "--rate", "0"}),
+                             "calibrate: --rate: '0' is not a graph rate: expected a number of Hz in (0, 10000]", 2));
         // A window past the take's end.
         QVERIFY(oneLineError(calib(stance, {"--height", "1.7", "--start", "1.5", "--seconds", "1"}),
                              "take finished at 2.", 1));

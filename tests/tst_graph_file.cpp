@@ -2,9 +2,12 @@
 // node types and parameters, and atomic saving.
 #include "graph/compiler.h"
 #include "graph/graph_file.h"
+#include "graph/graph_rate.h"
+#include "graph/params.h"
 #include "support/test_nodes.h"
 
 #include <QDir>
+#include <cmath>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -66,6 +69,8 @@ private slots:
     void loadMissingFileNamesPath();
     void saveIntoMissingDirectoryFails();
     void failedSaveKeepsOldFile();
+    void saveElsewhereRebasesRelativeFilePaths();
+    void rateIsSavedAndChecked();
 
 private:
     NodeRegistry registry_;
@@ -466,6 +471,86 @@ void TestGraphFile::failedSaveKeepsOldFile()
     QVERIFY2(error.startsWith(path + ": "), qPrintable(error));
     QCOMPARE(readAll(path), before);
     QCOMPARE(QDir(sub).entryList(QDir::Files | QDir::Hidden), QStringList{"g.kgraph"});   // no temp file left
+}
+
+
+// Save As into another folder: a relative file parameter names the same file from
+// there (the editor's Save As of an example pointed nowhere: ../takes/... kept as it
+// was). Near: relative; far (more than two folders up): absolute.
+void TestGraphFile::saveElsewhereRebasesRelativeFilePaths()
+{
+    QTemporaryDir dir;
+    QVERIFY(dir.isValid());
+    const QString graphs = dir.filePath("project/graphs");
+    QVERIFY(QDir().mkpath(graphs));
+    GraphDocument doc(registry_);
+    doc.setBaseDirectory(graphs);
+    const NodeId rel = doc.addNode("source.take", "rel");
+    const NodeId abs = doc.addNode("source.take", "abs");
+    const NodeId mem = doc.addNode("source.take", "mem");
+    QVERIFY(doc.setParam(rel, "file", "../takes/t.csv"));
+    QVERIFY(doc.setParam(abs, "file", dir.filePath("elsewhere/u.csv")));
+    QVERIFY(doc.setParam(mem, "file", "memory:take"));
+    const QString takeFile = QDir::cleanPath(dir.filePath("project/takes/t.csv"));
+    QString error;
+    int rebased = -1;
+    // The same folder: nothing moves.
+    QVERIFY2(saveGraph(graphs + "/g.kgraph", doc, &error, &rebased), qPrintable(error));
+    QCOMPARE(rebased, 0);
+    QCOMPARE(doc.paramValue(rel, "file").toString(), QString("../takes/t.csv"));
+    // One folder down: one more step up, in the file and in the document.
+    QVERIFY(QDir().mkpath(graphs + "/sub"));
+    QVERIFY2(saveGraph(graphs + "/sub/g.kgraph", doc, &error, &rebased), qPrintable(error));
+    QCOMPARE(rebased, 1);
+    QCOMPARE(doc.paramValue(rel, "file").toString(), QString("../../takes/t.csv"));
+    QCOMPARE(doc.baseDirectory(), graphs + "/sub");
+    GraphDocument reopened(registry_);
+    QVERIFY(loadGraph(graphs + "/sub/g.kgraph", reopened).ok);
+    QCOMPARE(QDir::cleanPath(resolveFilePath(reopened.paramValue(reopened.findNode("rel"), "file").toString(),
+                                             reopened.baseDirectory())),
+             takeFile);
+    QCOMPARE(reopened.paramValue(reopened.findNode("abs"), "file").toString(), dir.filePath("elsewhere/u.csv"));
+    QCOMPARE(reopened.paramValue(reopened.findNode("mem"), "file").toString(), QString("memory:take"));
+    // Far away: absolute.
+    const QString far = dir.filePath("a/b/c");
+    QVERIFY(QDir().mkpath(far));
+    QVERIFY2(saveGraph(far + "/g.kgraph", doc, &error, &rebased), qPrintable(error));
+    QCOMPARE(rebased, 1);
+    QCOMPARE(doc.paramValue(rel, "file").toString(), takeFile);
+    QVERIFY(doc.undoStack()->isClean());
+}
+
+// "rate": saved when the document has one, read back, refused when it is no rate.
+void TestGraphFile::rateIsSavedAndChecked()
+{
+    QTemporaryDir dir;
+    GraphDocument doc(registry_);
+    QVERIFY(test::buildGraph(doc, "m=math.muladd", {}));
+    QVERIFY(!doc.hasRate());
+    QCOMPARE(doc.rate(), kDefaultGraphRate);
+    QVERIFY(!graphToJson(doc).contains("\"rate\""));   // files without one stay as they were
+    QString error;
+    QVERIFY(!doc.setRate(0, &error));
+    QVERIFY2(error.contains("(0, 10000]"), qPrintable(error));
+    QVERIFY(!doc.setRate(std::nan(""), &error));
+    QVERIFY(doc.setRate(120));
+    QCOMPARE(doc.rate(), 120.0);
+    QVERIFY(!doc.undoStack()->isClean());   // a change of the graph, saved with it
+    doc.undoStack()->undo();
+    QVERIFY(!doc.hasRate());
+    doc.undoStack()->redo();
+    const QString path = dir.filePath("g.kgraph");
+    QVERIFY2(saveGraph(path, doc, &error), qPrintable(error));
+    GraphDocument loaded(registry_);
+    QVERIFY(loadGraph(path, loaded).ok);
+    QCOMPARE(loaded.rate(), 120.0);
+    for (const char* bad : {"0", "-5", "\"fast\"", "20000"}) {
+        QByteArray text = readAll(path);
+        text.replace("\"rate\": 120", QByteArray("\"rate\": ") + bad);
+        GraphDocument d(registry_);
+        const GraphLoadResult r = loadGraphFromJson(text, "bad.kgraph", d);
+        QVERIFY2(!r.ok && r.errorText().contains("$.rate"), qPrintable(QString(bad) + ": " + r.errorText()));
+    }
 }
 
 } // namespace kg

@@ -671,7 +671,7 @@ private slots:
         EditorOptions o;
         o.settingsFile = dir.filePath("settings.ini");
         o.recoveryDir = dir.filePath("recovery");
-        o.rate = kRate;
+        o.rateOverride = kRate;
         o.autosaveMs = 600000;
         o.showError = [](const QString&, const QString& m) { QFAIL(qPrintable(m)); };
         MainWindow window(registry_, o);
@@ -695,8 +695,10 @@ private slots:
         doc.undoStack()->undo();
         QVERIFY(!item->isProbed());
         QVERIFY(window.scopes()->probesOf(0).isEmpty());
-        // A new runtime (rate change): the panel reads the new one.
+        // A rate change: the same runtime at the new rate, which the scopes read.
+        GraphRuntime* runtime = window.runtime();
         window.setRate(120.0);
+        QCOMPARE(window.runtime(), runtime);
         QCOMPARE(window.scopes()->runtime(), window.runtime());
         QCOMPARE(window.scopes()->scope(0)->frameRate(), 120.0);
     }

@@ -6,7 +6,9 @@
 //
 // The recovery test runs this executable again as a child editor
 // (--autosave-child DIR) and kills it with SIGKILL once it has autosaved.
+#include "graph/file_paths.h"
 #include "graph/graph_file.h"
+#include "graph/params.h"
 #include "graph/graph_runtime.h"
 #include "graph/node_registry.h"
 #include "nodes/builtin_library.h"
@@ -63,13 +65,13 @@ struct Answers {
     QStringList questions, errors;
 };
 
-EditorOptions optionsIn(const QString& dir, Answers& answers, double rate = 60.0)
+EditorOptions optionsIn(const QString& dir, Answers& answers, double rate = 0)
 {
     EditorOptions o;
     o.settingsFile = dir + QStringLiteral("/settings.ini");
     o.recoveryDir = dir + QStringLiteral("/recovery");
     o.examplesDir = examplesDir();
-    o.rate = rate;
+    o.rateOverride = rate;
     o.statusIntervalMs = 50;
     o.askSaveChanges = [&answers](const QString& q) {
         answers.questions << q;
@@ -157,7 +159,7 @@ private slots:
         QVERIFY(!w.calibration()->running());
     }
 
-    void openSaveReopenIsByteIdenticalForEveryExample()
+    void saveAsElsewhereKeepsEveryExampleAndItsFiles()
     {
         QTemporaryDir dir;
         Answers answers;
@@ -172,7 +174,21 @@ private slots:
             QVERIFY(w.openFile(a));
             QVERIFY(w.saveAs(b));
             QVERIFY2(readAll(a) == readAll(b), qPrintable(name));
-            QVERIFY2(readAll(a) == readAll(example(name)), qPrintable(name + ": the saved file differs from the example at " + firstDifference(readAll(a), readAll(example(name)))));
+            // What the file says is the example's, its file paths rebased onto the new
+            // folder (Save As elsewhere): the same files, from there.
+            GraphDocument original(registry_);
+            QVERIFY(loadGraph(example(name), original).ok);
+            moveToDirectory(original, dir.path());
+            QVERIFY2(readAll(a) == graphToJson(original), qPrintable(name + ": the saved file differs from the example at " + firstDifference(readAll(a), graphToJson(original))));
+            GraphDocument saved(registry_);
+            QVERIFY(loadGraph(a, saved).ok);
+            GraphDocument again(registry_);
+            QVERIFY(loadGraph(example(name), again).ok);
+            for (NodeId id : again.nodeIds())
+                for (const ParamSpec& spec : again.typeOf(id) ? again.typeOf(id)->params : std::vector<ParamSpec>{})
+                    if (spec.isFilePath)
+                        QCOMPARE(QFileInfo(resolveFilePath(saved.paramValue(id, spec.name).toString(), saved.baseDirectory())).absoluteFilePath(),
+                                 QFileInfo(resolveFilePath(again.paramValue(id, spec.name).toString(), again.baseDirectory())).absoluteFilePath());
         }
         QVERIFY(answers.questions.isEmpty());   // nothing was ever unsaved
     }

@@ -1,11 +1,12 @@
 // kinegraph: the editor. `kinegraph [FILE.kgraph]`; with no file it opens the sword
 // example and plays its bundled take, so a first-time user sees the pipeline run.
-// Options: --rate HZ (graph rate, default 60), --no-play, --screenshot PNG (render the
+// Options: --rate HZ (run at this graph rate instead of the file's), --no-play, --screenshot PNG (render the
 // window to PNG after --after-ms milliseconds, default 3000, and quit: docs and CI),
 // --select NAME (select a node: the inspector shows it), --probe NODE.PORT (repeatable:
 // show the port in the current scope), --screenshot-dock NAME (with --screenshot: the
 // dock of that object name alone, floated at 1400 x 620, e.g. scopeDock).
 #include "app/cli_common.h"
+#include "graph/graph_rate.h"
 #include "graph/node_registry.h"
 #include "ui/canvas/graph_scene.h"
 #include "ui/scopes/scope_panel.h"
@@ -49,7 +50,7 @@ int main(int argc, char** argv)
     parser.addHelpOption();
     parser.addVersionOption();
     parser.addPositionalArgument(QStringLiteral("file"), QStringLiteral("Graph to open (.kgraph)."), QStringLiteral("[FILE]"));
-    const QCommandLineOption rate(QStringLiteral("rate"), QStringLiteral("Graph rate in Hz (default 60)."), QStringLiteral("HZ"), QStringLiteral("60"));
+    const QCommandLineOption rate(QStringLiteral("rate"), QStringLiteral("Graph rate in Hz instead of the graph file's (its \"rate\", default 60)."), QStringLiteral("HZ"));
     const QCommandLineOption noPlay(QStringLiteral("no-play"), QStringLiteral("Do not start playing."));
     const QCommandLineOption shot(QStringLiteral("screenshot"), QStringLiteral("Render the window to PNG and quit."), QStringLiteral("PNG"));
     const QCommandLineOption after(QStringLiteral("after-ms"), QStringLiteral("Delay before --screenshot (default 3000)."), QStringLiteral("MS"), QStringLiteral("3000"));
@@ -63,10 +64,14 @@ int main(int argc, char** argv)
     kg::cli::setUpRegistry(registry, {});
 
     kg::ui::EditorOptions options;
-    options.rate = parser.value(rate).toDouble();
-    if (!(options.rate > 0 && options.rate <= 10000)) {
-        std::fprintf(stderr, "kinegraph: --rate %s: expected a rate in Hz in (0, 10000]\n", qPrintable(parser.value(rate)));
-        return 2;
+    if (parser.isSet(rate)) {
+        QString why;
+        const std::optional<double> hz = kg::parseGraphRate(parser.value(rate), &why);
+        if (!hz) {
+            std::fprintf(stderr, "kinegraph: --rate: %s\n", qPrintable(why));
+            return 2;
+        }
+        options.rateOverride = *hz;
     }
     options.examplesDir = qEnvironmentVariable("KINEGRAPH_EXAMPLES", QStringLiteral(KG_EXAMPLES_DIR));
     if (parser.isSet(shot)) {
@@ -84,7 +89,7 @@ int main(int argc, char** argv)
     const bool restored = !parser.isSet(shot) && window.offerRecovery();
     if (!restored) {
         const QStringList files = parser.positionalArguments();
-        const QString file = files.isEmpty() ? QDir(options.examplesDir).filePath(QStringLiteral("sword-fitted.kgraph")) : files.first();
+        const QString file = files.isEmpty() ? window.defaultExample() : files.first();
         if (!window.openFile(file) && !files.isEmpty())
             std::fprintf(stderr, "kinegraph: cannot open %s\n", qPrintable(file));
     }

@@ -7,24 +7,6 @@
 
 namespace kg::ui {
 
-QString storedFilePath(const QString& chosen, const QString& baseDirectory)
-{
-    if (chosen.isEmpty())
-        return chosen;
-    const QString absolute = QDir::cleanPath(QFileInfo(QDir::fromNativeSeparators(chosen)).absoluteFilePath());
-    if (baseDirectory.isEmpty())
-        return absolute;
-    const QDir base(QFileInfo(QDir::fromNativeSeparators(baseDirectory)).absoluteFilePath());
-    const QString relative = QDir::cleanPath(base.relativeFilePath(absolute));
-    if (QDir::isAbsolutePath(relative))   // another drive
-        return absolute;
-    int up = 0;
-    for (const QString& part : relative.split(QLatin1Char('/')))
-        if (part == QLatin1String(".."))
-            ++up;
-    return up <= kMaxRelativeUpSteps ? relative : absolute;
-}
-
 QString fileDialogStart(const QString& current, const QString& baseDirectory)
 {
     if (!current.isEmpty()) {

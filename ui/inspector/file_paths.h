@@ -1,24 +1,18 @@
-// How the inspector stores a file the user picked. The engine resolves a relative
-// file parameter against the graph file's folder (GraphDocument::baseDirectory,
-// resolveFilePath in graph/params.h), so a graph and its takes can move together:
-// a file inside that folder, or near it, is stored relative to it.
+// Where the inspector's file dialogs start. How a picked file is stored
+// (storedFilePath: relative to the graph's folder when near it) is the graph
+// layer's rule, graph/file_paths.h, shared with Save As's rebasing.
 //
 // Thread: any (pure functions of their arguments; QDir/QFileInfo only read paths).
 #pragma once
+
+#include "graph/file_paths.h"
 
 #include <QString>
 
 namespace kg::ui {
 
-// At most this many ".." steps make a path "near" the graph's folder
-// (examples/graphs -> ../takes/a.csv, ../../data/b.bvh).
-inline constexpr int kMaxRelativeUpSteps = 2;
-
-// `chosen` as a file parameter stores it: relative to `baseDirectory` (forward
-// slashes) when inside it or at most kMaxRelativeUpSteps folders above; absolute
-// otherwise, and always when `baseDirectory` is empty (a graph not saved yet, where
-// a relative path would follow the working directory). Empty stays empty.
-QString storedFilePath(const QString& chosen, const QString& baseDirectory);
+using kg::kMaxRelativeUpSteps;
+using kg::storedFilePath;
 
 // Where a file dialog for `current` (a stored value) starts: the folder of the file
 // it resolves to, else `baseDirectory`, else the working directory.

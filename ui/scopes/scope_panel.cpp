@@ -272,6 +272,7 @@ GraphRuntime* ScopePanel::runtime() const { return runtime_.data(); }
 void ScopePanel::setRuntime(GraphRuntime* runtime)
 {
     QObject::disconnect(statusConnection_);
+    QObject::disconnect(rateConnection_);
     runtime_ = runtime;
     for (int i = 0; i < scopeCount(); ++i) {
         ScopeWidget* s = scope(i);
@@ -280,8 +281,15 @@ void ScopePanel::setRuntime(GraphRuntime* runtime)
         if (runtime)
             s->setFrameRate(runtime->rate());
     }
-    if (runtime)
+    if (runtime) {
         statusConnection_ = QObject::connect(runtime, &GraphRuntime::statusChanged, this, &ScopePanel::refresh);
+        // The rate changes under a running graph: the histories go on (kept by the
+        // runtime), only the frame rate the scopes read them at changes.
+        rateConnection_ = QObject::connect(runtime, &GraphRuntime::rateChanged, this, [this](double hz) {
+            for (int i = 0; i < scopeCount(); ++i)
+                scope(i)->setFrameRate(hz);
+        });
+    }
     refresh();
 }
 

@@ -76,7 +76,7 @@ private:
 
     GraphDocument& doc_;
     QPointer<GraphRuntime> runtime_;
-    QMetaObject::Connection statusConnection_;
+    QMetaObject::Connection statusConnection_, rateConnection_;
     QTabWidget* tabs_ = nullptr;
     int scopesMade_ = 0;
     QString lastMessage_;

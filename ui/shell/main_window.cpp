@@ -27,6 +27,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QPainter>
 #include <QTimer>
@@ -61,7 +62,7 @@ MainWindow::MainWindow(const NodeRegistry& registry, EditorOptions options, QWid
                      [this](const QString& message) { error(tr("Record"), message); });
     QObject::connect(transport_, &Transport::stateChanged, this, &MainWindow::updateStatusBar);
     buildDocks();
-    makeRuntime(options_.rate);
+    makeRuntime();
     buildMenus();
 
     statusLabel_ = new QLabel(this);
@@ -206,10 +207,9 @@ void MainWindow::buildDocks()
     addToolBar(Qt::TopToolBarArea, bar);
 }
 
-void MainWindow::makeRuntime(double rate)
+void MainWindow::makeRuntime()
 {
-    transport_->setRuntime(nullptr);
-    runtime_ = std::make_unique<GraphRuntime>(doc_, rate);
+    runtime_ = std::make_unique<GraphRuntime>(doc_, options_.rateOverride);
     runtime_->setStatusInterval(options_.statusIntervalMs);
     inspector_->setRuntime(runtime_.get());
     scopes_->setRuntime(runtime_.get());
@@ -228,16 +228,31 @@ void MainWindow::makeRuntime(double rate)
         transportBar_->refresh();
         updateStatusBar();
     });
+    QObject::connect(runtime_.get(), &GraphRuntime::rateChanged, this, [this](double hz) {
+        problems_->log(tr("graph rate %1 Hz").arg(hz, 0, 'g', 6));
+        updateStatusBar();
+    });
     transport_->setRuntime(runtime_.get());
     runtime_->requestCompile();
 }
 
 void MainWindow::setRate(double rate)
 {
-    if (runtime_ && runtime_->rate() == rate)
-        return;
-    makeRuntime(rate);
+    QString why;
+    if (!runtime_->setRate(rate, &why))
+        error(tr("Graph rate"), why);
+}
+
+QString MainWindow::defaultExample() const { return QDir(options_.examplesDir).filePath(QLatin1String(kDefaultExample)); }
+
+void MainWindow::documentReplaced(bool wasPlaying)
+{
+    for (ViewportPanel* v : viewports_)
+        v->forgetFrame();
+    transportBar_->refresh();
     updateStatusBar();
+    if (wasPlaying)
+        transport_->play();
 }
 
 void MainWindow::buildMenus()
@@ -255,7 +270,7 @@ void MainWindow::buildMenus()
     file->addSeparator();
     file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
     file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save graph"), path_, tr("Kinegraph graphs (*.kgraph)"));
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save graph"), saveAsStart(), tr("Kinegraph graphs (*.kgraph)"));
         if (!path.isEmpty())
             saveAs(path.endsWith(QLatin1String(".kgraph")) ? path : path + QStringLiteral(".kgraph"));
     });
@@ -304,7 +319,6 @@ void MainWindow::buildMenus()
     for (double r : {30.0, 60.0, 120.0, 240.0}) {
         QAction* a = rates->addAction(QStringLiteral("%1 Hz").arg(r), this, [this, r] { setRate(r); });
         a->setCheckable(true);
-        a->setChecked(r == options_.rate);
         QObject::connect(rates, &QMenu::aboutToShow, a, [this, a, r] { a->setChecked(runtime_ && runtime_->rate() == r); });
     }
 }
@@ -419,11 +433,13 @@ void MainWindow::newGraph()
 {
     if (!maybeSave())
         return;
+    const bool wasPlaying = transport_->playing();
     transport_->stop();
     doc_.clear();
     doc_.setBaseDirectory({});
     forgetRecovery();
     setCurrentFile({});
+    documentReplaced(wasPlaying);
 }
 
 bool MainWindow::loadInto(const QString& path, const QString& sourcePath)
@@ -439,14 +455,17 @@ bool MainWindow::loadInto(const QString& path, const QString& sourcePath)
     }
     for (const GraphFileIssue& w : check.warnings)
         problems_->log(w.text());
+    const bool wasPlaying = transport_->playing();
     transport_->stop();
     const GraphLoadResult r = loadGraphFromJson(graphToJson(scratch), path, doc_);
     // Relative file parameters resolve against the graph's own folder (a new graph's
     // recovery: the working directory, as before the crash).
     doc_.setBaseDirectory(sourcePath.isEmpty() ? QString() : QFileInfo(sourcePath).absolutePath());
-    problems_->log(tr("opened %1").arg(sourcePath.isEmpty() ? path : sourcePath));
+    problems_->log(tr("opened %1%2").arg(sourcePath.isEmpty() ? path : sourcePath,
+                                          wasPlaying ? tr(": playing from the start") : QString()));
     view_->frameAll();
     runtime_->requestCompile();
+    documentReplaced(wasPlaying);
     return r.ok;
 }
 
@@ -470,15 +489,31 @@ bool MainWindow::save()
     return saveAs(path_);
 }
 
+QString MainWindow::saveAsStart() const
+{
+    const QString name = path_.isEmpty() ? QStringLiteral("untitled.kgraph") : QFileInfo(path_).fileName();
+    const QString examples = QFileInfo(options_.examplesDir).canonicalFilePath();
+    const QString folder = path_.isEmpty() ? QString() : QFileInfo(QFileInfo(path_).absolutePath()).canonicalFilePath();
+    const bool bundled = !folder.isEmpty() && (folder == examples || !QFileInfo(folder).isWritable());
+    if (!path_.isEmpty() && !bundled)
+        return path_;
+    // A bundled example (or a folder the user cannot write): the user's own folder.
+    const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+    return QDir(documents.isEmpty() ? QDir::homePath() : documents).filePath(QStringLiteral("Kinegraph/") + name);
+}
+
 bool MainWindow::saveAs(const QString& path)
 {
     QString why;
-    if (!saveGraph(path, doc_, &why)) {
+    int rebased = 0;
+    QDir().mkpath(QFileInfo(path).absolutePath());
+    if (!saveGraph(path, doc_, &why, &rebased)) {
         error(tr("Cannot save"), why);
         return false;
     }
     forgetRecovery();
-    problems_->log(tr("saved %1").arg(path));
+    problems_->log(rebased > 0 ? tr("saved %1 (%2 file path(s) rebased onto its folder)").arg(path).arg(rebased)
+                               : tr("saved %1").arg(path));
     setCurrentFile(path);
     return true;
 }

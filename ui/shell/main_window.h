@@ -47,12 +47,17 @@ class Transport;
 class TransportBar;
 class ViewportPanel;
 
+// The example the editor opens when started with no file (README says so).
+inline constexpr const char* kDefaultExample = "sword.kgraph";
+
 struct EditorOptions {
     QString settingsFile;      // empty: the user's settings (QSettings "Kinegraph", "kinegraph")
     QString recoveryDir;       // empty: Autosave::defaultDirectory()
     QString examplesDir;       // the Examples menu lists its *.kgraph
     int autosaveMs = 30000;
-    double rate = 60.0;        // graph rate of the run (Hz)
+    // A graph rate (graph_rate.h) overriding the documents' own (the editor's --rate);
+    // 0: each graph runs at its file's rate. Choosing Run > Graph Rate drops it.
+    double rateOverride = 0;
     int statusIntervalMs = 100;
     // Questions to the user; unset: a message box. Tests answer them.
     std::function<QMessageBox::StandardButton(const QString& question)> askSaveChanges;
@@ -90,14 +95,22 @@ public:
     void newGraph();
     bool openFile(const QString& path);
     bool save();
+    // Relative file parameters are rebased onto the new folder (saveGraph), so the
+    // saved graph opens the same files; the log says how many.
     bool saveAs(const QString& path);
+    // Where Save As's dialog starts: the graph's own file, or for a bundled example
+    // (or a folder the user cannot write) Documents/Kinegraph/NAME.kgraph.
+    QString saveAsStart() const;
     bool revert();
     QStringList recentFiles() const;
     // Offers each recovery left by a crashed editor (newest first); true when one was
     // restored. Declining removes it.
     bool offerRecovery();
-    // Runs with the graph rate `rate` (Hz): a new runtime, the transport stopped.
+    // The graph's rate (GraphRuntime::setRate: one undo step, saved with the graph):
+    // playback, probes and scope histories run on.
     void setRate(double rate);
+    // The example `kinegraph` opens with no file (kDefaultExample in examplesDir).
+    QString defaultExample() const;
     // Calibrate Performer (the canvas's context menu on a tracker source or a
     // performer): the application provides the runner; without one the action says so.
     void setCalibrationRunner(CalibrationRunner runner) { calibration_->setRunner(std::move(runner)); }
@@ -113,7 +126,10 @@ private:
     void buildMenus();
     void buildDocks();
     QDockWidget* addViewport();   // the first is docked; later ones (View > New Viewport) float
-    void makeRuntime(double rate);
+    void makeRuntime();
+    // Every view forgets the previous graph (pose, duration, problems) before the new
+    // one's first frame; playback goes on, from the start, if it was on.
+    void documentReplaced(bool wasPlaying);
     bool maybeSave();   // false: the user cancelled
     // The work is saved, reverted or discarded: no recovery file of ours, and the one
     // restored at start (if any) is removed.

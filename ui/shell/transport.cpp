@@ -46,9 +46,18 @@ void Transport::setRuntime(GraphRuntime* runtime)
 {
     stop();
     QObject::disconnect(statusConnection_);
+    QObject::disconnect(rateConnection_);
     runtime_ = runtime;
-    if (runtime_)
+    if (runtime_) {
         statusConnection_ = QObject::connect(runtime_, &GraphRuntime::statusChanged, this, &Transport::onStatus);
+        // A rate change runs on: the clock takes it at its next frame (a live run is
+        // paced by its device, whatever the graph's rate).
+        rateConnection_ = QObject::connect(runtime_, &GraphRuntime::rateChanged, this, [this](double hz) {
+            if (clock_)
+                clock_->setRate(hz);
+            emit stateChanged();
+        });
+    }
     emit stateChanged();
 }
 

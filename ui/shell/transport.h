@@ -19,6 +19,10 @@
 // loses its live source switches clocks). On a live run pause detaches the clock
 // (the pose holds), play attaches it again; step, seek, speed and loop do nothing.
 //
+// The rate is the runtime's (GraphRuntime::rate, its one owner): a change while
+// playing goes on playing at the new rate from the current time (TransportClock::
+// setRate); the runtime's probes and scope histories are kept.
+//
 // Thread: GUI thread. The TransportClock pointer is valid while the scheduler runs
 // (the scheduler owns it); Transport drops it whenever it stops the scheduler. The
 // live clocks are shared with the scheduler and kept by Transport after their run,
@@ -110,7 +114,7 @@ private:
     std::shared_ptr<ExternalClock> liveClock_;               // the live run's clock
     std::vector<std::shared_ptr<ExternalClock>> pastClocks_;   // see above
     nodes::LiveSource* attached_ = nullptr;                  // in the running plan, ticking liveClock_
-    QMetaObject::Connection statusConnection_;
+    QMetaObject::Connection statusConnection_, rateConnection_;
     double speed_ = 1.0;
     bool loop_ = true;
     double loopLength_ = -1.0;   // the length applyLoop() gave the clock

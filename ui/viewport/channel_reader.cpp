@@ -25,4 +25,11 @@ bool ChannelReader::poll()
     return true;
 }
 
+void ChannelReader::forget()
+{
+    channel_->readLatest(&latest_);
+    latest_ = nodes::ViewFrame{};
+    ++sequence_;
+}
+
 } // namespace kg::ui

@@ -24,6 +24,10 @@ public:
     // Takes the newest frame if one arrived; true when it did.
     bool poll();
     const nodes::ViewFrame& latest() const { return latest_; }
+    // Forgets the channel's last frame (another graph was opened): a frame the channel
+    // holds unread is dropped and latest() is an empty frame (nothing to draw) until
+    // the next one arrives. Call it while nothing writes the channel (the run stopped).
+    void forget();
     // Frames taken since the reader was made (viewers compare it to know they are behind).
     std::uint64_t sequence() const { return sequence_; }
 

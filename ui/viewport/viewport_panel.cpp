@@ -182,4 +182,10 @@ void ViewportPanel::refreshChannels()
         window_->setChannel(channelBox_->currentText());
 }
 
+void ViewportPanel::forgetFrame()
+{
+    if (window_)
+        window_->forgetFrame();
+}
+
 } // namespace kg::ui

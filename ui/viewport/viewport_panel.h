@@ -40,6 +40,7 @@ public:
     QStringList channels() const;
     QString channel() const;
     void setChannel(const QString& name);
+    void forgetFrame();   // ViewportWindow::forgetFrame (no-op without OpenGL)
 
     // Whether a GL context can be made here (probed once per process).
     static bool openGlAvailable(QString* why = nullptr);

@@ -31,6 +31,16 @@ void ViewportWindow::setChannel(const QString& name)
     requestUpdate();
 }
 
+void ViewportWindow::forgetFrame()
+{
+    if (reader_)
+        reader_->forget();
+    framedOnce_ = false;
+    followAnchored_ = false;
+    dirty_ = true;
+    requestUpdate();
+}
+
 QString ViewportWindow::channel() const { return reader_ ? reader_->name() : QString(); }
 
 void ViewportWindow::setPreset(OrbitCamera::Preset preset)

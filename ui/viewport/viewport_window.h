@@ -42,6 +42,9 @@ public:
 
     void setChannel(const QString& name);
     QString channel() const;
+    // Another graph was opened: the channel's last frame is forgotten (the view is
+    // empty until the new graph's first frame, which is framed as a first one is).
+    void forgetFrame();
     void setPreset(OrbitCamera::Preset preset);
     void frameAll();
     void setFollow(bool on);
