@@ -644,6 +644,52 @@ private slots:
         QVERIFY(why.contains("nope"));
     }
 
+    // What is saved is what the scopes show: "Remove from Scope" in the last scope
+    // that shows a probe removes it from the document (one undo step), so a reopened
+    // file does not bring it back; while another scope shows it, it stays.
+    void removedFromTheLastScopeStaysRemovedInTheFile()
+    {
+        GraphDocument doc(registry_);
+        QVERIFY(loadGraph(example("sword-fitted.kgraph"), doc).ok);
+        ScopePanel panel(doc);
+        const NodeId swivel = doc.findNode("swivel"), upper = doc.findNode("upper_state"),
+                     lower = doc.findNode("lower_state");
+        QVERIFY(doc.addProbe(swivel, "left_arm"));   // scope 0
+        QVERIFY(doc.addProbe(lower, "state"));       // scope 0
+        QVERIFY(doc.addProbe(upper, "state"));       // scope 0
+        panel.newScope();
+        QVERIFY(panel.showInScope(upper, "state"));   // and scope 1
+        // Shown elsewhere: hidden here only.
+        QVERIFY(panel.removeFromScope(0, {upper, "state"}));
+        QVERIFY(doc.hasProbe(upper, "state"));
+        QCOMPARE(panel.probesOf(1), (QList<ProbeRef>{{upper, "state"}}));
+        // The last scope to show it: gone from the document, one undo step.
+        const int steps = doc.undoStack()->count();
+        QVERIFY(panel.removeFromScope(1, {upper, "state"}));
+        QVERIFY(!doc.hasProbe(upper, "state"));
+        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        // The button does the same (the selected row: swivel.left_arm, the first).
+        panel.setCurrentIndex(0);
+        QWidget* page0 = panel.findChild<QTabWidget*>("scopeTabs")->widget(0);
+        page0->findChild<QListWidget*>("scopeProbes")->setCurrentRow(0);
+        page0->findChild<QPushButton*>("removeFromScope")->click();
+        QVERIFY(!doc.hasProbe(swivel, "left_arm"));
+        QCOMPARE(panel.probesOf(0), (QList<ProbeRef>{{lower, "state"}}));
+        // Saved and reopened: only the probe still shown.
+        const QString file = tmp_.filePath("removed-probes.kgraph");
+        QString why;
+        QVERIFY2(saveGraph(file, doc, &why), qPrintable(why));
+        GraphDocument reopened(registry_);
+        QVERIFY(loadGraph(file, reopened).ok);
+        QCOMPARE(reopened.probes(), (QList<ProbeRef>{{lower, "state"}}));
+        ScopePanel again(reopened);
+        QCOMPARE(again.probesOf(0), (QList<ProbeRef>{{lower, "state"}}));
+        // Undo shows the probe again (in the current scope) and probes it again.
+        doc.undoStack()->undo();
+        QVERIFY(doc.hasProbe(swivel, "left_arm"));
+        QVERIFY(panel.probesOf(0).contains(ProbeRef{swivel, "left_arm"}));
+    }
+
     void replacingANodeKeepsItsProbesInTheirScopes()
     {
         GraphDocument doc(registry_);

@@ -30,6 +30,8 @@ public:
         list_->setObjectName(QStringLiteral("scopeProbes"));
         removeFromScope_ = new QPushButton(tr("Remove from Scope"), side);
         removeFromScope_->setObjectName(QStringLiteral("removeFromScope"));
+        removeFromScope_->setToolTip(
+            tr("Hide the probe in this scope; in the last scope that shows it, remove the probe from the graph"));
         removeProbe_ = new QPushButton(tr("Remove Probe"), side);
         removeProbe_->setObjectName(QStringLiteral("removeProbe"));
         removeProbe_->setToolTip(tr("Remove the probe from the graph (the stream keeps running)"));
@@ -190,6 +192,19 @@ bool ScopePanel::showInScope(NodeId node, const QString& port, QString* error)
 
 bool ScopePanel::removeFromScope(int index, const ProbeRef& ref)
 {
+    const ScopeWidget* s = scope(index);
+    if (!s || s->model().indexOf(ref) < 0)
+        return false;
+    for (int i = 0; i < scopeCount(); ++i)
+        if (i != index && scope(i)->model().indexOf(ref) >= 0)
+            return hideInScope(index, ref);   // another scope still shows it
+    if (doc_.removeProbe(ref.node, ref.port))
+        return true;   // probeRemoved took it off this scope
+    return hideInScope(index, ref);
+}
+
+bool ScopePanel::hideInScope(int index, const ProbeRef& ref)
+{
     ScopeWidget* s = scope(index);
     if (!s || !s->model().removeProbe(ref))
         return false;
@@ -233,7 +248,7 @@ void ScopePanel::probeRemoved(NodeId node, const QString& port)
     for (int i = 0; i < scopeCount(); ++i)
         if (scope(i)->model().indexOf(ref) >= 0) {
             had << i;
-            removeFromScope(i, ref);
+            hideInScope(i, ref);
         }
     if (had.isEmpty())
         return;

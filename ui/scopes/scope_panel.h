@@ -3,9 +3,17 @@
 //
 // The document's probe list is the one probe model: a probe the document gains goes
 // to the current scope (or to the scope showInScope() named); a probe it loses leaves
-// every scope. "Remove from Scope" only hides a probe in that scope; "Remove Probe"
-// removes it from the document (one undo step), after which the runtime drops the tap
-// by a plan swap and the stream keeps running. "Export CSV…" writes the scope's buffer
+// every scope. The file saves the document's probes, not the scopes: a reopened
+// graph shows all its probes in the first scope.
+//
+// So that what is saved is what the user sees, a probe stays in the document only
+// while a scope shows it: "Remove from Scope" hides a probe in that scope while
+// another scope still shows it, and removes it from the document (one undo step:
+// Undo shows it again) when that scope was the last to show it. "Remove Probe"
+// removes it from the document (one undo step) whichever scopes show it. Either way
+// the runtime drops the tap by a plan swap and the stream keeps running. (A probe
+// whose type no scope can draw stays in the document: it is refused with a message
+// and can only be removed on the canvas.) "Export CSV…" writes the scope's buffer
 // (the probe histories) in the format of `kinegraph-cli run --probe-out`, its probes
 // in the scope's order.
 //
@@ -54,6 +62,7 @@ public:
     // not (one undo step). False with *error when the port cannot be probed or its
     // type cannot be drawn.
     bool showInScope(NodeId node, const QString& port, QString* error = nullptr);
+    // As "Remove from Scope" (above). False when the scope does not show it.
     bool removeFromScope(int scope, const ProbeRef& ref);
     // The probes of a scope, in its order.
     QList<ProbeRef> probesOf(int scope) const;
@@ -70,6 +79,7 @@ private:
     void probeRemoved(NodeId node, const QString& port);
     void nodeRenamed(NodeId node);
     bool addToScope(int scope, const ProbeRef& ref, QString* error);
+    bool hideInScope(int scope, const ProbeRef& ref);   // the document keeps it
     void say(const QString& text);
     ScopePage* page(int index) const;
     void pointAtHistories(ScopeWidget* scope);
