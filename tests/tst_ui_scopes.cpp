@@ -17,6 +17,7 @@
 #include "ui/canvas/graph_scene.h"
 #include "ui/canvas/graph_view.h"
 #include "ui/canvas/wire_item.h"
+#include "ui/scopes/port_unit.h"
 #include "ui/scopes/scope_model.h"
 #include "ui/scopes/scope_palette.h"
 #include "ui/scopes/scope_panel.h"
@@ -230,7 +231,7 @@ private slots:
         QTest::newRow("Quat") << int(typeId<Quat>()) << QStringList{"Rx", "Ry", "Rz"} << QStringList{"deg", "deg", "deg"}
                               << false;
         QTest::newRow("State") << int(typeId<State>()) << QStringList{} << QStringList{} << true;
-        QTest::newRow("Pose") << int(typeId<Pose>()) << QStringList{"joints"} << QStringList{""} << false;
+        QTest::newRow("Pose") << int(typeId<Pose>()) << QStringList{"joints"} << QStringList{"joints"} << false;
     }
     void channelsPerType()
     {
@@ -249,6 +250,44 @@ private slots:
         }
         QCOMPARE(gotNames, names);
         QCOMPARE(gotUnits, units);
+    }
+
+    // The unit of a port without one in its type, from its description (port_unit.h);
+    // an undescribed port takes its described sibling's above it.
+    void unitsFromPortDescriptions_data()
+    {
+        QTest::addColumn<QString>("description");
+        QTest::addColumn<QString>("unit");
+        QTest::newRow("deg") << "Absolute swivel phi, degrees." << "deg";
+        QTest::newRow("deg/s") << "Degrees per second, low-passed (50 ms)." << "deg/s";
+        QTest::newRow("Hz") << "Records per second per station, measured over the last second (Hz)." << "Hz";
+        QTest::newRow("s") << "Seconds since the shoulder's newest record (-1 before the first)." << "s";
+        QTest::newRow("m") << "World, metres." << "m";
+        QTest::newRow("m/s") << "m/s along forward_axis, tool frame, filtered." << "m/s";
+        QTest::newRow("m/s2") << "m/s^2 along forward_axis, tool frame, filtered." << QString::fromUtf8("m/s\u00b2");
+        QTest::newRow("on/off") << "1 when this frame's sample was used, 0 when held." << "on/off";
+        QTest::newRow("on/off 2") << "1 or 0." << "on/off";
+        QTest::newRow("joints") << "Joint count of the published pose." << "joints";
+        QTest::newRow("frames") << "Frames handed to the writer in this take." << "frames";
+        QTest::newRow("none") << "Blend progress of the arms, 0..1 (1: settled)." << "";
+        QTest::newRow("empty") << "" << "";
+    }
+    void unitsFromPortDescriptions()
+    {
+        QFETCH(QString, description);
+        QFETCH(QString, unit);
+        QCOMPARE(unitFromDescription(description), unit);
+    }
+    void unitOfAnUndescribedSibling()
+    {
+        const NodeTypeInfo* swivel = registry_.find("body.regression_swivel");
+        QVERIFY(swivel);
+        QCOMPARE(outputUnit(*swivel, swivel->outputIndex("left_arm")), QString("deg"));
+        QCOMPARE(outputUnit(*swivel, swivel->outputIndex("right_leg")), QString("deg"));
+        const NodeTypeInfo* split = registry_.find("vec3.decompose");
+        QVERIFY(split);
+        QCOMPARE(outputUnit(*split, 0), QString());   // no description at all: no unit
+        QCOMPARE(outputUnit(*swivel, 99), QString());
     }
 
     void typeWithoutColumnsIsRefused()

@@ -1,5 +1,6 @@
 # ui/scopes: live probe scopes (model, QCustomPlot widget, dock panel).
 target_sources(kg_ui PRIVATE
+  port_unit.h port_unit.cpp
   scope_channels.h scope_channels.cpp
   scope_model.h scope_model.cpp
   scope_palette.h scope_palette.cpp

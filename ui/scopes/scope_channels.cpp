@@ -48,12 +48,21 @@ bool channelsFor(TypeId type, ScopeChannelSet* out, QString* error)
         addEulerChannels(set, 3);
     } else if (type == typeId<Quat>()) {
         addEulerChannels(set, 0);
+    } else if (type == typeId<Pose>()) {
+        set.channels.push_back({info->columns[0], QStringLiteral("joints"), ChannelKind::Column, 0, 0});
     } else {
         for (int c = 0; c < set.columns; ++c)
             set.channels.push_back({info->columns[c], QString(), ChannelKind::Column, c, 0});
     }
     *out = std::move(set);
     return true;
+}
+
+void applyPortUnit(ScopeChannelSet& set, const QString& unit)
+{
+    for (ScopeChannel& c : set.channels)
+        if (c.unit.isEmpty())
+            c.unit = unit;
 }
 
 void channelValues(const ScopeChannelSet& set, const double* columns, double* out)

@@ -8,7 +8,11 @@
 //                           and body.regression_inputs compute them)
 //   Quat                    Rx, Ry, Rz (degrees, the same convention)
 //   State                   no trace: a timeline of states (ScopeModel::stateSegments)
+//   Pose                    one trace, the joint count (unit "joints")
 //   any other type          one trace per CSV column, named by its suffix
+//
+// Units: the type's own where it has one (above); else the port's (port_unit.h),
+// set with applyPortUnit(); "" when neither says.
 //
 // A type without columns (or not registered) cannot be drawn: channelsFor() says why.
 // Thread: any (pure functions of the type table, which is thread-safe).
@@ -28,7 +32,7 @@ enum class ChannelKind {
 
 struct ScopeChannel {
     QString name;          // "", "x", "Tx", "Rz", ... (legend: "probe label name")
-    QString unit;          // "m", "deg", or "" when the type does not say
+    QString unit;          // "m", "deg", "Hz", kOnOff, ... or "" when neither type nor port says
     ChannelKind kind = ChannelKind::Column;
     int column = 0;        // first column it reads
     int euler = 0;         // EulerDeg: 0 Rx, 1 Ry, 2 Rz
@@ -42,6 +46,9 @@ struct ScopeChannelSet {
 
 // False with *error ("type 'Pose2' has no columns to plot") when the type cannot be drawn.
 bool channelsFor(TypeId type, ScopeChannelSet* out, QString* error);
+
+// Gives `unit` (the port's) to the channels whose type left theirs empty.
+void applyPortUnit(ScopeChannelSet& set, const QString& unit);
 
 // The channels' values of one sample (`columns` = ProbeHistory::values(i)), written
 // to out[0 .. set.channels.size()).

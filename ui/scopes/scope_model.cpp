@@ -1,5 +1,7 @@
 #include "scope_model.h"
 
+#include "port_unit.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -9,6 +11,12 @@ namespace kg::ui {
 // ---- probes --------------------------------------------------------------------------
 
 bool ScopeModel::addProbe(const ProbeRef& ref, const QString& label, TypeId type, QString* error)
+{
+    return addProbe(ref, label, type, QString(), error);
+}
+
+bool ScopeModel::addProbe(const ProbeRef& ref, const QString& label, TypeId type, const QString& portUnit,
+                          QString* error)
 {
     if (indexOf(ref) >= 0) {
         if (error)
@@ -22,6 +30,7 @@ bool ScopeModel::addProbe(const ProbeRef& ref, const QString& label, TypeId type
             *error = QStringLiteral("%1: %2").arg(label, why);
         return false;
     }
+    applyPortUnit(p.channels, portUnit);
     p.ref = ref;
     p.label = label;
     p.type = type;
@@ -93,6 +102,15 @@ void ScopeModel::rebuildTraces()
 }
 
 // ---- data ----------------------------------------------------------------------------
+
+QStringList ScopeModel::units() const
+{
+    QStringList out;
+    for (const ScopeTrace& t : traces_)
+        if (!out.contains(t.unit))
+            out << t.unit;
+    return out;
+}
 
 std::vector<int> ScopeModel::stateProbes() const
 {
@@ -312,19 +330,36 @@ std::pair<double, double> ScopeModel::yRange() const
 {
     if (!autoRange_)
         return {fixedLo_, fixedHi_};
+    return dataRange(nullptr);
+}
+
+std::pair<double, double> ScopeModel::yRange(const QString& unit) const
+{
+    if (unit == kOnOff)
+        return {-0.2, 1.2};
+    if (!autoRange_)
+        return {fixedLo_, fixedHi_};
+    return dataRange(&unit);
+}
+
+std::pair<double, double> ScopeModel::dataRange(const QString* unit) const
+{
     const FrameRange w = window();
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (std::size_t p = 0; p < probes_.size(); ++p) {
         const ScopeProbe& probe = probes_[p];
         if (!probe.history || probe.channels.channels.empty())
             continue;
-        const std::size_t n = probe.channels.channels.size();
+        const std::vector<ScopeChannel>& channels = probe.channels.channels;
+        const std::size_t n = channels.size();
+        if (unit && std::none_of(channels.begin(), channels.end(), [unit](const ScopeChannel& c) { return c.unit == *unit; }))
+            continue;
         for (std::size_t i = lowerBound(*probe.history, w.begin); i < probe.history->size(); ++i) {
             if (probe.history->frame(i) >= w.end)
                 break;
             sampleValues(int(p), i, scratch_.data());
             for (std::size_t c = 0; c < n; ++c)
-                if (std::isfinite(scratch_[c])) {
+                if ((!unit || channels[c].unit == *unit) && std::isfinite(scratch_[c])) {
                     lo = std::min(lo, scratch_[c]);
                     hi = std::max(hi, scratch_[c]);
                 }

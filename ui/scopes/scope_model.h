@@ -11,8 +11,9 @@
 // its setSource() call until the next setSource()/clearSources(); histories go away
 // with their probe or runtime, so the owner re-points the model at every refresh.
 //
-// Units: time in frames (the x axis; ProbeHistory frame numbers), seconds only in the
-// cursor text; values in the channel's unit (m, deg, the type's own).
+// Units: time in frames (ProbeHistory frame numbers; the widget labels its axis in
+// seconds, frame / rate); values in the channel's unit (scope_channels.h: the type's,
+// else the port's), one Y range per unit (units(), yRange(unit)).
 // Thread: GUI thread (the histories' consumer).
 #pragma once
 
@@ -62,8 +63,11 @@ class ScopeModel {
 public:
     // ---- probes ------------------------------------------------------------------
     // False with *error ("name.port: type 'X' has no columns to plot") when its type
-    // cannot be drawn, or when the scope shows it already.
+    // cannot be drawn, or when the scope shows it already. `portUnit` (port_unit.h)
+    // is the unit of the channels whose type has none.
     bool addProbe(const ProbeRef& ref, const QString& label, TypeId type, QString* error = nullptr);
+    bool addProbe(const ProbeRef& ref, const QString& label, TypeId type, const QString& portUnit,
+                  QString* error = nullptr);
     bool removeProbe(const ProbeRef& ref);
     int indexOf(const ProbeRef& ref) const;   // -1 when not shown
     const std::vector<ScopeProbe>& probes() const { return probes_; }
@@ -74,6 +78,9 @@ public:
 
     // ---- data --------------------------------------------------------------------
     const std::vector<ScopeTrace>& traces() const { return traces_; }
+    // The traces' units, each once, in the order of their first trace ("" included
+    // when a trace has no unit): one value axis each.
+    QStringList units() const;
     // Indices of the State probes, in probe order (one timeline lane each).
     std::vector<int> stateProbes() const;
     // The oldest and newest frame any probe holds; nullopt when none holds a sample.
@@ -118,9 +125,13 @@ public:
     // Auto: the min and max of every trace over the window, padded by 5% (a flat or
     // empty window gets +-1 around its value); fixed: as set.
     std::pair<double, double> yRange() const;
+    // The same over the traces of one unit; an on/off unit (kOnOff) is always
+    // [-0.2, 1.2], auto or fixed (0 and 1 with room).
+    std::pair<double, double> yRange(const QString& unit) const;
 
 private:
     void rebuildTraces();
+    std::pair<double, double> dataRange(const QString* unit) const;   // auto Y of one unit; nullptr: every trace
     const ScopeProbe* probe(int i) const { return i >= 0 && i < int(probes_.size()) ? &probes_[size_t(i)] : nullptr; }
 
     std::vector<ScopeProbe> probes_;

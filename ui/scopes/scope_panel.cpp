@@ -1,5 +1,6 @@
 #include "scope_panel.h"
 
+#include "port_unit.h"
 #include "scope_palette.h"
 #include "scope_widget.h"
 
@@ -163,7 +164,7 @@ bool ScopePanel::addToScope(int index, const ProbeRef& ref, QString* error)
         why = tr("no scope %1").arg(index + 1);
     else if (out < 0)
         why = tr("%1: not an output of a known node type (is its plugin loaded?)").arg(label);
-    else if (s->model().addProbe(ref, label, t->outputs[size_t(out)].type, &why)) {
+    else if (s->model().addProbe(ref, label, t->outputs[size_t(out)].type, outputUnit(*t, out), &why)) {
         s->probesChanged();
         page(index)->rebuildList();
         pointAtHistories(s);
