@@ -32,6 +32,7 @@
 #include <QDockWidget>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSet>
 #include <QTabWidget>
 #include <QTemporaryDir>
 #include <QTest>
@@ -631,6 +632,189 @@ private slots:
         QVERIFY(near(image.pixelColor(xEarly, bandY), scope_palette::state(0)));
         QVERIFY(near(image.pixelColor(xLate, bandY), scope_palette::state(1)));
         QVERIFY(scope_palette::state(0) != scope_palette::state(1));
+    }
+
+    // A scope of the sword graph's probes in degrees, degrees per second, Hz, on/off
+    // flags and a Pose's joint count: one value axis per unit, named by the unit;
+    // the traces of one unit share it.
+    void valueAxesPerUnit()
+    {
+        GraphDocument doc(registry_);
+        QVERIFY(loadGraph(example("sword-fitted.kgraph"), doc).ok);
+        QString why;
+        const NodeId tracker = doc.addNode("source.tracker", "rig", &why);
+        QVERIFY2(tracker != 0, qPrintable(why));
+        ScopePanel panel(doc);
+        const QList<QPair<QString, QString>> probes{
+            {"swivel.left_arm", "deg"},  {"swivel.right_arm", "deg"},   {"upper_state.yaw_rate", "deg/s"},
+            {"rig.rate", "Hz"},          {"ik_left_arm.reached", "on/off"}, {"take.finished", "on/off"},
+            {"pose.pose", "joints"},     {"render.joints", "joints"},    {"grip.tip", "m"}};
+        for (const auto& [port, unit] : probes) {
+            const QStringList parts = port.split('.');
+            QVERIFY2(panel.showInScope(doc.findNode(parts[0]), parts[1], &why), qPrintable(port + ": " + why));
+        }
+        panel.resize(1200, 800);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        ScopeWidget& w = *panel.scope(0);
+        w.plot()->replot();
+        QMap<QString, QCPAxis*> axisOf;   // unit -> its axis
+        for (int g = 0; g < w.plot()->graphCount(); ++g) {
+            QCPGraph* graph = w.plot()->graph(g);
+            QString unit;
+            for (const auto& [port, u] : probes)
+                if (graph->name().startsWith(port))
+                    unit = u;
+            QVERIFY2(!unit.isEmpty(), qPrintable(graph->name()));
+            QCOMPARE(graph->valueAxis()->label(), unit);
+            QVERIFY2(axisOf.value(unit, graph->valueAxis()) == graph->valueAxis(), qPrintable(graph->name()));
+            axisOf[unit] = graph->valueAxis();
+        }
+        QCOMPARE(axisOf.size(), 6);   // deg, deg/s, Hz, on/off, joints, m
+        QSet<QCPAxis*> distinct(axisOf.begin(), axisOf.end());
+        QCOMPARE(distinct.size(), 6);
+        // The lanes do not overlap; the on/off lane shows 0 and 1.
+        for (QCPAxis* a : axisOf)
+            for (QCPAxis* b : axisOf)
+                QVERIFY(a == b || !a->axisRect()->rect().intersects(b->axisRect()->rect()));
+        QVERIFY(axisOf["on/off"]->range().contains(0.0) && axisOf["on/off"]->range().contains(1.0));
+    }
+
+    // The legend sits outside every plotted area, and names every trace; the newest
+    // samples (the top right of the plot) are the trace's pixels.
+    void legendLeavesThePlotAreaFree()
+    {
+        ProbeRing ring(typeId<Scalar>(), 4096);
+        ProbeHistory history(typeId<Scalar>(), 4096), second(typeId<Scalar>(), 4096);
+        for (int f = 0; f < kFrames; ++f) {
+            const double v = f < kFrames - 240 ? -1.0 : 1.0;   // high for the newest second
+            ring.push(f, f / kRate, &v);
+        }
+        history.drainFrom(ring);
+        ScopeWidget w;
+        w.resize(900, 400);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.model().addProbe({1, "value"}, "a_rather_long_node_name.value", typeId<Scalar>());
+        w.model().addProbe({2, "value"}, "b.value", typeId<Scalar>());
+        w.probesChanged();
+        w.model().setSource({1, "value"}, &history);
+        w.model().setFixedRange(-1.2, 1.2);
+        w.refresh();
+        QCustomPlot* plot = w.plot();
+        int shown = 0;
+        for (QCPLegend* legend : plot->findChildren<QCPLegend*>()) {
+            if (!legend->visible() || legend->itemCount() == 0)
+                continue;
+            ++shown;
+            for (QCPAxisRect* r : plot->axisRects())
+                QVERIFY2(!legend->outerRect().intersects(r->rect()), "a legend covers a plot area");
+        }
+        QVERIFY(shown >= 1);
+        for (int g = 0; g < plot->graphCount(); ++g) {
+            bool listed = false;
+            for (QCPLegend* legend : plot->findChildren<QCPLegend*>())
+                listed = listed || (legend->visible() && legend->hasItemWithPlottable(plot->graph(g)));
+            QVERIFY2(listed, qPrintable(plot->graph(g)->name()));
+        }
+        const QImage image = w.grab().toImage();
+        QCPGraph* trace = plot->graph(0);
+        int onTrace = 0;
+        for (int f = kFrames - 200; f < kFrames; f += 20) {
+            const QPoint p = QPoint(int(std::lround(trace->keyAxis()->coordToPixel(f))),
+                                    int(std::lround(trace->valueAxis()->coordToPixel(1.0)))) + plot->pos();
+            bool hit = false;
+            for (int dy = -1; dy <= 1; ++dy) {
+                const QColor c = image.pixelColor(p + QPoint(0, dy)), want = scope_palette::trace(0);
+                hit = hit || std::abs(c.red() - want.red()) + std::abs(c.green() - want.green()) + std::abs(c.blue() - want.blue()) < 60;
+            }
+            onTrace += hit;
+        }
+        QCOMPARE(onTrace, 10);
+    }
+
+    // The time axis reads seconds of the run (frame / rate), labelled "s": 10 s at
+    // 240 Hz is 0..10, not frames 0..2400; at 120 Hz the same frames are 0..20 s.
+    void timeAxisInSeconds()
+    {
+        FedScope fed;
+        ScopeWidget& w = fed.scope;
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.setFrameRate(kRate);
+        auto ticksOf = [&w] {
+            w.plot()->replot();
+            QCPAxis* time = nullptr;   // the axis that writes the time: the lowest lane's
+            for (QCPAxisRect* r : w.plot()->axisRects())
+                if (r->axis(QCPAxis::atBottom) && r->axis(QCPAxis::atBottom)->tickLabels())
+                    time = r->axis(QCPAxis::atBottom);
+            return time;
+        };
+        QCPAxis* time = ticksOf();
+        QVERIFY(time);
+        QVERIFY2(time->label().contains("(s)"), qPrintable(time->label()));
+        auto maxLabel = [](QCPAxis* axis) {
+            double most = -1;
+            for (const QString& text : axis->tickVectorLabels()) {
+                bool ok = false;
+                const double v = text.toDouble(&ok);
+                if (!ok)
+                    return std::nan("");
+                most = std::max(most, v);
+            }
+            return most;
+        };
+        QVERIFY(time->tickVectorLabels().size() >= 3);
+        double most = maxLabel(time);
+        QVERIFY2(most >= 8.0 && most <= 10.0, qPrintable(time->tickVectorLabels().join(' ')));
+        // Ticks on round seconds: each label is its tick's frame / rate.
+        for (qsizetype i = 0; i < time->tickVector().size(); ++i)
+            QVERIFY(std::abs(time->tickVectorLabels()[i].toDouble() - time->tickVector()[i] / kRate) < 1e-9);
+        w.setFrameRate(120.0);
+        w.model().setWindowFrames(kFrames);
+        w.refresh();
+        time = ticksOf();
+        most = maxLabel(time);
+        QVERIFY2(most >= 16.0 && most <= 20.0, qPrintable(time->tickVectorLabels().join(' ')));
+    }
+
+    // The scope asks for a plot that is readable: at its size hint and its minimum the
+    // traces get most of the height; the editor's first-run dock gives it that.
+    void scopeHasARoomyDefaultHeight()
+    {
+        {
+            ScopeWidget w;
+            w.model().addProbe({1, "value"}, "osc.value", typeId<Scalar>());
+            w.probesChanged();
+            QVERIFY2(w.sizeHint().height() >= 280, qPrintable(QString::number(w.sizeHint().height())));
+            w.resize(w.sizeHint());
+            w.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&w));
+            w.plot()->replot();
+            QVERIFY2(w.traceArea().height() >= 200, qPrintable(QString::number(w.traceArea().height())));
+            w.resize(w.minimumSizeHint());
+            QCoreApplication::processEvents();
+            w.plot()->replot();
+            QVERIFY2(w.traceArea().height() >= 150, qPrintable(QString::number(w.traceArea().height())));
+        }
+        QTemporaryDir dir;
+        EditorOptions o;
+        o.settingsFile = dir.filePath("settings.ini");
+        o.recoveryDir = dir.filePath("recovery");
+        o.rate = kRate;
+        o.autosaveMs = 600000;
+        o.showError = [](const QString&, const QString& m) { QFAIL(qPrintable(m)); };
+        MainWindow window(registry_, o);
+        QVERIFY(window.openFile(example("sword-fitted.kgraph")));
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        for (int pass = 0; pass < 3; ++pass)   // the first-run sizes (queued) and the layout
+            QCoreApplication::processEvents();
+        QVERIFY(window.scopes()->showInScope(window.document().findNode("swivel"), "left_arm"));
+        window.findChild<QDockWidget*>("scopeDock")->raise();
+        QCoreApplication::processEvents();
+        ScopeWidget* scope = window.scopes()->scope(0);
+        scope->plot()->replot();
+        QVERIFY2(scope->traceArea().height() >= 200, qPrintable(QString::number(scope->traceArea().height())));
     }
 
     // ---- the panel and the editor ------------------------------------------------------------

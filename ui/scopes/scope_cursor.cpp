@@ -4,8 +4,7 @@
 
 namespace kg::ui {
 
-ScopeCursor::ScopeCursor(QCustomPlot* plot, QCPAxisRect* traces, QCPAxis* timeAxis)
-    : QCPLayerable(plot), traces_(traces), timeAxis_(timeAxis)
+ScopeCursor::ScopeCursor(QCustomPlot* plot, QCPAxis* timeAxis) : QCPLayerable(plot), timeAxis_(timeAxis)
 {
     plot->addLayer(QStringLiteral("cursor"), plot->layer(QStringLiteral("overlay")), QCustomPlot::limBelow);
     QCPLayer* layer = plot->layer(QStringLiteral("cursor"));
@@ -17,11 +16,17 @@ void ScopeCursor::redraw() { layer()->replot(); }
 
 void ScopeCursor::applyDefaultAntialiasingHint(QCPPainter* painter) const { painter->setAntialiasing(false); }
 
-QRect ScopeCursor::clipRect() const { return lanes_ ? traces_->rect().united(lanes_->rect()) : traces_->rect(); }
+QRect ScopeCursor::clipRect() const
+{
+    QRect area;
+    for (const QCPAxisRect* r : rects_)
+        area = area.united(r->rect());
+    return area;
+}
 
 void ScopeCursor::draw(QCPPainter* painter)
 {
-    if (!frame_)
+    if (!frame_ || rects_.empty())
         return;
     const QRect area = clipRect();
     const double x = timeAxis_->coordToPixel(double(*frame_));

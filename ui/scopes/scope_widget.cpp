@@ -1,7 +1,9 @@
 #include "scope_widget.h"
 
+#include "port_unit.h"
 #include "scope_cursor.h"
 #include "scope_palette.h"
+#include "seconds_ticker.h"
 #include "state_lane.h"
 
 #include <qcustomplot.h>
@@ -33,6 +35,13 @@ void styleAxis(QCPAxis* a)
     a->grid()->setZeroLinePen(QPen(scope_palette::axis(), 0));
 }
 
+void styleLegend(QCPLegend* legend)
+{
+    legend->setBrush(QBrush(scope_palette::background()));
+    legend->setBorderPen(QPen(scope_palette::grid()));
+    legend->setTextColor(scope_palette::text());
+}
+
 QDoubleSpinBox* spinBox(double lo, double hi, int decimals, QWidget* parent)
 {
     auto* s = new QDoubleSpinBox(parent);
@@ -48,24 +57,19 @@ ScopeWidget::ScopeWidget(QWidget* parent) : QWidget(parent)
 {
     plot_ = new QCustomPlot(this);
     plot_->setObjectName(QStringLiteral("scopePlot"));
-    plot_->setMinimumHeight(160);
     plot_->setBackground(QBrush(scope_palette::background()));
     traceRect_ = plot_->axisRect();
-    traceRect_->setBackground(QBrush(scope_palette::plotArea()));
     margins_ = new QCPMarginGroup(plot_);
-    traceRect_->setMarginGroup(QCP::msLeft | QCP::msRight, margins_);
-    styleAxis(plot_->xAxis);
-    styleAxis(plot_->yAxis);
-    plot_->xAxis->setLabel(tr("frame"));
-    plot_->legend->setVisible(true);
-    plot_->legend->setBrush(QBrush(QColor(0, 0, 0, 150)));
-    plot_->legend->setBorderPen(QPen(scope_palette::grid()));
-    plot_->legend->setTextColor(scope_palette::text());
-    traceRect_->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignRight);
+    ticker_ = QSharedPointer<SecondsTicker>::create();
+    ticker_->setRate(rate_);
+    // Each lane has a legend of its own beside it (rebuildLayout), not the plot's
+    // one, which QCustomPlot puts inside the first axis rect, over the traces.
+    plot_->legend->setVisible(false);
+    plot_->setAutoAddPlottableToLegend(false);
     // One polyline per trace, not a line per segment (kinegraph-bench-scopes: 14 ms
     // instead of 70 for 8 x 2400 points).
     plot_->setPlottingHint(QCP::phFastPolylines, true);
-    cursorLine_ = new ScopeCursor(plot_, traceRect_, plot_->xAxis);
+    cursorLine_ = new ScopeCursor(plot_, plot_->xAxis);
     QObject::connect(plot_, &QCustomPlot::mousePress, this, &ScopeWidget::mousePressed);
     QObject::connect(plot_, &QCustomPlot::mouseMove, this, &ScopeWidget::mouseMoved);
     QObject::connect(plot_, &QCustomPlot::mouseRelease, this, &ScopeWidget::mouseReleased);
@@ -138,17 +142,30 @@ ScopeWidget::ScopeWidget(QWidget* parent) : QWidget(parent)
     layout->addWidget(plot_, 1);
     layout->addWidget(readout_);
     layout->addWidget(overrun_);
+    rebuildLayout();
     updateControls();
     readout_->setText(cursorText());
 }
 
 ScopeWidget::~ScopeWidget() = default;
 
+QSize ScopeWidget::sizeHint() const
+{
+    // The layout's hint holds the plot at its minimum; a little more by default.
+    const QSize s = QWidget::sizeHint();
+    return {std::max(s.width(), 640), s.height() + kPlotHeight - kMinPlotHeight};
+}
+
+QSize ScopeWidget::minimumSizeHint() const { return QWidget::minimumSizeHint(); }   // the plot's minimum height included
+
 void ScopeWidget::setFrameRate(double hz)
 {
     if (hz > 0 && std::isfinite(hz)) {
         rate_ = hz;
+        ticker_->setRate(hz);
         updateControls();
+        updateAxes();
+        replot();
     }
 }
 
@@ -156,16 +173,26 @@ void ScopeWidget::setFrameRate(double hz)
 
 void ScopeWidget::probesChanged()
 {
-    plot_->clearGraphs();
+    for (Lane& l : lanes_)
+        if (l.legend)
+            l.legend->clearItems();   // its items point at the graphs
+    plot_->clearGraphs();             // before their axes go with their lanes
     mirrors_.assign(model_.probes().size(), Mirror{});
+    syncLanes();
+    rebuildLayout();
     const std::vector<ScopeTrace>& traces = model_.traces();
     for (std::size_t t = 0; t < traces.size(); ++t) {
-        QCPGraph* g = plot_->addGraph(plot_->xAxis, plot_->yAxis);
-        g->setName(traces[t].unit.isEmpty() ? traces[t].name : QStringLiteral("%1 (%2)").arg(traces[t].name, traces[t].unit));
+        Lane* lane = &lanes_.front();
+        for (Lane& l : lanes_)
+            if (l.unit == traces[t].unit)
+                lane = &l;
+        QCPGraph* g = plot_->addGraph(lane->rect->axis(QCPAxis::atBottom), lane->rect->axis(QCPAxis::atLeft));
+        g->setName(traces[t].name);   // the lane's axis gives the unit
         g->setPen(QPen(scope_palette::trace(int(t)), 1.5));
+        if (lane->legend)
+            g->addToLegend(lane->legend);
         mirrors_[size_t(traces[t].probe)].graphs.push_back(g);
     }
-    syncLanes();
     refresh();
 }
 
@@ -268,9 +295,8 @@ void ScopeWidget::syncLanes()
         laneRect_->setAutoMargins(QCP::msLeft | QCP::msRight);
         laneRect_->setMargins(QMargins(0, 6, 0, 0));
         lane_ = new StateLane(plot_, laneRect_, plot_->xAxis, model_);
-        cursorLine_->setLaneRect(laneRect_);
     } else if (lanes == 0 && laneRect_) {
-        cursorLine_->setLaneRect(nullptr);
+        cursorLine_->setRects({});   // rebuildLayout sets the rects that are left
         delete lane_;
         lane_ = nullptr;
         plot_->plotLayout()->remove(laneRect_);
@@ -291,12 +317,107 @@ void ScopeWidget::syncLanes()
     }
 }
 
+void ScopeWidget::rebuildLayout()
+{
+    // Empties the grid (keeping the first value lane and the state lanes, deleting
+    // the other lanes and the legends), then lays it out again: the state lanes,
+    // then a row per unit: [lane | legend above a spacer].
+    QCPLayoutGrid* grid = plot_->plotLayout();
+    grid->take(traceRect_);
+    if (laneRect_)
+        grid->take(laneRect_);
+    for (const Lane& l : lanes_) {
+        if (l.legend)
+            grid->remove(l.legend->layout());   // the side column, with the legend
+        if (l.rect != traceRect_)
+            grid->remove(l.rect);
+    }
+    lanes_.clear();
+    grid->simplify();
+
+    std::vector<QCPAxisRect*> rects;
+    int row = 0;
+    if (laneRect_) {
+        grid->addElement(row, 0, laneRect_);
+        grid->setRowStretchFactor(row++, 0.01);   // its own fixed height (syncLanes)
+        rects.push_back(laneRect_);
+    }
+    QStringList units = model_.units();
+    const bool anyTrace = !units.isEmpty();
+    if (!anyTrace)
+        units << QString();   // the empty scope: one lane, for its axes
+    for (qsizetype i = 0; i < units.size(); ++i) {
+        Lane lane{units[i], i == 0 ? traceRect_ : new QCPAxisRect(plot_), nullptr};
+        grid->addElement(row, 0, lane.rect);
+        if (anyTrace) {
+            auto* side = new QCPLayoutGrid;
+            grid->addElement(row, 1, side);
+            lane.legend = new QCPLegend;
+            side->addElement(0, 0, lane.legend);
+            side->addElement(1, 0, new QCPLayoutElement(plot_));   // holds the legend at the top
+            side->setRowStretchFactors({0.001, 1.0});
+            side->setMargins(QMargins(4, 0, 6, 0));   // the legend's border inside the plot
+            lane.legend->setLayer(QStringLiteral("legend"));
+            styleLegend(lane.legend);
+        }
+        grid->setRowStretchFactor(row++, lane.unit == kOnOff ? 0.4 : 1.0);
+        rects.push_back(lane.rect);
+        lanes_.push_back(lane);
+    }
+    if (grid->columnCount() > 1) {
+        grid->setColumnStretchFactor(0, 1.0);
+        grid->setColumnStretchFactor(1, 0.001);   // the legends' width, no more
+    }
+    for (std::size_t k = 0; k < lanes_.size(); ++k)
+        styleLane(lanes_[k], k + 1 == lanes_.size());
+    cursorLine_->setRects(std::move(rects));
+    plot_->setMinimumHeight(minimumPlotHeight());
+    updateGeometry();
+}
+
+void ScopeWidget::styleLane(Lane& lane, bool lowest)
+{
+    QCPAxisRect* r = lane.rect;
+    r->setBackground(QBrush(scope_palette::plotArea()));
+    r->setMarginGroup(QCP::msLeft | QCP::msRight, margins_);
+    r->setMinimumSize(0, lane.unit == kOnOff ? kOnOffLaneHeight : kLaneHeight);
+    QCPAxis* time = r->axis(QCPAxis::atBottom);
+    QCPAxis* value = r->axis(QCPAxis::atLeft);
+    styleAxis(time);
+    styleAxis(value);
+    time->setTicker(ticker_);
+    time->setTickLabels(lowest);   // one time scale, under the lowest lane
+    time->setLabel(lowest ? tr("time (s)") : QString());
+    value->setLabel(lane.unit.isEmpty() ? tr("no unit") : lane.unit);
+    if (lane.unit == kOnOff) {
+        auto states = QSharedPointer<QCPAxisTickerText>::create();
+        states->addTick(0.0, tr("off"));
+        states->addTick(1.0, tr("on"));
+        value->setTicker(states);
+    } else {
+        value->setTicker(QSharedPointer<QCPAxisTicker>::create());
+    }
+}
+
+int ScopeWidget::minimumPlotHeight() const
+{
+    int h = 40;   // the time axis' labels
+    if (laneRect_)
+        h += int(model_.stateProbes().size()) * StateLane::kLaneHeight + 6;
+    for (const Lane& l : lanes_)
+        h += (l.unit == kOnOff ? kOnOffLaneHeight : kLaneHeight) + 12;
+    return std::max(h, int(kMinPlotHeight));
+}
+
 void ScopeWidget::updateAxes()
 {
     const FrameRange w = model_.window();
-    plot_->xAxis->setRange(double(w.begin), double(w.end));
+    for (const Lane& l : lanes_) {
+        l.rect->axis(QCPAxis::atBottom)->setRange(double(w.begin), double(w.end));
+        const auto [lo, hi] = model_.yRange(l.unit);
+        l.rect->axis(QCPAxis::atLeft)->setRange(lo, hi);
+    }
     const auto [lo, hi] = model_.yRange();
-    plot_->yAxis->setRange(lo, hi);
     if (model_.autoRange()) {   // the range a switch to fixed would start from
         const QSignalBlocker b1(yMin_), b2(yMax_);
         yMin_->setValue(lo);
@@ -358,9 +479,10 @@ std::int64_t ScopeWidget::frameAtPixel(double x) const { return std::llround(plo
 void ScopeWidget::mousePressed(QMouseEvent* event)
 {
     const QPointF pos = event->position();
-    const bool inTraces = traceRect_->rect().contains(pos.toPoint());
-    const bool inLanes = laneRect_ && laneRect_->rect().contains(pos.toPoint());
-    if (!inTraces && !inLanes)
+    bool inLanes = laneRect_ && laneRect_->rect().contains(pos.toPoint());
+    for (const Lane& l : lanes_)
+        inLanes = inLanes || l.rect->rect().contains(pos.toPoint());
+    if (!inLanes)
         return;
     if (event->button() == Qt::LeftButton) {
         drag_ = Drag::Cursor;

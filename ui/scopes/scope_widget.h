@@ -1,16 +1,26 @@
-// One scope on screen: a ScopeModel drawn with QCustomPlot. The traces (legend: probe
-// label and channel, colours of scope_palette) over the model's time window, the
-// state timelines (state_lane.h) in a lane above them on the same time axis, and a
-// cursor with the values at its frame. Controls: Pause (freeze the window; data keeps
-// arriving), Auto Y or a fixed range, the window length; in the plot, click or drag
-// with the left button places the cursor, the wheel zooms in time about the mouse,
-// Shift + wheel scrolls, right or middle drag scrolls (scrolling or zooming pauses).
+// One scope on screen: a ScopeModel drawn with QCustomPlot. Top to bottom: the state
+// timelines (state_lane.h), one lane per State probe; then one value lane per unit
+// (ScopeModel::units(): deg, Hz, m, on/off, joints, ...; the first trace of a unit
+// makes its lane), each with its own Y axis named by the unit and auto-ranged over
+// its own traces (on/off lanes: 0 and 1, ticked off / on), and its legend (probe
+// label and channel, colours of scope_palette) to the right of the lane, outside
+// the plotted area, so no trace is covered. All lanes share the time axis, labelled
+// in seconds of run time under the lowest lane (seconds_ticker.h), and a cursor with
+// the values at its frame. Controls: Pause (freeze the window; data keeps arriving),
+// Auto Y or a fixed range (for every lane but on/off ones), the window length; in
+// the plot, click or drag with the left button places the cursor, the wheel zooms in
+// time about the mouse, Shift + wheel scrolls, right or middle drag scrolls
+// (scrolling or zooming pauses).
+//
+// Size: minimumSizeHint() leaves the plot at least kMinPlotHeight pixels (more with
+// many lanes), sizeHint() kPlotHeight, so a dock opens with a readable plot.
 //
 // Data: takeNewSamples() copies the samples the histories gained since the last copy
 // into the plot (the model's sources must be set first) and drops what the histories
 // discarded, so the plot holds what the histories hold, at most their cap; refresh()
 // does that and redraws (ScopePanel calls it on GraphRuntime::statusChanged).
-// resetData() starts the copy over (the runtime was replaced). x is in frames.
+// resetData() starts the copy over (the runtime was replaced). Plot x coordinates
+// are frames (the model's time); only the axis labels are seconds.
 //
 // Thread: GUI thread. Owns its model and plot.
 #pragma once
@@ -22,6 +32,7 @@
 #include <QWidget>
 
 #include <optional>
+#include <vector>
 
 class QCheckBox;
 class QDoubleSpinBox;
@@ -33,6 +44,7 @@ class QWheelEvent;
 namespace kg::ui {
 
 class ScopeCursor;
+class SecondsTicker;
 class StateLane;
 
 class ScopeWidget : public QWidget {
@@ -50,7 +62,17 @@ public:
     void refresh();
     void resetData();
 
-    // The graph rate (Hz): converts the window length control's seconds to frames.
+    // Pixels of the plot (lanes and time axis): at least kMinPlotHeight (more with many
+    // lanes), kPlotHeight in the size hint.
+    static constexpr int kMinPlotHeight = 210;
+    static constexpr int kPlotHeight = 300;
+    static constexpr int kLaneHeight = 60;         // a value lane's least height
+    static constexpr int kOnOffLaneHeight = 36;
+    QSize sizeHint() const override;
+    QSize minimumSizeHint() const override;
+
+    // The graph rate (Hz): converts the window length control's seconds to frames,
+    // and the time axis' frames to seconds.
     void setFrameRate(double hz);
     double frameRate() const { return rate_; }
 
@@ -64,7 +86,7 @@ public:
     // For tests and the bench: the plot, the traces' pixel area (widget coordinates),
     // and how many samples trace `trace` has in the plot.
     QCustomPlot* plot() const { return plot_; }
-    QRect traceArea() const;
+    QRect traceArea() const;               // the first value lane's
     QRect laneArea() const;                // empty when the scope has no State probe
     int plottedSamples(int trace) const;
 
@@ -77,7 +99,15 @@ private:
         std::optional<std::int64_t> lastFrame;
         std::vector<QCPGraph*> graphs;     // one per channel
     };
+    struct Lane {                          // the traces of one unit
+        QString unit;
+        QCPAxisRect* rect = nullptr;       // traceRect_ for the first
+        QCPLegend* legend = nullptr;       // right of the rect; none while it has no trace
+    };
     void syncLanes();
+    void rebuildLayout();
+    void styleLane(Lane& lane, bool lowest);
+    int minimumPlotHeight() const;
     void copyNewSamples(int probe, Mirror& m);
     void updateAxes();
     void replot();
@@ -91,7 +121,9 @@ private:
     ScopeModel model_;
     std::vector<Mirror> mirrors_;          // per model probe
     QCustomPlot* plot_ = nullptr;
-    QCPAxisRect* traceRect_ = nullptr;
+    QCPAxisRect* traceRect_ = nullptr;     // the first value lane (plot_->xAxis, plot_->yAxis)
+    std::vector<Lane> lanes_;              // top to bottom
+    QSharedPointer<SecondsTicker> ticker_;
     QCPAxisRect* laneRect_ = nullptr;      // only while there are State probes
     StateLane* lane_ = nullptr;
     QCPMarginGroup* margins_ = nullptr;

@@ -32,6 +32,8 @@
 #include <QTimer>
 #include <QToolBar>
 
+#include <algorithm>
+
 namespace kg::ui {
 namespace {
 
@@ -188,7 +190,8 @@ void MainWindow::buildDocks()
     // and the graph framed in the canvas as it is then.
     QTimer::singleShot(0, this, [this, problemsDock] {
         if (settings().value(QStringLiteral("window/state")).isNull()) {
-            resizeDocks({problemsDock}, {220}, Qt::Vertical);   // room for a scope in the tab beside it
+            // Room for a scope in the tab beside it: its plot at the height it asks for.
+            resizeDocks({problemsDock}, {std::max(220, scopes_->sizeHint().height())}, Qt::Vertical);
             resizeDocks({findChild<QDockWidget*>(QStringLiteral("paletteDock")),
                          findChild<QDockWidget*>(QStringLiteral("inspectorDock"))},
                         {230, 420}, Qt::Horizontal);
