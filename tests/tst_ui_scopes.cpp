@@ -800,7 +800,7 @@ private slots:
         EditorOptions o;
         o.settingsFile = dir.filePath("settings.ini");
         o.recoveryDir = dir.filePath("recovery");
-        o.rate = kRate;
+        o.rateOverride = kRate;
         o.autosaveMs = 600000;
         o.showError = [](const QString&, const QString& m) { QFAIL(qPrintable(m)); };
         MainWindow window(registry_, o);
