@@ -147,15 +147,6 @@ SetParamCommand::SetParamCommand(GraphDocument& doc, NodeId id, QString param, Q
     setText(QStringLiteral("Set %1.%2").arg(doc.node(id)->name, param_));
 }
 
-bool SetParamCommand::mergeWith(const QUndoCommand* other)
-{
-    const auto* o = static_cast<const SetParamCommand*>(other);
-    if (&o->doc_ != &doc_ || o->id_ != id_ || o->param_ != param_)
-        return false;
-    new_ = o->new_;
-    return true;
-}
-
 RenameNodeCommand::RenameNodeCommand(GraphDocument& doc, NodeId id, QString name)
     : doc_(doc), id_(id), old_(doc.node(id)->name), new_(std::move(name))
 {
@@ -194,18 +185,6 @@ void MoveNodesCommand::undo()
         doc_.applySetPosition(it.key(), it.value());
 }
 
-bool MoveNodesCommand::mergeWith(const QUndoCommand* other)
-{
-    const auto* o = static_cast<const MoveNodesCommand*>(other);
-    if (&o->doc_ != &doc_ || o->new_.size() != new_.size())
-        return false;
-    for (auto it = o->new_.begin(); it != o->new_.end(); ++it)
-        if (!new_.contains(it.key()))
-            return false;
-    new_ = o->new_;
-    return true;
-}
-
 AddCommentCommand::AddCommentCommand(GraphDocument& doc, LayoutComment comment)
     : doc_(doc), index_(int(doc.comments().size())), comment_(std::move(comment))
 {
@@ -216,15 +195,6 @@ SetCommentCommand::SetCommentCommand(GraphDocument& doc, int index, LayoutCommen
     : doc_(doc), index_(index), old_(doc.comments().at(index)), new_(std::move(comment))
 {
     setText(QStringLiteral("Edit comment"));
-}
-
-bool SetCommentCommand::mergeWith(const QUndoCommand* other)
-{
-    const auto* o = static_cast<const SetCommentCommand*>(other);
-    if (&o->doc_ != &doc_ || o->index_ != index_)
-        return false;
-    new_ = o->new_;
-    return true;
 }
 
 RemoveCommentCommand::RemoveCommentCommand(GraphDocument& doc, int index)

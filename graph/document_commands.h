@@ -2,8 +2,8 @@
 // Each command captures what it needs to undo itself exactly (ids, links, values,
 // list positions), so undo/redo restores the same ids, wires, order of probes and
 // comments. A command refers to its document: the document clears its stack before
-// it goes. Merging commands (id() != -1) merge only with a command on the same
-// document; QUndoStack never merges across its clean (saved) state.
+// it goes. No command merges with another: a step of several edits is a gesture
+// (GraphDocument::beginGesture), made by construction.
 #pragma once
 
 #include "graph_document.h"
@@ -110,8 +110,6 @@ public:
     SetParamCommand(GraphDocument& doc, NodeId id, QString param, QVariant newValue);
     void redo() override { doc_.applySetParam(id_, param_, new_); }
     void undo() override { doc_.applySetParam(id_, param_, old_); }
-    int id() const override { return 1001; }
-    bool mergeWith(const QUndoCommand* other) override;
 
 private:
     GraphDocument& doc_;
@@ -157,15 +155,12 @@ private:
     double old_, new_;   // 0: none given
 };
 
-// New positions for a set of nodes. Successive moves of the same set of nodes merge
-// into one undo step (a drag); a move of a different set starts a new one.
+// New positions for a set of nodes (one drag, committed on release).
 class MoveNodesCommand : public QUndoCommand {
 public:
     MoveNodesCommand(GraphDocument& doc, QHash<NodeId, QPointF> positions);   // nodes must exist
     void redo() override;
     void undo() override;
-    int id() const override { return 1002; }
-    bool mergeWith(const QUndoCommand* other) override;
 
 private:
     GraphDocument& doc_;
@@ -191,8 +186,6 @@ public:
     SetCommentCommand(GraphDocument& doc, int index, LayoutComment comment);   // index must be valid
     void redo() override { doc_.applySetComment(index_, new_); }
     void undo() override { doc_.applySetComment(index_, old_); }
-    int id() const override { return 1003; }
-    bool mergeWith(const QUndoCommand* other) override;
 
 private:
     GraphDocument& doc_;

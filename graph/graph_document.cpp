@@ -67,7 +67,7 @@ NodeId GraphDocument::addNode(const QString& type, const QString& name, QString*
     } else {
         r.name = name;
     }
-    undo_.push(new AddNodeCommand(*this, r));
+    pushCommand(new AddNodeCommand(*this, r));
     return r.id;
 }
 
@@ -75,7 +75,7 @@ bool GraphDocument::removeNode(NodeId id)
 {
     if (!node(id))
         return false;
-    undo_.push(new RemoveNodeCommand(*this, id));
+    pushCommand(new RemoveNodeCommand(*this, id));
     return true;
 }
 
@@ -83,7 +83,7 @@ ConnectCheck GraphDocument::connectPorts(const Link& link)
 {
     ConnectCheck check = canConnect(link);
     if (check.ok())
-        undo_.push(new ConnectCommand(*this, link));
+        pushCommand(new ConnectCommand(*this, link));
     return check;
 }
 
@@ -91,7 +91,7 @@ bool GraphDocument::disconnectPorts(const Link& link)
 {
     if (!links_.contains(link))
         return false;
-    undo_.push(new DisconnectCommand(*this, link));
+    pushCommand(new DisconnectCommand(*this, link));
     return true;
 }
 
@@ -121,7 +121,7 @@ bool GraphDocument::setParam(NodeId id, const QString& param, const QVariant& va
     }
     if (paramValue(id, param) == *canonical && r->params.contains(param))
         return true;
-    undo_.push(new SetParamCommand(*this, id, param, *canonical));
+    pushCommand(new SetParamCommand(*this, id, param, *canonical));
     return true;
 }
 
@@ -145,7 +145,7 @@ bool GraphDocument::renameNode(NodeId id, const QString& name, QString* error)
         return false;
     }
     if (r->name != name)
-        undo_.push(new RenameNodeCommand(*this, id, name));
+        pushCommand(new RenameNodeCommand(*this, id, name));
     return true;
 }
 
@@ -160,14 +160,14 @@ bool GraphDocument::moveNodes(const QHash<NodeId, QPointF>& positions)
         moves = moves || !hasPosition(it.key()) || position(it.key()) != it.value();
     }
     if (moves)
-        undo_.push(new MoveNodesCommand(*this, positions));
+        pushCommand(new MoveNodesCommand(*this, positions));
     return true;
 }
 
 int GraphDocument::addComment(const LayoutComment& comment)
 {
     const int index = int(layout_.comments.size());
-    undo_.push(new AddCommentCommand(*this, comment));
+    pushCommand(new AddCommentCommand(*this, comment));
     return index;
 }
 
@@ -176,7 +176,7 @@ bool GraphDocument::setComment(int index, const LayoutComment& comment)
     if (index < 0 || index >= layout_.comments.size())
         return false;
     if (layout_.comments[index] != comment)
-        undo_.push(new SetCommentCommand(*this, index, comment));
+        pushCommand(new SetCommentCommand(*this, index, comment));
     return true;
 }
 
@@ -184,7 +184,7 @@ bool GraphDocument::removeComment(int index)
 {
     if (index < 0 || index >= layout_.comments.size())
         return false;
-    undo_.push(new RemoveCommentCommand(*this, index));
+    pushCommand(new RemoveCommentCommand(*this, index));
     return true;
 }
 
@@ -209,7 +209,7 @@ bool GraphDocument::addProbe(NodeId id, const QString& port, QString* error)
         return false;
     }
     if (!hasProbe(id, port))
-        undo_.push(new AddProbeCommand(*this, ProbeRef{id, port}));
+        pushCommand(new AddProbeCommand(*this, ProbeRef{id, port}));
     return true;
 }
 
@@ -217,7 +217,7 @@ bool GraphDocument::removeProbe(NodeId id, const QString& port)
 {
     if (!hasProbe(id, port))
         return false;
-    undo_.push(new RemoveProbeCommand(*this, ProbeRef{id, port}));
+    pushCommand(new RemoveProbeCommand(*this, ProbeRef{id, port}));
     return true;
 }
 
@@ -482,7 +482,7 @@ bool GraphDocument::replaceNode(NodeId id, const QString& newType, QString* erro
         if (const ParamSpec* spec = t->param(it.key()))
             if (const auto canonical = checkParamValue(*spec, it.value(), nullptr))
                 next.params[it.key()] = *canonical;
-    undo_.push(new ReplaceNodeCommand(*this, next));
+    pushCommand(new ReplaceNodeCommand(*this, next));
     return true;
 }
 
@@ -491,8 +491,34 @@ bool GraphDocument::setBypassed(NodeId id, bool bypassed)
     const NodeRecord* r = node(id);
     if (!r || r->bypassed == bypassed)
         return false;
-    undo_.push(new SetBypassCommand(*this, id, bypassed));
+    pushCommand(new SetBypassCommand(*this, id, bypassed));
     return true;
+}
+
+void GraphDocument::beginGesture(const QString& text)
+{
+    if (gestureDepth_++ == 0)
+        gestureText_ = text;
+}
+
+void GraphDocument::endGesture()
+{
+    Q_ASSERT(gestureDepth_ > 0);
+    if (gestureDepth_ == 0 || --gestureDepth_ > 0)
+        return;
+    if (gestureMacroOpen_) {
+        gestureMacroOpen_ = false;
+        undo_.endMacro();
+    }
+}
+
+void GraphDocument::pushCommand(QUndoCommand* command)
+{
+    if (gestureDepth_ > 0 && !gestureMacroOpen_) {
+        undo_.beginMacro(gestureText_);
+        gestureMacroOpen_ = true;
+    }
+    undo_.push(command);
 }
 
 double GraphDocument::rate() const { return rate_ > 0 ? rate_ : kDefaultGraphRate; }
@@ -506,7 +532,7 @@ bool GraphDocument::setRate(double hz, QString* error)
     }
     if (hasRate() && rate_ == hz)
         return false;
-    undo_.push(new SetRateCommand(*this, hz));
+    pushCommand(new SetRateCommand(*this, hz));
     return true;
 }
 
@@ -599,6 +625,10 @@ void GraphDocument::applyRemoveProbe(const ProbeRef& which)
 
 void GraphDocument::clear()
 {
+    if (gestureMacroOpen_) {   // a gesture's scope may still be open: it ends on an empty stack
+        gestureMacroOpen_ = false;
+        undo_.endMacro();
+    }
     undo_.clear();
     applySetRate(0);
     while (!probes_.isEmpty())

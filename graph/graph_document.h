@@ -9,6 +9,13 @@
 // undoStack()->isClean() is the document's saved state: loading clears the stack,
 // saving marks it clean (graph_file.h).
 //
+// Undo steps are made by construction, never by merging: each undoable edit is one
+// step, and a gesture -- beginGesture(text) .. endGesture(), or a Gesture scope --
+// makes every edit between the two one step (a slider drag, a drag of a selection
+// from press to release, add-and-connect, paste). Gestures nest (the outermost makes
+// the step); a gesture with no edit pushes nothing. Two drags are two steps. Edits
+// are validated here only (setParam checks the value against the type's spec).
+//
 // Signals fire after each change. changed() fires for any change that can affect the
 // compiled plan: nodes, links, parameters, and probes (a probe is a plan tap). It
 // does NOT fire for positions and comments (layoutChanged()), nor for renames: moving
@@ -83,6 +90,24 @@ public:
     QUndoStack* undoStack() { return &undo_; }
     const QUndoStack* undoStack() const { return &undo_; }
 
+    // ---- gestures (see above) --------------------------------------------------
+    void beginGesture(const QString& text);
+    void endGesture();
+    bool inGesture() const { return gestureDepth_ > 0; }
+    class Gesture {   // RAII: begins in the constructor, ends in the destructor
+    public:
+        Gesture(GraphDocument& doc, const QString& text) : doc_(doc) { doc_.beginGesture(text); }
+        ~Gesture() { doc_.endGesture(); }
+        Gesture(const Gesture&) = delete;
+        Gesture& operator=(const Gesture&) = delete;
+
+    private:
+        GraphDocument& doc_;
+    };
+    // Pushes a command built outside the document (graph_fragment.h's paste) as the
+    // document's own edits are pushed: into the open gesture, if any. Takes ownership.
+    void pushCommand(QUndoCommand* command);
+
     // ---- undoable edits --------------------------------------------------------
     // Returns the new node's id, or kInvalidNode (and *error) for an unknown type or
     // a name already taken. An empty name gets a unique one from the type.
@@ -114,12 +139,12 @@ public:
 
     // Layout and probes. Each is one undo step; nothing is pushed when the edit
     // changes nothing or is refused.
-    // New positions for a set of nodes (a drag). Consecutive moves of the same set of
-    // nodes merge into one undo step. False (nothing moved) when `positions` is empty
-    // or names a node the document does not have.
+    // New positions for a set of nodes (a drag: the canvas commits it once, on release).
+    // False (nothing moved) when `positions` is empty or names a node the document
+    // does not have.
     bool moveNodes(const QHash<NodeId, QPointF>& positions);
     int addComment(const LayoutComment& comment);   // its index (appended last)
-    // Consecutive edits of the same comment merge (a resize drag). False for a bad index.
+    // False for a bad index. (A resize drag is one gesture.)
     bool setComment(int index, const LayoutComment& comment);
     bool removeComment(int index);                  // later comments move down one
     // Probes an output port. False with *error ("name.port ...") when the node does
@@ -226,6 +251,9 @@ private:
     EditorLayout layout_;
     QList<ProbeRef> probes_;
     QUndoStack undo_;
+    int gestureDepth_ = 0;
+    QString gestureText_;
+    bool gestureMacroOpen_ = false;   // the outermost gesture's macro, opened at its first edit
 };
 
 } // namespace kg

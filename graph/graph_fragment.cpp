@@ -59,7 +59,7 @@ QList<NodeId> pasteGraphFragment(GraphDocument& doc, const QJsonObject& fragment
     QList<Link> links;
     for (const Link& l : scratch.links())
         links << Link{newId.value(l.fromNode), l.fromPort, newId.value(l.toNode), l.toPort};
-    doc.undoStack()->push(new PasteNodesCommand(doc, records, links, positions));
+    doc.pushCommand(new PasteNodesCommand(doc, records, links, positions));
     QList<NodeId> ids;
     for (const NodeRecord& r : records)
         ids << r.id;

@@ -19,4 +19,11 @@ std::optional<double> parseGraphRate(const QString& text, QString* why)
     return std::nullopt;
 }
 
+std::int64_t frameAt(double seconds, double rate)
+{
+    if (!isGraphRate(rate) || !std::isfinite(seconds))
+        return 0;
+    return std::llround(seconds * rate);
+}
+
 } // namespace kg

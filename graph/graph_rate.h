@@ -10,6 +10,7 @@
 
 #include <QString>
 
+#include <cstdint>
 #include <optional>
 
 namespace kg {
@@ -22,5 +23,10 @@ bool isGraphRate(double hz);   // finite, > 0 and <= kMaxGraphRate
 QString graphRateRule();
 // `text` as a rate, or nullopt with *why ("'abc' is not a graph rate: ...").
 std::optional<double> parseGraphRate(const QString& text, QString* why = nullptr);
+
+// The frame of the take at `seconds` of graph time: what the transport and the
+// viewport's HUD both show (not the count of frames the run has cooked, which grows
+// on through loops and seeks). 0 when rate is not a graph rate.
+std::int64_t frameAt(double seconds, double rate);
 
 } // namespace kg

@@ -70,6 +70,9 @@ void GraphRuntime::documentReset()
     inFlight_ = false;
     latestSubmitted_ = nullptr;
     haveSubmitted_ = false;   // the same graph opened again compiles again
+    // Ids are reused by the next graph: an instance of the previous one with the same
+    // id, type and parameters must not be taken over with its state and problems.
+    worker_->invalidate();
     awaitingPlan_ = true;
     status_ = std::make_shared<NodeStatusSnapshot>();
     errors_.clear();

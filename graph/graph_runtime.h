@@ -22,7 +22,9 @@
 //
 // Opening another graph (the document cleared or reloaded, documentReset()): the
 // status snapshot is emptied at once and statusChanged() fires, so no view shows the
-// previous graph's node problems, duration or frame while the new plan compiles.
+// previous graph's node problems, duration or frame while the new plan compiles; and
+// the next compile configures every node afresh (no instance of the previous graph is
+// taken over, though ids repeat).
 //
 // Node status for the UI: refreshStatus() (or a timer, setStatusInterval, which also
 // drains the probes) reads the running plan (node status, source duration), the

@@ -120,6 +120,13 @@ public:
         info_.params.back().isFilePath = true;
         return *this;
     }
+    // The last parameter declared (a file) starts as this shipped file when a node is
+    // made in the editor (ParamSpec::shippedFile).
+    NodeSpec& shipped(const QString& pathUnderExamples)
+    {
+        info_.params.back().shippedFile = pathUnderExamples;
+        return *this;
+    }
     // An Enum parameter from the node's one list of {enumerator, "name"} pairs.
     template <typename E, std::size_t K>
     NodeSpec& choice(const QString& name, E N::*member, const EnumName<E> (&values)[K], E def,

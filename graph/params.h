@@ -35,6 +35,11 @@ struct ParamSpec {
     // graph file (GraphDocument::baseDirectory), as a DCC resolves $HIP, so a graph
     // and its takes move together.
     bool isFilePath = false;
+    // File parameters only: the shipped file (a path under the examples folder, e.g.
+    // "models/three-trackers.json") a node made in the editor starts with, where an
+    // empty value would make the node do nothing useful. The value's default stays
+    // empty: graph files and the command line mean what they say.
+    QString shippedFile;
 };
 
 // Checks `value` against `spec` and returns it in canonical form (Int as qlonglong,

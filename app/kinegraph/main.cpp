@@ -85,7 +85,10 @@ int main(int argc, char** argv)
 
     kg::ui::MainWindow window(registry, options);
     window.setCalibrationRunner(kg::cli::runEditorCalibration);
-    window.show();
+    if (parser.isSet(shot))
+        window.show();   // the screenshot's size, whatever the screen
+    else
+        window.showAsLastTime();   // maximised on a first run
     const bool restored = !parser.isSet(shot) && window.offerRecovery();
     if (!restored) {
         const QStringList files = parser.positionalArguments();

@@ -170,6 +170,7 @@ NodeSpec<LearnedSwivelNode> LearnedSwivelNode::spec()
                               In::body, In::leftShoulder, In::rightShoulder, In::leftHip, In::rightHip,
                               In::leftFootFrame, In::rightFootFrame});
     return spec.file("model", &N::path_, "Swivel model JSON (kinegraph-swivel-model, e.g. examples/models/three-trackers.json); empty: hold the calibration swivel.")
+        .shipped(QStringLiteral("models/three-trackers.json"))
         .choice("foot_heading", &N::footHeading_, kFootHeadings, FootHeading::Memory,
                 "The foot's forward axis: remembered from the pelvis, or the foot frame inputs (foot lock, foot sensors).")
         .choice("smoothing", &N::smoothing_, kSmoothings, Smoothing::Off, "One-Euro filter on each UA.")

@@ -47,6 +47,7 @@ public:
         v.phase = io.input<State>(In::phase);
         v.frame = f.frame;
         v.time = f.time;
+        v.rate = f.rate;
         channel_->publish(v);
         io.output<Scalar>(0) = v.pose.jointCount;
     }

@@ -32,6 +32,7 @@ struct ViewFrame {
     State phase;                                      // golf's backswing / downswing
     std::int64_t frame = 0;                           // graph frame and time of the run
     double time = 0.0;                                // seconds
+    double rate = 0.0;                                // Hz, the graph's (frameAt(time, rate): the take's frame)
 };
 
 } // namespace kg::nodes

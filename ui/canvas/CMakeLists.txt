@@ -3,6 +3,7 @@ target_sources(kg_ui PRIVATE
   type_colors.h type_colors.cpp
   node_geometry.h node_geometry.cpp
   node_item.h node_item.cpp
+  node_badge_item.h node_badge_item.cpp
   wire_item.h wire_item.cpp
   comment_item.h comment_item.cpp
   graph_scene.h graph_scene.cpp graph_scene_edits.cpp

@@ -51,10 +51,8 @@ bool GraphView::cutSelection()
 {
     if (!copySelection())
         return false;
-    QUndoStack* undo = scene_->document().undoStack();
-    undo->beginMacro(tr("Cut"));
+    GraphDocument::Gesture gesture(scene_->document(), tr("Cut"));
     scene_->deleteSelection();
-    undo->endMacro();
     return true;
 }
 

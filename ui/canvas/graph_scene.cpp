@@ -397,12 +397,10 @@ void GraphScene::moveNodeItems(const QHash<NodeId, QPointF>& start, const QPoint
 
 void GraphScene::commitCommentDrag(int index, const LayoutComment& comment, const QHash<NodeId, QPointF>& nodes)
 {
-    QUndoStack* undo = doc_.undoStack();
-    undo->beginMacro(QStringLiteral("Move comment"));
+    GraphDocument::Gesture gesture(doc_, QStringLiteral("Move comment"));
     if (!nodes.isEmpty())
         doc_.moveNodes(nodes);
     doc_.setComment(index, comment);
-    undo->endMacro();
 }
 
 void GraphScene::commitNodeMoves()

@@ -57,6 +57,14 @@ public:
     NodeId addNodeConnected(const QString& type, const QPointF& scenePos, const PortRef& pending);
     bool deleteSelection();
     bool toggleBypassSelection();
+    // Replaces the node's type (GraphDocument::replaceNode) in one step, with the new
+    // type's shipped files (ParamSpec::shippedFile) set where the value kept is empty
+    // (a learned swivel gets the shipped model); the node stays selected and the swap
+    // is shown at the node and logged (messageShown). False with *error when refused.
+    bool replaceNode(NodeId id, const QString& type, QString* error = nullptr);
+    // The folder ParamSpec::shippedFile paths are under (the examples folder). Empty
+    // (default): new nodes start with their declared defaults only.
+    void setShippedDataDir(const QString& dir) { shippedDataDir_ = dir; }
     // Connects an output and an input given in either order; on refusal shows the
     // ConnectError message at `where` and changes nothing.
     bool connect(const PortRef& a, const PortRef& b, const QPointF& where);
@@ -116,6 +124,9 @@ private:
     void placeUnpositioned();
     void commitNodeMoves();
     void applyStatus(NodeItem* item);
+    // Sets each empty file parameter of the node that has a shipped file (inside the
+    // caller's gesture); returns "param = value" for each set.
+    QStringList applyShippedFiles(NodeId id);
 
     GraphDocument& doc_;
     std::map<NodeId, NodeItem*> nodes_;
@@ -131,6 +142,7 @@ private:
     QHash<NodeId, QPair<QString, QSet<QString>>> compileErrors_;
     bool showCook_ = false;
 
+    QString shippedDataDir_;
     QGraphicsItem* message_ = nullptr;
     QTimer messageTimer_;
     QString lastMessage_;

@@ -1,6 +1,6 @@
 // GraphScene's edits: adding, connecting, deleting, bypassing and commenting from
 // the canvas, and the wire drags that end in a connection. Each is one undo step on
-// the document (a macro where it is several commands); a refusal is shown as a
+// the document (a gesture, GraphDocument::Gesture, where it is several edits); a refusal is shown as a
 // message where the user is looking and changes nothing. See graph_scene.h.
 #include "graph_scene.h"
 
@@ -8,7 +8,11 @@
 #include "type_colors.h"
 #include "wire_item.h"
 
+#include "graph/file_paths.h"
 #include "graph/node_registry.h"
+
+#include <QDir>
+#include <QFileInfo>
 
 namespace kg::ui {
 
@@ -24,11 +28,10 @@ NodeId GraphScene::addNodeAt(const QString& type, const QPointF& scenePos, QStri
             *error = why;
         return kInvalidNode;
     }
-    QUndoStack* undo = doc_.undoStack();
-    undo->beginMacro(QStringLiteral("Add %1").arg(info->displayName));
+    GraphDocument::Gesture gesture(doc_, QStringLiteral("Add %1").arg(info->displayName));
     const NodeId id = doc_.addNode(type, {}, error);   // cannot fail: known type, generated name
     doc_.moveNodes({{id, scenePos}});
-    undo->endMacro();
+    applyShippedFiles(id);
     selectNodes({id});
     return id;
 }
@@ -46,11 +49,11 @@ NodeId GraphScene::addNodeConnected(const QString& type, const QPointF& scenePos
             port = p.name;
             break;
         }
-    QUndoStack* undo = doc_.undoStack();
-    undo->beginMacro(QStringLiteral("Add %1 and connect").arg(info->displayName));
+    GraphDocument::Gesture gesture(doc_, QStringLiteral("Add %1 and connect").arg(info->displayName));
     QString why;
     const NodeId id = doc_.addNode(type, {}, &why);   // cannot fail: known type, generated name
     doc_.moveNodes({{id, scenePos}});
+    applyShippedFiles(id);
     if (!port.isEmpty()) {
         const Link link = pending.side == PortSide::Output ? Link{pending.node, pending.port, id, port}
                                                            : Link{id, port, pending.node, pending.port};
@@ -58,11 +61,57 @@ NodeId GraphScene::addNodeConnected(const QString& type, const QPointF& scenePos
         if (!c.ok())
             why = c.message;
     }
-    undo->endMacro();
     if (!why.isEmpty())
         showMessage(why, scenePos);   // the node stays; the wire was refused
     selectNodes({id});
     return id;
+}
+
+QStringList GraphScene::applyShippedFiles(NodeId id)
+{
+    QStringList set;
+    const NodeTypeInfo* type = doc_.typeOf(id);
+    if (!type || shippedDataDir_.isEmpty())
+        return set;
+    for (const ParamSpec& spec : type->params) {
+        if (spec.shippedFile.isEmpty() || !doc_.paramValue(id, spec.name).toString().isEmpty())
+            continue;
+        const QString file = QDir(shippedDataDir_).absoluteFilePath(spec.shippedFile);
+        if (!QFileInfo::exists(file))
+            continue;
+        const QString value = storedFilePath(file, doc_.baseDirectory());
+        if (doc_.setParam(id, spec.name, value))
+            set << QStringLiteral("%1 = %2").arg(spec.name, value);
+    }
+    return set;
+}
+
+bool GraphScene::replaceNode(NodeId id, const QString& type, QString* error)
+{
+    const NodeRecord* before = doc_.node(id);
+    const NodeTypeInfo* info = doc_.registry().find(type);
+    if (!before || !info) {
+        if (error)
+            *error = QStringLiteral("cannot replace: no such node or type %1").arg(type);
+        return false;
+    }
+    const QString name = before->name, oldType = before->type;
+    QStringList shipped;
+    {
+        GraphDocument::Gesture gesture(doc_, QStringLiteral("Replace %1 with %2").arg(name, info->displayName));
+        if (!doc_.replaceNode(id, type, error))
+            return false;
+        shipped = applyShippedFiles(id);
+    }
+    selectNodes({id});
+    QString text = QStringLiteral("replaced %1 (%2) with %3").arg(name, oldType, type);
+    if (!shipped.isEmpty())
+        text += QStringLiteral(": ") + shipped.join(QStringLiteral(", "));
+    if (NodeItem* item = nodeItem(id))
+        showMessage(text, item->scenePos());
+    else
+        emit messageShown(text);
+    return true;
 }
 
 bool GraphScene::deleteSelection()
@@ -72,8 +121,7 @@ bool GraphScene::deleteSelection()
     QList<int> comments = selectedComments();
     if (nodes.isEmpty() && links.isEmpty() && comments.isEmpty())
         return false;
-    QUndoStack* undo = doc_.undoStack();
-    undo->beginMacro(QStringLiteral("Delete %1 item(s)").arg(nodes.size() + links.size() + comments.size()));
+    GraphDocument::Gesture gesture(doc_, QStringLiteral("Delete %1 item(s)").arg(nodes.size() + links.size() + comments.size()));
     for (const Link& l : links)
         doc_.disconnectPorts(l);
     for (NodeId id : nodes)
@@ -81,7 +129,6 @@ bool GraphScene::deleteSelection()
     std::sort(comments.begin(), comments.end(), std::greater<int>());
     for (int c : comments)
         doc_.removeComment(c);
-    undo->endMacro();
     return true;
 }
 
@@ -94,11 +141,9 @@ bool GraphScene::toggleBypassSelection()
     bool allBypassed = true;
     for (NodeId id : nodes)
         allBypassed = allBypassed && doc_.node(id)->bypassed;
-    QUndoStack* undo = doc_.undoStack();
-    undo->beginMacro(allBypassed ? QStringLiteral("Un-bypass") : QStringLiteral("Bypass"));
+    GraphDocument::Gesture gesture(doc_, allBypassed ? QStringLiteral("Un-bypass") : QStringLiteral("Bypass"));
     for (NodeId id : nodes)
         doc_.setBypassed(id, !allBypassed);
-    undo->endMacro();
     return true;
 }
 
@@ -242,11 +287,9 @@ void GraphScene::endWireDrag(const QPointF& scenePos)
             showMessage(c.message, scenePos);
             return;
         }
-        QUndoStack* undo = doc_.undoStack();
-        undo->beginMacro(QStringLiteral("Move wire"));
+        GraphDocument::Gesture gesture(doc_, QStringLiteral("Move wire"));
         doc_.disconnectPorts(pickedUp_);
         doc_.connectPorts(moved);
-        undo->endMacro();
         return;
     }
     if (target.valid()) {

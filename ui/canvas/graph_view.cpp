@@ -1,10 +1,12 @@
 #include "graph_view.h"
 
 #include "comment_item.h"
+#include "node_geometry.h"
 #include "wire_item.h"
 
 #include <QAction>
 #include <QContextMenuEvent>
+#include <QFontInfo>
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMenu>
@@ -20,6 +22,7 @@ namespace {
 
 constexpr double kMinZoom = 0.08;
 constexpr double kMaxZoom = 3.0;
+constexpr double kReadableLabelPx = 9.0;   // port labels on screen at readableZoom()
 
 } // namespace
 
@@ -106,6 +109,12 @@ void GraphView::openPalette(const QPoint& viewportPos, const PortRef& pending)
 
 double GraphView::zoom() const { return transform().m11(); }
 
+double GraphView::readableZoom()
+{
+    const int px = QFontInfo(NodeGeometry::labelFont()).pixelSize();
+    return std::clamp(kReadableLabelPx / double(px > 0 ? px : 11), kMinZoom, 1.25);
+}
+
 void GraphView::zoomBy(double factor, const QPoint& viewportAnchor)
 {
     const double target = std::clamp(zoom() * factor, kMinZoom, kMaxZoom);
@@ -127,12 +136,19 @@ void GraphView::fitRect(const QRectF& rect)
         return;
     const QRectF r = rect.adjusted(-40, -40, 40, 40);
     fitInView(r, Qt::KeepAspectRatio);
+    const double readable = readableZoom();
     if (zoom() > 1.25) {
         const double f = 1.25 / zoom();
         scale(f, f);
-    } else if (zoom() < kMinZoom) {
-        const double f = kMinZoom / zoom();
+    } else if (zoom() < readable) {
+        // Too big to fit at a readable size: readable, from its top left (a pipeline
+        // reads from its sources on the left); the rest is a scroll away.
+        const double f = readable / zoom();
         scale(f, f);
+        const QSizeF visible(viewport()->width() / zoom(), viewport()->height() / zoom());
+        centerOn(QPointF(r.left() + std::min(r.width(), visible.width()) / 2.0,
+                         r.top() + std::min(r.height(), visible.height()) / 2.0));
+        return;
     }
     centerOn(r.center());
 }

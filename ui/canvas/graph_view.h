@@ -39,6 +39,10 @@ public:
     void frameAll();
     void frameSelected();
     void zoomBy(double factor, const QPoint& viewportAnchor);
+    // The zoom at which port labels are about 9 px on screen. Frame All (Home), Frame
+    // Selected and the opening view never frame below it: a graph too big to fit at
+    // it is shown from its top left, the rest a scroll away.
+    static double readableZoom();
     double zoom() const;
     // Starts the in-place name editor on a node (F2); Enter commits, Escape cancels.
     void beginRename(NodeId id);

@@ -31,6 +31,8 @@ NodeItem::NodeItem(NodeId id, NodeGeometry geometry, QString title, QString subt
     setCacheMode(DeviceCoordinateCache);
 }
 
+NodeItem::~NodeItem() { delete badge_.data(); }
+
 void NodeItem::setGeometry(NodeGeometry geometry, QString title)
 {
     prepareGeometryChange();
@@ -42,15 +44,13 @@ void NodeItem::setGeometry(NodeGeometry geometry, QString title)
 
 QRectF NodeItem::boundingRect() const
 {
-    const double r = NodeGeometry::kPortRadius + 2.0;
-    return geometry_.rect().adjusted(-r, -kCookHeight, r, badgeHeight_ > 0 ? badgeHeight_ + kBadgeGap : 0.0);
+    return geometry_.rect().adjusted(-kPortGrab, -kCookHeight, kPortGrab, 0.0);
 }
 
 QPainterPath NodeItem::shape() const
 {
     QPainterPath p;
-    const double r = NodeGeometry::kPortRadius + 2.0;
-    p.addRect(geometry_.rect().adjusted(-r, 0, r, 0));
+    p.addRect(geometry_.rect().adjusted(-kPortGrab, 0, kPortGrab, 0));
     return p;
 }
 
@@ -69,15 +69,17 @@ QString NodeItem::badgeText() const
 void NodeItem::relayoutBadge()
 {
     const QString text = badgeText();
-    double h = 0;
-    if (!text.isEmpty()) {
-        const QFontMetricsF fm(NodeGeometry::labelFont());
-        h = fm.boundingRect(QRectF(0, 0, geometry_.size.width(), 1e6), Qt::TextWordWrap, text).height();
+    if (text.isEmpty() && !badge_)
+        return;
+    if (!badge_ && scene()) {
+        badge_ = new NodeBadgeItem;
+        scene()->addItem(badge_);
     }
-    if (h != badgeHeight_) {
-        prepareGeometryChange();
-        badgeHeight_ = h;
-    }
+    if (!badge_)
+        return;   // not in a scene yet: placed when it is (ItemSceneHasChanged)
+    const bool error = !compileError_.isEmpty() || !problem_.isEmpty();
+    badge_->setText(text, error ? kError : kWarning, std::max(geometry_.size.width(), 240.0));
+    badge_->setPos(mapToScene(QPointF(0, geometry_.size.height() + kBadgeGap)));
 }
 
 void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, QWidget* widget)
@@ -170,11 +172,6 @@ void NodeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* option, 
         painter->drawText(QRectF(c.x() - 7, c.y() - 7, 14, 14), Qt::AlignCenter, QStringLiteral("!"));
     }
     painter->setOpacity(1.0);
-    if (badgeHeight_ > 0) {
-        painter->setFont(labelFont);
-        painter->setPen(hasError ? kError : kWarning);
-        painter->drawText(QRectF(0, box.bottom() + kBadgeGap, box.width(), badgeHeight_), Qt::TextWordWrap, badgeText());
-    }
     if (showCook_ && cookNs_ > 0) {
         painter->setFont(labelFont);
         painter->setPen(QColor(0x9c, 0xd6, 0x8f));
@@ -279,6 +276,17 @@ QVariant NodeItem::itemChange(GraphicsItemChange change, const QVariant& value)
     if (change == ItemPositionHasChanged) {
         if (GraphScene* s = graphScene())
             s->nodeItemMoved(this);
+        if (badge_)
+            badge_->setPos(mapToScene(QPointF(0, geometry_.size.height() + kBadgeGap)));
+    } else if (change == ItemVisibleHasChanged) {
+        if (badge_)
+            badge_->setVisible(isVisible() && !badge_->text().isEmpty());
+    } else if (change == ItemSceneHasChanged) {
+        if (badge_ && badge_->scene() != scene()) {
+            delete badge_.data();
+        }
+        if (scene())
+            relayoutBadge();
     } else if (change == ItemSelectedHasChanged) {
         update();
     }

@@ -10,6 +10,7 @@
 // Thread: GUI thread. Owned by its GraphScene.
 #pragma once
 
+#include "node_badge_item.h"
 #include "node_geometry.h"
 
 #include "graph/node.h"
@@ -17,6 +18,7 @@
 #include <QColor>
 #include <QGraphicsItem>
 #include <QHash>
+#include <QPointer>
 #include <QSet>
 
 namespace kg::ui {
@@ -36,6 +38,7 @@ class NodeItem : public QGraphicsItem {
 public:
     enum { Type = UserType + 1 };
     NodeItem(NodeId id, NodeGeometry geometry, QString title, QString subtitle, QColor header);
+    ~NodeItem() override;   // deletes its badge (node_badge_item.h)
 
     int type() const override { return Type; }
     QRectF boundingRect() const override;
@@ -66,6 +69,11 @@ public:
     QString unknownTypeWarning() const { return unknownType_; }
     // The text under the box: compile error, then problem, then the unknown-type warning.
     QString badgeText() const;
+    // The item that draws it above every node and wire (null until there is text).
+    const NodeBadgeItem* badge() const { return badge_.data(); }
+    // Port hit areas reach this far outside the box (scene units): a port is a
+    // comfortable target, its circle and its label row.
+    static constexpr double kPortGrab = 12.0;
 
 protected:
     QVariant itemChange(GraphicsItemChange change, const QVariant& value) override;
@@ -76,7 +84,7 @@ protected:
 
 private:
     GraphScene* graphScene() const;
-    void relayoutBadge();
+    void relayoutBadge();   // the badge's text and place
     QString portToolTip(const PortRow& row, PortSide side) const;
 
     NodeId id_;
@@ -88,7 +96,7 @@ private:
     QSet<QString> errorPorts_, probed_;
     std::uint32_t cookNs_ = 0;
     bool showCook_ = false;
-    double badgeHeight_ = 0;   // height of the wrapped badge text under the box
+    QPointer<NodeBadgeItem> badge_;   // a top-level scene item this node places (see badge())
     bool wireDrag_ = false;
     bool shiftPress_ = false;   // the press added this node to the selection (Shift)
 };

@@ -73,13 +73,30 @@ NodePalette::NodePalette(const NodeRegistry& registry, QWidget* parent)
     search_->setPlaceholderText(tr("Search nodes…"));
     search_->setClearButtonEnabled(true);
     layout->addWidget(search_);
-    layout->addWidget(list_);
+    layout->addWidget(list_, 1);
+    // What the highlighted type does, under the list (Houdini's Tab menu shows it in
+    // a tooltip; a pane reads without hovering).
+    description_ = new QLabel(this);
+    description_->setObjectName(QStringLiteral("paletteDescription"));
+    description_->setWordWrap(true);
+    description_->setTextFormat(Qt::RichText);
+    description_->setMinimumHeight(3 * description_->fontMetrics().height() + 8);
+    description_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+    description_->setStyleSheet(QStringLiteral("color: #b8bcc4; padding: 3px;"));
+    layout->addWidget(description_);
     list_->setUniformItemSizes(true);
-    resize(340, 360);
+    resize(380, 420);
     search_->installEventFilter(this);
     QObject::connect(search_, &QLineEdit::textChanged, this, &NodePalette::refill);
     QObject::connect(list_, &QListWidget::itemActivated, this, [this] { choose(); });
     QObject::connect(list_, &QListWidget::itemClicked, this, [this] { choose(); });
+    QObject::connect(list_, &QListWidget::currentRowChanged, this, [this] {
+        const QListWidgetItem* item = list_->currentItem();
+        const NodeTypeInfo* t = item ? registry_.find(item->data(Qt::UserRole).toString()) : nullptr;
+        description_->setText(t ? QStringLiteral("<b>%1</b> <span style='color:#80848c'>%2</span><br>%3")
+                                      .arg(t->displayName.toHtmlEscaped(), t->typeName.toHtmlEscaped(), t->description.toHtmlEscaped())
+                                : QString());
+    });
 }
 
 void NodePalette::popup(const QPoint& globalPos, const PortFilter& filter)

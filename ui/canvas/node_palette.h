@@ -14,6 +14,7 @@
 #include <QStringList>
 
 class QLineEdit;
+class QLabel;
 class QListWidget;
 
 namespace kg {
@@ -59,6 +60,7 @@ private:
     PortFilter filter_;
     QLineEdit* search_;
     QListWidget* list_;
+    QLabel* description_ = nullptr;   // the highlighted type's name and description
     bool chosen_ = false;
 };
 

@@ -23,7 +23,7 @@ void GraphView::addReplaceMenu(QMenu& menu, NodeId id)
             a->setToolTip(info->description);
         QObject::connect(a, &QAction::triggered, this, [this, id, type] {
             QString why;
-            if (!scene_->document().replaceNode(id, type, &why))
+            if (!scene_->replaceNode(id, type, &why))
                 if (NodeItem* item = scene_->nodeItem(id))
                     scene_->showMessage(why, item->scenePos());
         });

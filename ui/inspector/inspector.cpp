@@ -117,9 +117,6 @@ Inspector::Inspector(GraphDocument& doc, QWidget* parent) : QWidget(parent), doc
         if (l.toNode == node_)
             updateDriven();
     });
-    // clear() drops an open macro with everything else; only then does the index
-    // move while a macro is open (push, undo and redo do not, inside one).
-    connect(doc_.undoStack(), &QUndoStack::indexChanged, this, [this] { macroOpen_ = false; });
 }
 
 Inspector::~Inspector()
@@ -374,6 +371,7 @@ void Inspector::updateProblem()
 
 void Inspector::commitName()
 {
+    name_->setModified(false);   // committed (or refused and reset): Ctrl+Z is the document's
     const NodeRecord* rec = doc_.node(node_);
     if (!rec)
         return;
@@ -393,32 +391,10 @@ void Inspector::commitName()
 bool Inspector::commitParam(const QString& param, const QVariant& value)
 {
     const NodeId target = node_;
-    const NodeRecord* rec = doc_.node(target);
-    const NodeTypeInfo* type = doc_.typeOf(target);
-    const ParamSpec* spec = type ? type->param(param) : nullptr;
-    const std::optional<QVariant> canonical = spec ? checkParamValue(*spec, value, nullptr) : std::nullopt;
+    // The document checks the value (the one place edits are validated), pushes one
+    // step (or a step of the open gesture), and pushes nothing for the value in effect.
     QString error;
-    bool ok = true;
-    if (!canonical) {
-        ok = doc_.setParam(target, param, value, &error);   // refused, nothing pushed; says why
-    } else if (rec->params.contains(param) && rec->params.value(param) == *canonical) {
-        // Already so: nothing to push (and no empty macro).
-    } else {
-        QUndoStack* stack = doc_.undoStack();
-        const QString text = tr("Set %1.%2").arg(rec->name, param);
-        if (gesture_ && param == gestureParam_) {
-            if (!macroOpen_) {
-                stack->beginMacro(text);
-                macroOpen_ = true;
-            }
-            ok = doc_.setParam(target, param, *canonical, &error);
-        } else {
-            closeGestureMacro();
-            stack->beginMacro(text);
-            ok = doc_.setParam(target, param, *canonical, &error);
-            stack->endMacro();
-        }
-    }
+    const bool ok = doc_.setParam(target, param, value, &error);
     // The document's signals may have changed what is shown (another node, rebuilt rows).
     if (node_ != target)
         return ok;
@@ -478,24 +454,20 @@ void Inspector::onParamChanged(NodeId id, const QString& param)
 
 void Inspector::beginGesture(const QString& param)
 {
-    closeGestureMacro();
+    endGesture();
+    const NodeRecord* rec = doc_.node(node_);
+    if (!rec)
+        return;
+    doc_.beginGesture(tr("Set %1.%2").arg(rec->name, param));
     gesture_ = true;
-    gestureParam_ = param;
 }
 
 void Inspector::endGesture()
 {
-    closeGestureMacro();
-    gesture_ = false;
-    gestureParam_.clear();
-}
-
-void Inspector::closeGestureMacro()
-{
-    if (!macroOpen_)
+    if (!gesture_)
         return;
-    macroOpen_ = false;
-    doc_.undoStack()->endMacro();
+    gesture_ = false;
+    doc_.endGesture();
 }
 
 } // namespace kg::ui

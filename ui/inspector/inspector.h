@@ -131,7 +131,6 @@ private:
 
     void beginGesture(const QString& param);
     void endGesture();
-    void closeGestureMacro();
 
     GraphDocument& doc_;
     QPointer<GraphRuntime> runtime_;
@@ -151,9 +150,7 @@ private:
     QScrollArea* scroll_ = nullptr;
     std::vector<Row> rows_;
 
-    bool gesture_ = false;      // a mouse gesture is in progress on gestureParam_
-    QString gestureParam_;
-    bool macroOpen_ = false;    // the gesture's macro is open on the undo stack
+    bool gesture_ = false;      // a mouse gesture (slider drag) holds a document gesture open
 };
 
 } // namespace kg::ui

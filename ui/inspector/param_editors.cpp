@@ -348,7 +348,15 @@ private:
 
 } // namespace
 
-ParamEditor::ParamEditor(ParamSpec spec, QWidget* parent) : QWidget(parent), spec_(std::move(spec)) {}
+ParamEditor::ParamEditor(ParamSpec spec, QWidget* parent) : QWidget(parent), spec_(std::move(spec))
+{
+    // Committed: the fields hold the value, not typing in progress, so Ctrl+Z goes to
+    // the document (ui/shell/undo_routing.h) instead of the field's own undo.
+    connect(this, &ParamEditor::edited, this, [this] {
+        for (QLineEdit* field : findChildren<QLineEdit*>())
+            field->setModified(false);
+    });
+}
 
 QString ParamEditor::toolTipText() const
 {

@@ -5,6 +5,7 @@
 #include "calibration_dialog.h"
 #include "problems_panel.h"
 #include "transport.h"
+#include "undo_routing.h"
 
 #include "ui/viewport/viewport_panel.h"
 
@@ -54,9 +55,11 @@ MainWindow::MainWindow(const NodeRegistry& registry, EditorOptions options, QWid
     autosave_->setIntervalMs(options_.autosaveMs);
 
     scene_ = new GraphScene(doc_, this);
+    scene_->setShippedDataDir(QDir(options_.examplesDir).absoluteFilePath(QStringLiteral("..")));   // examples/
     view_ = new GraphView(scene_, this);
     calibration_ = new PerformerCalibration(doc_, this);
     setCentralWidget(view_);
+    new UndoRouting(this);   // Ctrl+Z reaches the document's stack from every committed field
     transport_ = new Transport(this);
     // Record writes into "recordings" beside the graph file (Documents/Kinegraph/recordings unsaved).
     transport_->setRecordFolder([this] { return Recording::defaultFolder(path_); });
@@ -78,7 +81,7 @@ MainWindow::MainWindow(const NodeRegistry& registry, EditorOptions options, QWid
     QObject::connect(autosave_.get(), &Autosave::failed, problems_, &ProblemsPanel::log);
 
     resize(1500, 920);
-    restoreGeometry(settings().value(QStringLiteral("window/geometry")).toByteArray());
+    hadGeometry_ = restoreGeometry(settings().value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(settings().value(QStringLiteral("window/state")).toByteArray());
     updateTitle();
     updateStatusBar();
@@ -106,6 +109,14 @@ MainWindow::~MainWindow()
 }
 
 QSettings& MainWindow::settings() { return *settings_; }
+
+void MainWindow::showAsLastTime()
+{
+    if (hadGeometry_)
+        show();
+    else
+        showMaximized();
+}
 
 void MainWindow::error(const QString& title, const QString& message)
 {

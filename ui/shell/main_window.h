@@ -73,6 +73,9 @@ class MainWindow : public QMainWindow {
 public:
     MainWindow(const NodeRegistry& registry, EditorOptions options = {}, QWidget* parent = nullptr);
     ~MainWindow() override;
+    // Shows the window as it was left (its saved geometry), or maximised on a first
+    // run (no saved geometry).
+    void showAsLastTime();
     // The viewport panels, the docked one first.
     const QList<ViewportPanel*>& viewports() const { return viewports_; }
     // The window as the user sees it, the viewports' GL frames included (docs, tests).
@@ -165,6 +168,7 @@ private:
     QMenu* examplesMenu_ = nullptr;
     QLabel* statusLabel_ = nullptr;
     QString path_;
+    bool hadGeometry_ = false;       // settings held a window geometry at start
     bool restoredUnsaved_ = false;   // restored from a recovery: unsaved though the stack is clean
     Recovery adopted_;               // the recovery restored, removed once saved or discarded
 };

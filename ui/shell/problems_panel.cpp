@@ -110,4 +110,6 @@ void ProblemsPanel::refill()
     }
 }
 
+QString ProblemsPanel::logText() const { return log_->toPlainText(); }
+
 } // namespace kg::ui

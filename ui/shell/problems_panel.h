@@ -30,6 +30,7 @@ public:
     void setCompileErrors(const QList<CompileError>& errors);
     void setStatus(const std::shared_ptr<const NodeStatusSnapshot>& status);
     void log(const QString& message);
+    QString logText() const;   // every logged line, oldest first
 
     int problemCount() const;   // lines listed
     QStringList lines() const;

@@ -1,6 +1,9 @@
 #include "transport.h"
 
+#include "graph/graph_rate.h"
+
 #include "recording.h"
+#include "transport_icons.h"
 
 #include "graph/graph_runtime.h"
 #include "graph/frame_clock.h"
@@ -302,19 +305,23 @@ TransportBar::TransportBar(Transport& transport, QWidget* parent) : QWidget(pare
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(6, 2, 6, 2);
     layout->setSpacing(4);
-    auto button = [this, layout](QStyle::StandardPixmap icon, const QString& tip) {
+    const QColor ink = palette().color(QPalette::ButtonText);
+    auto button = [this, layout, ink](TransportGlyph glyph, const QString& name, const QString& tip) {
         auto* b = new QToolButton(this);
-        b->setIcon(style()->standardIcon(icon));
+        b->setObjectName(name);
+        b->setIcon(transportIcon(glyph, ink));
+        b->setIconSize(QSize(16, 16));
         b->setToolTip(tip);
         b->setAutoRaise(true);
         layout->addWidget(b);
         return b;
     };
-    play_ = button(QStyle::SP_MediaPlay, tr("Play / pause (Space in the transport, or Run menu)"));
-    play_->setObjectName(QStringLiteral("playButton"));
-    stop_ = button(QStyle::SP_MediaStop, tr("Stop: end the run; the next play starts from the beginning"));
-    step_ = button(QStyle::SP_MediaSkipForward, tr("Step one frame"));
-    loop_ = button(QStyle::SP_BrowserReload, tr("Loop the take"));
+    playIcon_ = transportIcon(TransportGlyph::Play, ink);
+    pauseIcon_ = transportIcon(TransportGlyph::Pause, ink);
+    play_ = button(TransportGlyph::Play, QStringLiteral("playButton"), tr("Play / pause (Ctrl+Space, or Run menu)"));
+    stop_ = button(TransportGlyph::Stop, QStringLiteral("stopButton"), tr("Stop: end the run; the next play starts from the beginning"));
+    step_ = button(TransportGlyph::Step, QStringLiteral("stepButton"), tr("Step one frame"));
+    loop_ = button(TransportGlyph::Loop, QStringLiteral("loopButton"), tr("Loop the take"));
     loop_->setCheckable(true);
     loop_->setChecked(transport_.loop());
     record_ = new QToolButton(this);
@@ -361,7 +368,7 @@ TransportBar::TransportBar(Transport& transport, QWidget* parent) : QWidget(pare
 
 void TransportBar::refresh()
 {
-    play_->setIcon(style()->standardIcon(transport_.playing() ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+    play_->setIcon(transport_.playing() ? pauseIcon_ : playIcon_);
     record_->setChecked(transport_.recording());   // clicked, not toggled: setting it records nothing
     const double duration = transport_.duration();
     const double t = transport_.time();
@@ -375,7 +382,7 @@ void TransportBar::refresh()
     time_->setText(QStringLiteral("%1 / %2 s  f %3  %4")
                        .arg(t, 0, 'f', 2)
                        .arg(duration > 0 ? QString::number(duration, 'f', 2) : QStringLiteral("–"))
-                       .arg(qint64(std::llround(t * rate)))
+                       .arg(qint64(frameAt(t, rate)))
                        .arg(state));
 }
 

@@ -29,6 +29,7 @@
 // since a source may still hold one for a moment (a device shared with the next plan).
 #pragma once
 
+#include <QIcon>
 #include <QWidget>
 
 #include <functional>
@@ -131,6 +132,7 @@ public:
 
     void refresh();   // from the transport's state (call on status ticks)
     QToolButton* playButton() const { return play_; }
+    QToolButton* loopButton() const { return loop_; }
     QToolButton* recordButton() const { return record_; }
     QSlider* timeSlider() const { return slider_; }
 
@@ -138,6 +140,7 @@ private:
     Transport& transport_;
     QToolButton *play_, *stop_, *step_, *loop_, *record_;
     QComboBox* speed_;
+    QIcon playIcon_, pauseIcon_;
     QSlider* slider_;
     QLabel* time_;
     bool scrubbing_ = false;

@@ -1,5 +1,7 @@
 #include "viewport_hud.h"
 
+#include "graph/graph_rate.h"
+
 #include "skeleton_scene.h"
 
 #include "body/skeleton.h"
@@ -20,7 +22,7 @@ QString label(const State& s) { return QString::fromLatin1(s.label.data(), int(s
 QStringList hudLines(const nodes::ViewFrame& frame, const SkeletonScene& scene, const QString& channel)
 {
     QStringList lines;
-    lines << QStringLiteral("frame %1   %2 s   %3").arg(frame.frame).arg(frame.time, 0, 'f', 3).arg(channel);
+    lines << QStringLiteral("frame %1   %2 s   %3").arg(frameAt(frame.time, frame.rate)).arg(frame.time, 0, 'f', 3).arg(channel);
     QStringList states;
     if (!label(frame.upperState).isEmpty())
         states << QStringLiteral("upper %1").arg(label(frame.upperState));
