@@ -120,6 +120,14 @@ public:
         info_.params.back().isFilePath = true;
         return *this;
     }
+    // A String parameter holding a device URI (devices/device_uri.h): the editor
+    // offers the devices found beside the text (editorHint kDeviceUriHint).
+    NodeSpec& deviceUri(const QString& name, QString N::*member, const QString& def, const QString& description)
+    {
+        string(name, member, def, description);
+        info_.params.back().editorHint = QString::fromLatin1(kDeviceUriHint);
+        return *this;
+    }
     // An Enum parameter from the node's one list of {enumerator, "name"} pairs.
     template <typename E, std::size_t K>
     NodeSpec& choice(const QString& name, E N::*member, const EnumName<E> (&values)[K], E def,

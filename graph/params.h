@@ -35,7 +35,13 @@ struct ParamSpec {
     // graph file (GraphDocument::baseDirectory), as a DCC resolves $HIP, so a graph
     // and its takes move together.
     bool isFilePath = false;
+    // String only: what else the editor offers to fill it in; empty: a plain text
+    // field. kDeviceUriHint: a live tracker's source URI (devices/device_uri.h), for
+    // which the inspector adds a device picker beside the text.
+    QString editorHint;
 };
+
+inline constexpr char kDeviceUriHint[] = "device-uri";
 
 // Checks `value` against `spec` and returns it in canonical form (Int as qlonglong,
 // Scalar as double, Vec3 as a list of three doubles, Enum as its name). Accepts the

@@ -109,7 +109,8 @@ public:
         io.output<Scalar>(kDropped) = double(device_->dropped());
         io.output<Scalar>(kAge) = age;
         if (!device_->connected())
-            reportProblem("device not connected (kinegraph-cli devices lists what is there): holding the last poses");
+            reportProblem("device not connected (what is there: Devices beside `source` in the inspector, or kinegraph-cli "
+                          "devices): holding the last poses");
         else if (!streaming)
             reportProblem("device connected but not streaming (configuring, or stalled): holding the last poses");
         else if (age > timeout_ || age < 0)
@@ -273,7 +274,7 @@ NodeSpec<TrackerSourceNode> TrackerSourceNode::spec()
         .out<Scalar>(kRate, "rate", "Records per second per station, measured over the last second (Hz).")
         .out<Scalar>(kDropped, "dropped", "Malformed records so far (each counted with its reason in the device status).")
         .out<Scalar>(kAge, "age", "Seconds since the shoulder's newest record (-1 before the first).")
-        .string("source", &N::source_, QStringLiteral("fastrak:/dev/ttyUSB0"),
+        .deviceUri("source", &N::source_, QStringLiteral("fastrak:/dev/ttyUSB0"),
                 "fastrak:PORT[?baud=115200&format=binary&stations=1,2,3], liberty:usb, patriot:usb, take:FILE.csv, "
                 "mocap:FILE.bvh (files relative to the working directory).")
         .string("stations", &N::stations_, QStringLiteral("shoulder=1,waist=2,tool=3"),
