@@ -1,5 +1,7 @@
 #include "param_editors.h"
 
+#include "device_picker.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -325,12 +327,23 @@ public:
             l->addWidget(browse_);
             connect(browse_, &QToolButton::clicked, this, &ParamEditor::browseRequested);
         }
+        if (spec_.editorHint == QLatin1String(kDeviceUriHint)) {
+            picker_ = new DevicePicker(this);
+            l->addWidget(picker_);
+            // A choice is one edit, as a typed value is (nothing when already set).
+            connect(picker_, &DevicePicker::chosen, this, [this](const QString& source) {
+                if (source != shown_)
+                    emit edited(source);
+            });
+        }
     }
     void setValue(const QVariant& v) override
     {
         shown_ = v.toString();
         const QSignalBlocker block(edit_);
         edit_->setText(shown_);
+        if (picker_)
+            picker_->setCurrent(shown_);
     }
     QVariant value() const override { return edit_->text(); }
     void setReadOnly(bool ro) override
@@ -338,11 +351,14 @@ public:
         edit_->setReadOnly(ro);
         if (browse_)
             browse_->setEnabled(!ro);
+        if (picker_)
+            picker_->setEnabled(!ro);
     }
 
 private:
     QLineEdit* edit_ = nullptr;
     QToolButton* browse_ = nullptr;
+    DevicePicker* picker_ = nullptr;
     QString shown_;
 };
 

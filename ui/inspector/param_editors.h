@@ -14,7 +14,8 @@
 //   Vec3    three QDoubleSpinBox ("x", "y", "z"); an edit of one commits the vector.
 //   String  QLineEdit ("value"), committed on editingFinished; a file path
 //           (isFilePath) adds a "..." QToolButton ("browse") that asks the Inspector
-//           for a file (browseRequested).
+//           for a file (browseRequested); a device URI (editorHint kDeviceUriHint)
+//           adds a DevicePicker ("devices", device_picker.h) whose choice is one edit.
 //
 // Spin boxes have keyboardTracking off: typing commits once, on Enter or focus-out;
 // an arrow key, arrow click or wheel notch commits at once. The wheel edits a spin
