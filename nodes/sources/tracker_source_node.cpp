@@ -275,8 +275,8 @@ NodeSpec<TrackerSourceNode> TrackerSourceNode::spec()
         .out<Scalar>(kDropped, "dropped", "Malformed records so far (each counted with its reason in the device status).")
         .out<Scalar>(kAge, "age", "Seconds since the shoulder's newest record (-1 before the first).")
         .deviceUri("source", &N::source_, QStringLiteral("fastrak:/dev/ttyUSB0"),
-                "fastrak:PORT[?baud=115200&format=binary&stations=1,2,3], liberty:usb, patriot:usb, take:FILE.csv, "
-                "mocap:FILE.bvh (files relative to the working directory).")
+                   "fastrak:PORT[?baud=115200&format=binary&stations=1,2,3], liberty:usb, patriot:usb, take:FILE.csv, "
+                   "mocap:FILE.bvh (files relative to the working directory).")
         .string("stations", &N::stations_, QStringLiteral("shoulder=1,waist=2,tool=3"),
                 "Live: ROLE=STATION pairs (roles: the output port names).")
         .vec3("transmitter_position", &N::transmitterPosition_, Vec3(0, 2, 0), {-100.0, 100.0}, "m",
