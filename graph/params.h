@@ -40,7 +40,13 @@ struct ParamSpec {
     // empty value would make the node do nothing useful. The value's default stays
     // empty: graph files and the command line mean what they say.
     QString shippedFile;
+    // String only: what else the editor offers to fill it in; empty: a plain text
+    // field. kDeviceUriHint: a live tracker's source URI (devices/device_uri.h), for
+    // which the inspector adds a device picker beside the text.
+    QString editorHint;
 };
+
+inline constexpr char kDeviceUriHint[] = "device-uri";
 
 // Checks `value` against `spec` and returns it in canonical form (Int as qlonglong,
 // Scalar as double, Vec3 as a list of three doubles, Enum as its name). Accepts the
