@@ -144,15 +144,18 @@ private slots:
         QCOMPARE(doc.links().size(), 2);
     }
 
-    void setParamValidatesAndMerges()
+    void setParamValidatesAndAGestureIsOneStep()
     {
         GraphDocument doc(registry_);
         const NodeId osc = doc.addNode("time.oscillator");
         QSignalSpy spy(&doc, &GraphDocument::paramChanged);
         const int base = doc.undoStack()->count();
-        QVERIFY(doc.setParam(osc, "frequency", 2.0));
-        QVERIFY(doc.setParam(osc, "frequency", 3.0));
-        QVERIFY(doc.setParam(osc, "frequency", "4.5"));   // text from a command line
+        {
+            GraphDocument::Gesture drag(doc, "Set osc.frequency");   // a slider drag
+            QVERIFY(doc.setParam(osc, "frequency", 2.0));
+            QVERIFY(doc.setParam(osc, "frequency", 3.0));
+            QVERIFY(doc.setParam(osc, "frequency", "4.5"));   // text from a command line
+        }
         QCOMPARE(doc.paramValue(osc, "frequency").toDouble(), 4.5);
         QCOMPARE(doc.undoStack()->count(), base + 1);       // a drag is one undo step
         QCOMPARE(spy.count(), 3);
@@ -170,6 +173,11 @@ private slots:
         QVERIFY(!doc.setParam(999, "frequency", 1.0, &why));
         QVERIFY(doc.setParam(osc, "waveform", "saw"));
         QCOMPARE(doc.paramValue(osc, "waveform").toString(), QString("saw"));
+        // Outside a gesture each edit is its own step (nothing merges).
+        const int before = doc.undoStack()->count();
+        QVERIFY(doc.setParam(osc, "frequency", 6.0));
+        QVERIFY(doc.setParam(osc, "frequency", 7.0));
+        QCOMPARE(doc.undoStack()->count(), before + 2);
     }
 
     void renameNode()
@@ -236,7 +244,7 @@ private slots:
         QCOMPARE(doc.undoStack()->count(), base + 1);
     }
 
-    void consecutiveMovesOfOneSelectionMerge()
+    void movesAreStepsAndAGestureIsOne()
     {
         GraphDocument doc(registry_);
         QVERIFY(test::buildGraph(doc, "a=const.scalar b=const.scalar", {}));
@@ -244,22 +252,32 @@ private slots:
         QVERIFY(doc.moveNodes({{a, QPointF(0, 0)}}));
         QVERIFY(doc.moveNodes({{b, QPointF(100, 0)}}));
         const int base = doc.undoStack()->count();
-        // A drag of {a, b}: many small moves, one undo step.
-        for (int i = 1; i <= 5; ++i)
-            QVERIFY(doc.moveNodes({{a, QPointF(i, i)}, {b, QPointF(100 + i, i)}}));
+        // Many small moves in one gesture (nested ones join it): one undo step.
+        {
+            GraphDocument::Gesture drag(doc, "Move 2 nodes");
+            for (int i = 1; i <= 5; ++i) {
+                GraphDocument::Gesture inner(doc, "inner");
+                QVERIFY(doc.moveNodes({{a, QPointF(i, i)}, {b, QPointF(100 + i, i)}}));
+            }
+        }
         QCOMPARE(doc.undoStack()->count(), base + 1);
-        // A different selection starts a new step, and so does the first one again after it.
+        QCOMPARE(doc.undoStack()->text(base), QString("Move 2 nodes"));
+        { GraphDocument::Gesture nothing(doc, "nothing"); }   // no edit: nothing pushed
+        QCOMPARE(doc.undoStack()->count(), base + 1);
+        // Two moves of the same selection outside a gesture (two drags): two steps.
         QVERIFY(doc.moveNodes({{a, QPointF(50, 50)}}));
         QVERIFY(doc.moveNodes({{a, QPointF(60, 60)}}));
-        QCOMPARE(doc.undoStack()->count(), base + 2);
-        QVERIFY(doc.moveNodes({{a, QPointF(70, 70)}, {b, QPointF(170, 70)}}));
         QCOMPARE(doc.undoStack()->count(), base + 3);
+        QVERIFY(doc.moveNodes({{a, QPointF(70, 70)}, {b, QPointF(170, 70)}}));
+        QCOMPARE(doc.undoStack()->count(), base + 4);
         doc.undoStack()->undo();
         QCOMPARE(doc.position(a), QPointF(60, 60));
         QCOMPARE(doc.position(b), QPointF(105, 5));
-        doc.undoStack()->undo();   // the whole drag of {a} alone
+        doc.undoStack()->undo();   // the second drag of {a}
+        QCOMPARE(doc.position(a), QPointF(50, 50));
+        doc.undoStack()->undo();   // the first
         QCOMPARE(doc.position(a), QPointF(5, 5));
-        doc.undoStack()->undo();   // the whole drag of {a, b}
+        doc.undoStack()->undo();   // the whole gesture of {a, b}
         QCOMPARE(doc.position(a), QPointF(0, 0));
         QCOMPARE(doc.position(b), QPointF(100, 0));
         // A save point ends a drag: the next move is its own step.
@@ -289,9 +307,12 @@ private slots:
         QCOMPARE(added.last().at(0).toInt(), 1);
         QCOMPARE(doc.undoStack()->count(), 2);
 
-        // Resizing is many edits of one comment: one undo step.
-        for (int w = 11; w <= 15; ++w)
-            QVERIFY(doc.setComment(0, {"one", QRectF(0, 0, w, 10)}));
+        // Resizing is many edits of one comment in one gesture: one undo step.
+        {
+            GraphDocument::Gesture resize(doc, "Resize comment");
+            for (int w = 11; w <= 15; ++w)
+                QVERIFY(doc.setComment(0, {"one", QRectF(0, 0, w, 10)}));
+        }
         QCOMPARE(doc.undoStack()->count(), 3);
         QCOMPARE(edited.count(), 5);
         QCOMPARE(edited.last().at(0).toInt(), 0);

@@ -304,7 +304,7 @@ private slots:
         QVERIFY(!doc.node(grip)->bypassed);
 
         // Drag the node by its header: one undo step; a second drag of the same
-        // selection merges into it.
+        // selection is a second step (a drag is press to release; they merged once).
         const int steps = doc.undoStack()->count();
         const QPointF start = doc.position(grip);
         const QPoint header = c.at(start + QPointF(40, 10));
@@ -313,7 +313,9 @@ private slots:
         QCOMPARE(doc.undoStack()->count(), steps + 1);
         c.drag(header + QPoint(120, 60), header + QPoint(200, 60));
         QCOMPARE(doc.position(grip), start + QPointF(200, 60));
-        QCOMPARE(doc.undoStack()->count(), steps + 1);
+        QCOMPARE(doc.undoStack()->count(), steps + 2);
+        doc.undoStack()->undo();
+        QCOMPARE(doc.position(grip), start + QPointF(120, 60));
         doc.undoStack()->undo();
         QCOMPARE(doc.position(grip), start);
         QCOMPARE(c.scene.nodeItem(grip)->pos(), start);
@@ -529,10 +531,26 @@ private slots:
         QTest::keyRelease(&c.view, Qt::Key_Space);
         QVERIFY((c.view.mapToScene(c.view.viewport()->rect().center()) - centre).manhattanLength() < 3.0);
         QVERIFY(c.scene.selectedNodes().isEmpty());   // a pan is not a rubber band
+        // Home frames everything, but never below the readable zoom (port labels about
+        // 9 px): a graph too big for the view at it shows from its top left.
         QTest::keyClick(&c.view, Qt::Key_Home);
+        QVERIFY(c.view.zoom() >= ui::GraphView::readableZoom() - 1e-9);
         const QRectF visible = c.view.mapToScene(c.view.viewport()->rect()).boundingRect();
-        for (NodeId id : doc.nodeIds())
-            QVERIFY(visible.contains(c.scene.nodeItem(id)->sceneBoundingRect()));
+        QRectF all;
+        NodeId leftmost = kInvalidNode;
+        for (NodeId id : doc.nodeIds()) {
+            const QRectF r = c.scene.nodeItem(id)->sceneBoundingRect();
+            all |= r;
+            if (leftmost == kInvalidNode || r.left() < c.scene.nodeItem(leftmost)->sceneBoundingRect().left())
+                leftmost = id;
+        }
+        if (std::abs(c.view.zoom() - ui::GraphView::readableZoom()) > 1e-9) {
+            for (NodeId id : doc.nodeIds())
+                QVERIFY(visible.contains(c.scene.nodeItem(id)->sceneBoundingRect()));
+        } else {
+            QVERIFY(visible.left() <= all.left() && visible.top() <= all.top());
+            QVERIFY(visible.intersects(c.scene.nodeItem(leftmost)->sceneBoundingRect()));
+        }
         c.scene.selectNodes({doc.findNode("grip")});
         QTest::keyClick(&c.view, Qt::Key_F);
         QVERIFY(c.view.zoom() > 1.0);

@@ -5,6 +5,19 @@
 #include <QPixmap>
 
 namespace kg::ui {
+namespace {
+
+void triangle(QPainter& p, QPointF a, QPointF b, QPointF c)
+{
+    QPainterPath path;
+    path.moveTo(a);
+    path.lineTo(b);
+    path.lineTo(c);
+    path.closeSubpath();
+    p.drawPath(path);
+}
+
+} // namespace
 
 QIcon transportIcon(TransportGlyph glyph, const QColor& colour)
 {
@@ -16,15 +29,9 @@ QIcon transportIcon(TransportGlyph glyph, const QColor& colour)
     p.setPen(Qt::NoPen);
     p.setBrush(colour);
     switch (glyph) {
-    case TransportGlyph::Play: {
-        QPainterPath path;
-        path.moveTo(9, 6);
-        path.lineTo(26, 16);
-        path.lineTo(9, 26);
-        path.closeSubpath();
-        p.drawPath(path);
+    case TransportGlyph::Play:
+        triangle(p, {9, 6}, {26, 16}, {9, 26});
         break;
-    }
     case TransportGlyph::Pause:
         p.drawRoundedRect(QRectF(8, 6, 6, 20), 1.5, 1.5);
         p.drawRoundedRect(QRectF(18, 6, 6, 20), 1.5, 1.5);
@@ -32,16 +39,10 @@ QIcon transportIcon(TransportGlyph glyph, const QColor& colour)
     case TransportGlyph::Stop:
         p.drawRoundedRect(QRectF(8, 8, 16, 16), 2, 2);
         break;
-    case TransportGlyph::Step: {
-        QPainterPath path;
-        path.moveTo(7, 7);
-        path.lineTo(20, 16);
-        path.lineTo(7, 25);
-        path.closeSubpath();
-        p.drawPath(path);
+    case TransportGlyph::Step:
+        triangle(p, {7, 7}, {20, 16}, {7, 25});
         p.drawRoundedRect(QRectF(21, 7, 4, 18), 1, 1);
         break;
-    }
     case TransportGlyph::Loop: {
         QPen pen(colour, 3.2, Qt::SolidLine, Qt::RoundCap);
         p.setPen(pen);
@@ -49,12 +50,7 @@ QIcon transportIcon(TransportGlyph glyph, const QColor& colour)
         p.drawArc(QRectF(6, 7, 20, 18), 40 * 16, 280 * 16);   // an open circle, the gap upper right
         p.setPen(Qt::NoPen);
         p.setBrush(colour);
-        QPainterPath head;   // the arrowhead at the arc's start, pointing along it
-        head.moveTo(28, 6);
-        head.lineTo(27, 16);
-        head.lineTo(19, 10);
-        head.closeSubpath();
-        p.drawPath(head);
+        triangle(p, {28, 6}, {27, 16}, {19, 10});   // the arrowhead at the arc's start
         break;
     }
     }
