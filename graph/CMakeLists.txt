@@ -10,7 +10,9 @@ add_library(kg_graph SHARED
   plugin_loader.h plugin_loader.cpp
   graph_document.h graph_document.cpp
   document_commands.h document_commands.cpp
-  editor_layout.h
+  editor_layout.h document_subnetworks.cpp
+  subnetwork_commands.h subnetwork_commands.cpp
+  subnetwork_ports.h subnetwork_ports.cpp
   graph_file.h graph_file.cpp
   file_paths.h file_paths.cpp
   graph_fragment.h graph_fragment.cpp

@@ -24,6 +24,9 @@ RemoveNodeCommand::RemoveNodeCommand(GraphDocument& doc, NodeId id) : doc_(doc)
     for (int i = 0; i < doc.probes().size(); ++i)
         if (doc.probes()[i].node == id)
             probes_.append({i, doc.probes()[i]});
+    for (int i = 0; i < doc.subnetworks().size(); ++i)
+        if (doc.subnetworks()[i].members.contains(id))
+            subnet_ = std::make_pair(i, doc.subnetworks()[i]);
     setText(QStringLiteral("Remove %1").arg(record_.name));
 }
 
@@ -33,6 +36,14 @@ void RemoveNodeCommand::redo()
         doc_.applyRemoveLink(entry.second);
     for (const auto& entry : probes_)
         doc_.applyRemoveProbe(entry.second);
+    if (subnet_) {
+        LayoutSubnetwork left = subnet_->second;
+        left.members.removeOne(record_.id);
+        if (left.members.isEmpty())
+            doc_.applyRemoveSubnetwork(left.id);
+        else
+            doc_.applySetSubnetwork(left);
+    }
     doc_.applyRemoveNode(record_.id);   // drops the position
 }
 
@@ -41,6 +52,12 @@ void RemoveNodeCommand::undo()
     doc_.applyInsertNode(record_);
     if (position_)
         doc_.applySetPosition(record_.id, position_);
+    if (subnet_) {
+        if (doc_.subnetwork(subnet_->second.id))
+            doc_.applySetSubnetwork(subnet_->second);
+        else
+            doc_.applyInsertSubnetwork(subnet_->second, subnet_->first);
+    }
     // Ascending indices: each lands where it was once the earlier ones are back, so
     // an undone removal saves the same file as before it.
     for (const auto& [index, link] : links_)

@@ -26,7 +26,8 @@ private:
 };
 
 // Removes a node with its links, its position and its probes, in one step; undo
-// puts all of them back (probes at their places in the list).
+// puts all of them back (probes at their places in the list). A member of a
+// subnetwork leaves it in the same step; its last member takes the subnetwork along.
 class RemoveNodeCommand : public QUndoCommand {
 public:
     RemoveNodeCommand(GraphDocument& doc, NodeId id);
@@ -39,6 +40,7 @@ private:
     QList<std::pair<int, Link>> links_;        // (index in the list, link), ascending
     std::optional<QPointF> position_;
     QList<std::pair<int, ProbeRef>> probes_;   // (index in the list, probe), ascending
+    std::optional<std::pair<int, LayoutSubnetwork>> subnet_;   // (index in the list, as it was)
 };
 
 // Swaps a node's record for one of another type (same id), keeping its links and

@@ -605,6 +605,8 @@ void GraphDocument::clear()
         applyRemoveProbe(probes_.last());
     while (!layout_.comments.isEmpty())
         applyRemoveComment(int(layout_.comments.size()) - 1);
+    while (!layout_.subnetworks.isEmpty())
+        applyRemoveSubnetwork(layout_.subnetworks.last().id);
     const QList<Link> links = links_;
     for (const Link& l : links)
         applyRemoveLink(l);

@@ -163,6 +163,11 @@ public:
     bool hasPosition(NodeId id) const { return layout_.positions.contains(id); }
     QPointF position(NodeId id) const { return layout_.positions.value(id); }   // (0,0) if none
     const QList<LayoutComment>& comments() const { return layout_.comments; }
+    // Subnetworks (editor_layout.h; document_subnetworks.cpp): layout, not plan.
+    const QList<LayoutSubnetwork>& subnetworks() const { return layout_.subnetworks; }
+    const LayoutSubnetwork* subnetwork(int id) const;   // nullptr when there is none
+    int subnetworkOf(NodeId node) const;                // its subnetwork's id; 0 when none
+    int nextSubnetworkId() const;                       // one more than the largest id
     // The probed output ports, in the order they were added; each port at most once;
     // only nodes the document has. What runners tap and what the file saves.
     const QList<ProbeRef>& probes() const { return probes_; }
@@ -184,6 +189,11 @@ public:
     void applyInsertComment(int index, const LayoutComment& comment);   // 0 <= index <= size
     void applySetComment(int index, const LayoutComment& comment);
     void applyRemoveComment(int index);
+    // Subnetworks. The caller keeps the invariants of LayoutSubnetwork (checked by
+    // Q_ASSERT): insert an unused id (index -1 appends), set or remove an existing one.
+    void applyInsertSubnetwork(const LayoutSubnetwork& subnet, int index = -1);
+    void applySetSubnetwork(const LayoutSubnetwork& subnet);   // the one with subnet.id
+    void applyRemoveSubnetwork(int id);
     // index -1 appends. Returns false (no change) when the port is already probed.
     // The node must exist; the port is not checked (the loader keeps unknown ones).
     bool applyInsertProbe(const ProbeRef& probe, int index = -1);
@@ -205,7 +215,10 @@ signals:
     void commentAdded(int index);
     void commentChanged(int index);
     void commentRemoved(int index);
-    void layoutChanged();                      // after any position or comment change
+    void subnetworkAdded(int id);
+    void subnetworkChanged(int id);            // its name, members or position
+    void subnetworkRemoved(int id);
+    void layoutChanged();                      // after any position, comment or subnetwork change
     void probeAdded(kg::NodeId node, const QString& port);
     void probeRemoved(kg::NodeId node, const QString& port);
     void rateChanged();                        // rate() changed (changed() follows)
