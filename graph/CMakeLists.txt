@@ -13,6 +13,7 @@ add_library(kg_graph SHARED
   editor_layout.h document_subnetworks.cpp
   subnetwork_commands.h subnetwork_commands.cpp
   subnetwork_ports.h subnetwork_ports.cpp
+  subnetwork_file.h subnetwork_file.cpp
   graph_file.h graph_file.cpp
   file_paths.h file_paths.cpp
   graph_fragment.h graph_fragment.cpp

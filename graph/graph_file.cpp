@@ -2,6 +2,7 @@
 
 #include "file_paths.h"
 #include "graph_rate.h"
+#include "subnetwork_file.h"
 
 #include "io/bounded_file.h"
 
@@ -348,6 +349,10 @@ private:
             }
             doc_.applySetPosition(id, QPointF(xy[0].toDouble(), xy[1].toDouble()));
         }
+        QList<SubnetworkFileIssue> subnetIssues;
+        readSubnetworks(lo.value("subnetworks"), doc_, &subnetIssues);
+        for (const SubnetworkFileIssue& e : subnetIssues)
+            error(e.jsonPath, e.message);
         if (lo.contains("probes") && !lo.value("probes").isArray()) {
             error("$.layout.probes", QStringLiteral("expected an array of probes"));
             return;
@@ -476,6 +481,9 @@ QJsonObject graphToJsonObject(const GraphDocument& doc, const QList<NodeId>& whi
                 probes.append(QJsonObject{{"node", pr.node}, {"port", pr.port}});
         if (!probes.isEmpty())
             layoutJson["probes"] = probes;
+        const QJsonArray subnets = subnetworksToJson(doc, chosen);
+        if (!subnets.isEmpty())
+            layoutJson["subnetworks"] = subnets;   // left out when none, so files read as before
     }
     QJsonObject root{{"format", "kinegraph-graph"},
                      {"version", kGraphFormatVersion},

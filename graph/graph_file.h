@@ -5,7 +5,11 @@
 //                 {"id": 2, "type": "my.osc", "name": "osc1", "typeVersion": 2, "params": {...}} ],
 //     "links":  [ {"from": {"node": 1, "port": "out"}, "to": {"node": 2, "port": "a"}} ],
 //     "layout": { "nodes": {"1": [x, y]}, "comments": [ {"text": "...", "rect": [x, y, w, h]} ],
-//                 "probes": [ {"node": 1, "port": "out"} ] } }
+//                 "probes": [ {"node": 1, "port": "out"} ],
+//                 "subnetworks": [ {"id": 1, "name": "...", "members": [1], "position": [x, y]} ] } }
+//
+// "subnetworks" (optional) are editor layout: groups of nodes drawn as one
+// collapsed node (subnetwork_file.h has the rules); the plan never sees them.
 //
 // "probes" (optional; version 1 files without it load as before) are the output
 // ports the user keeps probed; a probe on a missing node is dropped with a warning,
