@@ -5,8 +5,10 @@ target_sources(kg_ui PRIVATE
   node_item.h node_item.cpp
   wire_item.h wire_item.cpp
   comment_item.h comment_item.cpp
-  graph_scene.h graph_scene.cpp graph_scene_edits.cpp
+  graph_scene.h graph_scene.cpp graph_scene_edits.cpp graph_scene_subnets.cpp
+  subnet_item.h subnet_item.cpp
+  subnet_breadcrumb.h subnet_breadcrumb.cpp
   node_palette.h node_palette.cpp
-  graph_view.h graph_view.cpp
+  graph_view.h graph_view.cpp graph_view_subnets.cpp
   palette_panel.h palette_panel.cpp
   clipboard.cpp replace_menu.cpp)

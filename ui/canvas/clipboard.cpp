@@ -83,7 +83,7 @@ QList<NodeId> GraphView::paste()
     else
         offset = QPointF(40.0, 40.0) * double(++pasteCount_);
     QString why;
-    const QList<NodeId> ids = pasteGraphFragment(scene_->document(), fragment, offset, &why);
+    const QList<NodeId> ids = pasteIntoCurrentLevel(fragment, offset, &why);
     if (ids.isEmpty() && !why.isEmpty()) {
         scene_->showMessage(why, mapToScene(cursorViewportPos()));
         return {};
@@ -98,8 +98,7 @@ QList<NodeId> GraphView::duplicateSelection()
     if (nodes.isEmpty())
         return {};
     QString why;
-    const QList<NodeId> ids = pasteGraphFragment(scene_->document(), graphFragmentToJson(scene_->document(), nodes),
-                                                 QPointF(40.0, 40.0), &why);
+    const QList<NodeId> ids = pasteIntoCurrentLevel(graphFragmentToJson(scene_->document(), nodes), QPointF(40.0, 40.0), &why);
     if (ids.isEmpty() && !why.isEmpty())
         scene_->showMessage(why, scene_->nodesRect(nodes).bottomLeft());
     scene_->selectNodes(ids);

@@ -97,6 +97,7 @@ GraphScene::GraphScene(GraphDocument& doc, QObject* parent) : QGraphicsScene(par
     QObject::connect(&doc_, &GraphDocument::commentRemoved, this, &GraphScene::rebuildComments);
     QObject::connect(&doc_, &GraphDocument::probeAdded, this, [this](NodeId id, const QString&) { refreshProbes(id); });
     QObject::connect(&doc_, &GraphDocument::probeRemoved, this, [this](NodeId id, const QString&) { refreshProbes(id); });
+    connectSubnetworks();
     build();
 }
 
@@ -109,6 +110,7 @@ GraphScene::~GraphScene()
     nodes_.clear();
     wires_.clear();
     comments_.clear();
+    subnets_.clear();
     dragWire_ = nullptr;
     message_ = nullptr;
 }
@@ -121,6 +123,7 @@ void GraphScene::build()
         addWire(l);
     placeUnpositioned();
     rebuildComments();
+    refreshSubnetworks();
 }
 
 NodeItem* GraphScene::nodeItem(NodeId id) const
@@ -241,15 +244,7 @@ void GraphScene::removeWire(const Link& link)
     wires_.erase(it);
 }
 
-void GraphScene::updateWire(WireItem* wire)
-{
-    const Link& l = wire->link();
-    NodeItem* from = nodeItem(l.fromNode);
-    NodeItem* to = nodeItem(l.toNode);
-    if (!from || !to)
-        return;
-    wire->setEnds(from->portScenePos(PortSide::Output, l.fromPort), to->portScenePos(PortSide::Input, l.toPort));
-}
+void GraphScene::updateWire(WireItem* wire) { placeWire(wire); }
 
 void GraphScene::updateWiresOf(NodeId id)
 {
@@ -383,7 +378,7 @@ QHash<NodeId, QPointF> GraphScene::nodesInside(const QRectF& sceneRect) const
 {
     QHash<NodeId, QPointF> out;
     for (const auto& [id, item] : nodes_)
-        if (sceneRect.contains(QRectF(item->pos(), item->geometry().size)))
+        if (item->isVisible() && sceneRect.contains(QRectF(item->pos(), item->geometry().size)))
             out.insert(id, item->pos());
     return out;
 }
@@ -418,8 +413,10 @@ void GraphScene::commitNodeMoves()
 void GraphScene::mouseReleaseEvent(QGraphicsSceneMouseEvent* event)
 {
     QGraphicsScene::mouseReleaseEvent(event);
-    if (event->button() == Qt::LeftButton)
+    if (event->button() == Qt::LeftButton) {
         commitNodeMoves();
+        commitSubnetMoves();
+    }
 }
 
 // ---- status ----------------------------------------------------------------------------

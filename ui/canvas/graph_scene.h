@@ -29,6 +29,7 @@ namespace kg::ui {
 
 class WireItem;
 class CommentItem;
+class SubnetItem;
 
 class GraphScene : public QGraphicsScene {
     Q_OBJECT
@@ -92,7 +93,28 @@ public:
     // The port type name of a port ("" when unknown).
     QString portTypeName(const PortRef& port) const;
 
+    // ---- subnetworks (graph_scene_subnets.cpp) -------------------------------------------
+    // The level shown: 0 is the root (each subnetwork one SubnetItem, its members and
+    // the wires among them hidden, crossing wires drawn to its ports); otherwise a
+    // subnetwork's id (its members only; a wire crossing its boundary ends in a short
+    // stub labelled with the node.port outside). Comments belong to the root.
+    int currentSubnetwork() const { return current_; }
+    bool enterSubnetwork(int id);   // false (nothing changes) for an unknown id
+    void leaveSubnetwork();         // back to the root
+    SubnetItem* subnetItem(int id) const;
+    QList<int> selectedSubnetworks() const;   // ascending
+    // One undo step: the selected nodes become a subnetwork whose collapsed node is
+    // centred where they were. Refused (0, a message) inside a subnetwork, with no node
+    // or with a subnetwork selected.
+    int collapseSelection(const QString& name = {});
+    bool explodeSelection();   // the selected subnetworks, one undo step
+    // Nodes just made (added, pasted) join the subnetwork shown, if any: call inside
+    // the undo macro that made them, so making and joining are one step.
+    void joinCurrentSubnetwork(const QList<NodeId>& ids);
+    void subnetItemMoved(SubnetItem* item);   // keeps its wires attached
+
 signals:
+    void currentSubnetworkChanged(int id);
     // A wire dragged from `from` was dropped on empty canvas at scenePos.
     void wireDroppedOnEmpty(const kg::ui::PortRef& from, const QPointF& scenePos);
     void commentEditRequested(int index);
@@ -116,11 +138,19 @@ private:
     void placeUnpositioned();
     void commitNodeMoves();
     void applyStatus(NodeItem* item);
+    // Subnetworks (graph_scene_subnets.cpp).
+    void connectSubnetworks();
+    void refreshSubnetworks();   // rebuilds the SubnetItems, then applyLevel()
+    void applyLevel();           // what the current level shows
+    void placeWire(WireItem* wire);   // ends, visibility and boundary stub for the level
+    void commitSubnetMoves();
 
     GraphDocument& doc_;
     std::map<NodeId, NodeItem*> nodes_;
     std::map<std::tuple<NodeId, QString, NodeId, QString>, WireItem*> wires_;
     QList<CommentItem*> comments_;
+    std::map<int, SubnetItem*> subnets_;
+    int current_ = 0;
 
     WireItem* dragWire_ = nullptr;
     PortRef dragFrom_;

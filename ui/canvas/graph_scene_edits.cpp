@@ -28,6 +28,7 @@ NodeId GraphScene::addNodeAt(const QString& type, const QPointF& scenePos, QStri
     undo->beginMacro(QStringLiteral("Add %1").arg(info->displayName));
     const NodeId id = doc_.addNode(type, {}, error);   // cannot fail: known type, generated name
     doc_.moveNodes({{id, scenePos}});
+    joinCurrentSubnetwork({id});
     undo->endMacro();
     selectNodes({id});
     return id;
@@ -51,6 +52,7 @@ NodeId GraphScene::addNodeConnected(const QString& type, const QPointF& scenePos
     QString why;
     const NodeId id = doc_.addNode(type, {}, &why);   // cannot fail: known type, generated name
     doc_.moveNodes({{id, scenePos}});
+    joinCurrentSubnetwork({id});
     if (!port.isEmpty()) {
         const Link link = pending.side == PortSide::Output ? Link{pending.node, pending.port, id, port}
                                                            : Link{id, port, pending.node, pending.port};
@@ -67,7 +69,9 @@ NodeId GraphScene::addNodeConnected(const QString& type, const QPointF& scenePos
 
 bool GraphScene::deleteSelection()
 {
-    const QList<NodeId> nodes = selectedNodes();
+    QList<NodeId> nodes = selectedNodes();
+    for (int s : selectedSubnetworks())   // a collapsed subnetwork goes with its members
+        nodes += doc_.subnetwork(s)->members;
     const QList<Link> links = selectedLinks();
     QList<int> comments = selectedComments();
     if (nodes.isEmpty() && links.isEmpty() && comments.isEmpty())

@@ -1,6 +1,7 @@
 #include "graph_view.h"
 
 #include "comment_item.h"
+#include "subnet_item.h"
 #include "wire_item.h"
 
 #include <QAction>
@@ -49,6 +50,7 @@ GraphView::GraphView(GraphScene* scene, QWidget* parent)
     frameAll_ = makeAction(tr("Frame All"), QKeySequence(Qt::Key_Home), &GraphView::frameAll);
     frameSelected_ = makeAction(tr("Frame Selected"), QKeySequence(Qt::Key_F), &GraphView::frameSelected);
     comment_ = makeAction(tr("Add Comment Box"), QKeySequence(Qt::SHIFT | Qt::Key_C), &GraphView::actComment);
+    setupSubnetworks();
 
     QObject::connect(palette_, &NodePalette::typeChosen, this, [this](const QString& type) {
         if (pendingPort_.valid())
@@ -141,7 +143,7 @@ void GraphView::frameAll()
 {
     QRectF r;
     for (QGraphicsItem* it : scene_->items())
-        if (it->type() == NodeItem::Type || it->type() == CommentItem::Type)
+        if (it->isVisible() && (it->type() == NodeItem::Type || it->type() == CommentItem::Type || it->type() == SubnetItem::Type))
             r = r.united(it->sceneBoundingRect());
     fitRect(r);
 }
@@ -254,7 +256,8 @@ void GraphView::keyPressEvent(QKeyEvent* event)
     }
     if (event->isAutoRepeat() && k == QKeyCombination(Qt::Key_Space))
         return;
-    for (QAction* a : {delete_, bypass_, rename_, copy_, cut_, paste_, duplicate_, frameAll_, frameSelected_, comment_})
+    for (QAction* a : {delete_, bypass_, rename_, copy_, cut_, paste_, duplicate_, frameAll_, frameSelected_, comment_,
+                       collapse_, explode_, enter_, leave_})
         if (a->shortcut() == QKeySequence(k) || (a == delete_ && k == QKeyCombination(Qt::Key_Backspace))) {
             a->trigger();
             return;
@@ -320,6 +323,10 @@ void GraphView::mouseReleaseEvent(QMouseEvent* event)
 
 void GraphView::mouseDoubleClickEvent(QMouseEvent* event)
 {
+    if (QGraphicsItem* it = itemAt(event->position().toPoint()); it && it->type() == SubnetItem::Type) {
+        enterSubnetwork(static_cast<SubnetItem*>(it)->id());
+        return;
+    }
     if (QGraphicsItem* it = itemAt(event->position().toPoint()); it && it->type() == NodeItem::Type) {
         auto* node = static_cast<NodeItem*>(it);
         const QPointF local = node->mapFromScene(mapToScene(event->position().toPoint()));
@@ -338,7 +345,9 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
     GraphDocument& doc = scene_->document();
     QGraphicsItem* it = itemAt(event->pos());
     QMenu menu(this);
-    if (it && it->type() == NodeItem::Type) {
+    if (it && it->type() == SubnetItem::Type) {
+        addSubnetMenu(menu, static_cast<SubnetItem*>(it)->id());
+    } else if (it && it->type() == NodeItem::Type) {
         auto* node = static_cast<NodeItem*>(it);
         if (!node->isSelected())
             scene_->selectNodes({node->id()});
@@ -369,6 +378,7 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
             QObject::connect(menu.addAction(tr("Calibrate Performer…")), &QAction::triggered, this,
                              [this, id] { emit calibrateRequested(id); });
         menu.addSeparator();
+        menu.addAction(collapse_);
         menu.addAction(copy_);
         menu.addAction(duplicate_);
         menu.addAction(delete_);
@@ -393,6 +403,9 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
         QObject::connect(add, &QAction::triggered, this, [this, pos] { openPalette(pos); });
         menu.addAction(paste_);
         menu.addAction(comment_);
+        menu.addAction(collapse_);
+        if (scene_->currentSubnetwork() != 0)
+            menu.addAction(leave_);
         menu.addSeparator();
         menu.addAction(frameAll_);
     }

@@ -18,10 +18,13 @@
 
 #include <QGraphicsView>
 
+class QJsonObject;
 class QLineEdit;
 class QMenu;
 
 namespace kg::ui {
+
+class SubnetBreadcrumb;
 
 inline constexpr const char* kNodeTypeMimeType = "application/x-kinegraph-node-type";
 
@@ -60,6 +63,14 @@ public:
     QAction* frameAllAction() const { return frameAll_; }
     QAction* frameSelectedAction() const { return frameSelected_; }
     QAction* commentAction() const { return comment_; }
+    // Subnetworks (graph_view_subnets.cpp): Ctrl+G collapses the selection, Ctrl+Shift+G
+    // explodes the selected subnetworks, I (or a double-click) enters the selected one,
+    // U leaves to the root; the breadcrumb above the canvas shows where the view is.
+    QAction* collapseAction() const { return collapse_; }
+    QAction* explodeAction() const { return explode_; }
+    QAction* enterAction() const { return enter_; }
+    QAction* leaveAction() const { return leave_; }
+    SubnetBreadcrumb* breadcrumb() const { return breadcrumb_; }
 
 signals:
     // The user asked to replace a node (context menu); the shell offers the types.
@@ -100,6 +111,16 @@ private:
     void commitRename();
     // The Replace-with submenu of a node (ui/canvas/replace_menu.cpp).
     void addReplaceMenu(QMenu& menu, NodeId id);
+    // Subnetworks (graph_view_subnets.cpp).
+    void setupSubnetworks();
+    void actCollapse();
+    void actExplode();
+    void actEnter();
+    void actLeave();
+    void enterSubnetwork(int id);   // and frames its members
+    void addSubnetMenu(QMenu& menu, int id);
+    // pasteGraphFragment, the pasted nodes joining the subnetwork shown (one step).
+    QList<NodeId> pasteIntoCurrentLevel(const QJsonObject& fragment, const QPointF& offset, QString* why);
 
     GraphScene* scene_;
     NodePalette* palette_;
@@ -113,6 +134,8 @@ private:
     QPointF lastPasteOrigin_;
     int pasteCount_ = 0;
     QAction *delete_, *bypass_, *rename_, *copy_, *cut_, *paste_, *duplicate_, *frameAll_, *frameSelected_, *comment_;
+    QAction *collapse_ = nullptr, *explode_ = nullptr, *enter_ = nullptr, *leave_ = nullptr;
+    SubnetBreadcrumb* breadcrumb_ = nullptr;
 };
 
 } // namespace kg::ui

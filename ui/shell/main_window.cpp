@@ -297,6 +297,9 @@ void MainWindow::buildMenus()
     edit->addSeparator();
     for (QAction* a : {view_->renameAction(), view_->bypassAction(), view_->commentAction()})
         edit->addAction(a);
+    edit->addSeparator();
+    for (QAction* a : {view_->collapseAction(), view_->explodeAction(), view_->enterAction(), view_->leaveAction()})
+        edit->addAction(a);
 
     QMenu* viewMenu = menuBar()->addMenu(tr("&View"));
     viewMenu->addAction(view_->frameAllAction());
