@@ -199,7 +199,7 @@ private slots:
     }
 
     // One writer: saving a loaded example writes the file as committed (the
-    // fragment writer is the same code with comments and probes left out).
+    // fragment writer is the same code with comments, probes and subnetworks left out).
     void wholeGraphWriterUnchanged()
     {
         for (const char* name : {"sword-paper.kgraph", "turning-tracker.kgraph"}) {
@@ -214,6 +214,7 @@ private slots:
             QJsonObject layout = file.value("layout").toObject();
             layout.remove("comments");
             layout.remove("probes");
+            layout.remove("subnetworks");   // layout of the whole graph, as comments are
             QJsonObject expected = file;
             expected["layout"] = layout;
             QCOMPARE(fragment, expected);
