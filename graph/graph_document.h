@@ -11,8 +11,8 @@
 //
 // Signals fire after each change. changed() fires for any change that can affect the
 // compiled plan: nodes, links, parameters, and probes (a probe is a plan tap). It
-// does NOT fire for positions and comments (layoutChanged()), nor for renames: moving
-// a node never recompiles.
+// does NOT fire for positions, comments and subnetworks (layoutChanged()), nor for
+// renames: moving or grouping nodes never recompiles.
 #pragma once
 
 #include "editor_layout.h"
