@@ -275,6 +275,7 @@ private slots:
         QJsonObject positions = layout["nodes"].toObject();
         positions.remove("17");
         layout["nodes"] = positions;
+        layout.remove("subnetworks");   // its one group, "Truth ghost", holds node 17 alone
         g["layout"] = layout;
         const QString livePath = tmp_.filePath("sword-vmc-in.kgraph");
         QFile out(livePath);
