@@ -32,6 +32,7 @@ NodeId GraphScene::addNodeAt(const QString& type, const QPointF& scenePos, QStri
     const NodeId id = doc_.addNode(type, {}, error);   // cannot fail: known type, generated name
     doc_.moveNodes({{id, scenePos}});
     applyShippedFiles(id);
+    joinCurrentSubnetwork({id});
     selectNodes({id});
     return id;
 }
@@ -54,6 +55,7 @@ NodeId GraphScene::addNodeConnected(const QString& type, const QPointF& scenePos
     const NodeId id = doc_.addNode(type, {}, &why);   // cannot fail: known type, generated name
     doc_.moveNodes({{id, scenePos}});
     applyShippedFiles(id);
+    joinCurrentSubnetwork({id});
     if (!port.isEmpty()) {
         const Link link = pending.side == PortSide::Output ? Link{pending.node, pending.port, id, port}
                                                            : Link{id, port, pending.node, pending.port};
@@ -116,7 +118,9 @@ bool GraphScene::replaceNode(NodeId id, const QString& type, QString* error)
 
 bool GraphScene::deleteSelection()
 {
-    const QList<NodeId> nodes = selectedNodes();
+    QList<NodeId> nodes = selectedNodes();
+    for (int s : selectedSubnetworks())   // a collapsed subnetwork goes with its members
+        nodes += doc_.subnetwork(s)->members;
     const QList<Link> links = selectedLinks();
     QList<int> comments = selectedComments();
     if (nodes.isEmpty() && links.isEmpty() && comments.isEmpty())

@@ -2,6 +2,7 @@
 
 #include "comment_item.h"
 #include "node_geometry.h"
+#include "subnet_item.h"
 #include "wire_item.h"
 
 #include <QAction>
@@ -52,6 +53,7 @@ GraphView::GraphView(GraphScene* scene, QWidget* parent)
     frameAll_ = makeAction(tr("Frame All"), QKeySequence(Qt::Key_Home), &GraphView::frameAll);
     frameSelected_ = makeAction(tr("Frame Selected"), QKeySequence(Qt::Key_F), &GraphView::frameSelected);
     comment_ = makeAction(tr("Add Comment Box"), QKeySequence(Qt::SHIFT | Qt::Key_C), &GraphView::actComment);
+    setupSubnetworks();
 
     QObject::connect(palette_, &NodePalette::typeChosen, this, [this](const QString& type) {
         if (pendingPort_.valid())
@@ -157,7 +159,7 @@ void GraphView::frameAll()
 {
     QRectF r;
     for (QGraphicsItem* it : scene_->items())
-        if (it->type() == NodeItem::Type || it->type() == CommentItem::Type)
+        if (it->isVisible() && (it->type() == NodeItem::Type || it->type() == CommentItem::Type || it->type() == SubnetItem::Type))
             r = r.united(it->sceneBoundingRect());
     fitRect(r);
 }
@@ -270,7 +272,8 @@ void GraphView::keyPressEvent(QKeyEvent* event)
     }
     if (event->isAutoRepeat() && k == QKeyCombination(Qt::Key_Space))
         return;
-    for (QAction* a : {delete_, bypass_, rename_, copy_, cut_, paste_, duplicate_, frameAll_, frameSelected_, comment_})
+    for (QAction* a : {delete_, bypass_, rename_, copy_, cut_, paste_, duplicate_, frameAll_, frameSelected_, comment_,
+                       collapse_, explode_, enter_, leave_})
         if (a->shortcut() == QKeySequence(k) || (a == delete_ && k == QKeyCombination(Qt::Key_Backspace))) {
             a->trigger();
             return;
@@ -336,6 +339,10 @@ void GraphView::mouseReleaseEvent(QMouseEvent* event)
 
 void GraphView::mouseDoubleClickEvent(QMouseEvent* event)
 {
+    if (QGraphicsItem* it = itemAt(event->position().toPoint()); it && it->type() == SubnetItem::Type) {
+        enterSubnetwork(static_cast<SubnetItem*>(it)->id());
+        return;
+    }
     if (QGraphicsItem* it = itemAt(event->position().toPoint()); it && it->type() == NodeItem::Type) {
         auto* node = static_cast<NodeItem*>(it);
         const QPointF local = node->mapFromScene(mapToScene(event->position().toPoint()));
@@ -354,7 +361,9 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
     GraphDocument& doc = scene_->document();
     QGraphicsItem* it = itemAt(event->pos());
     QMenu menu(this);
-    if (it && it->type() == NodeItem::Type) {
+    if (it && it->type() == SubnetItem::Type) {
+        addSubnetMenu(menu, static_cast<SubnetItem*>(it)->id());
+    } else if (it && it->type() == NodeItem::Type) {
         auto* node = static_cast<NodeItem*>(it);
         if (!node->isSelected())
             scene_->selectNodes({node->id()});
@@ -385,6 +394,7 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
             QObject::connect(menu.addAction(tr("Calibrate Performer…")), &QAction::triggered, this,
                              [this, id] { emit calibrateRequested(id); });
         menu.addSeparator();
+        menu.addAction(collapse_);
         menu.addAction(copy_);
         menu.addAction(duplicate_);
         menu.addAction(delete_);
@@ -409,6 +419,9 @@ void GraphView::contextMenuEvent(QContextMenuEvent* event)
         QObject::connect(add, &QAction::triggered, this, [this, pos] { openPalette(pos); });
         menu.addAction(paste_);
         menu.addAction(comment_);
+        menu.addAction(collapse_);
+        if (scene_->currentSubnetwork() != 0)
+            menu.addAction(leave_);
         menu.addSeparator();
         menu.addAction(frameAll_);
     }
