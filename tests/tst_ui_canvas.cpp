@@ -509,6 +509,32 @@ private slots:
         QVERIFY(scene.nodeItem(2)->compileError().isEmpty());
     }
 
+    // A refusal shown at the canvas's edge stays inside the view, at screen size
+    // (the refused-wire message was clipped at the right edge).
+    void messagesStayInsideTheView()
+    {
+        GraphDocument doc(registry_);
+        Canvas c(doc);
+        QVERIFY(QTest::qWaitForWindowExposed(&c.view));
+        const QRect vp = c.view.viewport()->rect();
+        const QString text = QStringLiteral("shoulder.segment and swivel.upper_state: a Segment does not go into a State input; "
+                                            "connect a Yaw State's state output instead");
+        for (double zoom : {0.5, 1.0, 2.0}) {
+            c.view.resetTransform();
+            c.view.scale(zoom, zoom);
+            for (QPoint corner : {vp.bottomRight() - QPoint(3, 3), vp.topRight() + QPoint(-3, 3), vp.bottomLeft() + QPoint(3, -3)}) {
+                c.scene.showMessage(text, c.view.mapToScene(corner));
+                const QGraphicsItem* m = c.scene.messageItem();
+                QVERIFY(m);
+                const QRectF onScreen = m->deviceTransform(c.view.viewportTransform()).mapRect(m->boundingRect());
+                QVERIFY2(QRectF(vp).contains(onScreen),
+                         qPrintable(QStringLiteral("zoom %1: %2,%3 %4x%5 in %6x%7").arg(zoom).arg(onScreen.x()).arg(onScreen.y())
+                                        .arg(onScreen.width()).arg(onScreen.height()).arg(vp.width()).arg(vp.height())));
+                QVERIFY(onScreen.width() > 200);   // readable: screen-sized at every zoom
+            }
+        }
+    }
+
     void zoomAndFrame()
     {
         GraphDocument doc(registry_);

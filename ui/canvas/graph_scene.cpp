@@ -8,6 +8,7 @@
 #include "graph/value_types.h"
 
 #include <QGraphicsSceneMouseEvent>
+#include <QGraphicsView>
 #include <QPainter>
 
 #include <cmath>
@@ -465,7 +466,20 @@ void GraphScene::showMessage(const QString& text, const QPointF& scenePos)
     lastMessage_ = text;
     delete message_;
     message_ = new MessageItem(text);
-    message_->setPos(scenePos);
+    // Screen-sized whatever the zoom, and kept inside the view (a refusal at the
+    // canvas edge was clipped): moved left / up just enough to fit.
+    message_->setFlag(QGraphicsItem::ItemIgnoresTransformations);
+    QPointF at = scenePos;
+    if (!views().isEmpty()) {
+        const QGraphicsView* v = views().first();
+        const QRectF visible = v->mapToScene(v->viewport()->rect()).boundingRect();
+        const double zoom = v->transform().m11() > 0 ? v->transform().m11() : 1.0;
+        const QRectF box = message_->boundingRect();   // pixels from the item's origin
+        const double right = (box.right() + 4.0) / zoom, bottom = (box.bottom() + 4.0) / zoom;
+        at.setX(std::max(visible.left(), std::min(at.x(), visible.right() - right)));
+        at.setY(std::max(visible.top(), std::min(at.y(), visible.bottom() - bottom)));
+    }
+    message_->setPos(at);
     addItem(message_);
     messageTimer_.start(4000);
     emit messageShown(text);

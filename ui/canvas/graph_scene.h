@@ -97,6 +97,7 @@ public:
     // a refused rename) where the user is looking.
     void showMessage(const QString& text, const QPointF& scenePos);
     QString lastMessage() const { return lastMessage_; }
+    const QGraphicsItem* messageItem() const { return message_; }   // null when none shows
 
     // The port type name of a port ("" when unknown).
     QString portTypeName(const PortRef& port) const;
