@@ -286,6 +286,15 @@ private slots:
                 examples = m;
         QVERIFY(examples);
         QCOMPARE(int(examples->actions().size()), int(QDir(examplesDir()).entryList({"*.kgraph"}, QDir::Files).size()));
+        // Each says what it is (its first comment box), not only its file name.
+        QAction* sword = examples->findChild<QAction*>("sword");
+        QVERIFY(sword);
+        QCOMPARE(sword->text(), QString("sword — Recommended sword pipeline"));
+        QVERIFY(sword->toolTip().contains("body.learned_swivel"));
+        int described = 0;
+        for (QAction* a : examples->actions())
+            described += a->text().contains(QStringLiteral(" — ")) ? 1 : 0;
+        QVERIFY(described >= int(examples->actions().size()) - 1);   // muladd-chain has no comment
     }
 
     void autosaveRecoveryAfterTheEditorIsKilled()

@@ -10,6 +10,7 @@
 #include "ui/viewport/viewport_panel.h"
 
 #include "graph/graph_file.h"
+#include "graph/json_file.h"
 #include "graph/graph_runtime.h"
 #include "graph/node_registry.h"
 #include "ui/canvas/graph_scene.h"
@@ -25,6 +26,9 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
@@ -40,6 +44,31 @@ namespace kg::ui {
 namespace {
 
 constexpr int kMaxRecent = 10;
+
+// What an example is, from its first comment box (every bundled example opens with
+// one saying so): the first clause for the menu, the whole text for the tooltip.
+// Empty when the file has none or does not read.
+QString exampleDescription(const QString& path)
+{
+    QJsonDocument json;
+    QString why;
+    if (!readJsonFile(path, &json, &why))
+        return {};
+    const QJsonArray comments = json.object().value(QLatin1String("layout")).toObject().value(QLatin1String("comments")).toArray();
+    return comments.isEmpty() ? QString() : comments.first().toObject().value(QLatin1String("text")).toString().simplified();
+}
+
+QString firstClause(const QString& text)
+{
+    qsizetype end = text.size();
+    for (const QChar stop : {QChar(':'), QChar('('), QChar('.'), QChar(';')})
+        if (const qsizetype i = text.indexOf(stop); i > 0)
+            end = std::min(end, i);
+    QString clause = text.left(end).trimmed();
+    if (clause.size() > 60)
+        clause = clause.left(57).trimmed() + QStringLiteral("…");
+    return clause;
+}
 
 } // namespace
 
@@ -610,9 +639,15 @@ void MainWindow::refillExamplesMenu()
 {
     examplesMenu_->clear();
     const QDir dir(options_.examplesDir);
-    for (const QFileInfo& fi : dir.entryInfoList({QStringLiteral("*.kgraph")}, QDir::Files, QDir::Name))
-        examplesMenu_->addAction(fi.completeBaseName(), this, [this, path = fi.absoluteFilePath()] { openFile(path); })
-            ->setToolTip(fi.absoluteFilePath());
+    examplesMenu_->setToolTipsVisible(true);
+    for (const QFileInfo& fi : dir.entryInfoList({QStringLiteral("*.kgraph")}, QDir::Files, QDir::Name)) {
+        const QString description = exampleDescription(fi.absoluteFilePath());
+        const QString label = description.isEmpty() ? fi.completeBaseName()
+                                                    : QStringLiteral("%1 — %2").arg(fi.completeBaseName(), firstClause(description));
+        QAction* a = examplesMenu_->addAction(label, this, [this, path = fi.absoluteFilePath()] { openFile(path); });
+        a->setObjectName(fi.completeBaseName());
+        a->setToolTip(description.isEmpty() ? fi.absoluteFilePath() : description + QStringLiteral("\n\n") + fi.absoluteFilePath());
+    }
     examplesMenu_->setEnabled(!examplesMenu_->isEmpty());
 }
 
