@@ -4,7 +4,8 @@
 // window to PNG after --after-ms milliseconds, default 3000, and quit: docs and CI),
 // --select NAME (select a node: the inspector shows it), --probe NODE.PORT (repeatable:
 // show the port in the current scope), --screenshot-dock NAME (with --screenshot: the
-// dock of that object name alone, floated at 1400 x 620, e.g. scopeDock).
+// dock of that object name alone, floated at 1400 x 620, e.g. scopeDock), --viewport-camera
+// front|side|top (the docked viewport's camera once its first pose is framed).
 #include "app/cli_common.h"
 #include "graph/graph_rate.h"
 #include "graph/node_registry.h"
@@ -13,12 +14,15 @@
 #include "ui/shell/main_window.h"
 #include "app/calibration_run.h"
 #include "ui/shell/transport.h"
+#include "ui/viewport/viewport_panel.h"
+#include "ui/viewport/viewport_window.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDockWidget>
 #include <QDir>
 #include <QFileInfo>
+#include <QHash>
 #include <QTimer>
 
 #include <cstdio>
@@ -57,7 +61,8 @@ int main(int argc, char** argv)
     const QCommandLineOption select(QStringLiteral("select"), QStringLiteral("Select the node of this name (shown in the inspector)."), QStringLiteral("NAME"));
     const QCommandLineOption probe(QStringLiteral("probe"), QStringLiteral("Show NODE.PORT in the current scope (repeatable)."), QStringLiteral("NODE.PORT"));
     const QCommandLineOption shotDock(QStringLiteral("screenshot-dock"), QStringLiteral("With --screenshot: only this dock (object name), floated."), QStringLiteral("NAME"));
-    parser.addOptions({rate, noPlay, shot, after, select, probe, shotDock});
+    const QCommandLineOption camera(QStringLiteral("viewport-camera"), QStringLiteral("The viewport's camera: front, side or top."), QStringLiteral("VIEW"));
+    parser.addOptions({rate, noPlay, shot, after, select, probe, shotDock, camera});
     parser.process(app);
 
     kg::NodeRegistry registry;
@@ -121,6 +126,21 @@ int main(int argc, char** argv)
         dock->resize(1400, 620);
         dock->show();
         dock->raise();
+    }
+    if (parser.isSet(camera)) {
+        const QString view = parser.value(camera);
+        const QHash<QString, kg::ui::OrbitCamera::Preset> presets{{QStringLiteral("front"), kg::ui::OrbitCamera::Preset::Front},
+                                                                  {QStringLiteral("side"), kg::ui::OrbitCamera::Preset::Side},
+                                                                  {QStringLiteral("top"), kg::ui::OrbitCamera::Preset::Top}};
+        if (!presets.contains(view)) {
+            std::fprintf(stderr, "kinegraph: --viewport-camera %s: expected front, side or top\n", qPrintable(view));
+            return 2;
+        }
+        // After the first frames have come (the first pose is framed from the front).
+        QTimer::singleShot(1500, &window, [&window, preset = presets.value(view)] {
+            if (kg::ui::ViewportWindow* vp = window.viewports().first()->viewport())
+                vp->setPreset(preset);
+        });
     }
     if (!parser.isSet(noPlay))
         QTimer::singleShot(0, &window, [&window] { window.transport()->play(); });
