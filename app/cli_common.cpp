@@ -40,15 +40,21 @@ void printBodyDimensions(const body::BodyDimensions& d)
                 d.calibrationSwivel[0], d.calibrationSwivel[1], d.calibrationSwivel[2], d.calibrationSwivel[3]);
 }
 
-double graphRateOption(const QCommandLineParser& p, const GraphDocument& doc, const QString& command)
+double graphRateOverride(const QCommandLineParser& p, const QString& command)
 {
     if (!p.isSet(QStringLiteral("rate")))
-        return doc.rate();
+        return 0.0;
     QString why;
     const std::optional<double> hz = parseGraphRate(p.value(QStringLiteral("rate")), &why);
     if (!hz)
         throw CliError{QStringLiteral("%1: --rate: %2").arg(command, why), 2};
     return *hz;
+}
+
+double graphRateOption(const QCommandLineParser& p, const GraphDocument& doc, const QString& command)
+{
+    const double hz = graphRateOverride(p, command);
+    return hz > 0 ? hz : doc.rate();
 }
 
 QString graphRateHelp()

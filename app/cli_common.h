@@ -37,6 +37,8 @@ bool stderrIsTerminal();
 // (refused with CliError, naming `command`, when it is not a graph rate), else the
 // graph file's rate (GraphDocument::rate: its "rate", or the default).
 double graphRateOption(const QCommandLineParser& p, const GraphDocument& doc, const QString& command);
+// The same before a graph is loaded: the option's rate, or 0 when it is not given.
+double graphRateOverride(const QCommandLineParser& p, const QString& command);
 // The --rate option's help line, the same for every command.
 QString graphRateHelp();
 

@@ -172,13 +172,7 @@ SourceCaptureOptions captureOptionsFrom(const QCommandLineParser& p, const QStri
     SourceCaptureOptions o;
     o.seconds = numberOption(p, "seconds", "a duration in seconds", command);
     o.start = numberOption(p, "start", "a time in seconds", command);
-    if (p.isSet("rate")) {
-        QString why;
-        const std::optional<double> hz = parseGraphRate(p.value("rate"), &why);
-        if (!hz)
-            throw CliError{QStringLiteral("%1: --rate: %2").arg(command, why), 2};
-        o.rate = *hz;
-    }
+    o.rate = graphRateOverride(p, command);   // 0: the graph's
     return o;
 }
 

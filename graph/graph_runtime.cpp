@@ -43,11 +43,8 @@ double GraphRuntime::rate() const { return rateOverride_ > 0 ? rateOverride_ : d
 
 bool GraphRuntime::setRate(double hz, QString* error)
 {
-    if (!isGraphRate(hz)) {
-        if (error)
-            *error = QStringLiteral("%1 Hz is not a graph rate: expected %2").arg(hz).arg(graphRateRule());
-        return false;
-    }
+    if (!isGraphRate(hz))
+        return doc_.setRate(hz, error);   // refused there, with the reason
     rateOverride_ = 0;
     doc_.setRate(hz);
     rateMayHaveChanged();   // the document's rate may have been hz already (the override dropped)

@@ -8,4 +8,4 @@ target_sources(kg_ui PRIVATE
   recording.h recording.cpp
   performer_calibration.h performer_calibration.cpp
   calibration_dialog.h calibration_dialog.cpp
-  main_window.h main_window.cpp)
+  main_window.h main_window.cpp main_window_files.cpp)
