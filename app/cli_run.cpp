@@ -15,7 +15,7 @@
 #include "graph/graph_document.h"
 #include "graph/graph_file.h"
 #include "graph/probe_csv.h"
-#include "nodes/sources/live_source.h"
+#include "graph/live_source.h"
 #include "nodes/sources/take_playback.h"
 
 #include <QCommandLineParser>
@@ -203,7 +203,7 @@ int runCommand(const QStringList& args)
     std::unique_ptr<Plan> plan = compileForRun(doc, &probes, rate, path);
     // A live source: real time on the device's clock, at its rate (compiled again at
     // that rate while the first plan holds the device, so it is not reopened).
-    nodes::LiveSource* live = findLiveSource(*plan);
+    LiveSource* live = findLiveSource(*plan);
     bool compileAgain = false;
     if (live && live->liveRate() != rate) {
         rate = live->liveRate();

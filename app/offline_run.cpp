@@ -4,7 +4,7 @@
 #include "graph/scheduler.h"
 #include "graph/frame_clock.h"
 #include "nodes/io/live_io_nodes.h"
-#include "nodes/sources/live_source.h"
+#include "graph/live_source.h"
 
 #include <QElapsedTimer>
 
@@ -80,15 +80,7 @@ OfflineRunResult runPlanOffline(std::unique_ptr<Plan> plan, const OfflineRunOpti
     return result;
 }
 
-nodes::LiveSource* findLiveSource(const Plan& plan)
-{
-    for (std::size_t i = 0; i < plan.opCount(); ++i)
-        if (auto* live = dynamic_cast<nodes::LiveSource*>(&plan.node(i)); live && live->isLive())
-            return live;
-    return nullptr;
-}
-
-OfflineRunResult runPlanLive(std::unique_ptr<Plan> plan, nodes::LiveSource& source, const OfflineRunOptions& o, double stallSeconds)
+OfflineRunResult runPlanLive(std::unique_ptr<Plan> plan, LiveSource& source, const OfflineRunOptions& o, double stallSeconds)
 {
     OfflineRunResult result;
     Scheduler scheduler;

@@ -18,10 +18,10 @@
 
 namespace kg {
 class GraphDocument;
+class LiveSource;
 class ProbeSet;
 }
 namespace kg::nodes {
-class LiveSource;
 class LiveOutput;
 }
 
@@ -64,17 +64,13 @@ struct OfflineRunResult {
 // "LABEL: NODE: FILE: reason" (options.label), so the command fails.
 OfflineRunResult runPlanOffline(std::unique_ptr<Plan> plan, const OfflineRunOptions& options);
 
-// The plan's first node that reads a live device now (nodes/sources/live_source.h),
-// or nullptr.
-nodes::LiveSource* findLiveSource(const Plan& plan);
-
 // A graph with a live source runs in real time on the device's clock: one frame per
 // device cycle (ExternalClock ticked by the device), for options.frames frames,
 // draining every options.drainEvery frames as offline. Throws "LABEL: SOURCE: ..."
 // (the device's status) when no frame has run for `stallSeconds` (the device is not
 // there, or stopped answering and did not come back), after the frames already run
 // were drained. Output files are finished as offline.
-OfflineRunResult runPlanLive(std::unique_ptr<Plan> plan, nodes::LiveSource& source, const OfflineRunOptions& options,
+OfflineRunResult runPlanLive(std::unique_ptr<Plan> plan, LiveSource& source, const OfflineRunOptions& options,
                              double stallSeconds = 10.0);
 
 // The plan's first output that streams to another program now

@@ -2,7 +2,7 @@
 
 #include "graph/graph_rate.h"
 
-#include "nodes/sources/live_source.h"
+#include "graph/live_source.h"
 
 #include "offline_run.h"
 
@@ -111,7 +111,7 @@ SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptu
     std::unique_ptr<Plan> plan = compileForRun(doc, &probes, o.rate, label);
     // A live source runs in real time at the device's rate (compiled again at it while
     // the first plan holds the device); frame times are then the device's clock.
-    nodes::LiveSource* live = findLiveSource(*plan);
+    LiveSource* live = findLiveSource(*plan);
     if (live && live->liveRate() != o.rate) {
         o.rate = live->liveRate();
         std::unique_ptr<Plan> again = compileForRun(doc, &probes, o.rate, label);

@@ -24,7 +24,7 @@
 #include "net/osc_sender.h"
 #include "net/udp_socket.h"
 #include "nodes/builtin_library.h"
-#include "nodes/sources/live_source.h"
+#include "graph/live_source.h"
 
 #include <QCoreApplication>
 #include <QFile>
@@ -195,7 +195,7 @@ void deviceToWire(const NodeRegistry& registry)
     cli::GraphEditor(doc, path).applySets({"tracker.source=fastrak:" + link, "vmc.enabled=true",
                                            QStringLiteral("vmc.port=%1").arg(vmc.port()), "vmc.max_rate=1000"});
     std::unique_ptr<Plan> plan = cli::compileForRun(doc, nullptr, 40.0, path);
-    nodes::LiveSource* live = cli::findLiveSource(*plan);
+    LiveSource* live = findLiveSource(*plan);
     if (!live)
         qFatal("no live source");
     cli::OfflineRunOptions o;

@@ -34,6 +34,8 @@ add_library(kg_graph SHARED
   transport_clock.h transport_clock.cpp
   scheduler.h scheduler.cpp
   graph_rate.h graph_rate.cpp
+  live_source.h live_source.cpp
+  playback.h playback.cpp
   graph_runtime.h graph_runtime.cpp
   probe_csv.h probe_csv.cpp
 )

@@ -1,5 +1,7 @@
 #include "graph_runtime.h"
 
+#include "playback.h"
+
 #include "graph_document.h"
 #include "graph_rate.h"
 
@@ -15,6 +17,7 @@ GraphRuntime::GraphRuntime(GraphDocument& doc, double rateOverride, QObject* par
     lastRate_ = rate();
     connect(&doc_, &GraphDocument::rateChanged, this, &GraphRuntime::rateMayHaveChanged);
     connect(&doc_, &GraphDocument::documentReset, this, &GraphRuntime::documentReset);
+    playback_ = std::make_unique<Playback>(*this);
     worker_ = std::make_unique<CompileWorker>([this](std::uint64_t generation, CompileResult result) {
         // Worker thread: hand the result to this object's thread.
         auto shared = std::make_shared<CompileResult>(std::move(result));
@@ -88,6 +91,7 @@ const Plan* GraphRuntime::statusPlan()
 
 GraphRuntime::~GraphRuntime()
 {
+    playback_.reset();   // ends the run (its recording closes on runEnding)
     worker_.reset();   // joins the worker: no result is posted after this
     scheduler_.stop();
 }

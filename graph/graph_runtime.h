@@ -18,7 +18,7 @@
 // override (a command line's --rate); setRate() changes the document's and drops the
 // override. A change recompiles (queued) like any edit: the probes, their rings and
 // histories and the running stream are kept, and rateChanged() tells the clock that
-// paces the run (ui/shell/transport.h), which takes the new rate at its next frame.
+// paces the run (playback.h), which takes the new rate at its next frame.
 //
 // Opening another graph (the document cleared or reloaded, documentReset()): the
 // status snapshot is emptied at once and statusChanged() fires, so no view shows the
@@ -47,6 +47,7 @@
 namespace kg {
 
 class GraphDocument;
+class Playback;
 
 class GraphRuntime : public QObject {
     Q_OBJECT
@@ -57,6 +58,12 @@ public:
     explicit GraphRuntime(GraphDocument& doc, double rateOverride = 0, QObject* parent = nullptr);
     ~GraphRuntime() override;
 
+    // Play / pause / stop / step / seek of this runtime's run (playback.h): the one
+    // thing that starts and stops the scheduler below; a view only asks it.
+    Playback& playback() { return *playback_; }
+    const Playback& playback() const { return *playback_; }
+    // For readers of the run's statistics and plan. Runs are started by playback();
+    // only a test that never uses playback() starts this scheduler itself.
     Scheduler& scheduler() { return scheduler_; }
     const GraphDocument& document() const { return doc_; }
     double rate() const;                                  // Hz: the override, else the document's
@@ -174,6 +181,7 @@ private:
     std::size_t lastReused_ = 0;
     std::shared_ptr<const NodeStatusSnapshot> status_;
     QTimer statusTimer_;
+    std::unique_ptr<Playback> playback_;   // last: destroyed (the run stopped) first
 };
 
 } // namespace kg

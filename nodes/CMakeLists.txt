@@ -32,7 +32,6 @@ add_library(kg_nodes STATIC
   body/swing_phase_node.cpp
   sources/take_playback.h sources/take_playback.cpp
   sources/take_source_node.cpp
-  sources/live_source.h
   sources/tracker_source_node.cpp
   sources/tracker_split_node.cpp
   sources/vmc_listener.h sources/vmc_listener.cpp

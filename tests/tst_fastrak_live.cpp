@@ -18,7 +18,7 @@
 #include "graph/probe.h"
 #include "graph/scheduler.h"
 #include "nodes/builtin_library.h"
-#include "nodes/sources/live_source.h"
+#include "graph/live_source.h"
 #include "body/body_file.h"
 #include "take/take.h"
 
@@ -192,7 +192,7 @@ private slots:
         const NodeId tracker = doc.findNode("tracker");
         auto shoulder = probes.add(tracker, "shoulder", typeId<TrackerSample>(), 1 << 14);
         std::unique_ptr<Plan> plan = cli::compileForRun(doc, &probes, 40.0, graph);
-        nodes::LiveSource* live = cli::findLiveSource(*plan);
+        LiveSource* live = findLiveSource(*plan);
         QVERIFY(live);
         DeviceUri uri;
         QString error;

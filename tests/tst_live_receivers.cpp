@@ -11,7 +11,7 @@
 #include "graph/graph_file.h"
 #include "graph/scheduler.h"
 #include "net/udp_socket.h"
-#include "nodes/sources/live_source.h"
+#include "graph/live_source.h"
 #include "support/cli_process.h"
 #include "support/test_nodes.h"
 
@@ -306,7 +306,7 @@ private slots:
         ProbeSet probes;
         auto ring = probes.add(doc.findNode("pose"), "pose", typeId<Pose>(), 4 * 256);
         std::unique_ptr<Plan> plan = cli::compileForRun(doc, &probes, rate, livePath);
-        nodes::LiveSource* live = cli::findLiveSource(*plan);
+        LiveSource* live = findLiveSource(*plan);
         QVERIFY(live);
         QProcess sender;
         startPython(sender, "vmc_send_take.py",

@@ -18,7 +18,7 @@
 // Threads: configure on the control thread (acquires the device); process on the
 // scheduler thread reads the feed lock-free and allocates nothing.
 #include "nodes/body/body_nodes.h"
-#include "live_source.h"
+#include "graph/live_source.h"
 #include "take_playback.h"
 
 #include "capture/mocap_take.h"

@@ -19,7 +19,7 @@
 // Threads: configure binds and starts the listener (control thread); process reads
 // the slots lock-free and allocates nothing.
 #include "nodes/body/body_nodes.h"
-#include "live_source.h"
+#include "graph/live_source.h"
 #include "take_playback.h"
 #include "vmc_listener.h"
 

@@ -6,9 +6,7 @@
 #include "transport_icons.h"
 
 #include "graph/graph_runtime.h"
-#include "graph/frame_clock.h"
-#include "graph/transport_clock.h"
-#include "nodes/sources/live_source.h"
+#include "graph/playback.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -20,194 +18,56 @@
 #include <cmath>
 
 namespace kg::ui {
-namespace {
-
-constexpr double kIdleFrameSeconds = 0.1;
-
-// The scheduler owns its clock; a live clock is also Transport's (see transport.h).
-class SharedExternalClock final : public FrameClock {
-public:
-    explicit SharedExternalClock(std::shared_ptr<ExternalClock> c) : c_(std::move(c)) {}
-    double rate() const override { return c_->rate(); }
-    bool waitForFrame(FrameContext& frame, const std::atomic<bool>& stop) override { return c_->waitForFrame(frame, stop); }
-    void wake() override { c_->wake(); }
-
-private:
-    std::shared_ptr<ExternalClock> c_;
-};
-
-} // namespace
 
 Transport::Transport(QObject* parent) : QObject(parent), recording_(new Recording(this))
 {
     QObject::connect(recording_, &Recording::changed, this, &Transport::stateChanged);
 }
 
-Transport::~Transport() { stop(); }
+Transport::~Transport() { setRuntime(nullptr); }
 
 void Transport::setRuntime(GraphRuntime* runtime)
 {
     stop();
-    QObject::disconnect(statusConnection_);
-    QObject::disconnect(rateConnection_);
+    for (const auto& c : connections_)
+        QObject::disconnect(c);
+    connections_.clear();
     runtime_ = runtime;
     if (runtime_) {
-        statusConnection_ = QObject::connect(runtime_, &GraphRuntime::statusChanged, this, &Transport::onStatus);
-        // A rate change runs on: the clock takes it at its next frame (a live run is
-        // paced by its device, whatever the graph's rate).
-        rateConnection_ = QObject::connect(runtime_, &GraphRuntime::rateChanged, this, [this](double hz) {
-            if (clock_)
-                clock_->setRate(hz);
-            emit stateChanged();
-        });
+        Playback* p = &runtime_->playback();
+        connections_.push_back(QObject::connect(p, &Playback::stateChanged, this, &Transport::stateChanged));
+        connections_.push_back(QObject::connect(p, &Playback::runEnding, this, [this] { stopRecording(); }));
+        // The runtime going while its run is recorded: the recording ends first.
+        connections_.push_back(QObject::connect(runtime_, &QObject::destroyed, this, [this] {
+            stopRecording();
+            runtime_ = nullptr;
+            connections_.clear();
+        }));
     }
     emit stateChanged();
 }
 
-bool Transport::running() const { return runtime_ && runtime_->scheduler().running(); }
+Playback* Transport::playback() const { return runtime_ ? &runtime_->playback() : nullptr; }
 
-bool Transport::playing() const { return running() && (live() ? attached_ != nullptr : clock_ && clock_->playing()); }
-
-double Transport::time() const
-{
-    if (!running())
-        return 0.0;
-    return live() ? liveClock_->lastFrameTime() : clock_ ? clock_->time() : 0.0;
-}
-
-nodes::LiveSource* Transport::currentLiveSource() const
-{
-    // The running plan stays alive on this thread until the runtime's next
-    // collectRetired(); its nodes' attachClock is safe from here (atomics).
-    const Plan* plan = runtime_ ? runtime_->scheduler().currentPlan() : nullptr;
-    if (!plan)
-        return nullptr;
-    for (std::size_t i = 0; i < plan->opCount(); ++i)
-        if (auto* live = dynamic_cast<nodes::LiveSource*>(const_cast<Node*>(&plan->node(i))); live && live->isLive())
-            return live;
-    return nullptr;
-}
-
-bool Transport::startLive(nodes::LiveSource* source)
-{
-    auto clock = std::make_shared<ExternalClock>(source->liveRate() > 0 ? source->liveRate() : runtime_->rate());
-    clock->setIdleFrames(kIdleFrameSeconds);
-    if (!runtime_->scheduler().start(std::make_unique<SharedExternalClock>(clock)))
-        return false;
-    liveClock_ = clock;
-    source->attachClock(liveClock_.get());
-    attached_ = source;
-    return true;
-}
-
-void Transport::detachLive()
-{
-    // Detach only a source still in the running plan (an instance an edit replaced
-    // may be gone; whatever it shared keeps our clock alive in pastClocks_).
-    if (attached_ && attached_ == currentLiveSource())
-        attached_->attachClock(nullptr);
-    attached_ = nullptr;
-}
-
-void Transport::followLiveSource()
-{
-    if (!running())
-        return;
-    nodes::LiveSource* source = currentLiveSource();
-    if (live() && source && attached_ && source != attached_) {
-        source->attachClock(liveClock_.get());   // an edit made a new instance
-        attached_ = source;
-        return;
-    }
-    if (live() == (source != nullptr))
-        return;
-    const bool wasPlaying = playing();
-    if (source && !wasPlaying)
-        return;   // paused on the transport's clock (a step, a seek): left so until play
-    // The graph needs the other clock: run again on it.
-    stop();
-    if (source && wasPlaying) {
-        if (!startLive(source))
-            return;
-    } else {
-        ensureRunning(!wasPlaying);
-    }
-    emit stateChanged();
-}
-
-double Transport::duration() const
-{
-    if (!runtime_ || !runtime_->status())
-        return -1.0;
-    return runtime_->status()->sourceDuration;
-}
-
-std::uint64_t Transport::lateFrames() const { return runtime_ ? runtime_->scheduler().lateFrames() : 0; }
-
-bool Transport::ensureRunning(bool startPaused)
-{
-    if (!runtime_)
-        return false;
-    if (running())
-        return true;
-    if (runtime_->compiles() == 0 && !runtime_->sync())
-        return false;   // nothing has ever compiled: nothing to run
-    if (nodes::LiveSource* source = currentLiveSource(); source && !startPaused)
-        return startLive(source);
-    auto clock = std::make_unique<TransportClock>(runtime_->rate(), !startPaused);
-    clock->setSpeed(speed_);
-    clock_ = clock.get();
-    if (!runtime_->scheduler().start(std::move(clock))) {
-        clock_ = nullptr;
-        return false;
-    }
-    applyLoop();
-    return true;
-}
-
-void Transport::applyLoop()
-{
-    loopLength_ = duration();
-    if (clock_)
-        clock_->setLoop(loop_ && loopLength_ > 0, std::max(0.0, loopLength_));
-}
-
-void Transport::onStatus()
-{
-    // The loop's length is the running plan's length, known only from its status:
-    // a run started from stopped has none yet when it starts (it looped only after
-    // loop was toggled), and an edit may change it (another take).
-    if (clock_ && duration() != loopLength_)
-        applyLoop();
-    followLiveSource();
-}
+bool Transport::running() const { return playback() && playback()->running(); }
+bool Transport::live() const { return playback() && playback()->live(); }
+bool Transport::playing() const { return playback() && playback()->playing(); }
+double Transport::speed() const { return playback() ? playback()->speed() : 1.0; }
+bool Transport::loop() const { return playback() ? playback()->loop() : true; }
+double Transport::time() const { return playback() ? playback()->time() : 0.0; }
+double Transport::duration() const { return playback() ? playback()->duration() : -1.0; }
+std::uint64_t Transport::lateFrames() const { return playback() ? playback()->lateFrames() : 0; }
 
 void Transport::play()
 {
-    if (running() && !live() && currentLiveSource()) {
-        stop();   // paused on the transport's clock: play runs on the device's
-        ensureRunning(false);
-    } else if (running() && live()) {
-        if (!attached_)
-            if (nodes::LiveSource* source = currentLiveSource()) {
-                source->attachClock(liveClock_.get());
-                attached_ = source;
-            }
-    } else if (running() && clock_) {
-        clock_->play();
-    } else {
-        ensureRunning(false);
-    }
-    emit stateChanged();
+    if (Playback* p = playback())
+        p->play();
 }
 
 void Transport::pause()
 {
-    if (running() && live())
-        detachLive();
-    else if (running() && clock_)
-        clock_->pause();
-    emit stateChanged();
+    if (Playback* p = playback())
+        p->pause();
 }
 
 void Transport::togglePlay() { playing() ? pause() : play(); }
@@ -215,42 +75,33 @@ void Transport::togglePlay() { playing() ? pause() : play(); }
 void Transport::stop()
 {
     stopRecording();   // the run ends: so does its recording
-    detachLive();
-    if (runtime_ && runtime_->scheduler().running())
-        runtime_->scheduler().stop();
-    clock_ = nullptr;
-    if (liveClock_)
-        pastClocks_.push_back(std::move(liveClock_));
-    liveClock_.reset();
+    if (Playback* p = playback())
+        p->stop();
     emit stateChanged();
 }
 
 void Transport::step()
 {
-    if (!running())
-        ensureRunning(true);
-    else if (clock_ && clock_->playing())
-        clock_->pause();
-    if (clock_)
-        clock_->step();
-    emit stateChanged();
+    if (Playback* p = playback())
+        p->step();
 }
 
 void Transport::seek(double seconds)
 {
-    if (!running())
-        ensureRunning(true);
-    if (clock_)
-        clock_->seek(std::max(0.0, seconds));
-    emit stateChanged();
+    if (Playback* p = playback())
+        p->seek(seconds);
 }
 
 void Transport::setSpeed(double speed)
 {
-    speed_ = speed > 0 ? speed : 1.0;
-    if (clock_)
-        clock_->setSpeed(speed_);
-    emit stateChanged();
+    if (Playback* p = playback())
+        p->setSpeed(speed);
+}
+
+void Transport::setLoop(bool loop)
+{
+    if (Playback* p = playback())
+        p->setLoop(loop);
 }
 
 bool Transport::recording() const { return recording_->active(); }
@@ -288,13 +139,6 @@ bool Transport::stopRecording()
         emit recordingFailed(tr("The recording was not written completely: %1").arg(why));
     emit stateChanged();
     return ok;
-}
-
-void Transport::setLoop(bool loop)
-{
-    loop_ = loop;
-    applyLoop();
-    emit stateChanged();
 }
 
 // ---- the bar -------------------------------------------------------------------------------

@@ -1,32 +1,13 @@
-// The transport: play / pause / stop / step / seek / speed / loop for one
-// GraphRuntime's scheduler, and the bar of controls for it.
+// The transport: the controls of one GraphRuntime's run and its recording.
 //
-// Transport (the controller) starts the scheduler's real-time thread with a
-// TransportClock and then only talks to that clock (atomics: it never blocks the
-// scheduler and never waits for it). Graph time advances exactly 1/rate per frame;
-// speed scales the wall-clock pacing only. Stop ends the run (the next play starts
-// at time 0 with every node reset, as a fresh run); pause keeps the run and its node
-// state. A seek is taken at the next frame boundary (source.take follows the frame
-// time), and while paused one frame is cooked at the new time so the views update.
+// Transport (the controller) owns no clock and starts nothing: play / pause / stop /
+// step / seek / speed / loop ask the runtime's Playback (graph/playback.h, which owns
+// the clock, the loop, the live device's clock and the scheduler's start and stop),
+// and its state is read back from there. What the transport adds is Record
+// (recording.h): a recording ends with the run, whoever ends it (Stop, a switch to a
+// live source's clock, another runtime).
 //
-// A graph with a live source (nodes::LiveSource::isLive: source.tracker on a
-// device, source.vmc_in) runs on the device's clock instead, as kinegraph-cli run
-// does: an ExternalClock the source ticks, one frame per device cycle, so a record
-// goes out (io.vmc_out) on the frame it arrives; while the device is silent an idle
-// frame runs every 0.1 s, so its problems still show. Found on the status ticks after
-// a run starts (the run then starts again on that clock, nodes reset) and followed
-// across edits (a new instance of the source is attached; a graph that gains or
-// loses its live source switches clocks). On a live run pause detaches the clock
-// (the pose holds), play attaches it again; step, seek, speed and loop do nothing.
-//
-// The rate is the runtime's (GraphRuntime::rate, its one owner): a change while
-// playing goes on playing at the new rate from the current time (TransportClock::
-// setRate); the runtime's probes and scope histories are kept.
-//
-// Thread: GUI thread. The TransportClock pointer is valid while the scheduler runs
-// (the scheduler owns it); Transport drops it whenever it stops the scheduler. The
-// live clocks are shared with the scheduler and kept by Transport after their run,
-// since a source may still hold one for a moment (a device shared with the next plan).
+// Thread: GUI thread.
 #pragma once
 
 #include <QIcon>
@@ -42,13 +23,9 @@ class QSlider;
 class QToolButton;
 
 namespace kg {
-class ExternalClock;
 class GraphRuntime;
-class TransportClock;
+class Playback;
 } // namespace kg
-namespace kg::nodes {
-class LiveSource;
-}
 
 namespace kg::ui {
 
@@ -85,13 +62,14 @@ public:
     // Where Record writes (default: Recording::defaultFolder of no graph file).
     void setRecordFolder(std::function<QString()> folder) { recordFolder_ = std::move(folder); }
 
-    bool running() const;    // the scheduler thread runs (playing or paused)
-    bool live() const { return liveClock_ != nullptr; }   // running on a device's clock
+    // The runtime's Playback state (playback.h); with no runtime: stopped, speed 1,
+    // loop on, time 0, duration -1.
+    bool running() const;
+    bool live() const;
     bool playing() const;
-    double speed() const { return speed_; }
-    bool loop() const { return loop_; }
-    double time() const;     // graph time of the last cooked frame (s); 0 when stopped
-    // Length of the sources' material (s), from the running plan's status; -1 unknown.
+    double speed() const;
+    bool loop() const;
+    double time() const;
     double duration() const;
     std::uint64_t lateFrames() const;
 
@@ -100,25 +78,10 @@ signals:
     void recordingFailed(const QString& message);
 
 private:
-    bool ensureRunning(bool startPaused);
-    void applyLoop();
-    // Status ticks: the running plan's live source, attached, re-attached, or the
-    // run restarted on the clock it needs.
-    void followLiveSource();
-    void onStatus();   // the runtime's status ticks: the loop's length, the live source
-    nodes::LiveSource* currentLiveSource() const;
-    bool startLive(nodes::LiveSource* source);
-    void detachLive();
+    Playback* playback() const;   // the runtime's, or nullptr
 
     GraphRuntime* runtime_ = nullptr;
-    TransportClock* clock_ = nullptr;   // owned by the running scheduler
-    std::shared_ptr<ExternalClock> liveClock_;               // the live run's clock
-    std::vector<std::shared_ptr<ExternalClock>> pastClocks_;   // see above
-    nodes::LiveSource* attached_ = nullptr;                  // in the running plan, ticking liveClock_
-    QMetaObject::Connection statusConnection_, rateConnection_;
-    double speed_ = 1.0;
-    bool loop_ = true;
-    double loopLength_ = -1.0;   // the length applyLoop() gave the clock
+    std::vector<QMetaObject::Connection> connections_;   // to the runtime's Playback
     Recording* recording_ = nullptr;   // child QObject
     std::function<QString()> recordFolder_;
 };
