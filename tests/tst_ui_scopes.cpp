@@ -22,6 +22,7 @@
 #include "ui/scopes/scope_palette.h"
 #include "ui/scopes/scope_panel.h"
 #include "ui/scopes/scope_widget.h"
+#include "ui/scopes/take_timeline.h"
 #include "ui/shell/main_window.h"
 
 #include <qcustomplot.h>
@@ -769,12 +770,87 @@ private slots:
         // Ticks on round seconds: each label is its tick's frame / rate.
         for (qsizetype i = 0; i < time->tickVector().size(); ++i)
             QVERIFY(std::abs(time->tickVectorLabels()[i].toDouble() - time->tickVector()[i] / kRate) < 1e-9);
+        // A rate change leaves the recorded samples at the times they were recorded
+        // at (it used to relabel them frame / new rate: 20 s of a 10 s take).
         w.setFrameRate(120.0);
         w.model().setWindowFrames(kFrames);
         w.refresh();
         time = ticksOf();
         most = maxLabel(time);
-        QVERIFY2(most >= 16.0 && most <= 20.0, qPrintable(time->tickVectorLabels().join(' ')));
+        QVERIFY2(most >= 8.0 && most <= 10.0, qPrintable(time->tickVectorLabels().join(' ')));
+    }
+
+    // Frames to take time: exact at every recorded frame across a rate change (240 Hz
+    // then 120 Hz), a seek back, and a one-sample seek while paused.
+    void takeTimelineKeepsEachFramesRecordedTime()
+    {
+        TakeTimeline t;
+        std::vector<std::pair<std::int64_t, double>> samples;
+        for (std::int64_t f = 0; f < 240; ++f)
+            samples.push_back({f, f / 240.0});                 // 1 s at 240 Hz
+        for (std::int64_t f = 240; f < 360; ++f)
+            samples.push_back({f, 1.0 + (f - 240) / 120.0});   // 1 s more at 120 Hz
+        samples.push_back({360, 7.5});                         // a seek while paused
+        for (std::int64_t f = 361; f < 400; ++f)
+            samples.push_back({f, 0.25 + (f - 361) / 120.0});  // back to 0.25 s, playing
+        for (const auto& [f, time] : samples)
+            t.append(f, time, f < 250 ? 1 / 240.0 : 1 / 120.0);   // the hint lags the change
+        for (const auto& [f, time] : samples)
+            QVERIFY2(std::abs(t.timeAt(double(f)) - time) < 1e-9, qPrintable(QString::number(f)));
+        QCOMPARE(t.segments().size(), std::size_t(4));
+        t.dropBefore(300);
+        QCOMPARE(t.segments().size(), std::size_t(3));
+        QCOMPARE(t.timeAt(300), 1.5);
+        t.append(10, 0.0, 1 / 120.0);   // older than the last: ignored
+        QCOMPARE(t.segments().size(), std::size_t(3));
+    }
+
+    // The time axis reads take time, the time the transport showed (issue 22, defect
+    // 8: it counted run time, 10 000+ after a while): a run that looped after 5 s is
+    // labelled 0..5 s twice, each tick with the recorded time of its frame.
+    void timeAxisShowsTakeTimeAcrossALoop()
+    {
+        ProbeRing ring{typeId<Scalar>(), 4096};
+        ProbeHistory history{typeId<Scalar>(), 1 << 16};
+        const std::int64_t loopAt = kFrames / 2;
+        auto takeTime = [loopAt](std::int64_t f) { return double(f < loopAt ? f : f - loopAt) / kRate; };
+        for (std::int64_t f = 0; f < kFrames; ++f) {
+            const double v = wave(f);
+            ring.push(f, takeTime(f), &v);
+            if ((f + 1) % 24 == 0)
+                history.drainFrom(ring);
+        }
+        history.drainFrom(ring);
+        ScopeWidget w;
+        showScalar(w, history);
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        w.setFrameRate(kRate);
+        w.model().setWindowFrames(kFrames);
+        w.refresh();
+        w.plot()->replot();
+        QCPAxis* time = nullptr;
+        for (QCPAxisRect* r : w.plot()->axisRects())
+            if (r->axis(QCPAxis::atBottom) && r->axis(QCPAxis::atBottom)->tickLabels())
+                time = r->axis(QCPAxis::atBottom);
+        QVERIFY(time);
+        const QVector<double> ticks = time->tickVector();
+        const QVector<QString> labels = time->tickVectorLabels();
+        const QString all = QStringList(labels.begin(), labels.end()).join(' ');
+        QVERIFY2(ticks.size() >= 6, qPrintable(all));
+        int jumps = 0;
+        for (qsizetype i = 0; i < ticks.size(); ++i) {
+            const double label = labels[i].toDouble();
+            QVERIFY2(label <= 5.0 + 1e-9, qPrintable(all));
+            // Each label is the take time recorded at its frame.
+            const double recorded = takeTime(std::int64_t(std::llround(ticks[i])));
+            QVERIFY2(std::abs(label - recorded) < 0.5 / kRate, qPrintable(QStringLiteral("tick at frame %1 reads %2, recorded %3")
+                                                                          .arg(ticks[i]).arg(label).arg(recorded)));
+            if (i > 0 && label < labels[i - 1].toDouble())
+                ++jumps;
+            if (i > 0)
+                QVERIFY(ticks[i] > ticks[i - 1]);
+        }
+        QCOMPARE(jumps, 1);   // the loop, once
     }
 
     // The scope asks for a plot that is readable: at its size hint and its minimum the

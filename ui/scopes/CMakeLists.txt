@@ -2,7 +2,8 @@
 target_sources(kg_ui PRIVATE
   port_unit.h port_unit.cpp
   scope_channels.h scope_channels.cpp
-  seconds_ticker.h seconds_ticker.cpp
+  take_timeline.h take_timeline.cpp
+  take_time_ticker.h take_time_ticker.cpp
   scope_model.h scope_model.cpp
   scope_palette.h scope_palette.cpp
   state_lane.h state_lane.cpp

@@ -3,7 +3,7 @@
 #include "port_unit.h"
 #include "scope_cursor.h"
 #include "scope_palette.h"
-#include "seconds_ticker.h"
+#include "take_time_ticker.h"
 #include "state_lane.h"
 
 #include <qcustomplot.h>
@@ -60,7 +60,7 @@ ScopeWidget::ScopeWidget(QWidget* parent) : QWidget(parent)
     plot_->setBackground(QBrush(scope_palette::background()));
     traceRect_ = plot_->axisRect();
     margins_ = new QCPMarginGroup(plot_);
-    ticker_ = QSharedPointer<SecondsTicker>::create();
+    ticker_ = QSharedPointer<TakeTimeTicker>::create();
     ticker_->setRate(rate_);
     // Each lane has a legend of its own beside it (rebuildLayout), not the plot's
     // one, which QCustomPlot puts inside the first axis rect, over the traces.
@@ -210,6 +210,33 @@ void ScopeWidget::takeNewSamples()
 {
     for (std::size_t p = 0; p < mirrors_.size() && p < model_.probes().size(); ++p)
         copyNewSamples(int(p), mirrors_[p]);
+    extendTimeline();
+}
+
+void ScopeWidget::extendTimeline()
+{
+    // Every probe of a run is sampled on the same frames at the same times: the first
+    // probe with samples tells the time of all.
+    const ProbeHistory* h = nullptr;
+    for (const ScopeProbe& p : model_.probes())
+        if (p.history && p.history->size() > 0) {
+            h = p.history;
+            break;
+        }
+    TakeTimeline& timeline = ticker_->timeline();
+    const bool wentBack = h && timelineLast_ && h->frame(h->size() - 1) < *timelineLast_;
+    if (h != timelineSource_ || wentBack) {
+        timeline.clear();
+        timelineSource_ = h;
+        timelineLast_.reset();
+    }
+    if (!h)
+        return;
+    timeline.dropBefore(h->frame(0));
+    const std::size_t from = timelineLast_ ? ScopeModel::lowerBound(*h, *timelineLast_ + 1) : 0;
+    for (std::size_t i = from; i < h->size(); ++i)
+        timeline.append(h->frame(i), h->time(i), 1.0 / rate_);
+    timelineLast_ = h->frame(h->size() - 1);
 }
 
 void ScopeWidget::refresh()

@@ -5,7 +5,8 @@
 // its own traces (on/off lanes: 0 and 1, ticked off / on), and its legend (probe
 // label and channel, colours of scope_palette) to the right of the lane, outside
 // the plotted area, so no trace is covered. All lanes share the time axis, labelled
-// in seconds of run time under the lowest lane (seconds_ticker.h), and a cursor with
+// in seconds of take time under the lowest lane (take_time_ticker.h: the time each
+// frame was cooked at, restarting where a loop or seek jumped), and a cursor with
 // the values at its frame. Controls: Pause (freeze the window; data keeps arriving),
 // Auto Y or a fixed range (for every lane but on/off ones), the window length; in
 // the plot, click or drag with the left button places the cursor, the wheel zooms in
@@ -44,7 +45,7 @@ class QWheelEvent;
 namespace kg::ui {
 
 class ScopeCursor;
-class SecondsTicker;
+class TakeTimeTicker;
 class StateLane;
 
 class ScopeWidget : public QWidget {
@@ -109,6 +110,7 @@ private:
     void styleLane(Lane& lane, bool lowest);
     int minimumPlotHeight() const;
     void copyNewSamples(int probe, Mirror& m);
+    void extendTimeline();   // the ticker's frames -> take time, from the first probe's history
     void updateAxes();
     void replot();
     void mousePressed(QMouseEvent* event);
@@ -123,7 +125,9 @@ private:
     QCustomPlot* plot_ = nullptr;
     QCPAxisRect* traceRect_ = nullptr;     // the first value lane (plot_->xAxis, plot_->yAxis)
     std::vector<Lane> lanes_;              // top to bottom
-    QSharedPointer<SecondsTicker> ticker_;
+    QSharedPointer<TakeTimeTicker> ticker_;
+    const ProbeHistory* timelineSource_ = nullptr;   // the history extendTimeline() reads
+    std::optional<std::int64_t> timelineLast_;       // its last frame taken
     QCPAxisRect* laneRect_ = nullptr;      // only while there are State probes
     StateLane* lane_ = nullptr;
     QCPMarginGroup* margins_ = nullptr;
