@@ -45,6 +45,8 @@ double Playback::time() const
     return live() ? liveClock_->lastFrameTime() : clock_ ? clock_->time() : 0.0;
 }
 
+double Playback::frameRate() const { return live() ? liveClock_->rate() : runtime_.rate(); }
+
 double Playback::duration() const
 {
     const auto status = runtime_.status();

@@ -70,6 +70,9 @@ public:
     double speed() const { return speed_; }
     bool loop() const { return loop_; }
     double time() const;     // graph time of the last cooked frame (s); 0 when stopped
+    // Frames per second of the run now: the live device's cycle rate on its clock,
+    // else the runtime's rate (the graph's), also while stopped.
+    double frameRate() const;
     // Length of the sources' material (s), from the runtime's status; -1 unknown.
     double duration() const;
     std::uint64_t lateFrames() const;

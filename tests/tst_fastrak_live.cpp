@@ -21,6 +21,7 @@
 #include "graph/live_source.h"
 #include "body/body_file.h"
 #include "take/take.h"
+#include "support/fastrak_emulator.h"
 
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -33,44 +34,11 @@
 
 using namespace kg;
 using namespace kg::devices;
+using kg::test::Emulator;
 
 namespace {
 
 const QString kTake = QStringLiteral(KG_SOURCE_DIR "/examples/takes/sword-02_07.csv");
-
-struct Emulator {
-    QProcess process;
-    QString link;
-
-    bool start(const QStringList& args)
-    {
-        process.setProcessChannelMode(QProcess::SeparateChannels);
-        process.start(QStringLiteral(KG_EMU_PATH), args);
-        if (!process.waitForStarted(5000))
-            return false;
-        for (int i = 0; i < 100 && !process.canReadLine(); ++i)
-            process.waitForReadyRead(100);
-        link = QString::fromUtf8(process.readLine()).trimmed();
-        return !link.isEmpty();
-    }
-    // The JSON line it prints when it ends (after waiting up to timeoutMs).
-    QJsonObject finish(int timeoutMs)
-    {
-        if (!process.waitForFinished(timeoutMs)) {
-            process.terminate();
-            process.waitForFinished(5000);
-        }
-        const QByteArray out = process.readAllStandardOutput().trimmed();
-        return QJsonDocument::fromJson(out.split('\n').last()).object();
-    }
-    ~Emulator()
-    {
-        if (process.state() != QProcess::NotRunning) {
-            process.kill();
-            process.waitForFinished(3000);
-        }
-    }
-};
 
 polhemus::SessionConfig fastConfig(bool binary)
 {

@@ -22,6 +22,7 @@
 #include "ui/scopes/scope_panel.h"
 #include "ui/scopes/scope_widget.h"
 #include "ui/shell/main_window.h"
+#include "support/journey_editor.h"
 #include "ui/shell/problems_panel.h"
 #include "ui/shell/transport.h"
 #include "ui/viewport/channel_reader.h"
@@ -48,87 +49,8 @@
 using namespace kg;
 using namespace kg::ui;
 
-namespace {
+using namespace kg::test;
 
-QString examplesDir() { return QStringLiteral(KG_SOURCE_DIR "/examples/graphs"); }
-QString example(const QString& name) { return examplesDir() + QLatin1Char('/') + name; }
-bool haveDisplay() { return !qEnvironmentVariableIsEmpty("DISPLAY") || !qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY"); }
-
-// A main window on temporary settings, errors collected instead of shown.
-struct Editor {
-    QTemporaryDir dir;
-    QStringList errors;
-    std::unique_ptr<MainWindow> window;
-
-    explicit Editor(const NodeRegistry& registry)
-    {
-        EditorOptions o;
-        o.settingsFile = dir.filePath("settings.ini");
-        o.recoveryDir = dir.filePath("recovery");
-        o.examplesDir = examplesDir();
-        o.autosaveMs = 600000;
-        o.statusIntervalMs = 50;
-        o.askSaveChanges = [](const QString&) { return QMessageBox::Discard; };
-        o.askRestore = [](const Recovery&) { return false; };
-        o.showError = [this](const QString&, const QString& m) { errors << m; };
-        window = std::make_unique<MainWindow>(registry, o);
-        window->resize(1500, 920);
-        window->show();
-        window->activateWindow();
-        QVERIFY(QTest::qWaitForWindowActive(window.get()));
-    }
-    MainWindow& w() { return *window; }
-    int nodeProblems() const
-    {
-        int n = 0;
-        if (const auto s = window->runtime()->status())
-            for (const NodeStatus& st : s->nodes)
-                n += st.problem.isEmpty() ? 0 : 1;
-        return n;
-    }
-    void screenshot(const char* name)
-    {
-        const QString folder = QStringLiteral(KG_BINARY_DIR "/journeys");
-        QDir().mkpath(folder);
-        QVERIFY(window->screenshot().save(folder + QLatin1Char('/') + QLatin1String(name) + QStringLiteral(".png")));
-    }
-};
-
-// The pose the "main" channel shows now (empty: none).
-std::vector<Vec3> mainPose()
-{
-    static const std::shared_ptr<ChannelReader> reader = ChannelReader::forChannel(QStringLiteral("main"));
-    reader->poll();
-    std::vector<Vec3> out;
-    for (int j = 0; j < reader->latest().pose.jointCount; ++j)
-        out.push_back(reader->latest().pose.joints[size_t(j)].position);
-    return out;
-}
-
-QToolButton* buttonText(QWidget* parent, const QString& text)
-{
-    for (QToolButton* b : parent->findChildren<QToolButton*>())
-        if (b->text() == text)
-            return b;
-    return nullptr;
-}
-
-QAction* menuAction(QMenuBar* bar, const QString& menu, const QString& item)
-{
-    for (QAction* m : bar->actions())
-        if (m->text().remove('&') == menu && m->menu())
-            for (QAction* a : m->menu()->actions()) {
-                if (a->text().remove('&') == item)
-                    return a;
-                if (a->menu())
-                    for (QAction* sub : a->menu()->actions())
-                        if (sub->text().remove('&') == item)
-                            return sub;
-            }
-    return nullptr;
-}
-
-} // namespace
 
 class TestUiJourneys : public QObject {
     Q_OBJECT
@@ -384,40 +306,8 @@ private slots:
         const NodeId swivel = doc.findNode("swivel");
         QVERIFY(swivel != kInvalidNode);
         QCOMPARE(doc.node(swivel)->type, QString("body.regression_swivel"));
-        GraphView* view = e.w().view();
-        NodeItem* item = e.w().scene()->nodeItem(swivel);
-        view->centerOn(item);
-        QApplication::processEvents();
         const int steps = doc.undoStack()->count();
-        bool chosen = false;
-        // The menu runs its own loop: walk it with keys once it is up.
-        QTimer::singleShot(200, this, [&] {
-            auto* menu = qobject_cast<QMenu*>(QApplication::activePopupWidget());
-            if (!menu)
-                return;
-            for (QAction* a : menu->actions())
-                if (a->text().remove('&') == QLatin1String("Replace With") && a->menu()) {
-                    menu->setActiveAction(a);
-                    QTest::keyClick(menu, Qt::Key_Right);
-                    QTimer::singleShot(150, this, [&, sub = a->menu()] {
-                        for (QAction* t : sub->actions())
-                            if (t->text().contains(QLatin1String("body.learned_swivel"))) {
-                                sub->setActiveAction(t);
-                                QTest::keyClick(sub, Qt::Key_Return);
-                                chosen = true;
-                                return;
-                            }
-                        sub->close();
-                        menu->close();
-                    });
-                    return;
-                }
-            menu->close();
-        });
-        const QPoint at = view->mapFromScene(item->pos() + QPointF(30, 10));
-        QContextMenuEvent right(QContextMenuEvent::Mouse, at, view->viewport()->mapToGlobal(at));
-        QApplication::sendEvent(view->viewport(), &right);   // what a right click sends
-        QTRY_VERIFY(chosen);
+        QVERIFY(replaceByContextMenu(e, swivel, QStringLiteral("body.learned_swivel")));
         QCOMPARE(doc.node(swivel)->type, QString("body.learned_swivel"));
         QCOMPARE(doc.undoStack()->count(), steps + 1);
         const QString model = doc.paramValue(swivel, "model").toString();
@@ -433,8 +323,8 @@ private slots:
         QVERIFY2(s->problem.isEmpty(), qPrintable(s->problem));
         e.screenshot("replace-with");
         e.w().transport()->stop();
-        view->setFocus();
-        QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
+        e.w().view()->setFocus();
+        QTest::keyClick(e.w().view(), Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(doc.node(swivel)->type, QString("body.regression_swivel"));
     }
 

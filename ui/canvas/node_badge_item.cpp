@@ -5,6 +5,8 @@
 #include <QFontMetricsF>
 #include <QPainter>
 
+#include <algorithm>
+
 namespace kg::ui {
 namespace {
 
@@ -35,8 +37,8 @@ void NodeBadgeItem::setText(const QString& text, QColor colour, double width)
     text_ = text;
     colour_ = colour;
     const QFontMetricsF fm(font());
-    const QRectF r = fm.boundingRect(QRectF(0, 0, width, 1e6), Qt::TextWordWrap, text);
-    rect_ = QRectF(kPad, kPad, width, r.height());
+    shown_ = fm.elidedText(text, Qt::ElideRight, width);
+    rect_ = QRectF(kPad, kPad, std::min(width, fm.horizontalAdvance(shown_) + 1.0), fm.height());
     setVisible(!text.isEmpty());
     update();
 }
@@ -54,7 +56,7 @@ void NodeBadgeItem::paint(QPainter* painter, const QStyleOptionGraphicsItem* opt
     painter->drawRoundedRect(back.adjusted(0.5, 0.5, -0.5, -0.5), 4, 4);
     painter->setPen(colour_.lighter(115));
     painter->setFont(font());
-    painter->drawText(rect_, Qt::TextWordWrap, text_);
+    painter->drawText(rect_, Qt::AlignLeft | Qt::AlignVCenter, shown_);
 }
 
 } // namespace kg::ui

@@ -1,8 +1,10 @@
 // The text of a node's problem or error, drawn under its box above every wire and
-// node (a first session found it tiny and hidden under neighbouring nodes): wrapped,
-// on a dark rounded background, in the label font one size up. It takes no mouse
-// buttons and no hover, so clicks reach whatever is under it; the node's tooltip
-// carries the same text.
+// node (a first session found it tiny and hidden under neighbouring nodes): one line,
+// elided to the node's width so it does not cover the node below (nodes stacked 20
+// scene units apart, as the examples' trackers are), on a dark rounded background, in
+// the label font one size up. The whole text is in the node's tooltip, the inspector
+// and the Problems panel. It takes no mouse buttons and no hover, so clicks reach
+// whatever is under it.
 //
 // Ownership: a top-level scene item (z above nodes and wires) owned by its NodeItem,
 // which places it and deletes it; it is a QGraphicsObject so the node can hold it by
@@ -20,7 +22,7 @@ public:
     static constexpr double kZ = 40.0;   // nodes 1, wires 0, a dragged wire 50, messages 100
 
     NodeBadgeItem();
-    // Wrapped to `width` (scene units); empty text hides the badge.
+    // Elided to `width` (scene units); empty text hides the badge. text() is whole.
     void setText(const QString& text, QColor colour, double width);
     QString text() const { return text_; }
 
@@ -31,6 +33,7 @@ public:
 
 private:
     QString text_;
+    QString shown_;   // text_ elided to the width
     QColor colour_;
     QRectF rect_;   // of the text, item coordinates
 };

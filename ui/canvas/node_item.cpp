@@ -78,7 +78,7 @@ void NodeItem::relayoutBadge()
     if (!badge_)
         return;   // not in a scene yet: placed when it is (ItemSceneHasChanged)
     const bool error = !compileError_.isEmpty() || !problem_.isEmpty();
-    badge_->setText(text, error ? kError : kWarning, std::max(geometry_.size.width(), 240.0));
+    badge_->setText(text, error ? kError : kWarning, std::max(geometry_.size.width(), 160.0));
     badge_->setPos(mapToScene(QPointF(0, geometry_.size.height() + kBadgeGap)));
 }
 

@@ -36,6 +36,19 @@
 #include <algorithm>
 
 namespace kg::ui {
+namespace {
+
+// The platform's bindings of `key`, or `fallback` where it has none.
+QList<QKeySequence> shortcutsOr(QKeySequence::StandardKey key, const QKeySequence& fallback)
+{
+    QList<QKeySequence> keys = QKeySequence::keyBindings(key);
+    if (keys.isEmpty())
+        keys << fallback;
+    return keys;
+}
+
+} // namespace
+
 
 MainWindow::MainWindow(const NodeRegistry& registry, EditorOptions options, QWidget* parent)
     : QMainWindow(parent), registry_(registry), options_(std::move(options)), doc_(registry)
@@ -277,14 +290,22 @@ void MainWindow::buildMenus()
     examplesMenu_ = file->addMenu(tr("&Examples"));
     file->addSeparator();
     file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
-    file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save graph"), saveAsStart(), tr("Kinegraph graphs (*.kgraph)"));
+    QAction* saveAsAction = file->addAction(tr("Save &As…"), this, [this] {
+        // The dialog opens in the folder it proposes (Documents/Kinegraph for a bundled
+        // example), so it must exist.
+        const QString start = saveAsStart();
+        QDir().mkpath(QFileInfo(start).absolutePath());
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save graph"), start, tr("Kinegraph graphs (*.kgraph)"));
         if (!path.isEmpty())
             saveAs(path.endsWith(QLatin1String(".kgraph")) ? path : path + QStringLiteral(".kgraph"));
     });
     file->addAction(tr("Re&vert"), this, &MainWindow::revert);
     file->addSeparator();
-    file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    // Save As and Quit have no binding in some platform themes (Windows' scheme, which
+    // offscreen and a bare X session use): Ctrl+Shift+S and Ctrl+Q there, as on GNOME/KDE.
+    saveAsAction->setShortcuts(shortcutsOr(QKeySequence::SaveAs, QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_S)));
+    QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+    quit->setShortcuts(shortcutsOr(QKeySequence::Quit, QKeySequence(Qt::CTRL | Qt::Key_Q)));
     refillRecentMenu();
     refillExamplesMenu();
 
@@ -350,8 +371,9 @@ QString MainWindow::statusText() const
     const double maxMs = status ? status->maxFrameNs / 1e6 : 0.0;
     const QString recording = transport_->recordingInfo()->statusText();
     return (recording.isEmpty() ? QString() : recording + QStringLiteral("   "))
-        + tr("%1 Hz   frame %2 ms (max %3)   dropped %4   %5 problem(s)")
-        .arg(runtime_->rate(), 0, 'f', 0)
+        + tr("%1 Hz%2   frame %3 ms (max %4)   dropped %5   %6 problem(s)")
+        .arg(transport_->frameRate(), 0, 'f', 0)
+        .arg(transport_->live() ? tr(" (device)") : QString())
         .arg(lastMs, 0, 'f', 3)
         .arg(maxMs, 0, 'f', 3)
         .arg(status ? status->lateFrames : 0)

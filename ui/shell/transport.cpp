@@ -56,6 +56,7 @@ double Transport::speed() const { return playback() ? playback()->speed() : 1.0;
 bool Transport::loop() const { return playback() ? playback()->loop() : true; }
 double Transport::time() const { return playback() ? playback()->time() : 0.0; }
 double Transport::duration() const { return playback() ? playback()->duration() : -1.0; }
+double Transport::frameRate() const { return playback() ? playback()->frameRate() : 0.0; }
 std::uint64_t Transport::lateFrames() const { return playback() ? playback()->lateFrames() : 0; }
 
 void Transport::play()
@@ -221,7 +222,7 @@ void TransportBar::refresh()
         slider_->setRange(0, duration > 0 ? int(std::lround(duration * 1000.0)) : 0);
         slider_->setValue(int(std::lround(t * 1000.0)));
     }
-    const double rate = transport_.runtime() ? transport_.runtime()->rate() : 0.0;
+    const double rate = transport_.frameRate();
     const QString state = !transport_.running() ? tr("stopped") : transport_.playing() ? tr("playing") : tr("paused");
     time_->setText(QStringLiteral("%1 / %2 s  f %3  %4")
                        .arg(t, 0, 'f', 2)

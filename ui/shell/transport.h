@@ -71,6 +71,7 @@ public:
     bool loop() const;
     double time() const;
     double duration() const;
+    double frameRate() const;   // Playback::frameRate; 0 with no runtime
     std::uint64_t lateFrames() const;
 
 signals:
