@@ -423,6 +423,74 @@ private slots:
         QCOMPARE(w->camera().target().y(), before.y());
     }
 
+    // A live source still connecting gives poses with no valid tracker (a body at
+    // rest wherever the pipeline holds it): the camera frames the first pose, then
+    // again the first one with a valid tracker (the live example framed only the
+    // legs); after the user moves the camera it stays the user's.
+    void liveViewportFramesAgainWhenTrackersComeIn()
+    {
+        if (!haveDisplay())
+            QSKIP("OpenGL needs an X display (run under xvfb-run)");
+        NodeRegistry registry;
+        nodes::registerBuiltinNodes(registry);
+        GraphDocument doc(registry);
+        const NodeId render = doc.addNode(QStringLiteral("body.skeleton_render"));
+        QVERIFY(doc.setParam(render, QStringLiteral("channel"), QStringLiteral("tst_reframe")));
+        ui::ViewportPanel panel(doc);
+        QVERIFY2(panel.viewport(), qPrintable(panel.message()));
+        panel.resize(400, 320);
+        panel.show();
+        ui::ViewportWindow* w = panel.viewport();
+        QTRY_VERIFY_WITH_TIMEOUT(w->isReady() || !w->initError().isEmpty(), 10000);
+        QVERIFY2(w->isReady(), qPrintable(w->initError()));
+        auto channel = nodes::poseChannel(QStringLiteral("tst_reframe"));
+        ViewFrame v = restFrame();
+        v.trackerValid.fill(false);
+        for (Transform& j : v.pose.joints)
+            j.position += Vec3(0, -3.0, 0);   // held somewhere below the floor
+        v.frame = 1;
+        channel->publish(v);
+        QTRY_VERIFY_WITH_TIMEOUT(w->scene().hasPose(), 10000);
+        const QVector3D first = w->camera().target();
+        QVERIFY(first.y() < -1.0f);
+        // Trackers come in: the standing body is framed.
+        v = restFrame();
+        v.trackerValid.fill(true);
+        v.frame = 2;
+        channel->publish(v);
+        QTRY_VERIFY_WITH_TIMEOUT(w->camera().target().y() > 0.0f, 10000);
+        const QVector3D tracked = w->camera().target();
+        // From then on the camera is the user's: later poses do not move it.
+        for (Transform& j : v.pose.joints)
+            j.position += Vec3(2.0, 0, 0);
+        v.frame = 3;
+        channel->publish(v);
+        QTRY_VERIFY_WITH_TIMEOUT(w->scene().joint(0).x() > 1.5f, 10000);
+        QCOMPARE(w->camera().target(), tracked);
+
+        // A user who moved the camera before the trackers came keeps their camera.
+        w->forgetFrame();
+        v = restFrame();
+        v.trackerValid.fill(false);
+        for (Transform& j : v.pose.joints)
+            j.position += Vec3(-1.0, 0, 0);
+        v.frame = 4;
+        channel->publish(v);
+        QTRY_VERIFY_WITH_TIMEOUT(w->scene().hasPose() && w->scene().joint(0).x() < -0.5f, 10000);
+        QWheelEvent wheel({100, 100}, w->mapToGlobal(QPoint(100, 100)), {}, {0, 120}, Qt::NoButton, {}, Qt::NoScrollPhase, false);
+        QCoreApplication::sendEvent(w, &wheel);
+        const float distance = w->camera().distance();
+        const QVector3D mine = w->camera().target();
+        v.trackerValid.fill(true);
+        for (Transform& j : v.pose.joints)
+            j.position += Vec3(0, 0, 4.0);
+        v.frame = 5;
+        channel->publish(v);
+        QTRY_VERIFY_WITH_TIMEOUT(w->scene().joint(0).z() > 3.0f, 10000);
+        QCOMPARE(w->camera().target(), mine);
+        QCOMPARE(w->camera().distance(), distance);
+    }
+
     void withoutGlThePanelSaysSo()
     {
         // A child process with no display: the panel shows the message and makes no window.

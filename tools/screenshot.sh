@@ -4,7 +4,9 @@
 # truth ghost (kinegraph-cli render, frame 620) to docs/images/viewport.png and the
 # Scopes dock with the swivel node's four UA traces and the two yaw state machines'
 # timelines after 12 s of the take to docs/images/scopes.png, and the editor with the
-# live viewport turned to Top (--viewport-camera top) to docs/images/editor-viewport-top.png. Sets up
+# live viewport turned to Top (--viewport-camera top) to docs/images/editor-viewport-top.png, and
+# the canvas inside the sword example's "Truth ghost" subnetwork (--enter) to
+# docs/images/editor-subnetwork.png. Sets up
 # Debian packages and builds kinegraph and kinegraph-cli (release).
 # Usage: tools/screenshot.sh [OUT.png] [GRAPH]   (KINEGRAPH_PRESET=ci reuses the CI build)
 set -euo pipefail
@@ -26,6 +28,10 @@ QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
 # The live viewport from the top (Top in its toolbar), the editor around it.
 QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
   "build/$preset/app/kinegraph" "$graph" --rate 120 --viewport-camera top --screenshot docs/images/editor-viewport-top.png --after-ms 4000
+
+# Inside a subnetwork: the breadcrumb, the members, the crossing wires as labelled stubs.
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
+  "build/$preset/app/kinegraph" "$graph" --rate 120 --enter "Truth ghost" --screenshot docs/images/editor-subnetwork.png --after-ms 4000
 
 frames="$(mktemp -d)"
 xvfb-run -a "build/$preset/app/kinegraph-cli" render examples/graphs/sword.kgraph \

@@ -5,11 +5,14 @@
 // --select NAME (select a node: the inspector shows it), --probe NODE.PORT (repeatable:
 // show the port in the current scope), --screenshot-dock NAME (with --screenshot: the
 // dock of that object name alone, floated at 1400 x 620, e.g. scopeDock), --viewport-camera
-// front|side|top (the docked viewport's camera once its first pose is framed).
+// front|side|top (the docked viewport's camera once its first pose is framed),
+// --enter NAME (show the subnetwork of that name on the canvas, as I does).
 #include "app/cli_common.h"
 #include "graph/graph_rate.h"
 #include "graph/node_registry.h"
 #include "ui/canvas/graph_scene.h"
+#include "ui/canvas/graph_view.h"
+#include "ui/canvas/subnet_item.h"
 #include "ui/scopes/scope_panel.h"
 #include "ui/shell/main_window.h"
 #include "app/calibration_run.h"
@@ -62,7 +65,8 @@ int main(int argc, char** argv)
     const QCommandLineOption probe(QStringLiteral("probe"), QStringLiteral("Show NODE.PORT in the current scope (repeatable)."), QStringLiteral("NODE.PORT"));
     const QCommandLineOption shotDock(QStringLiteral("screenshot-dock"), QStringLiteral("With --screenshot: only this dock (object name), floated."), QStringLiteral("NAME"));
     const QCommandLineOption camera(QStringLiteral("viewport-camera"), QStringLiteral("The viewport's camera: front, side or top."), QStringLiteral("VIEW"));
-    parser.addOptions({rate, noPlay, shot, after, select, probe, shotDock, camera});
+    const QCommandLineOption enter(QStringLiteral("enter"), QStringLiteral("Show the subnetwork of this name on the canvas."), QStringLiteral("NAME"));
+    parser.addOptions({rate, noPlay, shot, after, select, probe, shotDock, camera, enter});
     parser.process(app);
 
     kg::NodeRegistry registry;
@@ -107,6 +111,19 @@ int main(int argc, char** argv)
             std::fprintf(stderr, "kinegraph: --select %s: no such node\n", qPrintable(parser.value(select)));
         else
             window.scene()->selectNodes({id});
+    }
+    if (parser.isSet(enter)) {
+        int id = 0;
+        for (const kg::LayoutSubnetwork& s : window.document().layout().subnetworks)
+            if (s.name == parser.value(enter))
+                id = s.id;
+        if (kg::ui::SubnetItem* item = id ? window.scene()->subnetItem(id) : nullptr) {
+            window.scene()->clearSelection();
+            item->setSelected(true);
+            window.view()->enterAction()->trigger();
+        } else {
+            std::fprintf(stderr, "kinegraph: --enter %s: no such subnetwork\n", qPrintable(parser.value(enter)));
+        }
     }
     for (const QString& p : parser.values(probe)) {
         const qsizetype dot = p.indexOf('.');

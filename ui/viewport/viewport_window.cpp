@@ -1,5 +1,7 @@
 #include "viewport_window.h"
 
+#include <algorithm>
+
 #include "channel_reader.h"
 #include "viewport_hud.h"
 
@@ -26,7 +28,7 @@ void ViewportWindow::setChannel(const QString& name)
         return;
     reader_ = ChannelReader::forChannel(name);
     sceneSequence_ = ~std::uint64_t(0);
-    framedOnce_ = false;
+    autoFrame_ = AutoFrame::First;
     dirty_ = true;
     requestUpdate();
 }
@@ -35,7 +37,7 @@ void ViewportWindow::forgetFrame()
 {
     if (reader_)
         reader_->forget();
-    framedOnce_ = false;
+    autoFrame_ = AutoFrame::First;
     followAnchored_ = false;
     dirty_ = true;
     requestUpdate();
@@ -43,8 +45,15 @@ void ViewportWindow::forgetFrame()
 
 QString ViewportWindow::channel() const { return reader_ ? reader_->name() : QString(); }
 
+void ViewportWindow::userMovesCamera()
+{
+    if (autoFrame_ == AutoFrame::UntilTracked)
+        autoFrame_ = AutoFrame::Off;   // the user's camera from now on
+}
+
 void ViewportWindow::setPreset(OrbitCamera::Preset preset)
 {
+    userMovesCamera();
     camera_.setPreset(preset);
     frameAll();
 }
@@ -175,9 +184,12 @@ void ViewportWindow::renderFrame(QRhiResourceUpdateBatch* afterPass)
     if (fresh) {
         sceneSequence_ = reader_->sequence();
         scene_.build(reader_->latest(), options_);
-        if (!framedOnce_ && scene_.hasPose()) {
-            frameAll();
-            framedOnce_ = true;
+        if (autoFrame_ != AutoFrame::Off && scene_.hasPose()) {
+            const auto& valid = reader_->latest().trackerValid;
+            const bool tracked = std::any_of(valid.begin(), valid.end(), [](bool v) { return v; });
+            if (autoFrame_ == AutoFrame::First || tracked)
+                frameAll();
+            autoFrame_ = tracked ? AutoFrame::Off : AutoFrame::UntilTracked;
         }
         if (follow_ && scene_.hasPose()) {
             const QVector3D waist = scene_.joint(body::idx(body::Joint::Waist));
@@ -253,6 +265,7 @@ void ViewportWindow::mouseMoveEvent(QMouseEvent* e)
         updateHover(e->position(), e->globalPosition().toPoint());
         return;
     }
+    userMovesCamera();
     const QSize pixels = size();
     if (panDrag_) {
         const float m = camera_.metresPerPixel(pixels);
@@ -273,10 +286,15 @@ void ViewportWindow::mouseReleaseEvent(QMouseEvent*)
     panDrag_ = false;
 }
 
-void ViewportWindow::mouseDoubleClickEvent(QMouseEvent*) { frameAll(); }
+void ViewportWindow::mouseDoubleClickEvent(QMouseEvent*)
+{
+    userMovesCamera();
+    frameAll();
+}
 
 void ViewportWindow::wheelEvent(QWheelEvent* e)
 {
+    userMovesCamera();
     camera_.zoom(std::pow(0.9f, float(e->angleDelta().y()) / 120.0f));
     dirty_ = true;
     requestUpdate();
@@ -285,7 +303,10 @@ void ViewportWindow::wheelEvent(QWheelEvent* e)
 void ViewportWindow::keyPressEvent(QKeyEvent* e)
 {
     switch (e->key()) {
-    case Qt::Key_F: frameAll(); break;
+    case Qt::Key_F:
+        userMovesCamera();
+        frameAll();
+        break;
     case Qt::Key_1: setPreset(OrbitCamera::Preset::Front); break;
     case Qt::Key_3: setPreset(OrbitCamera::Preset::Side); break;
     case Qt::Key_7: setPreset(OrbitCamera::Preset::Top); break;

@@ -105,7 +105,11 @@ private:
     bool hasSwapChain_ = false;
     bool dirty_ = true;             // camera or options changed: draw even without a new frame
     bool follow_ = false;
-    bool framedOnce_ = false;
+    // The camera frames the first pose; when no tracker of it was valid (a live source
+    // still connecting: a pose at rest somewhere), it frames again on the first frame
+    // with a valid tracker, unless the user moved the camera meanwhile.
+    enum class AutoFrame { First, UntilTracked, Off } autoFrame_ = AutoFrame::First;
+    void userMovesCamera();
     QVector3D followAnchor_;
     bool followAnchored_ = false;
     Qt::MouseButton dragButton_ = Qt::NoButton;
