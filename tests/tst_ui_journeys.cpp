@@ -17,6 +17,7 @@
 #include "ui/canvas/node_geometry.h"
 #include "ui/canvas/node_item.h"
 #include "ui/canvas/node_palette.h"
+#include "ui/canvas/subnet_item.h"
 #include "ui/inspector/inspector.h"
 #include "ui/inspector/param_editors.h"
 #include "ui/scopes/scope_panel.h"
@@ -326,6 +327,49 @@ private slots:
         e.w().view()->setFocus();
         QTest::keyClick(e.w().view(), Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(doc.node(swivel)->type, QString("body.regression_swivel"));
+    }
+
+    // Collapse two nodes into a subnetwork in the window while the graph plays: the
+    // run goes on with the plan it had (a subnetwork is layout: nothing recompiles),
+    // double-click enters, U leaves, Ctrl+Z takes the subnetwork away again.
+    void collapseEnterLeaveUndoWhilePlaying()
+    {
+        Editor e(registry_);
+        QVERIFY(e.w().openFile(example("sword.kgraph")));
+        GraphDocument& doc = e.w().document();
+        GraphView* view = e.w().view();
+        auto* bar = e.w().findChild<TransportBar*>();
+        QTest::mouseClick(bar->playButton(), Qt::LeftButton);
+        QTRY_VERIFY(e.w().transport()->time() > 0.3);
+        const NodeId upper = doc.findNode("upper_state"), lower = doc.findNode("lower_state");
+        auto header = [view](QGraphicsItem* item) { return view->mapFromScene(item->scenePos() + QPointF(30, 10)); };
+        view->centerOn(e.w().scene()->nodeItem(upper));
+        QApplication::processEvents();
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, header(e.w().scene()->nodeItem(upper)));
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::ControlModifier, header(e.w().scene()->nodeItem(lower)));
+        QCOMPARE(e.w().scene()->selectedNodes(), (QList<NodeId>{upper, lower}));
+        const int before = int(doc.subnetworks().size());
+        const int compiles = e.w().runtime()->compiles();
+        QTest::keyClick(view, Qt::Key_G, Qt::ControlModifier);
+        QCOMPARE(int(doc.subnetworks().size()), before + 1);
+        const int id = doc.subnetworks().last().id;
+        QTest::qWait(300);   // a compile would have been queued and run by now
+        QCOMPARE(e.w().runtime()->compiles(), compiles);
+        QVERIFY(e.w().transport()->playing());
+        QCOMPARE(e.nodeProblems(), 0);
+
+        QTest::mouseDClick(view->viewport(), Qt::LeftButton, {}, header(e.w().scene()->subnetItem(id)));
+        QCOMPARE(e.w().scene()->currentSubnetwork(), id);
+        QVERIFY(e.w().scene()->nodeItem(upper)->isVisible());
+        e.screenshot("subnetwork-entered");
+        QTest::keyClick(view, Qt::Key_U);
+        QCOMPARE(e.w().scene()->currentSubnetwork(), 0);
+        QVERIFY(!e.w().scene()->nodeItem(upper)->isVisible());
+        QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(int(doc.subnetworks().size()), before);
+        QVERIFY(e.w().scene()->nodeItem(upper)->isVisible());
+        QVERIFY(e.w().transport()->playing());
+        e.w().transport()->stop();
     }
 
     // The opening view is readable: port labels at least ~9 px on screen, the

@@ -17,6 +17,7 @@ namespace kg::ui {
 namespace {
 
 constexpr double kStubLength = 70.0;   // a boundary wire's stub inside a subnetwork
+constexpr double kStubSpacing = 14.0;  // between the stubs of one output (a label's line)
 
 QList<PortDecl> declsOf(const GraphDocument& doc, const QList<ProbeRef>& sources)
 {
@@ -155,7 +156,16 @@ void GraphScene::placeWire(WireItem* wire)
         stub = doc_.describePort(l.fromNode, l.fromPort);
         stubIn = true;
     } else if (toNet != current_) {
-        b = a + QPointF(kStubLength, 0);
+        // An output feeding several ports outside: one stub each, fanned out below
+        // one another so their labels do not print over each other.
+        int k = 0;
+        for (const Link& other : doc_.links()) {
+            if (other == l)
+                break;
+            if (other.fromNode == l.fromNode && other.fromPort == l.fromPort && doc_.subnetworkOf(other.toNode) != current_)
+                ++k;
+        }
+        b = a + QPointF(kStubLength, k * kStubSpacing);
         stub = doc_.describePort(l.toNode, l.toPort);
     }
     QGraphicsSimpleTextItem* label = nullptr;
