@@ -2,9 +2,10 @@
 // nodes (or the old and the new plan of one edit) with the same source URI use one
 // TrackerDevice, started when the first acquires it and stopped when the last lets go.
 //
-// Thread: acquire() on the control thread (a node's configure()); the returned
-// shared_ptr may be released on any thread but the scheduler's (the destructor joins
-// the device thread). A mutex guards the table.
+// Thread: acquire() from a node's configure(), on the compiling thread (graph/node.h:
+// the editor's compile worker, the CLI's main thread), any thread but the scheduler's;
+// the returned shared_ptr may be released on any thread but the scheduler's (the
+// destructor joins the device thread). A mutex guards the table.
 #pragma once
 
 #include "device_uri.h"

@@ -4,8 +4,10 @@
 // cycle or a failed configuration (every reopenSeconds) without anyone restarting it,
 // and configures the device again.
 //
-// Threads and ownership: made, started and destroyed on the control thread (the
-// destructor stops and joins the device thread, a QThread without an event loop). The device thread owns the
+// Threads and ownership: made and started from a node's configure (the compiling
+// thread, graph/node.h: the editor's compile worker), destroyed where its last holder
+// lets go, never on the scheduler thread (the destructor stops and joins the device
+// thread, a QThread without an event loop). The device thread owns the
 // transport and the session. feed(), status(), attachClock() may be called from any
 // thread. The device thread allocates only while (re)opening; per record it parses,
 // publishes and ticks an attached clock, nothing else.

@@ -1,12 +1,30 @@
 // The node API: what a node type declares and what an instance does each frame.
 //
-// Threads and ownership:
-//  - NodeTypeInfo is immutable once registered; any thread may read it.
-//  - An instance is created, configured and prepared on the control thread (the
-//    thread that owns the GraphDocument) when a plan is compiled; the plan owns it.
-//  - reset(), adoptState(), adoptForeignState() and process() run on the scheduler
-//    thread only, and must not allocate, free, lock, log or touch Qt containers.
-//  - problem() may be read from any thread.
+// Threads. Three threads touch a node, and the entry points below say which:
+//  - The compiling thread: whichever thread runs the compile (Compiler::compile). In
+//    the editor that is the runtime's compile worker (graph/compile_worker.h), never
+//    the GUI thread, so a node may read files or open devices there without freezing
+//    the window, and must not touch GUI objects (widgets, QPixmap, the document). In
+//    batch runs (kinegraph-cli) and GraphRuntime::sync() it is the caller's thread.
+//    One compile runs at a time per runtime, so a node's compile-time entry points
+//    never run concurrently with each other. Instances are created, configured and
+//    prepared here; a compile result may still be dropped (a newer edit came), and
+//    then its new instances are destroyed without ever running.
+//  - The control thread: the thread that owns the GraphDocument and the runtime (the
+//    editor's GUI thread; main() in the CLI). After a plan is published it reads what
+//    configure() set (servesOutput, sourceDuration, problem), calls finishOutput()
+//    after an offline run, and destroys retired plans (Scheduler::collectRetired).
+//    The compile that configured the node happened before (the result is handed over
+//    through the runtime's queued event), so reads of configure-time members are safe.
+//  - The scheduler thread: reset(), adoptState(), adoptForeignState() and process()
+//    only, and there a node must not allocate, free, lock, log or touch Qt containers.
+// A node is never destroyed on the scheduler thread. problem() may be read from any
+// thread. tst_node_threads checks the editor's side of this (configure off the GUI
+// thread, process on the scheduler's, destruction off the scheduler's).
+//
+// Ownership: the plan owns its instances (std::unique_ptr); a node owns what it
+// makes, and shares process-wide resources (devices, listeners, pose channels) by
+// shared_ptr so an instance of the next plan can take them over.
 #pragma once
 
 #include "params.h"
@@ -67,15 +85,16 @@ class Node {
 public:
     virtual ~Node() = default;
 
-    // Control thread. Reads parameter values into plain members; may allocate.
-    // Returns false with a reason (e.g. a file parameter that cannot be read).
+    // Compiling thread. Reads parameter values into plain members; may allocate, read
+    // files and block. Returns false with a reason (e.g. a file parameter that cannot
+    // be read); the compile then fails naming the node.
     virtual bool configure(const ParamValues& params, QString* error)
     {
         (void)params;
         (void)error;
         return true;
     }
-    // Control thread, after configure, before the plan is published. May allocate.
+    // Compiling thread, after configure, before the plan is published. May allocate.
     virtual void prepare(const PrepareContext& context) { (void)context; }
     // Scheduler thread: back to the state of a fresh run (start of a take).
     virtual void reset() {}
@@ -93,7 +112,7 @@ public:
     // Scheduler thread, once per frame, inputs already written by upstream nodes.
     virtual void process(const FrameContext& frame, const PortIO& io) = 0;
 
-    // Control thread, on every compile after configure (a reused instance too, since a
+    // Compiling thread, on every compile after configure (a reused instance too, since a
     // wire edit configures nothing), for each output that feeds at least one link:
     // empty when the node can serve it, else why it cannot, naming what is missing
     // (a take source whose take has no tracker for a connected port). The compile
@@ -106,7 +125,7 @@ public:
         return {};
     }
 
-    // Control thread, after configure: whether output `output` carries anything in
+    // Compiling or control thread, after configure: whether output `output` carries anything in
     // this configuration (a take source: the take has that tracker; a live source: a
     // station is mapped to it). Runners that record "every tracker the source gives"
     // (kinegraph-cli run --record-take, the editor's Record) ask it; it reads only what
@@ -117,7 +136,7 @@ public:
         return true;
     }
 
-    // Control thread, after configure: the natural length in seconds of a source that
+    // Compiling or control thread, after configure: the natural length in seconds of a source that
     // plays something finite (a take, a mocap file); negative for everything else.
     // Runners use it as the default run length.
     virtual double sourceDuration() const { return -1.0; }
@@ -157,7 +176,7 @@ struct NodeTypeInfo {
     // Version of the type's parameter layout. Graph files record it per node; bump it
     // when a parameter is renamed, removed or changes meaning, and set `upgrade`.
     int version = 1;
-    // Control thread, at load time: rewrites the parameters of a node saved with
+    // Control thread, at load time (no instance exists): rewrites the parameters of a node saved with
     // `fromVersion` (< version) into this version's form, in place. Returns false with
     // *error (naming the parameter) when it cannot. Unset: old parameters load as they are.
     std::function<bool(int fromVersion, QVariantMap& params, QString* error)> upgrade;

@@ -1,7 +1,7 @@
 // Parameters bound to members of a node class: what NodeSpec declares and what
 // SpecNode::configure applies.
 //
-// Thread: apply() runs on the control thread (configure time) and may allocate; a
+// Thread: apply() runs on the compiling thread (configure time, graph/node.h) and may allocate; a
 // ParamBindings is immutable once its NodeSpec is built and is shared, read-only,
 // by every instance of the type.
 #pragma once

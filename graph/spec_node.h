@@ -1,6 +1,6 @@
 // SpecNode: the base of a node declared with NodeSpec (node_spec.h).
 //
-// configure() (control thread) writes every bound parameter into its member, in
+// configure() (the compiling thread, graph/node.h) writes every bound parameter into its member, in
 // declaration order, then calls configured() for the node's derived work (loading
 // a file, converting units). A node cannot override configure() itself.
 //

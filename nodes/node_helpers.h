@@ -62,7 +62,7 @@ std::function<std::unique_ptr<Node>()> factory()
     return [] { return std::make_unique<N>(); };
 }
 
-// A file sink's configure (control thread): true when `path` can be written; else
+// A file sink's configure (the compiling thread, graph/node.h): true when `path` can be written; else
 // false with *error "file: PATH: cannot write the WHAT: REASON" (its folder does not
 // exist, is not a folder or is not writable, or the path is a folder), so the compile
 // fails before a frame runs.

@@ -4,7 +4,7 @@
 //
 // Threads: process() hands each frame's Pose to a capture::PoseBvhRecorder (lock-free,
 // no allocation); the recorder's own thread formats and writes. The recorder is
-// created in prepare() (control thread) and opens the file only when frames come,
+// created in prepare() (the compiling thread, graph/node.h) and opens the file only when frames come,
 // so a recompile does not truncate a recording: adoptState() keeps the previous
 // plan's recorder when the file and rate are the same. The file is complete when
 // the recorder is released (the run ends, or the node leaves the graph): FILE.part

@@ -66,7 +66,7 @@ public:
     }
 
 protected:
-    // Control thread (prepare): the function the sender thread encodes frames with.
+    // Compiling thread (prepare): the function the sender thread encodes frames with.
     virtual typename OscStream<Frame>::EncodeFrame encoder() const = 0;
     virtual QString typeLabel() const = 0;
 
@@ -91,7 +91,7 @@ protected:
         io.output<Scalar>(droppedOut) = stream_ ? double(stream_->dropped()) : 0.0;
     }
 
-    // Control thread, from configured(): checks the stream's parameters, resolves
+    // Compiling thread, from configured(): checks the stream's parameters, resolves
     // the host (a bad one fails the compile, naming it) and records what the running
     // sender depends on (`more`: the node's own parameters that its encoder reads).
     bool configureStream(const QString& more, QString* error)

@@ -2,8 +2,9 @@
 // preallocated SPSC queue of the node's frames and the sender thread that encodes
 // and sends them (net/osc_sender.h), plus the rate limit and the problem text.
 //
-// Threads: construction, start() and destruction on the control thread (the node's
-// prepare()/adoptState() and the plan's release); push() and the status reads on the
+// Threads: construction and start() on the compiling thread (the node's prepare(),
+// graph/node.h), destruction on the control or compiling thread (the plan's release,
+// or a compile result dropped), never the scheduler's; push() and the status reads on the
 // scheduler thread: a copy into the queue's slot and atomic loads, nothing else.
 // `encode` runs on the sender thread. Members are declared so that the sender (its
 // thread) is destroyed before the queue it reads.

@@ -10,7 +10,7 @@
 // Threads: process() hands each frame's samples to a take::TakeRecorder (a copy into
 // its preallocated queue: no allocation, lock, log or system call); the recorder's own
 // thread formats the rows and appends them to the file, flushing every few frames.
-// The recorder is made in prepare() (control thread) and opens the file only when
+// The recorder is made in prepare() (the compiling thread, graph/node.h) and opens the file only when
 // frames come, so a recompile does not truncate a recording: adoptState() keeps the
 // previous plan's recorder when the file and rate are the same. reset() (a new run
 // from frame 0) writes the take again. The file is closed when the recorder is

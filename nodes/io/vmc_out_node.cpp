@@ -20,7 +20,7 @@
 // Threads: process() on the scheduler thread copies the frame into the stream's
 // queue (OscStream: no allocation, lock or system call); the sender thread converts
 // (humanoidFromPose), packs with liblo and sends. configure resolves the host on the
-// control thread; prepare starts the sender. A recompile that changes only max_rate
+// compiling thread (graph/node.h); prepare starts the sender. A recompile that changes only max_rate
 // keeps the running sender (adoptState). The stream's life: osc_output_node.h.
 #include "osc_output_node.h"
 

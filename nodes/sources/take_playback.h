@@ -6,7 +6,8 @@
 // time going back, a loop, or forward by kScanFrames frames or more, as a seek does
 // -- is a binary search, with the result a fresh run at that time gives). Past the
 // end it holds the last frame (or loops), and reports finished.
-// Thread: play() on the scheduler thread (no allocation); the rest on the control thread.
+// Thread: play() on the scheduler thread (no allocation); the rest on the compiling
+// thread (configure; graph/node.h) or, for the const reads, the control thread.
 #pragma once
 
 #include "take/take.h"

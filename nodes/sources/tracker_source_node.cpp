@@ -15,8 +15,9 @@
 // why. Records are converted only when a new one arrived. Status outputs: connected,
 // streaming, rate (records per second per station, measured), dropped (malformed
 // records so far), age (seconds since the shoulder's newest record).
-// Threads: configure on the control thread (acquires the device); process on the
-// scheduler thread reads the feed lock-free and allocates nothing.
+// Threads: configure on the compiling thread (graph/node.h: the editor's compile
+// worker; acquires the device, which may open a port); process on the scheduler
+// thread reads the feed lock-free and allocates nothing.
 #include "nodes/body/body_nodes.h"
 #include "graph/live_source.h"
 #include "take_playback.h"

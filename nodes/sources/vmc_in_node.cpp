@@ -16,7 +16,7 @@
 // Nodes naming one address and port share its listener (VmcListener::acquire), so
 // a recompile does not lose the socket. Binds to `address` (127.0.0.1 unless the user names another: 0.0.0.0 listens on
 // every interface, so other machines can send) and `port`.
-// Threads: configure binds and starts the listener (control thread); process reads
+// Threads: configure binds and starts the listener (the compiling thread, graph/node.h); process reads
 // the slots lock-free and allocates nothing.
 #include "nodes/body/body_nodes.h"
 #include "graph/live_source.h"

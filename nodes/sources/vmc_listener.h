@@ -18,7 +18,8 @@
 // ExternalClock ticks: at the arrival time, or (senderClock) at the datagram's
 // /VMC/Ext/T when it has one later than the last (a datagram without one then ticks
 // nothing: counted as untimed).
-// Threads: acquire, slotFor, attachClock on the control thread; the receive thread
+// Threads: acquire and slotFor from a node's configure (the compiling thread,
+// graph/node.h), attachClock on the control thread; the receive thread
 // owns the socket; read() and the counters from any thread (lock-free: a seqlock
 // per slot, the serial table published by an atomic count). No allocation on read().
 #pragma once
@@ -71,7 +72,7 @@ public:
     void start();
     void stop();
 
-    // Control thread: the slot of `serial`, registered on first call; -1 when the
+    // Compiling thread (configure): the slot of `serial`, registered on first call; -1 when the
     // table is full or the serial is empty or longer than kMaxSerial.
     int slotFor(const std::string& serial);
     void read(int slot, VmcSample* out) const noexcept { slots_[std::size_t(slot)].load(out); }
@@ -98,7 +99,7 @@ private:
 
     std::array<std::array<char, kMaxSerial + 1>, kMaxSlots> serials_{};   // [0, serialCount_) published
     std::atomic<int> serialCount_{0};
-    std::mutex registerMutex_;   // control threads registering serials
+    std::mutex registerMutex_;   // compiles registering serials
     net::UdpReceiver socket_;
     std::array<devices::SeqlockSlot<VmcSample>, kMaxSlots> slots_{};
     std::array<std::uint64_t, kMaxSlots> counts_{}, windowCounts_{};   // receive thread
