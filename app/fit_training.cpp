@@ -31,7 +31,7 @@ NodeId add(GraphDocument& doc, const QString& type, const QString& name, const Q
 
 void wire(GraphDocument& doc, NodeId a, const char* ap, NodeId b, const char* bp)
 {
-    const ConnectCheck c = doc.connectPorts({a, ap, b, bp});
+    const LinkCheck c = doc.connectPorts({a, ap, b, bp});
     if (!c.ok())
         throw CliError{QStringLiteral("fit: internal graph: %1").arg(c.message)};
 }

@@ -76,7 +76,7 @@ void GraphEditor::disconnect(NodeId node, const QString& port)
 void GraphEditor::connect(NodeId fromNode, const QString& fromPort, NodeId toNode, const QString& toPort)
 {
     disconnect(toNode, toPort);
-    const ConnectCheck c = doc_.connectPorts(Link{fromNode, fromPort, toNode, toPort});
+    const LinkCheck c = doc_.connectPorts(Link{fromNode, fromPort, toNode, toPort});
     if (!c.ok())
         throw CliError{QStringLiteral("%1: %2").arg(path_, c.message)};
 }

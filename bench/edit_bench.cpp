@@ -68,7 +68,7 @@ void buildChain(GraphDocument& doc)
         if (id == kInvalidNode)
             die("addNode", why);
         if (previous != kInvalidNode) {
-            const ConnectCheck c = doc.connectPorts({previous, "out", id, "a"});
+            const LinkCheck c = doc.connectPorts({previous, "out", id, "a"});
             if (!c.ok())
                 die("connect", c.message);
         }
@@ -158,7 +158,7 @@ int main(int argc, char** argv)
         if (linked) {
             if (!doc.disconnectPorts(l))
                 die("disconnect", "refused");
-        } else if (const ConnectCheck c = doc.connectPorts(l); !c.ok()) {
+        } else if (const LinkCheck c = doc.connectPorts(l); !c.ok()) {
             die("connect", c.message);
         }
         linked = !linked;

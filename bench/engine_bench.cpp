@@ -125,7 +125,7 @@ void buildChain(GraphDocument& doc, const QString& type, int n, const QString& o
             std::exit(1);
         }
         if (previous != kInvalidNode) {
-            const ConnectCheck c = doc.connectPorts({previous, outPort, id, inPort});
+            const LinkCheck c = doc.connectPorts({previous, outPort, id, inPort});
             if (!c.ok()) {
                 std::fprintf(stderr, "connect failed: %s\n", qPrintable(c.message));
                 std::exit(1);

@@ -8,6 +8,7 @@ add_library(kg_graph SHARED
   node_library.h
   node_registry.h node_registry.cpp
   plugin_loader.h plugin_loader.cpp
+  link_rules.h link_rules.cpp
   graph_document.h graph_document.cpp document_replace.cpp document_gestures.cpp
   document_commands.h document_commands.cpp
   editor_layout.h document_subnetworks.cpp

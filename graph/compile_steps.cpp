@@ -37,7 +37,8 @@ void resolveTypes(const GraphSnapshot& s, Errors& errors)
 {
     for (const NodeSnapshot& n : s.nodes)
         if (!n.typeInfo)
-            errors.append({n.id, {}, QStringLiteral("%1: unknown node type '%2' (is its plugin loaded?)").arg(n.name, n.type)});
+            errors.append({n.id, {}, QStringLiteral("%1: unknown node type '%2' (is its plugin loaded?)").arg(n.name, n.type),
+                           CompileErrorKind::UnknownType});
 }
 
 LinkTable checkLinks(const GraphSnapshot& s, Errors& errors)
@@ -48,42 +49,37 @@ LinkTable checkLinks(const GraphSnapshot& s, Errors& errors)
     for (std::size_t n = 0; n < s.nodes.size(); ++n)
         if (s.nodes[n].typeInfo)
             t.drivers[n].assign(s.nodes[n].typeInfo->inputs.size(), {-1, -1});
-    auto error = [&](NodeId node, const QString& port, const QString& message) { errors.append({node, port, message}); };
+    // The rules of graph/link_rules.h, as the document checks them before a link is
+    // made; the cycle rule is orderNodes'.
+    auto refuse = [&](NodeId node, const QString& port, const LinkCheck& c) {
+        errors.append({node, port, c.message, CompileErrorKind::Link, c.error});
+    };
     for (const LinkSnapshot& l : s.links) {
         const int from = indexOf(s, l.fromNode);
         const int to = indexOf(s, l.toNode);
         if (from < 0 || to < 0) {
-            error(to >= 0 ? l.toNode : l.fromNode, l.toPort,
-                  QStringLiteral("link %1 -> %2 refers to a missing node")
-                      .arg(s.describePort(l.fromNode, l.fromPort), s.describePort(l.toNode, l.toPort)));
+            refuse(to >= 0 ? l.toNode : l.fromNode, l.toPort,
+                   missingNode(s.describePort(l.fromNode, l.fromPort), s.describePort(l.toNode, l.toPort), from < 0 ? l.fromNode : l.toNode));
             continue;
         }
-        const NodeTypeInfo* ft = s.nodes[size_t(from)].typeInfo;
-        const NodeTypeInfo* tt = s.nodes[size_t(to)].typeInfo;
-        if (!ft || !tt)
+        const NodeSnapshot& fn = s.nodes[size_t(from)];
+        const NodeSnapshot& tn = s.nodes[size_t(to)];
+        if (!fn.typeInfo || !tn.typeInfo)
             continue;   // reported by resolveTypes
-        const int o = ft->outputIndex(l.fromPort);
-        const int i = tt->inputIndex(l.toPort);
-        if (o < 0) {
-            error(l.fromNode, l.fromPort, QStringLiteral("%1: no such output").arg(s.describePort(l.fromNode, l.fromPort)));
-            continue;
-        }
-        if (i < 0) {
-            error(l.toNode, l.toPort, QStringLiteral("%1: no such input").arg(s.describePort(l.toNode, l.toPort)));
-            continue;
-        }
-        if (ft->outputs[size_t(o)].type != tt->inputs[size_t(i)].type) {
-            error(l.toNode, l.toPort, QStringLiteral("%1: type mismatch with %2")
-                                          .arg(s.describePort(l.toNode, l.toPort), s.describePort(l.fromNode, l.fromPort)));
+        const LinkEnd a{fn.id, fn.name, fn.type, fn.typeInfo, l.fromPort};
+        const LinkEnd b{tn.id, tn.name, tn.type, tn.typeInfo, l.toPort};
+        int o = -1, i = -1;
+        if (const LinkCheck c = checkLinkEnds(a, b, &o, &i); !c.ok()) {
+            // A missing output is the source's error; every other the target input's.
+            const bool atSource = c.error == LinkError::UnknownPort && fn.typeInfo->outputIndex(l.fromPort) < 0;
+            refuse(atSource ? l.fromNode : l.toNode, atSource ? l.fromPort : l.toPort, c);
             continue;
         }
         std::pair<int, int>& driver = t.drivers[size_t(to)][size_t(i)];
         if (driver.first >= 0) {
             const NodeSnapshot& first = s.nodes[size_t(driver.first)];
-            error(l.toNode, l.toPort, QStringLiteral("%1: driven by both %2 and %3")
-                                          .arg(s.describePort(l.toNode, l.toPort),
-                                               s.describePort(first.id, first.typeInfo->outputs[size_t(driver.second)].name),
-                                               s.describePort(l.fromNode, l.fromPort)));
+            refuse(l.toNode, l.toPort,
+                   alreadyDriven(b, s.describePort(first.id, first.typeInfo->outputs[size_t(driver.second)].name), a.describe()));
             continue;
         }
         driver = {from, o};
@@ -126,7 +122,7 @@ std::vector<int> orderNodes(const GraphSnapshot& s, const LinkTable& links, Erro
             if (first < 0)
                 first = int(n);
         }
-    errors.append({s.nodes[size_t(first)].id, {}, QStringLiteral("cycle through %1").arg(inCycle.join(", "))});
+    errors.append({s.nodes[size_t(first)].id, {}, cycleThrough(inCycle), CompileErrorKind::Link, LinkError::Cycle});
     return {};
 }
 
@@ -205,7 +201,7 @@ void checkUsedOutputs(const GraphSnapshot& s, const LinkTable& links, const std:
             const QString why = node->unservedOutput(int(o));
             if (!why.isEmpty()) {
                 const QString& port = n.typeInfo->outputs[o].name;
-                errors.append({n.id, port, QStringLiteral("%1.%2: %3").arg(n.name, port, why)});
+                errors.append({n.id, port, QStringLiteral("%1.%2: %3").arg(n.name, port, why), CompileErrorKind::UnservedOutput});
             }
         }
     }

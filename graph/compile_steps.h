@@ -18,6 +18,7 @@
 #pragma once
 
 #include "graph_snapshot.h"
+#include "link_rules.h"
 #include "plan.h"
 
 #include <QList>
@@ -27,10 +28,18 @@
 
 namespace kg {
 
+// Why a compile refused a graph, by step: a node whose type is not registered, a
+// link that breaks a rule of graph/link_rules.h (`link` says which; a cycle is one),
+// a node whose configure() failed (a file that cannot be read, a bad parameter), a
+// connected output the node cannot serve (Node::unservedOutput).
+enum class CompileErrorKind { UnknownType, Link, Configure, UnservedOutput };
+
 struct CompileError {
     NodeId node = kInvalidNode;
     QString port;        // empty when the error is about the whole node
     QString message;     // names the node (and port), e.g. "osc1.freq: ..."
+    CompileErrorKind kind = CompileErrorKind::Configure;
+    LinkError link = LinkError::None;   // kind Link: the rule broken
 };
 
 namespace compile {

@@ -16,21 +16,6 @@
 
 namespace kg {
 
-QString connectErrorName(ConnectError e)
-{
-    switch (e) {
-    case ConnectError::None: return QStringLiteral("ok");
-    case ConnectError::UnknownNode: return QStringLiteral("unknown node");
-    case ConnectError::UnknownNodeType: return QStringLiteral("unknown node type");
-    case ConnectError::UnknownPort: return QStringLiteral("unknown port");
-    case ConnectError::SameNode: return QStringLiteral("same node");
-    case ConnectError::TypeMismatch: return QStringLiteral("type mismatch");
-    case ConnectError::InputAlreadyDriven: return QStringLiteral("input already driven");
-    case ConnectError::Cycle: return QStringLiteral("cycle");
-    }
-    return QStringLiteral("?");
-}
-
 GraphDocument::GraphDocument(const NodeRegistry& registry, QObject* parent)
     : QObject(parent), registry_(registry)
 {
@@ -79,9 +64,9 @@ bool GraphDocument::removeNode(NodeId id)
     return true;
 }
 
-ConnectCheck GraphDocument::connectPorts(const Link& link)
+LinkCheck GraphDocument::connectPorts(const Link& link)
 {
-    ConnectCheck check = canConnect(link);
+    LinkCheck check = canConnect(link);
     if (check.ok())
         pushCommand(new ConnectCommand(*this, link));
     return check;
@@ -221,49 +206,22 @@ bool GraphDocument::removeProbe(NodeId id, const QString& port)
     return true;
 }
 
-ConnectCheck GraphDocument::canConnect(const Link& l) const
+LinkCheck GraphDocument::canConnect(const Link& l) const
 {
-    auto fail = [](ConnectError e, QString msg) { return ConnectCheck{e, std::move(msg)}; };
+    // The rules of graph/link_rules.h, as the compiler checks them.
     const NodeRecord* from = node(l.fromNode);
     const NodeRecord* to = node(l.toNode);
     if (!from || !to)
-        return fail(ConnectError::UnknownNode,
-                    QStringLiteral("node %1 does not exist").arg(!from ? l.fromNode : l.toNode));
-    if (l.fromNode == l.toNode)
-        return fail(ConnectError::SameNode, QStringLiteral("cannot connect %1 to itself").arg(from->name));
-    const NodeTypeInfo* ft = typeOf(l.fromNode);
-    const NodeTypeInfo* tt = typeOf(l.toNode);
-    if (!ft || !tt) {
-        const NodeRecord* bad = !ft ? from : to;
-        return fail(ConnectError::UnknownNodeType,
-                    QStringLiteral("%1 has unknown type '%2' (is its plugin loaded?)").arg(bad->name, bad->type));
-    }
-    const int out = ft->outputIndex(l.fromPort);
-    if (out < 0)
-        return fail(ConnectError::UnknownPort,
-                    QStringLiteral("%1 (%2) has no output '%3'").arg(from->name, from->type, io::quoteInput(l.fromPort)));
-    const int in = tt->inputIndex(l.toPort);
-    if (in < 0)
-        return fail(ConnectError::UnknownPort,
-                    QStringLiteral("%1 (%2) has no input '%3'").arg(to->name, to->type, io::quoteInput(l.toPort)));
-    const TypeId a = ft->outputs[size_t(out)].type;
-    const TypeId b = tt->inputs[size_t(in)].type;
-    if (a != b) {
-        const TypeInfo* ai = TypeTable::instance().find(a);
-        const TypeInfo* bi = TypeTable::instance().find(b);
-        return fail(ConnectError::TypeMismatch,
-                    QStringLiteral("%1.%2 is %3 but %4.%5 takes %6")
-                        .arg(from->name, l.fromPort, ai ? ai->name : "?", to->name, l.toPort, bi ? bi->name : "?"));
-    }
+        return missingNode(describePort(l.fromNode, l.fromPort), describePort(l.toNode, l.toPort), !from ? l.fromNode : l.toNode);
+    const LinkEnd a{l.fromNode, from->name, from->type, typeOf(l.fromNode), l.fromPort};
+    const LinkEnd b{l.toNode, to->name, to->type, typeOf(l.toNode), l.toPort};
+    if (LinkCheck c = checkLinkEnds(a, b); !c.ok())
+        return c;
     for (const Link& e : links_)
         if (e.toNode == l.toNode && e.toPort == l.toPort)
-            return fail(ConnectError::InputAlreadyDriven,
-                        QStringLiteral("%1.%2 is already driven by %3")
-                            .arg(to->name, l.toPort, describePort(e.fromNode, e.fromPort)));
+            return alreadyDriven(b, describePort(e.fromNode, e.fromPort), a.describe());
     if (reaches(l.toNode, l.fromNode))
-        return fail(ConnectError::Cycle,
-                    QStringLiteral("connecting %1 to %2 would make a cycle (%3 already feeds %4)")
-                        .arg(describePort(l.fromNode, l.fromPort), describePort(l.toNode, l.toPort), to->name, from->name));
+        return wouldMakeCycle(a, b);
     return {};
 }
 

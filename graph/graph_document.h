@@ -23,6 +23,7 @@
 #pragma once
 
 #include "editor_layout.h"
+#include "link_rules.h"
 #include "node.h"
 
 #include <QList>
@@ -61,25 +62,6 @@ struct Link {
     bool operator==(const Link&) const = default;
 };
 
-enum class ConnectError {
-    None,
-    UnknownNode,        // either end is not in the document
-    UnknownNodeType,    // a node whose type is not registered (plugin missing)
-    UnknownPort,        // no such output on fromNode or no such input on toNode
-    SameNode,
-    TypeMismatch,
-    InputAlreadyDriven,
-    Cycle,
-};
-
-QString connectErrorName(ConnectError e);
-
-struct ConnectCheck {
-    ConnectError error = ConnectError::None;
-    QString message;   // names the nodes and ports; empty when ok
-    bool ok() const { return error == ConnectError::None; }
-};
-
 class GraphDocument : public QObject {
     Q_OBJECT
 public:
@@ -113,7 +95,7 @@ public:
     // a name already taken. An empty name gets a unique one from the type.
     NodeId addNode(const QString& type, const QString& name = {}, QString* error = nullptr);
     bool removeNode(NodeId id);   // also removes its links (restored on undo)
-    ConnectCheck connectPorts(const Link& link);
+    LinkCheck connectPorts(const Link& link);
     bool disconnectPorts(const Link& link);
     bool setParam(NodeId id, const QString& param, const QVariant& value, QString* error = nullptr);
     bool renameNode(NodeId id, const QString& name, QString* error = nullptr);
@@ -155,7 +137,7 @@ public:
     bool removeProbe(NodeId node, const QString& port);   // false when not probed
 
     // ---- queries ---------------------------------------------------------------
-    ConnectCheck canConnect(const Link& link) const;
+    LinkCheck canConnect(const Link& link) const;
     const NodeRecord* node(NodeId id) const;
     NodeId findNode(const QString& name) const;          // kInvalidNode if none
     QList<NodeId> nodeIds() const;                       // ascending

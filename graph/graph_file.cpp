@@ -303,9 +303,9 @@ private:
             // Links touching a node of unknown type are kept unchecked (nothing to check
             // against); the compiler refuses the graph until the type is there.
             if (doc_.typeOf(l.fromNode) && doc_.typeOf(l.toNode)) {
-                const ConnectCheck c = doc_.canConnect(l);
+                const LinkCheck c = doc_.canConnect(l);
                 if (!c.ok()) {
-                    error(path, QStringLiteral("%1: %2").arg(connectErrorName(c.error), c.message));
+                    error(path, QStringLiteral("%1: %2").arg(linkErrorName(c.error), c.message));
                     continue;
                 }
             } else if (doc_.links().contains(l)) {

@@ -118,10 +118,50 @@ private slots:
         doc2.applyInsertLink({1, "nope", 2, "b"});
         r = compiler.compile(doc2, nullptr, {});
         QVERIFY(!r.ok());
-        QVERIFY2(r.errorText().contains("m.a: driven by both c.time and c.frame"), qPrintable(r.errorText()));
+        QVERIFY2(r.errorText().contains("m.a is already driven by c.time (not also by c.frame)"), qPrintable(r.errorText()));
         QVERIFY2(r.errorText().contains("c.nope: no such output"), qPrintable(r.errorText()));
         QCOMPARE(r.errors.first().node, 2);
         QCOMPARE(r.errors.first().port, QString("a"));
+        QCOMPARE(r.errors.first().kind, CompileErrorKind::Link);
+        QCOMPARE(r.errors.first().link, LinkError::InputAlreadyDriven);
+    }
+
+    // One rule, one wording (graph/link_rules.h): each link the document refuses to
+    // make, the compiler refuses in a graph that holds it anyway (a hand-edited file),
+    // with the same kind and the same message.
+    void documentAndCompilerRefuseALinkAlike()
+    {
+        struct Case {
+            Link link;
+            LinkError error;
+        };
+        const Case cases[] = {
+            {{1, "nope", 2, "b"}, LinkError::UnknownPort},
+            {{1, "time", 2, "zz"}, LinkError::UnknownPort},
+            {{3, "value", 2, "b"}, LinkError::TypeMismatch},   // Vec3 into Scalar
+            {{1, "frame", 2, "a"}, LinkError::InputAlreadyDriven},
+            {{2, "out", 2, "b"}, LinkError::SameNode},
+        };
+        for (const Case& c : cases) {
+            GraphDocument doc(registry_);
+            doc.applyInsertNode({1, "time.clock", "c", {}});
+            doc.applyInsertNode({2, "math.muladd", "m", {}});
+            doc.applyInsertNode({3, "const.vec3", "v", {}});
+            QVERIFY(doc.connectPorts({1, "time", 2, "a"}).ok());
+            const LinkCheck refused = doc.canConnect(c.link);
+            QCOMPARE(refused.error, c.error);
+            doc.applyInsertLink(c.link);   // raw: what a hand-edited file could hold
+            Compiler compiler;
+            const CompileResult r = compiler.compile(doc, nullptr, {});
+            QVERIFY(!r.ok());
+            bool found = false;
+            for (const CompileError& e : r.errors)
+                if (e.kind == CompileErrorKind::Link && e.link == c.error) {
+                    QCOMPARE(e.message, refused.message);
+                    found = true;
+                }
+            QVERIFY2(found, qPrintable(linkErrorName(c.error) + ": " + r.errorText()));
+        }
     }
 
     void skipsRecompilesThatChangeNothing()

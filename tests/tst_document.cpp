@@ -114,14 +114,14 @@ private slots:
         QTest::addColumn<QString>("to");
         QTest::addColumn<int>("error");
         QTest::addColumn<QString>("mentions");
-        QTest::newRow("type mismatch") << "t.value" << "m.a" << int(ConnectError::TypeMismatch) << "Transform";
-        QTest::newRow("cycle") << "m2.out" << "m.b" << int(ConnectError::Cycle) << "cycle";
-        QTest::newRow("input already driven") << "c.frame" << "m.a" << int(ConnectError::InputAlreadyDriven) << "c.time";
-        QTest::newRow("unknown output") << "c.nope" << "m.b" << int(ConnectError::UnknownPort) << "nope";
-        QTest::newRow("unknown input") << "c.time" << "m.nope" << int(ConnectError::UnknownPort) << "nope";
-        QTest::newRow("output used as input") << "c.time" << "m2.out" << int(ConnectError::UnknownPort) << "out";
-        QTest::newRow("same node") << "m.out" << "m.b" << int(ConnectError::SameNode) << "itself";
-        QTest::newRow("unknown node") << "ghost.out" << "m.b" << int(ConnectError::UnknownNode) << "does not exist";
+        QTest::newRow("type mismatch") << "t.value" << "m.a" << int(LinkError::TypeMismatch) << "Transform";
+        QTest::newRow("cycle") << "m2.out" << "m.b" << int(LinkError::Cycle) << "cycle";
+        QTest::newRow("input already driven") << "c.frame" << "m.a" << int(LinkError::InputAlreadyDriven) << "c.time";
+        QTest::newRow("unknown output") << "c.nope" << "m.b" << int(LinkError::UnknownPort) << "nope";
+        QTest::newRow("unknown input") << "c.time" << "m.nope" << int(LinkError::UnknownPort) << "nope";
+        QTest::newRow("output used as input") << "c.time" << "m2.out" << int(LinkError::UnknownPort) << "out";
+        QTest::newRow("same node") << "m.out" << "m.b" << int(LinkError::SameNode) << "itself";
+        QTest::newRow("unknown node") << "ghost.out" << "m.b" << int(LinkError::UnknownNode) << "does not exist";
     }
 
     void connectRefusals()
@@ -137,7 +137,7 @@ private slots:
         const auto [fn, fp] = std::pair(from.section('.', 0, 0), from.section('.', 1));
         const auto [tn, tp] = std::pair(to.section('.', 0, 0), to.section('.', 1));
         const Link l{doc.findNode(fn), fp, doc.findNode(tn), tp};
-        const ConnectCheck check = doc.connectPorts(l);
+        const LinkCheck check = doc.connectPorts(l);
         QCOMPARE(int(check.error), error);
         QVERIFY2(check.message.contains(mentions), qPrintable(check.message));
         QCOMPARE(doc.undoStack()->count(), undoBefore);

@@ -220,13 +220,13 @@ void TestGraphFile::loadErrors_data()
         << graphJson(kTwoMulAdds, R"([{"from": {"node": 1}, "to": {"node": 2, "port": "a"}}])")
         << "$.links[0].from.port" << "expected a port name";
     QTest::newRow("unknown output port") << graphJson(kTwoMulAdds, "[" + linkJson(1, "nope", 2, "a") + "]")
-                                         << "$.links[0]" << "unknown port: m1 (math.muladd) has no output 'nope'";
+                                         << "$.links[0]" << "unknown port: m1.nope: no such output on m1 (math.muladd)";
     QTest::newRow("unknown input port") << graphJson(kTwoMulAdds, "[" + linkJson(1, "out", 2, "zz") + "]")
-                                        << "$.links[0]" << "unknown port: m2 (math.muladd) has no input 'zz'";
+                                        << "$.links[0]" << "unknown port: m2.zz: no such input on m2 (math.muladd)";
     QTest::newRow("link to itself") << graphJson(kTwoMulAdds, "[" + linkJson(1, "out", 1, "a") + "]") << "$.links[0]"
                                     << "same node";
     QTest::newRow("transform into scalar") << graphJson(withCompose, "[" + linkJson(3, "out", 1, "a") + "]")
-                                           << "$.links[0]" << "type mismatch: waist.out is Transform but m1.a takes Scalar";
+                                           << "$.links[0]" << "type mismatch: m1.a takes Scalar, but waist.out is Transform";
     QTest::newRow("cycle") << graphJson(kTwoMulAdds, "[" + linkJson(1, "out", 2, "a") + ", " + linkJson(2, "out", 1, "b")
                                                          + "]")
                            << "$.links[1]" << "cycle";

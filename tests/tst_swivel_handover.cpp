@@ -83,7 +83,7 @@ bool wireLike(GraphDocument& doc, NodeId to, NodeId like)
     for (const Link& l : links) {
         if (l.toNode != like)
             continue;
-        const ConnectCheck c = doc.connectPorts({l.fromNode, l.fromPort, to, l.toPort});
+        const LinkCheck c = doc.connectPorts({l.fromNode, l.fromPort, to, l.toPort});
         if (!c.ok()) {
             qWarning("%s", qPrintable(c.message));
             return false;

@@ -171,7 +171,7 @@ bool buildGraph(GraphDocument& doc, const QString& nodes, const QStringList& lin
             qWarning("buildGraph: bad link '%s'", qPrintable(l));
             return false;
         }
-        const ConnectCheck c = doc.connectPorts({doc.findNode(a[0]), a[1], doc.findNode(b[0]), b[1]});
+        const LinkCheck c = doc.connectPorts({doc.findNode(a[0]), a[1], doc.findNode(b[0]), b[1]});
         if (!c.ok()) {
             qWarning("buildGraph: link '%s' refused: %s", qPrintable(l), qPrintable(c.message));
             return false;

@@ -67,7 +67,7 @@ public:
     // (default): new nodes start with their declared defaults only.
     void setShippedDataDir(const QString& dir) { shippedDataDir_ = dir; }
     // Connects an output and an input given in either order; on refusal shows the
-    // ConnectError message at `where` and changes nothing.
+    // LinkError message at `where` and changes nothing.
     bool connect(const PortRef& a, const PortRef& b, const QPointF& where);
     // A comment box around the selected nodes (or at `scenePos` with no selection).
     int addCommentAroundSelection(const QString& text, const QPointF& scenePos);

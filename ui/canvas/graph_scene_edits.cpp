@@ -59,7 +59,7 @@ NodeId GraphScene::addNodeConnected(const QString& type, const QPointF& scenePos
     if (!port.isEmpty()) {
         const Link link = pending.side == PortSide::Output ? Link{pending.node, pending.port, id, port}
                                                            : Link{id, port, pending.node, pending.port};
-        const ConnectCheck c = doc_.connectPorts(link);
+        const LinkCheck c = doc_.connectPorts(link);
         if (!c.ok())
             why = c.message;
     }
@@ -164,7 +164,7 @@ bool GraphScene::connect(const PortRef& a, const PortRef& b, const QPointF& wher
     }
     const PortRef& out = a.side == PortSide::Output ? a : b;
     const PortRef& in = a.side == PortSide::Output ? b : a;
-    const ConnectCheck c = doc_.connectPorts(Link{out.node, out.port, in.node, in.port});
+    const LinkCheck c = doc_.connectPorts(Link{out.node, out.port, in.node, in.port});
     if (!c.ok()) {
         showMessage(c.message, where);
         return false;
@@ -286,7 +286,7 @@ void GraphScene::endWireDrag(const QPointF& scenePos)
             return;
         }
         const Link moved{pickedUp_.fromNode, pickedUp_.fromPort, target.node, target.port};
-        const ConnectCheck c = doc_.canConnect(moved);
+        const LinkCheck c = doc_.canConnect(moved);
         if (!c.ok()) {
             showMessage(c.message, scenePos);
             return;
