@@ -4,10 +4,10 @@
 // trackers) the calibration swivels, written over a base body (--height or --body).
 // --graph-out saves the graph with its yaw state machines fixed on the heading.
 #include "cli_commands.h"
-#include "calibration_run.h"
+#include "runs/calibration_run.h"
 #include "cli_common.h"
-#include "graph_edit.h"
-#include "source_capture.h"
+#include "runs/graph_edit.h"
+#include "runs/source_capture.h"
 
 #include "body/anthropometry.h"
 #include "body/body_file.h"

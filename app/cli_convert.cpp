@@ -2,7 +2,7 @@
 // (JSON), with the construction of capture/virtual_capture.h.
 #include "cli_commands.h"
 #include "cli_common.h"
-#include "cli_mocap.h"
+#include "runs/mocap_input.h"
 #include "body/body_file.h"
 
 #include <QCommandLineParser>

@@ -1,9 +1,9 @@
 // kinegraph-cli eval: a pipeline graph against mocap truth (eval_run.h).
 #include "cli_commands.h"
 #include "cli_common.h"
-#include "cli_mocap.h"
-#include "eval_cv.h"
-#include "eval_run.h"
+#include "runs/mocap_input.h"
+#include "runs/eval_cv.h"
+#include "runs/eval_run.h"
 
 #include "graph/params.h"
 

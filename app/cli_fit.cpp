@@ -10,9 +10,9 @@
 #include "cli_fit.h"
 
 #include "take/take.h"
-#include "cli_mocap.h"
-#include "fit_report.h"
-#include "fit_training.h"
+#include "runs/mocap_input.h"
+#include "runs/fit_report.h"
+#include "runs/fit_training.h"
 
 #include <QCommandLineParser>
 #include <QFileInfo>

@@ -4,8 +4,8 @@
 // fit the point each foot sensor (left_ankle / right_ankle) turned about.
 #include "cli_commands.h"
 #include "cli_common.h"
-#include "graph_edit.h"
-#include "source_capture.h"
+#include "runs/graph_edit.h"
+#include "runs/source_capture.h"
 
 #include "body/foot_sensor.h"
 #include "body/pivot_calibration.h"

@@ -9,8 +9,8 @@
 // NNNNNN the graph frame. Control (main) thread.
 #include "cli_commands.h"
 #include "cli_common.h"
-#include "graph_edit.h"
-#include "offline_run.h"
+#include "runs/graph_edit.h"
+#include "runs/offline_run.h"
 
 #include "nodes/body/pose_channel.h"
 #include "ui/viewport/offscreen_viewport.h"

@@ -7,8 +7,8 @@
 // OUT.bvh.part (renamed to OUT.bvh when the run ends).
 #include "cli_commands.h"
 #include "cli_common.h"
-#include "graph_edit.h"
-#include "offline_run.h"
+#include "runs/graph_edit.h"
+#include "runs/offline_run.h"
 
 #include "body/body_value.h"
 

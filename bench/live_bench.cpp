@@ -15,8 +15,8 @@
 //     the datagram of the frame that cycle made, received on loopback; the FASTRAK's
 //     own latency (~4 ms) is not in it.
 #include "app/cli_common.h"
-#include "app/graph_edit.h"
-#include "app/offline_run.h"
+#include "runs/graph_edit.h"
+#include "runs/offline_run.h"
 #include "graph/frame_clock.h"
 #include "graph/graph_file.h"
 #include "graph/scheduler.h"

@@ -15,7 +15,7 @@
 // Backend: OpenGL when a context can be made (run under xvfb-run on a headless
 // machine), else Null (the recording cost without a driver), said in a '#' line.
 #include "app/cli_common.h"
-#include "app/offline_run.h"
+#include "runs/offline_run.h"
 #include "graph/graph_document.h"
 #include "nodes/body/pose_channel.h"
 #include "ui/viewport/offscreen_viewport.h"

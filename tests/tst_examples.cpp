@@ -1,6 +1,6 @@
 // Every graph in examples/graphs loads, compiles and runs; the bundled ones also
 // compute what their comments say.
-#include "app/graph_edit.h"
+#include "runs/graph_edit.h"
 #include "graph/graph_file.h"
 #include "graph/scheduler.h"
 #include "net/udp_socket.h"

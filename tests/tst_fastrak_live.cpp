@@ -6,8 +6,8 @@
 #include "support/mocap_data.h"
 
 #include "app/cli_common.h"
-#include "app/graph_edit.h"
-#include "app/offline_run.h"
+#include "runs/graph_edit.h"
+#include "runs/offline_run.h"
 #include "devices/device_hub.h"
 #include "devices/serial_transport.h"
 #include "devices/tracker_device.h"

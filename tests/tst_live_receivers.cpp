@@ -6,8 +6,8 @@
 // take's trackers into source.vmc_in and the pipeline gives the take's poses.
 // Needs oscdump (liblo-tools) and /usr/bin/python3 with liblo (python3-liblo):
 // tools/setup-debian.sh installs both.
-#include "app/graph_edit.h"
-#include "app/offline_run.h"
+#include "runs/graph_edit.h"
+#include "runs/offline_run.h"
 #include "graph/graph_file.h"
 #include "graph/scheduler.h"
 #include "net/udp_socket.h"

@@ -6,8 +6,8 @@
 #include "support/cli_process.h"
 
 #include "app/cli_common.h"
-#include "app/graph_edit.h"
-#include "app/offline_run.h"
+#include "runs/graph_edit.h"
+#include "runs/offline_run.h"
 #include "graph/compiler.h"
 #include "graph/graph_document.h"
 #include "graph/graph_file.h"

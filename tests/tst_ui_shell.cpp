@@ -16,7 +16,7 @@
 #include "ui/canvas/graph_view.h"
 #include "ui/inspector/inspector.h"
 #include "ui/shell/main_window.h"
-#include "app/calibration_run.h"
+#include "runs/calibration_run.h"
 #include "body/body_file.h"
 #include "ui/shell/problems_panel.h"
 #include "ui/shell/transport.h"

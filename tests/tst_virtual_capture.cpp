@@ -5,7 +5,7 @@
 // written as BVH read back exactly.
 #include "support/mocap_data.h"
 #include "support/node_harness.h"
-#include "app/eval_run.h"
+#include "runs/eval_run.h"
 
 #include "body/swivel.h"
 #include "mocap/amc_reader.h"

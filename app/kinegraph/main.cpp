@@ -15,7 +15,7 @@
 #include "ui/canvas/subnet_item.h"
 #include "ui/scopes/scope_panel.h"
 #include "ui/shell/main_window.h"
-#include "app/calibration_run.h"
+#include "runs/calibration_run.h"
 #include "ui/shell/transport.h"
 #include "ui/viewport/viewport_panel.h"
 #include "ui/viewport/viewport_window.h"

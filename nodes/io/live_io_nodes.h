@@ -16,7 +16,7 @@ namespace kg::nodes {
 // What a runner needs from a node that streams to another program: whether it is
 // on. A batch run (kinegraph-cli run) of a graph with a streaming output paces its
 // frames at the graph's rate in real time instead of running as fast as it can, so
-// the receiver sees the motion at its speed (app/offline_run.h runPlanPaced).
+// the receiver sees the motion at its speed (runs/offline_run.h runPlanPaced).
 // Thread: control thread (before the run starts).
 class LiveOutput {
 public:

@@ -1,7 +1,7 @@
 // The editor's Calibrate Performer action: one calibration at a time (the tracker
 // source captured for a window, the body calibrated and written, the performer node
 // pointed at it), run off the GUI thread by a runner the application provides
-// (app/calibration_run.h: the same code as `kinegraph-cli calibrate`; ui/ does not
+// (runs/calibration_run.h: the same code as `kinegraph-cli calibrate`; ui/ does not
 // run plans itself). A live source is shared with the running graph through the
 // DeviceHub, so calibrating does not stop the capture.
 //

@@ -5,7 +5,7 @@
 
 #include "graph/graph_rate.h"
 
-#include "cli_common.h"
+#include "app/cli_common.h"
 
 #include "graph/plan.h"
 

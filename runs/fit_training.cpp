@@ -1,7 +1,7 @@
 // The training run of kinegraph-cli fit's sport mode (fit_training.h).
 #include "fit_training.h"
 
-#include "cli_common.h"
+#include "app/cli_common.h"
 
 #include "offline_run.h"
 

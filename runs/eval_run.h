@@ -37,7 +37,7 @@
 //     as they were driven; unconnected ones default) and each limb's true UA about the
 //     IK's own axis (EvalRun::measuredUa: body.swivel_measure on the take's elbow /
 //     knee, the IK's segment, target and root), for training estimators
-//     (app/eval_cv.h).
+//     (runs/eval_cv.h).
 // The IK's phi0 and other parameters are left as the graph sets them (`sets` may
 // change them, e.g. "ik_left_arm.phi0=10" for a known offset).
 //

@@ -1,6 +1,6 @@
 #include "graph_edit.h"
 
-#include "cli_common.h"
+#include "app/cli_common.h"
 
 namespace kg::cli {
 

@@ -1,7 +1,7 @@
 // The sport report of kinegraph-cli fit (fit_report.h).
 #include "fit_report.h"
 
-#include "cli_common.h"
+#include "app/cli_common.h"
 
 #include "fitting/degree_selection.h"
 #include "fitting/diagnostics.h"

@@ -1,6 +1,6 @@
-#include "cli_mocap.h"
+#include "mocap_input.h"
 
-#include "cli_common.h"
+#include "app/cli_common.h"
 
 #include "capture/mocap_take.h"
 

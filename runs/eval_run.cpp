@@ -2,7 +2,7 @@
 
 #include "graph/file_paths.h"
 
-#include "cli_common.h"
+#include "app/cli_common.h"
 #include "graph_edit.h"
 
 #include "offline_run.h"

@@ -1,6 +1,6 @@
 // Leave-one-take-out evaluation behind `kinegraph-cli eval --cv`: for each take, every
 // estimator that fits is fitted on all the other takes and the graph is evaluated
-// on the held-out one (app/eval_run.h), against the constant baseline.
+// on the held-out one (runs/eval_run.h), against the constant baseline.
 //
 // Estimators (CvSetup::estimators):
 //   constant   UA held at 0, the calibration swivel (eval --baseline constant)

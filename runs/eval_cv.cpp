@@ -1,7 +1,7 @@
 // Leave-one-take-out evaluation (eval_cv.h).
 #include "eval_cv.h"
 
-#include "cli_common.h"
+#include "app/cli_common.h"
 #include "fit_training.h"
 
 #include "body/fit_set.h"
