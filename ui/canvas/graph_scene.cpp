@@ -12,6 +12,7 @@
 #include <QPainter>
 
 #include <cmath>
+#include <utility>
 
 namespace kg::ui {
 namespace {
@@ -196,8 +197,9 @@ void GraphScene::removeNodeItem(NodeId id)
     for (auto it = wires_.begin(); it != wires_.end();) {
         const Link& l = it->second->link();
         if (l.fromNode == id || l.toNode == id) {
-            delete it->second;
-            it = wires_.erase(it);
+            WireItem* wire = it->second;
+            it = wires_.erase(it);   // out of the table first (see removeWire)
+            delete wire;
         } else {
             ++it;
         }
@@ -205,8 +207,9 @@ void GraphScene::removeNodeItem(NodeId id)
     const auto it = nodes_.find(id);
     if (it == nodes_.end())
         return;
-    delete it->second;
-    nodes_.erase(it);
+    NodeItem* item = it->second;
+    nodes_.erase(it);   // out of the table first (see removeWire)
+    delete item;
 }
 
 void GraphScene::refreshNodeItem(NodeId id)
@@ -241,8 +244,11 @@ void GraphScene::removeWire(const Link& link)
     const auto it = wires_.find(wireKey(link));
     if (it == wires_.end())
         return;
-    delete it->second;
+    // Out of the table before it goes: deleting a selected item changes the scene's
+    // selection, and listeners (the view's actions, the inspector) read the tables.
+    WireItem* wire = it->second;
     wires_.erase(it);
+    delete wire;
 }
 
 void GraphScene::updateWire(WireItem* wire) { placeWire(wire); }
@@ -258,9 +264,9 @@ void GraphScene::nodeItemMoved(NodeItem* item) { updateWiresOf(item->id()); }
 
 void GraphScene::rebuildComments()
 {
-    for (CommentItem* c : comments_)
+    const QList<CommentItem*> old = std::exchange(comments_, {});   // out of the table first (see removeWire)
+    for (CommentItem* c : old)
         delete c;
-    comments_.clear();
     const QList<LayoutComment>& list = doc_.comments();
     for (int i = 0; i < list.size(); ++i) {
         auto* c = new CommentItem(i, list[i]);

@@ -11,6 +11,8 @@
 #include <QFontMetricsF>
 #include <QGraphicsSimpleTextItem>
 
+#include <map>
+
 #include <cmath>
 
 namespace kg::ui {
@@ -85,9 +87,13 @@ QList<int> GraphScene::selectedSubnetworks() const
 void GraphScene::refreshSubnetworks()
 {
     const QList<int> selected = selectedSubnetworks();
-    for (auto& [id, item] : subnets_)
+    // Out of the table before they go: deleting a selected item changes the scene's
+    // selection, and whoever hears that (the view's actions) reads the table, which
+    // must not hold a half-destroyed item (a crash on undo of a collapse).
+    std::map<int, SubnetItem*> old;
+    old.swap(subnets_);
+    for (auto& [id, item] : old)
         delete item;
-    subnets_.clear();
     for (const LayoutSubnetwork& s : doc_.subnetworks()) {
         SubnetworkPorts ports = subnetworkPorts(doc_, memberSet(s));
         NodeGeometry g = SubnetItem::layout(s.name, int(s.members.size()), declsOf(doc_, ports.inputs),
