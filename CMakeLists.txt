@@ -55,6 +55,7 @@ add_subdirectory(synthetic)
 add_subdirectory(devices)
 add_subdirectory(net)
 add_subdirectory(nodes)
+add_subdirectory(runs)
 add_subdirectory(ui)
 add_subdirectory(app)
 

@@ -1,13 +1,8 @@
 # Executables. Thin: they parse arguments and call the libraries.
-set(KG_RUNS ${CMAKE_SOURCE_DIR}/runs)
-add_library(kg_cli STATIC cli_common.h cli_common.cpp cli_commands.h cli_run.cpp cli_nodes.cpp
-  ${KG_RUNS}/mocap_input.h ${KG_RUNS}/mocap_input.cpp ${KG_RUNS}/graph_edit.h ${KG_RUNS}/graph_edit.cpp
-  ${KG_RUNS}/eval_run.h ${KG_RUNS}/eval_run.cpp ${KG_RUNS}/eval_cv.h ${KG_RUNS}/eval_cv.cpp cli_convert.cpp cli_eval.cpp
-  cli_fit.h cli_fit.cpp cli_fit_csv.cpp ${KG_RUNS}/fit_training.h ${KG_RUNS}/fit_training.cpp ${KG_RUNS}/fit_report.h
-  ${KG_RUNS}/fit_report.cpp ${KG_RUNS}/offline_run.h ${KG_RUNS}/offline_run.cpp cli_format.cpp
-  cli_devices.cpp cli_performer.cpp cli_calibrate.cpp cli_foot_pivot.cpp ${KG_RUNS}/calibration_run.h
-  ${KG_RUNS}/source_capture.h ${KG_RUNS}/source_capture.cpp)
-target_link_libraries(kg_cli PUBLIC kg_nodes kg_capture kg_fitting kg_io kg_devices PRIVATE kg_warnings)
+add_library(kg_cli STATIC cli_common.h cli_common.cpp cli_commands.h cli_run_options.h cli_run_options.cpp
+  cli_run.cpp cli_nodes.cpp cli_convert.cpp cli_eval.cpp cli_fit.h cli_fit.cpp cli_fit_csv.cpp cli_format.cpp
+  cli_devices.cpp cli_performer.cpp cli_calibrate.cpp cli_foot_pivot.cpp)
+target_link_libraries(kg_cli PUBLIC kg_runs PRIVATE kg_warnings)
 target_compile_definitions(kg_cli PUBLIC KINEGRAPH_VERSION="${PROJECT_VERSION}")
 
 # render needs QtGui and the viewport renderer; the other commands are QtCore only.

@@ -95,12 +95,5 @@ void setUpRegistry(NodeRegistry& registry, const QStringList& extraDirs)
                 printErr(QStringLiteral("kinegraph-cli: warning: %1").arg(r.error));
 }
 
-std::pair<QString, QString> splitDotted(const QString& text, const QString& what)
-{
-    const qsizetype dot = text.indexOf('.');
-    if (dot <= 0 || dot == text.size() - 1)
-        throw CliError{QStringLiteral("'%1' is not of the form %2").arg(text, what)};
-    return {text.left(dot), text.mid(dot + 1)};
-}
 
 } // namespace kg::cli

@@ -22,8 +22,6 @@ struct CliError {
 // stderr as warnings; the run goes on without them.
 void setUpRegistry(NodeRegistry& registry, const QStringList& extraDirs);
 
-// Splits "node.rest" at the first '.'; throws CliError naming `what` on bad form.
-std::pair<QString, QString> splitDotted(const QString& text, const QString& what);
 
 void printErr(const QString& line);
 

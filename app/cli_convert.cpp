@@ -2,6 +2,7 @@
 // (JSON), with the construction of capture/virtual_capture.h.
 #include "cli_commands.h"
 #include "cli_common.h"
+#include "cli_run_options.h"
 #include "runs/mocap_input.h"
 #include "body/body_file.h"
 
@@ -10,6 +11,8 @@
 #include <cstdio>
 
 namespace kg::cli {
+
+using namespace kg::runs;   // the runners this command drives
 
 int convertCommand(const QStringList& args)
 {

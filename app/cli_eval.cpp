@@ -1,6 +1,7 @@
 // kinegraph-cli eval: a pipeline graph against mocap truth (eval_run.h).
 #include "cli_commands.h"
 #include "cli_common.h"
+#include "cli_run_options.h"
 #include "runs/mocap_input.h"
 #include "runs/eval_cv.h"
 #include "runs/eval_run.h"
@@ -17,6 +18,8 @@
 #include <cstdio>
 
 namespace kg::cli {
+
+using namespace kg::runs;   // the runners this command drives
 
 namespace {
 

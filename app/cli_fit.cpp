@@ -7,6 +7,7 @@
 // analysis of METHOD.md section 5 (fit_report.h).
 #include "cli_commands.h"
 #include "cli_common.h"
+#include "cli_run_options.h"
 #include "cli_fit.h"
 
 #include "take/take.h"
@@ -20,6 +21,8 @@
 #include <cstdio>
 
 namespace kg::cli {
+
+using namespace kg::runs;   // the runners this command drives
 
 namespace {
 

@@ -4,6 +4,7 @@
 // fit the point each foot sensor (left_ankle / right_ankle) turned about.
 #include "cli_commands.h"
 #include "cli_common.h"
+#include "cli_run_options.h"
 #include "runs/graph_edit.h"
 #include "runs/source_capture.h"
 
@@ -19,6 +20,8 @@
 #include <optional>
 
 namespace kg::cli {
+
+using namespace kg::runs;   // the runners this command drives
 
 namespace {
 

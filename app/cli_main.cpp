@@ -2,6 +2,7 @@
 // render, performer, calibrate.
 #include "cli_commands.h"
 #include "cli_common.h"
+#include "runs/run_error.h"
 
 #include "io/bounded_file.h"
 
@@ -111,5 +112,9 @@ int main(int argc, char** argv)
     } catch (const kg::cli::CliError& e) {
         kg::cli::printErr(QStringLiteral("kinegraph-cli: %1").arg(e.message));
         return e.code;
+    } catch (const kg::runs::RunError& e) {
+        // A runner's error (runs/run_error.h): the caller's request 2, a failed run 1.
+        kg::cli::printErr(QStringLiteral("kinegraph-cli: %1").arg(e.message));
+        return e.kind == kg::runs::RunError::Usage ? 2 : 1;
     }
 }

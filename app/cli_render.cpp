@@ -21,6 +21,8 @@
 #include <cstdio>
 
 namespace kg::cli {
+
+using namespace kg::runs;   // the runners this command drives
 namespace {
 
 struct FrameRange {

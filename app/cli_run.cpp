@@ -25,6 +25,8 @@
 #include <cstdio>
 
 namespace kg::cli {
+
+using namespace kg::runs;   // the runners this command drives
 namespace {
 
 struct ProbeRequest {

@@ -11,6 +11,7 @@
 // there. Prints `name: value unit` lines. Configure Release.
 #include "app/cli_commands.h"
 #include "app/cli_common.h"
+#include "runs/run_error.h"
 #include "fitting/ridge.h"
 
 #include <QCoreApplication>
@@ -58,6 +59,9 @@ int quietly(const std::function<int()>& f)
     try {
         rc = f();
     } catch (const kg::cli::CliError& e) {
+        std::fprintf(stderr, "kinegraph-bench-fit: %s\n", qPrintable(e.message));
+        rc = 1;
+    } catch (const kg::runs::RunError& e) {
         std::fprintf(stderr, "kinegraph-bench-fit: %s\n", qPrintable(e.message));
         rc = 1;
     }
@@ -123,6 +127,9 @@ int main(int argc, char** argv)
     try {
         rc = kg::cli::fitCommand(args);
     } catch (const kg::cli::CliError& e) {
+        std::fprintf(stderr, "kinegraph-bench-fit: %s\n", qPrintable(e.message));
+        rc = 1;
+    } catch (const kg::runs::RunError& e) {
         std::fprintf(stderr, "kinegraph-bench-fit: %s\n", qPrintable(e.message));
         rc = 1;
     }

@@ -14,11 +14,11 @@
 //     byte of a cycle's last record written to the pty (the emulator's --stamps) to
 //     the datagram of the frame that cycle made, received on loopback; the FASTRAK's
 //     own latency (~4 ms) is not in it.
-#include "app/cli_common.h"
 #include "runs/graph_edit.h"
 #include "runs/offline_run.h"
 #include "graph/frame_clock.h"
 #include "graph/graph_file.h"
+#include "graph/node_registry.h"
 #include "graph/scheduler.h"
 #include "net/osc_packet.h"
 #include "net/osc_sender.h"
@@ -122,11 +122,11 @@ void frameToWire(const NodeRegistry& registry)
     if (!loadGraph(path, doc).ok)
         qFatal("cannot load %s", qPrintable(path));
     Sink vmc, vrc;
-    cli::GraphEditor(doc, path).applySets({QStringLiteral("vmc.port=%1").arg(vmc.port()), "vmc.max_rate=1000",
+    runs::GraphEditor(doc, path).applySets({QStringLiteral("vmc.port=%1").arg(vmc.port()), "vmc.max_rate=1000",
                                            QStringLiteral("vrchat.port=%1").arg(vrc.port()), "vrchat.max_rate=1000"});
     constexpr int kFrames = 2000, kWarmup = 100;
     constexpr double kRate = 500;
-    std::unique_ptr<Plan> plan = cli::compileForRun(doc, nullptr, kRate, path);
+    std::unique_ptr<Plan> plan = runs::compileForRun(doc, nullptr, kRate, path);
     const int vmcOp = opIndex(*plan, "vmc"), vrcOp = opIndex(*plan, "vrchat"), poseOp = opIndex(*plan, "pose");
     Scheduler s;
     s.setProfileInterval(1);
@@ -192,17 +192,17 @@ void deviceToWire(const NodeRegistry& registry)
     if (!loadGraph(path, doc).ok)
         qFatal("cannot load %s", qPrintable(path));
     Sink vmc;
-    cli::GraphEditor(doc, path).applySets({"tracker.source=fastrak:" + link, "vmc.enabled=true",
+    runs::GraphEditor(doc, path).applySets({"tracker.source=fastrak:" + link, "vmc.enabled=true",
                                            QStringLiteral("vmc.port=%1").arg(vmc.port()), "vmc.max_rate=1000"});
-    std::unique_ptr<Plan> plan = cli::compileForRun(doc, nullptr, 40.0, path);
+    std::unique_ptr<Plan> plan = runs::compileForRun(doc, nullptr, 40.0, path);
     LiveSource* live = findLiveSource(*plan);
     if (!live)
         qFatal("no live source");
-    cli::OfflineRunOptions o;
+    runs::OfflineRunOptions o;
     o.frames = kFrames;
     o.rate = live->liveRate();
     o.label = path;
-    cli::runPlanLive(std::move(plan), *live, o, 20.0);
+    runs::runPlanLive(std::move(plan), *live, o, 20.0);
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
     vmc.stopNow();
     emu.terminate();

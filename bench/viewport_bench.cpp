@@ -14,8 +14,11 @@
 //                           playing, since it shows the frame number)
 // Backend: OpenGL when a context can be made (run under xvfb-run on a headless
 // machine), else Null (the recording cost without a driver), said in a '#' line.
-#include "app/cli_common.h"
+#include "graph/graph_file.h"
+#include "graph/node_registry.h"
+#include "nodes/builtin_library.h"
 #include "runs/offline_run.h"
+#include "runs/run_error.h"
 #include "graph/graph_document.h"
 #include "nodes/body/pose_channel.h"
 #include "ui/viewport/offscreen_viewport.h"
@@ -52,13 +55,14 @@ double median(std::vector<double> v)
 std::vector<nodes::ViewFrame> swordFrames(int count)
 {
     NodeRegistry registry;
-    cli::setUpRegistry(registry, {});
+    nodes::registerBuiltinNodes(registry);
     GraphDocument doc(registry);
-    cli::loadGraphOrThrow(QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph"), doc);
+    if (const GraphLoadResult load = loadGraph(QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword-fitted.kgraph"), doc); !load.ok)
+        throw runs::RunError{load.errorText()};
     auto channel = nodes::poseChannel(QStringLiteral("main"));
     std::vector<nodes::ViewFrame> frames;
     frames.reserve(size_t(count));
-    cli::OfflineRunOptions options;
+    runs::OfflineRunOptions options;
     options.frames = count;
     options.rate = 60.0;
     options.drainEvery = 1;
@@ -67,7 +71,7 @@ std::vector<nodes::ViewFrame> swordFrames(int count)
         if (channel->readLatest(&v))
             frames.push_back(v);
     };
-    cli::runPlanOffline(cli::compileForRun(doc, nullptr, 60.0, QStringLiteral("sword-fitted")), options);
+    runs::runPlanOffline(runs::compileForRun(doc, nullptr, 60.0, QStringLiteral("sword-fitted")), options);
     return frames;
 }
 
@@ -82,7 +86,7 @@ int main(int argc, char** argv)
     std::vector<nodes::ViewFrame> frames;
     try {
         frames = swordFrames(600);
-    } catch (const cli::CliError& e) {
+    } catch (const runs::RunError& e) {
         std::fprintf(stderr, "kinegraph-bench-viewport: %s\n", qPrintable(e.message));
         return 1;
     }

@@ -1,7 +1,7 @@
 // Leave-one-take-out evaluation (eval_cv.h).
 #include "eval_cv.h"
 
-#include "app/cli_common.h"
+#include "run_error.h"
 #include "fit_training.h"
 
 #include "body/fit_set.h"
@@ -16,7 +16,7 @@
 #include <limits>
 #include <memory>
 
-namespace kg::cli {
+namespace kg::runs {
 
 namespace {
 
@@ -135,12 +135,12 @@ CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& set
     const QStringList known{"constant", "heuristic", "graph", "paper", "learned", "smoothed"};
     for (const QString& e : setup.estimators)
         if (!known.contains(e))
-            throw CliError{QStringLiteral("eval --cv: --estimators: '%1' is not one of %2").arg(e, known.join(", ")), 2};
+            throw RunError{QStringLiteral("eval --cv: --estimators: '%1' is not one of %2").arg(e, known.join(", ")), RunError::Usage};
     if (takes.size() < 2)
-        throw CliError{QStringLiteral("eval --cv: needs at least two takes (--mocap A --mocap B ...)"), 2};
+        throw RunError{QStringLiteral("eval --cv: needs at least two takes (--mocap A --mocap B ...)"), RunError::Usage};
     std::vector<body::CaseSpec> cases;
     if (setup.estimators.contains("paper") && !body::sportCases(setup.sport, &cases))
-        throw CliError{QStringLiteral("eval --cv: --sport '%1': expected sword, bat or golf").arg(setup.sport), 2};
+        throw RunError{QStringLiteral("eval --cv: --sport '%1': expected sword, bat or golf").arg(setup.sport), RunError::Usage};
     auto say = [&](const QString& text) {
         if (progress)
             progress(text);
@@ -223,16 +223,16 @@ CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& set
 
     if (!setup.modelOut.isEmpty()) {
         if (!wantLearned)
-            throw CliError{QStringLiteral("eval --cv: --model-out needs the learned estimator in --estimators"), 2};
+            throw RunError{QStringLiteral("eval --cv: --model-out needs the learned estimator in --estimators"), RunError::Usage};
         body::SwivelModel model = body::fitSwivelModel(learned, &r.allTakes, setup.learnedFit);
         model.note = QStringLiteral("kinegraph-cli eval --cv %1 (effectors %2): %3").arg(setup.graphPath, effectorsName(setup.effectors), model.note);
         QString why;
         if (!model.save(setup.modelOut, &why))
-            throw CliError{why};
+            throw RunError{why};
     }
     if (!setup.setOut.isEmpty()) {
         if (!setup.estimators.contains("paper"))
-            throw CliError{QStringLiteral("eval --cv: --set-out needs the paper estimator in --estimators"), 2};
+            throw RunError{QStringLiteral("eval --cv: --set-out needs the paper estimator in --estimators"), RunError::Usage};
         std::vector<body::FitFrame> frames;
         for (const auto& t : paper)
             frames.insert(frames.end(), t.begin(), t.end());
@@ -242,7 +242,7 @@ CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& set
                        .arg(r.takes.join(", "));
         QString why;
         if (!set.save(setup.setOut, &why))
-            throw CliError{why};
+            throw RunError{why};
     }
 
     // Cells and pooled.
@@ -346,4 +346,4 @@ QJsonObject crossValidationJson(const CvResult& r, const CvSetup& setup)
                        {"all_takes", setup.modelOut.isEmpty() ? QJsonValue() : QJsonValue(learnedJson(r.allTakes))}};
 }
 
-} // namespace kg::cli
+} // namespace kg::runs

@@ -25,7 +25,7 @@
 // take's frames together (mean and p95 over the pooled frames; jitter the
 // frame-weighted mean of the takes').
 //
-// Control (main) thread. Errors throw CliError naming the take or graph.
+// Control (main) thread. Errors throw RunError naming the take or graph.
 #pragma once
 
 #include "eval_run.h"
@@ -36,7 +36,7 @@
 
 #include <functional>
 
-namespace kg::cli {
+namespace kg::runs {
 
 struct CvTake {
     QString label;                      // e.g. "02_07_iclone"
@@ -85,4 +85,4 @@ CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& set
 
 QJsonObject crossValidationJson(const CvResult& result, const CvSetup& setup);
 
-} // namespace kg::cli
+} // namespace kg::runs

@@ -2,7 +2,7 @@
 
 #include "graph/file_paths.h"
 
-#include "app/cli_common.h"
+#include "run_error.h"
 #include "graph_edit.h"
 
 #include "offline_run.h"
@@ -21,7 +21,7 @@
 #include <optional>
 #include <type_traits>
 
-namespace kg::cli {
+namespace kg::runs {
 
 namespace {
 
@@ -51,13 +51,13 @@ Pipeline findPipeline(GraphEditor& g, const QString& poseNode)
         if (l < 0)
             continue;
         if (p.ik[size_t(l)] != kInvalidNode)
-            throw CliError{QStringLiteral("%1: several body.two_bone_ik nodes for %2 (%3, %4)")
+            throw RunError{QStringLiteral("%1: several body.two_bone_ik nodes for %2 (%3, %4)")
                                .arg(g.path(), kLimbNames[l], g.name(p.ik[size_t(l)]), g.name(id))};
         p.ik[size_t(l)] = id;
     }
     for (int l = 0; l < body::kLimbCount; ++l)
         if (p.ik[size_t(l)] == kInvalidNode)
-            throw CliError{QStringLiteral("%1: the graph has no body.two_bone_ik node for %2").arg(g.path(), kLimbNames[l])};
+            throw RunError{QStringLiteral("%1: the graph has no body.two_bone_ik node for %2").arg(g.path(), kLimbNames[l])};
     return p;
 }
 
@@ -66,7 +66,7 @@ Link requireDriver(GraphEditor& g, NodeId node, const QString& port)
 {
     const std::optional<Link> l = g.driver(node, port);
     if (!l)
-        throw CliError{QStringLiteral("%1: %2.%3 is not connected").arg(g.path(), g.name(node), port)};
+        throw RunError{QStringLiteral("%1: %2.%3 is not connected").arg(g.path(), g.name(node), port)};
     return *l;
 }
 
@@ -147,7 +147,7 @@ public:
             if (!l)
                 requireDriver(g_, ik, "ua");   // throws, naming the port
             if (!fits)
-                throw CliError{QStringLiteral("%1: the IKs' ua inputs come from several nodes (%2, %3): expected one "
+                throw RunError{QStringLiteral("%1: the IKs' ua inputs come from several nodes (%2, %3): expected one "
                                               "swivel estimator").arg(g_.path(), g_.name(est), g_.name(l->fromNode))};
             est = l->fromNode;
         }
@@ -201,7 +201,7 @@ public:
                 trackerPorts << out.name;
         for (const QString& k : keep)
             if (!trackerPorts.contains(k))
-                throw CliError{QStringLiteral("eval: --trackers: '%1' is not a tracker (%2)").arg(k, trackerPorts.join(", ")), 2};
+                throw RunError{QStringLiteral("eval: --trackers: '%1' is not a tracker (%2)").arg(k, trackerPorts.join(", ")), RunError::Usage};
         std::vector<Link> cut;
         for (const Link& l : g_.doc().links())
             if (l.fromNode == p_.take && trackerPorts.contains(l.fromPort) && !keep.contains(l.fromPort))
@@ -247,7 +247,7 @@ void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, NodeId 
     if (!take::saveTake(info.dir().filePath(takeFile), shoes ? withShoeSensors(capture.take) : capture.take, &why)
         || (shoes && !take::saveTake(info.dir().filePath(truthFile), capture.take, &why))
         || !body::saveBodyFile(info.dir().filePath(bodyFile), capture.dims, &why))
-        throw CliError{QStringLiteral("--write-graph: %1").arg(why)};
+        throw RunError{QStringLiteral("--write-graph: %1").arg(why)};
     moveToDirectory(doc, info.absolutePath());   // the other files: the same, from the variant's folder
     const QVariant takeInput = g.param(p.take, "file"), bodyInput = g.param(p.performer, "file");
     const QVariant truthInput = g.param(truthTake, "file");
@@ -256,7 +256,7 @@ void writeVariant(GraphDocument& doc, GraphEditor& g, const Pipeline& p, NodeId 
         g.setParam(truthTake, "file", truthFile);
     g.setParam(p.performer, "file", bodyFile);
     if (!saveGraph(path, doc, &why))
-        throw CliError{QStringLiteral("--write-graph: %1").arg(why)};
+        throw RunError{QStringLiteral("--write-graph: %1").arg(why)};
     g.setParam(p.take, "file", takeInput);
     if (shoes)
         g.setParam(truthTake, "file", truthInput);
@@ -281,7 +281,7 @@ const char* effectorsName(Effectors e) { return e == Effectors::Mocap ? "mocap" 
 EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry)
 {
     if (!setup.allFrames && capture.twoHandedCount == 0)
-        throw CliError{QStringLiteral("%1: no two-handed frame in the take (use --frames all or a larger "
+        throw RunError{QStringLiteral("%1: no two-handed frame in the take (use --frames all or a larger "
                                       "--two-handed-threshold)")
                            .arg(capture.take.source)};
     // The capture goes to the graph in memory, as a file would (no temporary files).
@@ -296,14 +296,14 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     auto dims = std::make_shared<body::BodyDimensions>();
     QString why;
     if (!body::BodyDimensions::fromJson(capture.dims.toJson(), dims.get(), &why))
-        throw CliError{QStringLiteral("%1: body dimensions: %2").arg(capture.take.source, why)};
+        throw RunError{QStringLiteral("%1: body dimensions: %2").arg(capture.take.source, why)};
     const ScopedMemoryResource bodyInput(QStringLiteral("eval-body"), std::shared_ptr<const body::BodyDimensions>(dims));
     const QString takePath = takeInput.name(), bodyPath = bodyInput.name();
 
     GraphDocument doc(registry);
     const GraphLoadResult load = loadGraph(setup.graphPath, doc);
     if (!load.ok)
-        throw CliError{load.errors.first().text()};
+        throw RunError{load.errors.first().text()};
     GraphEditor g(doc, setup.graphPath);
     const Pipeline p = findPipeline(g, setup.poseNode);
     g.setParam(p.take, "file", takePath);
@@ -339,7 +339,7 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     if (swapEstimator) {
         QString why;
         if (doc.typeOf(est)->typeName != setup.estimatorType && !doc.replaceNode(est, setup.estimatorType, &why))
-            throw CliError{QStringLiteral("%1: %2").arg(setup.graphPath, why)};
+            throw RunError{QStringLiteral("%1: %2").arg(setup.graphPath, why)};
         for (auto it = setup.estimatorParams.begin(); it != setup.estimatorParams.end(); ++it)
             g.setParam(est, it.key(), it.value());
     }
@@ -417,7 +417,7 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     const OfflineRunResult result =
         runPlanOffline(compileForRun(doc, &probes, options.rate, setup.graphPath), options);
     if (std::int64_t(run.poses.size()) != frames)
-        throw CliError{QStringLiteral("%1: %2 of %3 poses came back from the run")
+        throw RunError{QStringLiteral("%1: %2 of %3 poses came back from the run")
                            .arg(setup.graphPath).arg(run.poses.size()).arg(frames)};
     run.problems = result.problems;
     if (setup.collectSwivelInputs) {
@@ -443,7 +443,7 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
         }
         for (int l = 0; l < body::kLimbCount; ++l)
             if (run.measuredUa[size_t(l)].size() != size_t(frames))
-                throw CliError{QStringLiteral("%1: %2 of %3 measured swivels came back").arg(setup.graphPath)
+                throw RunError{QStringLiteral("%1: %2 of %3 measured swivels came back").arg(setup.graphPath)
                                    .arg(run.measuredUa[size_t(l)].size()).arg(frames)};
     }
 
@@ -452,4 +452,4 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     return run;
 }
 
-} // namespace kg::cli
+} // namespace kg::runs

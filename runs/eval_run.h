@@ -50,7 +50,7 @@
 // EvalSetup::variantPath (`eval --write-graph`) saves it as a graph of its own.
 //
 // Errors (unreadable graph, missing or ambiguous nodes, a graph that does not
-// compile, no two-handed frame with frames = two-handed) throw CliError with one
+// compile, no two-handed frame with frames = two-handed) throw RunError with one
 // line naming the culprit. Control (main) thread.
 #pragma once
 
@@ -66,7 +66,7 @@ namespace kg {
 class NodeRegistry;
 }
 
-namespace kg::cli {
+namespace kg::runs {
 
 enum class Baseline { None, Constant, Heuristic, Oracle };
 enum class Effectors { Mocap, Pipeline };
@@ -103,4 +103,4 @@ struct EvalRun {
 
 EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry);
 
-} // namespace kg::cli
+} // namespace kg::runs

@@ -1,7 +1,7 @@
 // The sport report of kinegraph-cli fit (fit_report.h).
 #include "fit_report.h"
 
-#include "app/cli_common.h"
+#include "run_error.h"
 
 #include "fitting/degree_selection.h"
 #include "fitting/diagnostics.h"
@@ -12,7 +12,7 @@
 #include <QDir>
 #include <QSaveFile>
 
-namespace kg::cli {
+namespace kg::runs {
 
 namespace {
 
@@ -38,7 +38,7 @@ void figure(const QString& path, const fitting::PlotSpec& spec)
 {
     QString why;
     if (!fitting::writeSvg(path, spec, &why))
-        throw CliError{why};
+        throw RunError{why};
 }
 
 // The 3 x 6 grid of r(UA, channel), the collinear pairs, the eligible channels.
@@ -85,7 +85,7 @@ void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vect
                       const SportReportSetup& setup, const std::function<void(int, int)>& progress)
 {
     if (!QDir().mkpath(setup.dir))
-        throw CliError{QStringLiteral("%1: cannot make the folder").arg(setup.dir)};
+        throw RunError{QStringLiteral("%1: cannot make the folder").arg(setup.dir)};
     const QDir dir(setup.dir);
     fitting::MarkdownTable summary({"case", "limb", "n", "x", "degree", "R²", "adj. R²", "res. SD (deg)", "CV degree",
                                 "CV adj. R²", "stepwise", "stepwise adj. R²"},
@@ -190,7 +190,7 @@ void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vect
     QSaveFile f(dir.filePath("report.md"));
     const QByteArray text = md.toUtf8();
     if (!f.open(QIODevice::WriteOnly) || f.write(text) != text.size() || !f.commit())
-        throw CliError{QStringLiteral("%1: cannot write: %2").arg(dir.filePath("report.md"), f.errorString())};
+        throw RunError{QStringLiteral("%1: cannot write: %2").arg(dir.filePath("report.md"), f.errorString())};
 }
 
-} // namespace kg::cli
+} // namespace kg::runs

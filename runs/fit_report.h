@@ -10,7 +10,7 @@
 //   - two SVG figures per fitted formula: UA vs x with the curve, residuals vs
 //     predicted.
 // Written as DIR/report.md and DIR/case<k>_<limb>_{fit,residuals}.svg (k from 1,
-// in case order). Control (main) thread; throws CliError on a write failure.
+// in case order). Control (main) thread; throws RunError on a write failure.
 #pragma once
 
 #include "body/fit_set.h"
@@ -21,7 +21,7 @@
 #include <functional>
 #include <vector>
 
-namespace kg::cli {
+namespace kg::runs {
 
 struct SportReportSetup {
     QString dir;
@@ -36,4 +36,4 @@ struct SportReportSetup {
 void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vector<body::CaseSpec>& cases,
                       const SportReportSetup& setup, const std::function<void(int, int)>& progress);
 
-} // namespace kg::cli
+} // namespace kg::runs

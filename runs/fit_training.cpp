@@ -1,7 +1,10 @@
 // The training run of kinegraph-cli fit's sport mode (fit_training.h).
 #include "fit_training.h"
 
-#include "app/cli_common.h"
+#include "graph/node_registry.h"
+#include "nodes/builtin_library.h"
+
+#include "run_error.h"
 
 #include "offline_run.h"
 
@@ -13,7 +16,7 @@
 #include <cmath>
 #include <type_traits>
 
-namespace kg::cli {
+namespace kg::runs {
 
 namespace {
 
@@ -22,10 +25,10 @@ NodeId add(GraphDocument& doc, const QString& type, const QString& name, const Q
     QString why;
     const NodeId id = doc.addNode(type, name, &why);
     if (id == kInvalidNode)
-        throw CliError{QStringLiteral("fit: internal graph: %1").arg(why)};
+        throw RunError{QStringLiteral("fit: internal graph: %1").arg(why)};
     for (auto it = params.begin(); it != params.end(); ++it)
         if (!doc.setParam(id, it.key(), it.value(), &why))
-            throw CliError{QStringLiteral("fit: %1").arg(why)};
+            throw RunError{QStringLiteral("fit: %1").arg(why)};
     return id;
 }
 
@@ -33,7 +36,7 @@ void wire(GraphDocument& doc, NodeId a, const char* ap, NodeId b, const char* bp
 {
     const LinkCheck c = doc.connectPorts({a, ap, b, bp});
     if (!c.ok())
-        throw CliError{QStringLiteral("fit: internal graph: %1").arg(c.message)};
+        throw RunError{QStringLiteral("fit: internal graph: %1").arg(c.message)};
 }
 
 } // namespace
@@ -46,7 +49,7 @@ TrainingTake trainingTakeFromCapture(const capture::VirtualCapture& c, const QSt
     auto dims = std::make_shared<body::BodyDimensions>();
     QString why;
     if (!body::BodyDimensions::fromJson(c.dims.toJson(), dims.get(), &why))
-        throw CliError{QStringLiteral("fit: %1: body dimensions: %2").arg(label, why)};
+        throw RunError{QStringLiteral("fit: %1: body dimensions: %2").arg(label, why)};
     t.takeInput = std::make_shared<const ScopedMemoryResource>(
         QStringLiteral("fit-take"), std::make_shared<const take::Take>(take::canonicalTake(c.take)));
     t.bodyInput = std::make_shared<const ScopedMemoryResource>(QStringLiteral("fit-body"),
@@ -61,7 +64,7 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
 {
     const bool golf = sport == "golf";
     NodeRegistry registry;
-    setUpRegistry(registry, {});
+    nodes::registerBuiltinNodes(registry);   // the training graph uses built-in types only
     GraphDocument doc(registry);
     auto absolute = [](const QString& path) { return isMemoryResource(path) ? path : QFileInfo(path).absoluteFilePath(); };
     const NodeId take = add(doc, "source.take", "take", {{"file", absolute(t.takePath)}});
@@ -173,7 +176,7 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
     const std::vector<QString>&us = c.upperState, &ls = c.lowerState;
     const std::vector<double>&ut = c.upperTravel, &lt = c.lowerTravel;
     if (segs[0].empty())
-        throw CliError{QStringLiteral("fit: %1: no frames").arg(t.label)};
+        throw RunError{QStringLiteral("fit: %1: no frames").arg(t.label)};
 
     const std::array<Transform, 3> calibration{segs[0][0], segs[1][0], segs[2][0]};
     TrainingFrames out;
@@ -192,10 +195,10 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
         usable += keep && valid[0][f] > 0.5 ? 1 : 0;
     }
     if (usable == 0)
-        throw CliError{QStringLiteral("fit: %1 has no usable elbow/knee tracker frames (left_elbow, ...): nothing to fit against")
+        throw RunError{QStringLiteral("fit: %1 has no usable elbow/knee tracker frames (left_elbow, ...): nothing to fit against")
                            .arg(t.label)};
 
     return out;
 }
 
-} // namespace kg::cli
+} // namespace kg::runs

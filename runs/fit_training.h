@@ -6,7 +6,7 @@
 // relative to the take's first frame (the calibration pose).
 //
 // Control (main) thread. Errors (a graph that does not compile, a take without
-// frames or without elbow/knee trackers) throw CliError naming the take.
+// frames or without elbow/knee trackers) throw RunError naming the take.
 #pragma once
 
 #include "body/fit_set.h"
@@ -20,7 +20,7 @@
 #include <memory>
 #include <vector>
 
-namespace kg::cli {
+namespace kg::runs {
 
 struct TrainingTake {
     QString takePath;                 // take CSV, or a "memory:" take (a converted mocap file)
@@ -39,7 +39,7 @@ struct TrainingFrames {
 
 // A virtual capture's take and body as a training take, handed to the training
 // graph in memory as files would read back (the body round-trips its JSON); every
-// frame usable. `label` names it in messages. Throws CliError on a body that does
+// frame usable. `label` names it in messages. Throws RunError on a body that does
 // not read back.
 TrainingTake trainingTakeFromCapture(const capture::VirtualCapture& capture, const QString& label);
 
@@ -47,4 +47,4 @@ TrainingTake trainingTakeFromCapture(const capture::VirtualCapture& capture, con
 TrainingFrames runTraining(const TrainingTake& take, const QString& sport,
                            const std::function<void(std::int64_t, std::int64_t)>& progress);
 
-} // namespace kg::cli
+} // namespace kg::runs

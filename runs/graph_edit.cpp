@@ -1,8 +1,8 @@
 #include "graph_edit.h"
 
-#include "app/cli_common.h"
+#include "run_error.h"
 
-namespace kg::cli {
+namespace kg::runs {
 
 QList<NodeId> GraphEditor::nodesOfType(const QString& type) const
 {
@@ -24,19 +24,19 @@ NodeId GraphEditor::single(const QString& type, const QString& wanted, const QSt
     if (!wanted.isEmpty()) {
         const NodeId id = doc_.findNode(wanted);
         if (id == kInvalidNode)
-            throw CliError{QStringLiteral("%1: no node named '%2'").arg(path_, wanted)};
+            throw RunError{QStringLiteral("%1: no node named '%2'").arg(path_, wanted)};
         if (doc_.node(id)->type != type)
-            throw CliError{QStringLiteral("%1: node '%2' is a %3, not a %4").arg(path_, wanted, doc_.node(id)->type, type)};
+            throw RunError{QStringLiteral("%1: node '%2' is a %3, not a %4").arg(path_, wanted, doc_.node(id)->type, type)};
         return id;
     }
     const QList<NodeId> ids = nodesOfType(type);
     if (ids.isEmpty())
-        throw CliError{QStringLiteral("%1: the graph has no %2 node").arg(path_, type)};
+        throw RunError{QStringLiteral("%1: the graph has no %2 node").arg(path_, type)};
     if (ids.size() > 1) {
         QStringList names;
         for (NodeId id : ids)
             names << name(id);
-        throw CliError{QStringLiteral("%1: the graph has several %2 nodes (%3)%4")
+        throw RunError{QStringLiteral("%1: the graph has several %2 nodes (%3)%4")
                            .arg(path_, type, names.join(", "),
                                 option.isEmpty() ? QString() : QStringLiteral("; pick one with %1").arg(option))};
     }
@@ -55,7 +55,7 @@ void GraphEditor::setParam(NodeId id, const QString& param, const QVariant& valu
 {
     QString why;
     if (!doc_.setParam(id, param, value, &why))
-        throw CliError{QStringLiteral("%1: %2.%3: %4").arg(path_, name(id), param, why)};
+        throw RunError{QStringLiteral("%1: %2.%3: %4").arg(path_, name(id), param, why)};
 }
 
 NodeId GraphEditor::add(const QString& type, const QString& wanted)
@@ -63,7 +63,7 @@ NodeId GraphEditor::add(const QString& type, const QString& wanted)
     QString why;
     const NodeId id = doc_.addNode(type, doc_.findNode(wanted) == kInvalidNode ? wanted : doc_.uniqueName(wanted), &why);
     if (id == kInvalidNode)
-        throw CliError{QStringLiteral("%1: cannot add a %2 node: %3").arg(path_, type, why)};
+        throw RunError{QStringLiteral("%1: cannot add a %2 node: %3").arg(path_, type, why)};
     return id;
 }
 
@@ -78,7 +78,7 @@ void GraphEditor::connect(NodeId fromNode, const QString& fromPort, NodeId toNod
     disconnect(toNode, toPort);
     const LinkCheck c = doc_.connectPorts(Link{fromNode, fromPort, toNode, toPort});
     if (!c.ok())
-        throw CliError{QStringLiteral("%1: %2").arg(path_, c.message)};
+        throw RunError{QStringLiteral("%1: %2").arg(path_, c.message)};
 }
 
 void GraphEditor::applySets(const QStringList& sets)
@@ -86,15 +86,23 @@ void GraphEditor::applySets(const QStringList& sets)
     for (const QString& s : sets) {
         const qsizetype eq = s.indexOf('=');
         if (eq < 0)
-            throw CliError{QStringLiteral("--set '%1': expected NODE.PARAM=VALUE").arg(s)};
+            throw RunError{QStringLiteral("--set '%1': expected NODE.PARAM=VALUE").arg(s)};
         const auto [nodeName, param] = splitDotted(s.left(eq), "--set NODE.PARAM=VALUE");
         const NodeId id = doc_.findNode(nodeName);
         if (id == kInvalidNode)
-            throw CliError{QStringLiteral("--set '%1': the graph has no node named '%2'").arg(s, nodeName)};
+            throw RunError{QStringLiteral("--set '%1': the graph has no node named '%2'").arg(s, nodeName)};
         QString why;
         if (!doc_.setParam(id, param, s.mid(eq + 1), &why))
-            throw CliError{QStringLiteral("--set '%1': %2").arg(s, why)};
+            throw RunError{QStringLiteral("--set '%1': %2").arg(s, why)};
     }
 }
 
-} // namespace kg::cli
+std::pair<QString, QString> splitDotted(const QString& text, const QString& what)
+{
+    const qsizetype dot = text.indexOf('.');
+    if (dot <= 0 || dot == text.size() - 1)
+        throw RunError{QStringLiteral("'%1' is not of the form %2").arg(text, what)};
+    return {text.left(dot), text.mid(dot + 1)};
+}
+
+} // namespace kg::runs

@@ -1,13 +1,14 @@
 // Graph look-ups and edits for kinegraph-cli's commands that rewire a loaded graph
-// (run --bvh-out, eval). Every failure throws CliError with one line naming the
+// (run --bvh-out, eval). Every failure throws RunError with one line naming the
 // graph file and the node or port. Control (main) thread.
 #pragma once
 
 #include "graph/graph_document.h"
 
 #include <optional>
+#include <utility>
 
-namespace kg::cli {
+namespace kg::runs {
 
 class GraphEditor {
 public:
@@ -39,4 +40,8 @@ private:
     QString path_;
 };
 
-} // namespace kg::cli
+// Splits "node.rest" at the first '.'; throws RunError naming `what` ("--set
+// NODE.PARAM=VALUE") when it is not of that form.
+std::pair<QString, QString> splitDotted(const QString& text, const QString& what);
+
+} // namespace kg::runs

@@ -1,5 +1,5 @@
 // Mocap input for kinegraph-cli's convert and eval: read a BVH or CMU ASF/AMC file,
-// bind a rig, make the virtual capture. Control (main) thread; throws CliError
+// bind a rig, make the virtual capture. Control (main) thread; throws RunError
 // naming the culprit (file, rig, option).
 #pragma once
 
@@ -7,12 +7,10 @@
 #include "mocap/rig_binding.h"
 #include "capture/virtual_capture.h"
 
-#include <QCommandLineParser>
-
 #include <QString>
 #include <QStringList>
 
-namespace kg::cli {
+namespace kg::runs {
 
 struct MocapInput {
     mocap::MotionClip clip;
@@ -26,14 +24,4 @@ struct MocapInput {
 // detected among the built-in rigs when both are empty.
 MocapInput loadMocap(const QString& path, const QString& asf, const QString& rigName, const QString& rigFile);
 
-// The options shared by convert and eval: --asf, --rig, --rig-file,
-// --two-handed-threshold M (default 0.25), --calibration-frame N, --frames-from A,
-// --frames-to B (mocap frames, 0-based, inclusive).
-void addMocapOptions(QCommandLineParser& parser);
-// loadMocap with --asf, --rig and --rig-file.
-MocapInput loadMocap(const QString& path, const QCommandLineParser& parser);
-// The virtual capture's options from those flags; `command` names the command in
-// messages ("eval: --frames-to 'x' is not a frame number").
-capture::VirtualOptions virtualOptionsFrom(const QCommandLineParser& parser, const QString& command);
-
-} // namespace kg::cli
+} // namespace kg::runs

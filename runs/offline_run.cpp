@@ -11,7 +11,7 @@
 #include <chrono>
 #include <thread>
 
-namespace kg::cli {
+namespace kg::runs {
 
 std::unique_ptr<Plan> compileForRun(const GraphDocument& doc, const ProbeSet* probes, double rate, const QString& label)
 {
@@ -21,7 +21,7 @@ std::unique_ptr<Plan> compileForRun(const GraphDocument& doc, const ProbeSet* pr
         QString msg = QStringLiteral("%1: %2").arg(label, compiled.errors.first().message);
         if (compiled.errors.size() > 1)
             msg += QStringLiteral(" (and %1 more errors)").arg(compiled.errors.size() - 1);
-        throw CliError{msg};
+        throw RunError{msg};
     }
     return std::move(compiled.plan);
 }
@@ -48,7 +48,7 @@ void finishRun(Scheduler& scheduler, const OfflineRunOptions& o, OfflineRunResul
                 result.streams << out->streamStatus();
         }
     if (!outputErrors.isEmpty())
-        throw CliError{o.label.isEmpty() ? outputErrors.first() : QStringLiteral("%1: %2").arg(o.label, outputErrors.first())};
+        throw RunError{o.label.isEmpty() ? outputErrors.first() : QStringLiteral("%1: %2").arg(o.label, outputErrors.first())};
 }
 
 } // namespace
@@ -56,7 +56,7 @@ void finishRun(Scheduler& scheduler, const OfflineRunOptions& o, OfflineRunResul
 OfflineRunResult runPlanOffline(std::unique_ptr<Plan> plan, const OfflineRunOptions& o)
 {
     if (!isGraphRate(o.rate))
-        throw CliError{QStringLiteral("%1 Hz is not a graph rate: expected %2").arg(o.rate).arg(graphRateRule()), 2};
+        throw RunError{QStringLiteral("%1 Hz is not a graph rate: expected %2").arg(o.rate).arg(graphRateRule()), RunError::Usage};
     OfflineRunResult result;
     Scheduler scheduler;
     scheduler.submit(std::move(plan));
@@ -121,7 +121,7 @@ OfflineRunResult runPlanLive(std::unique_ptr<Plan> plan, LiveSource& source, con
     if (o.drain)
         o.drain();
     if (!stalled.isEmpty())
-        throw CliError{QStringLiteral("%1: no frame for %2 s after %3 frames: %4").arg(o.label).arg(stallSeconds).arg(result.frames).arg(stalled)};
+        throw RunError{QStringLiteral("%1: no frame for %2 s after %3 frames: %4").arg(o.label).arg(stallSeconds).arg(result.frames).arg(stalled)};
     if (o.progress)
         o.progress(result.frames, o.frames);
     finishRun(scheduler, o, &result);
@@ -194,4 +194,4 @@ OfflineRunResult runPlanPaced(std::unique_ptr<Plan> plan, const OfflineRunOption
     return result;
 }
 
-} // namespace kg::cli
+} // namespace kg::runs

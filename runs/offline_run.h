@@ -1,11 +1,11 @@
 // The one way a batch command (run, eval, fit) runs a graph: compile it, run it
 // offline, drain the caller's probes as it goes, and collect what the nodes report.
-// Control (main) thread; errors throw CliError with one line naming the graph.
+// Control (main) thread; errors throw RunError with one line naming the graph.
 #pragma once
 
 #include "graph/graph_rate.h"
 
-#include "app/cli_common.h"
+#include "run_error.h"
 
 #include "graph/plan.h"
 
@@ -25,7 +25,7 @@ namespace kg::nodes {
 class LiveOutput;
 }
 
-namespace kg::cli {
+namespace kg::runs {
 
 // Compiles `doc` with `probes` tapped, at `rate`. Throws "LABEL: first error" (and
 // "(and N more errors)").
@@ -83,4 +83,4 @@ nodes::LiveOutput* findLiveOutput(const Plan& plan);
 // run's exactly. Drains and finishes as offline.
 OfflineRunResult runPlanPaced(std::unique_ptr<Plan> plan, const OfflineRunOptions& options);
 
-} // namespace kg::cli
+} // namespace kg::runs

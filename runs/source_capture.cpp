@@ -10,7 +10,7 @@
 
 #include <cmath>
 
-namespace kg::cli {
+namespace kg::runs {
 
 NodeId findTrackerSource(const GraphEditor& g, const QString& name, const QString& option)
 {
@@ -18,9 +18,9 @@ NodeId findTrackerSource(const GraphEditor& g, const QString& name, const QStrin
     if (!name.isEmpty()) {
         const NodeId id = doc.findNode(name);
         if (id == kInvalidNode)
-            throw CliError{QStringLiteral("%1: %2 '%3': the graph has no node of that name").arg(g.path(), option, name)};
+            throw RunError{QStringLiteral("%1: %2 '%3': the graph has no node of that name").arg(g.path(), option, name)};
         if (!trackerSourceTypes().contains(doc.node(id)->type))
-            throw CliError{QStringLiteral("%1: %2 '%3': a %4 is not a tracker source (%5)")
+            throw RunError{QStringLiteral("%1: %2 '%3': a %4 is not a tracker source (%5)")
                                .arg(g.path(), option, name, doc.node(id)->type, trackerSourceTypes().join(", "))};
         return id;
     }
@@ -28,12 +28,12 @@ NodeId findTrackerSource(const GraphEditor& g, const QString& name, const QStrin
     for (const QString& type : trackerSourceTypes())
         ids << g.nodesOfType(type);
     if (ids.isEmpty())
-        throw CliError{QStringLiteral("%1: the graph has no tracker source (%2)").arg(g.path(), trackerSourceTypes().join(", "))};
+        throw RunError{QStringLiteral("%1: the graph has no tracker source (%2)").arg(g.path(), trackerSourceTypes().join(", "))};
     if (ids.size() > 1) {
         QStringList names;
         for (NodeId id : ids)
             names << g.name(id);
-        throw CliError{QStringLiteral("%1: the graph has several tracker sources (%2); pick one with %3")
+        throw RunError{QStringLiteral("%1: the graph has several tracker sources (%2); pick one with %3")
                            .arg(g.path(), names.join(", "), option)};
     }
     return ids.first();
@@ -81,11 +81,11 @@ SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptu
     if (o.rate == 0)
         o.rate = doc.rate();
     if (!isGraphRate(o.rate))
-        throw CliError{QStringLiteral("--rate %1: not a graph rate: expected %2").arg(o.rate).arg(graphRateRule()), 2};
+        throw RunError{QStringLiteral("--rate %1: not a graph rate: expected %2").arg(o.rate).arg(graphRateRule()), RunError::Usage};
     if (!std::isfinite(o.start) || o.start < 0 || o.start > 1e6)
-        throw CliError{QStringLiteral("--start %1: not a time in seconds (0 to 1e6)").arg(o.start), 2};
+        throw RunError{QStringLiteral("--start %1: not a time in seconds (0 to 1e6)").arg(o.start), RunError::Usage};
     if (!std::isfinite(o.seconds) || o.seconds <= 0 || o.seconds > 3600)
-        throw CliError{QStringLiteral("--seconds %1: not a duration in seconds (above 0, at most 3600)").arg(o.seconds), 2};
+        throw RunError{QStringLiteral("--seconds %1: not a duration in seconds (above 0, at most 3600)").arg(o.seconds), RunError::Usage};
     // Keep the source and what it depends on.
     QSet<NodeId> keep{source};
     for (bool grew = true; grew;) {
@@ -107,7 +107,7 @@ SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptu
     ProbeSet probes;
     TrackerCollector collector(doc, source, probes, 4 * kDrainEvery);
     if (collector.taps().empty())
-        throw CliError{QStringLiteral("%1: %2 has no tracker outputs").arg(label, out.sourceName)};
+        throw RunError{QStringLiteral("%1: %2 has no tracker outputs").arg(label, out.sourceName)};
     std::unique_ptr<Plan> plan = compileForRun(doc, &probes, o.rate, label);
     // A live source runs in real time at the device's rate (compiled again at it while
     // the first plan holds the device); frame times are then the device's clock.
@@ -134,9 +134,9 @@ SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptu
     else
         runPlanOffline(std::move(plan), options);
     if (collector.dropped() > 0)
-        throw CliError{QStringLiteral("%1: %2: %3 samples lost from the probes").arg(label, out.sourceName).arg(collector.dropped())};
+        throw RunError{QStringLiteral("%1: %2: %3 samples lost from the probes").arg(label, out.sourceName).arg(collector.dropped())};
     if (collector.finishedAt() >= 0)
-        throw CliError{QStringLiteral("%1: %2 finished at %3 s, inside the window %4 to %5 s (a take too short, or "
+        throw RunError{QStringLiteral("%1: %2 finished at %3 s, inside the window %4 to %5 s (a take too short, or "
                                       "--start too late)")
                            .arg(label, out.sourceName)
                            .arg(collector.finishedAt(), 0, 'f', 3)
@@ -150,30 +150,4 @@ SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptu
     return out;
 }
 
-void addCaptureOptions(QCommandLineParser& p, const QString& defaultSeconds)
-{
-    p.addOption({"seconds", QStringLiteral("Length of the window (default %1).").arg(defaultSeconds), "S", defaultSeconds});
-    p.addOption({"start", "Graph time the window starts at (default 0).", "S", "0"});
-    p.addOption({"rate", graphRateHelp() + QStringLiteral(" A live source runs at its device's rate."), "HZ"});
-    p.addOption({"source", "The tracker source node (when the graph has several).", "NODE"});
-}
-
-double numberOption(const QCommandLineParser& p, const QString& option, const QString& what, const QString& command)
-{
-    bool ok = false;
-    const double v = p.value(option).toDouble(&ok);
-    if (!ok || !std::isfinite(v))
-        throw CliError{QStringLiteral("%1: --%2 '%3' is not %4").arg(command, option, p.value(option), what), 2};
-    return v;
-}
-
-SourceCaptureOptions captureOptionsFrom(const QCommandLineParser& p, const QString& command)
-{
-    SourceCaptureOptions o;
-    o.seconds = numberOption(p, "seconds", "a duration in seconds", command);
-    o.start = numberOption(p, "start", "a time in seconds", command);
-    o.rate = graphRateOverride(p, command);   // 0: the graph's
-    return o;
-}
-
-} // namespace kg::cli
+} // namespace kg::runs

@@ -10,7 +10,7 @@
 // in real time at the device's rate, frame 0 at its first cycle -- and keeps the
 // frames whose time t satisfies start <= t < start + seconds. A source with a `finished` output (source.take)
 // must not finish inside the window: the held last frame is no capture.
-// Errors throw CliError with one line naming the graph and the node or option.
+// Errors throw RunError with one line naming the graph and the node or option.
 // Control (main) thread.
 #pragma once
 
@@ -18,14 +18,13 @@
 
 #include "graph/probe.h"
 
-#include <QCommandLineParser>
 #include <QString>
 
 #include <map>
 #include <memory>
 #include <vector>
 
-namespace kg::cli {
+namespace kg::runs {
 
 inline const QStringList& trackerSourceTypes()
 {
@@ -75,16 +74,8 @@ struct SourceCapture {
     std::map<QString, std::vector<TrackerSample>> samples;   // by tracker (output port)
 };
 
-// The capture window's options (--seconds, --start, --rate, --source) of a command
-// that captures a graph's tracker source (calibrate, foot-pivot), and their values;
-// a bad one throws CliError (code 2) naming `command` and the option.
-void addCaptureOptions(QCommandLineParser& p, const QString& defaultSeconds);
-SourceCaptureOptions captureOptionsFrom(const QCommandLineParser& p, const QString& command);
-// A finite number option; else CliError (code 2): "COMMAND: --OPTION 'TEXT' is not WHAT".
-double numberOption(const QCommandLineParser& p, const QString& option, const QString& what, const QString& command);
-
 // `label` is the graph file, first in messages. Modifies `doc` (see above).
 SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptureOptions& options,
                                    const QString& label);
 
-} // namespace kg::cli
+} // namespace kg::runs

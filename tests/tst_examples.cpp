@@ -60,7 +60,7 @@ private slots:
         for (NodeId id : doc.nodeIds())
             if (doc.node(id)->type == QLatin1String("source.tracker")
                 && !doc.node(id)->params.value("source").toString().startsWith("take:"))
-                cli::GraphEditor(doc, path).applySets({QStringLiteral("%1.source=take:%2")
+                runs::GraphEditor(doc, path).applySets({QStringLiteral("%1.source=take:%2")
                                                            .arg(doc.node(id)->name, KG_SOURCE_DIR "/examples/takes/sword-02_07.csv")});
         // A streaming output sends to a port this test listens on (what it sends:
         // tst_live_receivers), so nothing refuses it.
@@ -69,7 +69,7 @@ private slots:
         QVERIFY2(sink.bind("127.0.0.1", 0, &sinkError), qPrintable(sinkError));
         for (NodeId id : doc.nodeIds())
             if (doc.node(id)->type == QLatin1String("io.vmc_out") || doc.node(id)->type == QLatin1String("io.vrchat_trackers"))
-                cli::GraphEditor(doc, path).applySets({QStringLiteral("%1.port=%2").arg(doc.node(id)->name).arg(sink.port())});
+                runs::GraphEditor(doc, path).applySets({QStringLiteral("%1.port=%2").arg(doc.node(id)->name).arg(sink.port())});
         Scheduler s;
         s.submit(test::compileOrFail(doc));
         QCOMPARE(s.runOffline(600, 60.0), 600);

@@ -155,11 +155,11 @@ private slots:
         const QString graph = QStringLiteral(KG_SOURCE_DIR "/examples/graphs/live-fastrak.kgraph");
         cli::loadGraphOrThrow(graph, doc);
         const QString source = QStringLiteral("fastrak:%1?gap=0&reset=0.05&stall=0.2&lost=1.5").arg(emu.link);
-        cli::GraphEditor(doc, graph).applySets({QStringLiteral("tracker.source=") + source});
+        runs::GraphEditor(doc, graph).applySets({QStringLiteral("tracker.source=") + source});
         ProbeSet probes;
         const NodeId tracker = doc.findNode("tracker");
         auto shoulder = probes.add(tracker, "shoulder", typeId<TrackerSample>(), 1 << 14);
-        std::unique_ptr<Plan> plan = cli::compileForRun(doc, &probes, 40.0, graph);
+        std::unique_ptr<Plan> plan = runs::compileForRun(doc, &probes, 40.0, graph);
         LiveSource* live = findLiveSource(*plan);
         QVERIFY(live);
         DeviceUri uri;

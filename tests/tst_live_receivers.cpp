@@ -91,7 +91,7 @@ class TestLiveReceivers : public QObject {
         const GraphLoadResult r = loadGraph(graph, doc);
         if (!r.ok)
             return {};
-        cli::GraphEditor(doc, graph).applySets({"vmc.enabled=false", "vrchat.enabled=false"});
+        runs::GraphEditor(doc, graph).applySets({"vmc.enabled=false", "vrchat.enabled=false"});
         ProbeSet probes;
         auto pose = probes.add(doc.findNode("pose"), "pose", typeId<Pose>(), std::size_t(frames));
         auto left = probes.add(doc.findNode("feet"), "left_foot_frame", typeId<Transform>(), std::size_t(frames));
@@ -289,7 +289,7 @@ private slots:
         // sender's clock names (k / rate may round below the take's own time).
         GraphDocument ref(registry_);
         QVERIFY(loadGraph(sword, ref).ok);
-        cli::GraphEditor(ref, sword).applySets({"take.start=1e-7"});
+        runs::GraphEditor(ref, sword).applySets({"take.start=1e-7"});
         ProbeSet refProbes;
         auto refRing = refProbes.add(ref.findNode("pose"), "pose", typeId<Pose>(), frames);
         Scheduler s;
@@ -305,19 +305,19 @@ private slots:
         QVERIFY2(loaded.ok, qPrintable(loaded.errorText()));
         ProbeSet probes;
         auto ring = probes.add(doc.findNode("pose"), "pose", typeId<Pose>(), 4 * 256);
-        std::unique_ptr<Plan> plan = cli::compileForRun(doc, &probes, rate, livePath);
+        std::unique_ptr<Plan> plan = runs::compileForRun(doc, &probes, rate, livePath);
         LiveSource* live = findLiveSource(*plan);
         QVERIFY(live);
         QProcess sender;
         startPython(sender, "vmc_send_take.py",
                     {"--port", QString::number(port), "--take", takeCsv, "--frames", QString::number(frames), "--pace", "120"});
         std::vector<Pose> got;
-        cli::OfflineRunOptions o;
+        runs::OfflineRunOptions o;
         o.frames = frames;
         o.rate = rate;
         o.label = livePath;
         o.drain = [&] { ring->drain([&](std::int64_t, double, const void* v) { got.push_back(*static_cast<const Pose*>(v)); }); };
-        const cli::OfflineRunResult result = cli::runPlanLive(std::move(plan), *live, o, 20.0);
+        const runs::OfflineRunResult result = runs::runPlanLive(std::move(plan), *live, o, 20.0);
         QVERIFY(sender.waitForFinished(30000));
         qInfo("%s; %s", sender.readAll().trimmed().constData(), qPrintable(result.liveStatus));
         QCOMPARE(int(got.size()), frames);

@@ -64,11 +64,11 @@ std::vector<Pose> runPoses(const QString& graph, const QStringList& sets, int fr
     nodes::registerBuiltinNodes(registry);
     GraphDocument doc(registry);
     cli::loadGraphOrThrow(graph, doc);
-    cli::GraphEditor(doc, graph).applySets(sets);
+    runs::GraphEditor(doc, graph).applySets(sets);
     ProbeSet probes;
     auto ring = probes.add(doc.findNode("pose"), "pose", typeId<Pose>(), std::size_t(frames) + 16);
     Scheduler s;
-    s.submit(cli::compileForRun(doc, &probes, 60.0, graph));
+    s.submit(runs::compileForRun(doc, &probes, 60.0, graph));
     s.runOffline(frames, 60.0);
     std::vector<Pose> poses;
     ring->drain([&](std::int64_t, double, const void* v) { poses.push_back(*static_cast<const Pose*>(v)); });
@@ -200,7 +200,7 @@ private slots:
         NodeRegistry registry;
         nodes::registerBuiltinNodes(registry);
         GraphDocument doc(registry);
-        cli::GraphEditor g(doc, "test");
+        runs::GraphEditor g(doc, "test");
         const NodeId src = g.add("source.take", "take");
         g.setParam(src, "file", kSwordTake);
         const NodeId rec = g.add("io.take_recorder", "rec");
@@ -212,7 +212,7 @@ private slots:
         auto frames = probes.add(rec, "frames", typeId<Scalar>(), 512);
         auto dropped = probes.add(rec, "dropped", typeId<Scalar>(), 512);
         auto shoulder = probes.add(src, "shoulder", typeId<TrackerSample>(), 512);
-        cli::OfflineRunOptions o;
+        runs::OfflineRunOptions o;
         o.frames = 300;
         o.rate = 60.0;
         o.drainEvery = 100;
@@ -223,7 +223,7 @@ private slots:
             frames->drain([&](std::int64_t, double, const void* v) { lastFrames = *static_cast<const double*>(v); });
             dropped->drain([&](std::int64_t, double, const void* v) { lastDropped = *static_cast<const double*>(v); });
         };
-        const cli::OfflineRunResult result = cli::runPlanOffline(cli::compileForRun(doc, &probes, 60.0, "test"), o);
+        const runs::OfflineRunResult result = runs::runPlanOffline(runs::compileForRun(doc, &probes, 60.0, "test"), o);
         QVERIFY2(result.problems.isEmpty(), qPrintable(result.problems.join("; ")));
         QCOMPARE(lastFrames, 300.0);
         QCOMPARE(lastDropped, 0.0);

@@ -132,7 +132,7 @@ private slots:
             return true;
         };
         MainWindow w(registry_, o);
-        w.setCalibrationRunner(cli::runEditorCalibration);
+        w.setCalibrationRunner(runs::runEditorCalibration);
         QVERIFY(w.openFile(example("sword-fitted.kgraph")));
         const NodeId take = w.document().findNode("take"), performer = w.document().findNode("performer");
         const QString before = w.document().paramValue(performer, "file").toString();

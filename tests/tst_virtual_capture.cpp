@@ -6,6 +6,7 @@
 #include "support/mocap_data.h"
 #include "support/node_harness.h"
 #include "runs/eval_run.h"
+#include "runs/run_error.h"
 
 #include "body/swivel.h"
 #include "mocap/amc_reader.h"
@@ -86,18 +87,18 @@ class TestVirtualCapture : public QObject {
 
     NodeRegistry registry_;
 
-    cli::EvalRun evaluate(const capture::VirtualCapture& c, cli::Baseline b, cli::Effectors e,
+    runs::EvalRun evaluate(const capture::VirtualCapture& c, runs::Baseline b, runs::Effectors e,
                           const QStringList& sets = {})
     {
-        cli::EvalSetup s;
+        runs::EvalSetup s;
         s.graphPath = sword();
         s.baseline = b;
         s.effectors = e;
         s.allFrames = true;
         s.sets = sets;
         try {
-            return cli::runEvaluation(c, s, registry_);
-        } catch (const cli::CliError& err) {
+            return runs::runEvaluation(c, s, registry_);
+        } catch (const runs::RunError& err) {
             qWarning("%s", qPrintable(err.message));
             return {};
         }
@@ -239,13 +240,13 @@ private slots:
         const Vec3 toeward = tracker(*shoe, "left_shoe", 0).pose.position - joint(shoe->truth[0], Joint::LeftAnkle).position;
         QVERIFY(toeward.norm() > 0.09 && toeward.norm() < 0.12);
 
-        cli::EvalSetup e;
+        runs::EvalSetup e;
         e.graphPath = QStringLiteral(KG_SOURCE_DIR "/examples/graphs/sword-foot-sensors.kgraph");
-        e.effectors = cli::Effectors::Pipeline;
+        e.effectors = runs::Effectors::Pipeline;
         e.allFrames = true;
         auto ankleError = [&](const QStringList& sets) {
             e.sets = sets;
-            const cli::EvalRun run = cli::runEvaluation(*shoe, e, registry_);
+            const runs::EvalRun run = runs::runEvaluation(*shoe, e, registry_);
             double worst = 0.0;
             for (size_t f = 0; f < run.poses.size(); ++f)
                 for (Joint j : {Joint::LeftAnkle, Joint::RightAnkle})
@@ -260,17 +261,17 @@ private slots:
             // The measurement keeps the joints: the oracle (the true swivel, measured by
             // eval about the IKs' axes) with the true effectors puts the knees on the
             // truth, although the graph's left_ankle / right_ankle are the shoes.
-            cli::EvalSetup o = e;
-            o.effectors = cli::Effectors::Mocap;
-            o.baseline = cli::Baseline::Oracle;
+            runs::EvalSetup o = e;
+            o.effectors = runs::Effectors::Mocap;
+            o.baseline = runs::Baseline::Oracle;
             o.sets = {};
-            const cli::EvalRun run = cli::runEvaluation(*shoe, o, registry_);
+            const runs::EvalRun run = runs::runEvaluation(*shoe, o, registry_);
             double knee = 0.0;
             for (size_t f = 0; f < run.poses.size(); ++f)
                 for (Joint j : {Joint::LeftKnee, Joint::RightKnee})
                     knee = std::max(knee, (joint(run.poses[f], j).position - joint(shoe->truth[f], j).position).norm());
             QVERIFY2(knee < 1e-6, qPrintable(QString::number(knee)));
-        } catch (const cli::CliError& err) {
+        } catch (const runs::RunError& err) {
             QFAIL(qPrintable(err.message));
         }
     }
@@ -415,7 +416,7 @@ private slots:
         QVERIFY(in);
         const auto c = captureOf(*in);
         QVERIFY(c);
-        const cli::EvalRun run = evaluate(*c, cli::Baseline::Oracle, cli::Effectors::Mocap);
+        const runs::EvalRun run = evaluate(*c, runs::Baseline::Oracle, runs::Effectors::Mocap);
         QCOMPARE(run.metrics.frames, c->frameCount());
         double worst = 0;
         for (int k = 0; k < capture::kEvalJointCount; ++k) {
@@ -440,7 +441,7 @@ private slots:
         const auto c = captureOf(*in);
         QVERIFY(c);
         const double offset[4] = {10.0, -20.0, 5.0, 30.0};
-        const cli::EvalRun run = evaluate(*c, cli::Baseline::Oracle, cli::Effectors::Mocap,
+        const runs::EvalRun run = evaluate(*c, runs::Baseline::Oracle, runs::Effectors::Mocap,
                                           {"ik_left_arm.phi0=10", "ik_right_arm.phi0=-20", "ik_left_leg.phi0=5",
                                            "ik_right_leg.phi0=30"});
         QCOMPARE(run.metrics.frames, c->frameCount());
@@ -480,8 +481,8 @@ private slots:
         o.lastFrame = 599;
         const auto c = captureOf(*in, o);
         QVERIFY(c);
-        const cli::EvalRun constant = evaluate(*c, cli::Baseline::Constant, cli::Effectors::Mocap);
-        const cli::EvalRun pole = evaluate(*c, cli::Baseline::Heuristic, cli::Effectors::Mocap);
+        const runs::EvalRun constant = evaluate(*c, runs::Baseline::Constant, runs::Effectors::Mocap);
+        const runs::EvalRun pole = evaluate(*c, runs::Baseline::Heuristic, runs::Effectors::Mocap);
         QCOMPARE(pole.metrics.frames, 600);
         for (int k : {4, 5}) {   // left_knee, right_knee
             const capture::JointMetrics& p = pole.metrics.joints[size_t(k)];
@@ -549,7 +550,7 @@ private slots:
         o.lastFrame = 239;
         const auto c = captureOf(*in, o);
         QVERIFY(c);
-        const cli::EvalRun run = evaluate(*c, cli::Baseline::Constant, cli::Effectors::Pipeline);
+        const runs::EvalRun run = evaluate(*c, runs::Baseline::Constant, runs::Effectors::Pipeline);
         QCOMPARE(int(run.poses.size()), 240);
         QString err;
         const auto clip = capture::poseClip(run.poses, c->frameTime, c->dims, &err);

@@ -15,7 +15,6 @@
 #include "ui/canvas/subnet_item.h"
 #include "ui/scopes/scope_panel.h"
 #include "ui/shell/main_window.h"
-#include "runs/calibration_run.h"
 #include "ui/shell/transport.h"
 #include "ui/viewport/viewport_panel.h"
 #include "ui/viewport/viewport_window.h"
@@ -93,7 +92,6 @@ int main(int argc, char** argv)
     }
 
     kg::ui::MainWindow window(registry, options);
-    window.setCalibrationRunner(kg::cli::runEditorCalibration);
     if (parser.isSet(shot))
         window.show();   // the screenshot's size, whatever the screen
     else

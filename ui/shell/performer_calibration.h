@@ -1,8 +1,8 @@
 // The editor's Calibrate Performer action: one calibration at a time (the tracker
 // source captured for a window, the body calibrated and written, the performer node
-// pointed at it), run off the GUI thread by a runner the application provides
+// pointed at it), run off the GUI thread by runs::runEditorCalibration
 // (runs/calibration_run.h: the same code as `kinegraph-cli calibrate`; ui/ does not
-// run plans itself). A live source is shared with the running graph through the
+// run plans itself), or by the runner a test sets. A live source is shared with the running graph through the
 // DeviceHub, so calibrating does not stop the capture.
 //
 // Thread: GUI thread; the runner runs on a worker thread on a copy of the graph
@@ -10,6 +10,7 @@
 #pragma once
 
 #include "graph/graph_document.h"
+#include "runs/calibration_run.h"
 
 #include <QObject>
 #include <QStringList>
@@ -19,24 +20,8 @@
 
 namespace kg::ui {
 
-struct CalibrationJob {
-    const NodeRegistry* registry = nullptr;
-    QByteArray graphJson;     // the document as it is (saved or not)
-    QString graphPath;        // for messages
-    QString baseDirectory;    // what relative file parameters resolve against (the document's)
-    QString sourceName;       // the tracker source; empty: the graph's only one
-    double seconds = 2.0;     // the window, s
-    double start = 0.0;       // graph time it starts at (recordings), s
-    QString baseBodyPath;     // the base body file; empty: from `height`
-    double height = 1.75;     // m
-    QString outPath;          // the body file to write
-};
-
-struct CalibrationJobResult {
-    bool ok = false;
-    QString error;            // one line when !ok
-    QStringList lines;        // the report
-};
+using CalibrationJob = runs::CalibrationJob;
+using CalibrationJobResult = runs::CalibrationJobResult;
 
 using CalibrationRunner = std::function<CalibrationJobResult(const CalibrationJob&)>;
 
@@ -76,7 +61,7 @@ private:
     void done(const CalibrationJobResult& result, NodeId performer, const QString& outPath);
 
     GraphDocument& doc_;
-    CalibrationRunner runner_;
+    CalibrationRunner runner_ = runs::runEditorCalibration;   // a test may set another
     QString graphPath_;
     bool running_ = false;
     std::thread worker_;
