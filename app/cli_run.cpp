@@ -141,11 +141,13 @@ double lastScalar(ProbeRing* ring, double fallback)
 
 } // namespace
 
-int runCommand(const QStringList& args)
+namespace {
+
+// Ring capacity covers a full drain interval with room to spare.
+constexpr std::int64_t kDrainEvery = 256;
+
+void addRunOptions(QCommandLineParser& p)
 {
-    QCommandLineParser p;
-    p.setApplicationDescription("Run a graph offline (deterministic, as fast as possible) and print a summary. A graph with a live "
-                                 "source (source.tracker on a device) runs in real time on the device's clock instead.");
     p.addHelpOption();
     p.addPositionalArgument("graph", "The .kgraph file to run.");
     p.addOption({"frames", "Number of frames to run (default 600).", "N", "600"});
@@ -163,6 +165,147 @@ int runCommand(const QStringList& args)
     p.addOption({"offline", "Run as fast as possible even when the graph streams to another program (io.vmc_out, "
                             "io.vrchat_trackers), which otherwise paces the run in real time."});
     p.addOption({"quiet", "No summary, no progress bar."});
+}
+
+qint64 frameCountOption(const QCommandLineParser& p)
+{
+    bool ok = false;
+    const qint64 frames = p.value("frames").toLongLong(&ok);
+    if (!ok || frames < 0)
+        throw CliError{QStringLiteral("run: --frames '%1' is not a non-negative integer").arg(p.value("frames")), 2};
+    return frames;
+}
+
+// The options that only make sense with another: --probe-out needs a probe, --pose
+// needs --bvh-out, --source needs --record-take.
+void checkOutputOptions(const QCommandLineParser& p, bool noProbe)
+{
+    if (p.isSet("probe-out") && noProbe)
+        throw CliError{QStringLiteral("run: --probe-out needs a probe: the graph saves none; add --probe NODE.PORT"), 2};
+    if (p.isSet("pose") && !p.isSet("bvh-out"))
+        throw CliError{QStringLiteral("run: --pose needs --bvh-out"), 2};
+    if (p.isSet("source") && !p.isSet("record-take"))
+        throw CliError{QStringLiteral("run: --source needs --record-take"), 2};
+}
+
+void openProbeCsv(ProbeCsvWriter& csv, const QString& file, const std::vector<ProbeRequest>& requests)
+{
+    std::vector<ProbeCsvWriter::Column> cols;
+    for (const ProbeRequest& r : requests)
+        cols.push_back({r.label, r.ring});
+    QString why;
+    if (!csv.open(file, cols, &why))
+        throw CliError{why};
+}
+
+// The recording sinks, added to the graph for this run (not saved): --bvh-out a
+// body.bvh_writer on body.pose's pose and the body it was made with (the BVH's rest
+// offsets; the defaults when body.pose's body is unconnected), --record-take an
+// io.take_recorder on every tracker port the source serves (the take's trackers, the
+// live source's mapped stations), both with absolute files. Their frame counters are
+// tapped. `plan` is the graph compiled without them (what the source serves).
+struct RecordingSinks {
+    std::shared_ptr<ProbeRing> bvhFrames, takeFrames, takeDropped;
+    bool added() const { return bvhFrames || takeFrames; }
+};
+
+RecordingSinks addRecordingSinks(GraphEditor& g, ProbeSet& probes, const Plan& plan, const QCommandLineParser& p,
+                                 NodeId poseNode, NodeId sourceNode, const QString& path)
+{
+    RecordingSinks sinks;
+    if (poseNode != kInvalidNode) {
+        const NodeId writer = g.add("body.bvh_writer", "run_bvh_out");
+        g.setParam(writer, "file", QFileInfo(p.value("bvh-out")).absoluteFilePath());
+        g.connect(poseNode, "pose", writer, "pose");
+        if (const std::optional<Link> body = g.driver(poseNode, "body"))
+            g.connect(body->fromNode, body->fromPort, writer, "body");
+        sinks.bvhFrames = probes.add(writer, "frames", typeId<Scalar>(), 4 * kDrainEvery);
+    }
+    if (sourceNode != kInvalidNode) {
+        const Node* ports = nullptr;
+        for (std::size_t i = 0; i < plan.opCount(); ++i)
+            if (plan.opInfo(i).id == sourceNode)
+                ports = &plan.node(i);
+        if (!ports)
+            throw CliError{QStringLiteral("%1: --record-take: the source %2 does not run (bypassed?)").arg(path, g.name(sourceNode))};
+        const NodeId recorder = g.add("io.take_recorder", "run_record_take");
+        g.setParam(recorder, "file", QFileInfo(p.value("record-take")).absoluteFilePath());
+        int served = 0;
+        for (int i = 0; i < nodes::kTrackerPortCount; ++i)
+            if (ports->servesOutput(i)) {
+                g.connect(sourceNode, nodes::kTrackerPorts[i], recorder, nodes::kTrackerPorts[i]);
+                ++served;
+            }
+        if (served == 0)
+            throw CliError{QStringLiteral("%1: --record-take: the source %2 gives no tracker").arg(path, g.name(sourceNode))};
+        sinks.takeFrames = probes.add(recorder, "frames", typeId<Scalar>(), 4 * kDrainEvery);
+        sinks.takeDropped = probes.add(recorder, "dropped", typeId<Scalar>(), 4 * kDrainEvery);
+    }
+    return sinks;
+}
+
+// What the sinks said last (frames written, dropped).
+struct SinkTally {
+    double bvhFrames = 0, takeFrames = 0, takeDropped = 0;
+};
+
+// What a run prints unless --quiet.
+struct RunSummary {
+    const GraphDocument* doc = nullptr;
+    QString path;
+    qint64 frames = 0;
+    double rate = 0;
+    bool live = false, paced = false, writeCsv = false;
+};
+
+void printRunSummary(const QCommandLineParser& p, const RunSummary& r, const OfflineRunResult& run, const SinkTally& t,
+                     const std::vector<ProbeRequest>& requests, const std::vector<QString>& lastValues)
+{
+    const GraphDocument& doc = *r.doc;
+    const QString& path = r.path;
+    const qint64 frames = r.frames;
+    const double rate = r.rate;
+    const double seconds = run.wallSeconds;
+    std::printf("graph: %s\n", QFileInfo(path).fileName().toLocal8Bit().constData());
+    std::printf("nodes: %d\nlinks: %d\n", int(doc.nodeIds().size()), int(doc.links().size()));
+    std::printf("frames: %lld at %g Hz (%.3f s of signal)\n", static_cast<long long>(frames), rate,
+                double(frames) / rate);
+    std::printf("wall: %.3f s (%.0f frames/s)\n", seconds, seconds > 0 ? double(frames) / seconds : 0.0);
+    if (r.live)
+        std::printf("live: %s\n", run.liveStatus.toLocal8Bit().constData());
+    if (r.paced)
+        std::printf("paced: real time at %g Hz (a streaming output; --offline runs as fast as it can)\n", rate);
+    for (const QString& stream : run.streams)
+        std::printf("stream: %s\n", stream.toLocal8Bit().constData());
+    if (!run.nodes.empty()) {
+        std::printf("cook time per node (sampled mean):\n");
+        for (const NodeRunReport& n : run.nodes)
+            std::printf("  %-20s %-24s %8u ns%s%s\n", n.name.toLocal8Bit().constData(),
+                        n.type.toLocal8Bit().constData(), n.meanCookNs, n.problem.isEmpty() ? "" : "  problem: ",
+                        n.problem.toLocal8Bit().constData());
+    }
+    if (p.isSet("bvh-out"))
+        std::printf("bvh: %lld frames written to %s\n", static_cast<long long>(t.bvhFrames), qPrintable(p.value("bvh-out")));
+    if (p.isSet("record-take"))
+        std::printf("take: %lld frames recorded to %s (%lld dropped)\n", static_cast<long long>(t.takeFrames),
+                    qPrintable(p.value("record-take")), static_cast<long long>(t.takeDropped));
+    if (r.writeCsv)
+        std::printf("probes: %d written to %s\n", int(requests.size()),
+                    p.value("probe-out").toLocal8Bit().constData());
+    else
+        for (size_t i = 0; i < requests.size(); ++i)
+            std::printf("probe %s (last): %s\n", requests[i].label.toLocal8Bit().constData(),
+                        lastValues[i].toLocal8Bit().constData());
+}
+
+} // namespace
+
+int runCommand(const QStringList& args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription("Run a graph offline (deterministic, as fast as possible) and print a summary. A graph with a live "
+                                 "source (source.tracker on a device) runs in real time on the device's clock instead.");
+    addRunOptions(p);
     if (!p.parse(args))
         throw CliError{QStringLiteral("run: %1").arg(p.errorText()), 2};
     if (p.isSet("help")) {
@@ -171,10 +314,7 @@ int runCommand(const QStringList& args)
     }
     if (p.positionalArguments().size() != 1)
         throw CliError{QStringLiteral("run: expected one GRAPH file (try run --help)"), 2};
-    bool ok = false;
-    const qint64 frames = p.value("frames").toLongLong(&ok);
-    if (!ok || frames < 0)
-        throw CliError{QStringLiteral("run: --frames '%1' is not a non-negative integer").arg(p.value("frames")), 2};
+    const qint64 frames = frameCountOption(p);
 
     NodeRegistry registry;
     setUpRegistry(registry, p.values("plugins"));
@@ -184,20 +324,13 @@ int runCommand(const QStringList& args)
     double rate = graphRateOption(p, doc, QStringLiteral("run"));
     GraphEditor(doc, path).applySets(p.values("set"));
 
-    // Ring capacity covers a full drain interval with room to spare.
-    constexpr std::int64_t kDrainEvery = 256;
     ProbeSet probes;
     // One probe list: the graph's saved probes first, then --probe.
     addProbeOptions(doc, p.values("probe"));
     std::vector<ProbeRequest> requests = makeProbes(doc, probes, 4 * kDrainEvery);
-    if (p.isSet("probe-out") && requests.empty())
-        throw CliError{QStringLiteral("run: --probe-out needs a probe: the graph saves none; add --probe NODE.PORT"), 2};
+    checkOutputOptions(p, requests.empty());
     const bool writeBvh = p.isSet("bvh-out");
     const bool recordTake = p.isSet("record-take");
-    if (p.isSet("pose") && !writeBvh)
-        throw CliError{QStringLiteral("run: --pose needs --bvh-out"), 2};
-    if (p.isSet("source") && !recordTake)
-        throw CliError{QStringLiteral("run: --source needs --record-take"), 2};
     GraphEditor g(doc, path);
     const NodeId poseNode = writeBvh ? g.single("body.pose", p.value("pose"), "--pose NODE") : kInvalidNode;
     const NodeId sourceNode = recordTake ? recordSource(g, p.value("source")) : kInvalidNode;
@@ -211,42 +344,8 @@ int runCommand(const QStringList& args)
         rate = live->liveRate();
         compileAgain = true;
     }
-    // The recording sinks, added to the graph for this run (not saved): --bvh-out a
-    // body.bvh_writer on body.pose's pose and the body it was made with (the BVH's
-    // rest offsets; the defaults when body.pose's body is unconnected), --record-take
-    // an io.take_recorder on every tracker port the source serves (the take's
-    // trackers, the live source's mapped stations), both with absolute files.
-    std::shared_ptr<ProbeRing> bvhFrames, takeFrames, takeDropped;
-    if (writeBvh) {
-        const NodeId writer = g.add("body.bvh_writer", "run_bvh_out");
-        g.setParam(writer, "file", QFileInfo(p.value("bvh-out")).absoluteFilePath());
-        g.connect(poseNode, "pose", writer, "pose");
-        if (const std::optional<Link> body = g.driver(poseNode, "body"))
-            g.connect(body->fromNode, body->fromPort, writer, "body");
-        bvhFrames = probes.add(writer, "frames", typeId<Scalar>(), 4 * kDrainEvery);
-        compileAgain = true;
-    }
-    if (recordTake) {
-        const Node* ports = nullptr;
-        for (std::size_t i = 0; i < plan->opCount(); ++i)
-            if (plan->opInfo(i).id == sourceNode)
-                ports = &plan->node(i);
-        if (!ports)
-            throw CliError{QStringLiteral("%1: --record-take: the source %2 does not run (bypassed?)").arg(path, g.name(sourceNode))};
-        const NodeId recorder = g.add("io.take_recorder", "run_record_take");
-        g.setParam(recorder, "file", QFileInfo(p.value("record-take")).absoluteFilePath());
-        int served = 0;
-        for (int i = 0; i < nodes::kTrackerPortCount; ++i)
-            if (ports->servesOutput(i)) {
-                g.connect(sourceNode, nodes::kTrackerPorts[i], recorder, nodes::kTrackerPorts[i]);
-                ++served;
-            }
-        if (served == 0)
-            throw CliError{QStringLiteral("%1: --record-take: the source %2 gives no tracker").arg(path, g.name(sourceNode))};
-        takeFrames = probes.add(recorder, "frames", typeId<Scalar>(), 4 * kDrainEvery);
-        takeDropped = probes.add(recorder, "dropped", typeId<Scalar>(), 4 * kDrainEvery);
-        compileAgain = true;
-    }
+    const RecordingSinks sinks = addRecordingSinks(g, probes, *plan, p, poseNode, sourceNode, path);
+    compileAgain = compileAgain || sinks.added();
     if (compileAgain) {
         std::unique_ptr<Plan> again = compileForRun(doc, &probes, rate, path);
         plan = std::move(again);
@@ -257,14 +356,8 @@ int runCommand(const QStringList& args)
 
     ProbeCsvWriter csv;
     const bool writeCsv = p.isSet("probe-out");
-    if (writeCsv) {
-        std::vector<ProbeCsvWriter::Column> cols;
-        for (const ProbeRequest& r : requests)
-            cols.push_back({r.label, r.ring});
-        QString why;
-        if (!csv.open(p.value("probe-out"), cols, &why))
-            throw CliError{why};
-    }
+    if (writeCsv)
+        openProbeCsv(csv, p.value("probe-out"), requests);
 
     const bool quiet = p.isSet("quiet");
     const bool progress = !quiet && stderrIsTerminal() && frames >= 10000;
@@ -274,11 +367,11 @@ int runCommand(const QStringList& args)
     options.rate = rate;
     options.drainEvery = kDrainEvery;
     options.label = path;
-    double bvhFramesDone = 0, takeFramesDone = 0, takeFramesDropped = 0;
+    SinkTally tally;
     options.drain = [&] {
-        bvhFramesDone = lastScalar(bvhFrames.get(), bvhFramesDone);
-        takeFramesDone = lastScalar(takeFrames.get(), takeFramesDone);
-        takeFramesDropped = lastScalar(takeDropped.get(), takeFramesDropped);
+        tally.bvhFrames = lastScalar(sinks.bvhFrames.get(), tally.bvhFrames);
+        tally.takeFrames = lastScalar(sinks.takeFrames.get(), tally.takeFrames);
+        tally.takeDropped = lastScalar(sinks.takeDropped.get(), tally.takeDropped);
         if (writeCsv) {
             csv.drain();
             return;
@@ -300,45 +393,14 @@ int runCommand(const QStringList& args)
     const OfflineRunResult run = live    ? runPlanLive(std::move(plan), *live, options)
                                  : paced ? runPlanPaced(std::move(plan), options)
                                          : runPlanOffline(std::move(plan), options);
-    const double seconds = run.wallSeconds;
     if (writeCsv) {
         QString why;
         if (!csv.close(&why))
             throw CliError{why};
     }
 
-    if (!quiet) {
-        std::printf("graph: %s\n", QFileInfo(path).fileName().toLocal8Bit().constData());
-        std::printf("nodes: %d\nlinks: %d\n", int(doc.nodeIds().size()), int(doc.links().size()));
-        std::printf("frames: %lld at %g Hz (%.3f s of signal)\n", static_cast<long long>(frames), rate,
-                    double(frames) / rate);
-        std::printf("wall: %.3f s (%.0f frames/s)\n", seconds, seconds > 0 ? double(frames) / seconds : 0.0);
-        if (live)
-            std::printf("live: %s\n", run.liveStatus.toLocal8Bit().constData());
-        if (paced)
-            std::printf("paced: real time at %g Hz (a streaming output; --offline runs as fast as it can)\n", rate);
-        for (const QString& stream : run.streams)
-            std::printf("stream: %s\n", stream.toLocal8Bit().constData());
-        if (!run.nodes.empty()) {
-            std::printf("cook time per node (sampled mean):\n");
-            for (const NodeRunReport& n : run.nodes)
-                std::printf("  %-20s %-24s %8u ns%s%s\n", n.name.toLocal8Bit().constData(),
-                            n.type.toLocal8Bit().constData(), n.meanCookNs, n.problem.isEmpty() ? "" : "  problem: ",
-                            n.problem.toLocal8Bit().constData());
-        }
-        if (writeBvh)
-            std::printf("bvh: %lld frames written to %s\n", static_cast<long long>(bvhFramesDone), qPrintable(p.value("bvh-out")));
-        if (recordTake)
-            std::printf("take: %lld frames recorded to %s (%lld dropped)\n", static_cast<long long>(takeFramesDone),
-                        qPrintable(p.value("record-take")), static_cast<long long>(takeFramesDropped));
-        if (writeCsv)
-            std::printf("probes: %d written to %s\n", int(requests.size()),
-                        p.value("probe-out").toLocal8Bit().constData());
-        else
-            for (size_t i = 0; i < requests.size(); ++i)
-                std::printf("probe %s (last): %s\n", requests[i].label.toLocal8Bit().constData(),
-                            lastValues[i].toLocal8Bit().constData());
-    }
+    if (!quiet)
+        printRunSummary(p, {&doc, path, frames, rate, live != nullptr, paced, writeCsv}, run, tally, requests, lastValues);
     return 0;
 }
 
