@@ -129,6 +129,75 @@ body::SwivelTrainingTake learnedTraining(const CvTake& t, const CvSetup& s, cons
 
 } // namespace
 
+namespace {
+
+// --model-out and --set-out: the learned model and the paper's set fitted on every
+// take (the folds fitted on all but one).
+void writeCvOutputs(const CvSetup& setup, const std::vector<body::SwivelTrainingTake>& learned,
+                    const std::vector<std::vector<body::FitFrame>>& paper, const std::vector<body::CaseSpec>& cases,
+                    bool wantLearned, CvResult& r)
+{
+    if (!setup.modelOut.isEmpty()) {
+        if (!wantLearned)
+            throw RunError{QStringLiteral("eval --cv: --model-out needs the learned estimator in --estimators"), RunError::Usage};
+        body::SwivelModel model = body::fitSwivelModel(learned, &r.allTakes, setup.learnedFit);
+        model.note = QStringLiteral("kinegraph-cli eval --cv %1 (effectors %2): %3").arg(setup.graphPath, effectorsName(setup.effectors), model.note);
+        QString why;
+        if (!model.save(setup.modelOut, &why))
+            throw RunError{why};
+    }
+    if (!setup.setOut.isEmpty()) {
+        if (!setup.estimators.contains("paper"))
+            throw RunError{QStringLiteral("eval --cv: --set-out needs the paper estimator in --estimators"), RunError::Usage};
+        std::vector<body::FitFrame> frames;
+        for (const auto& t : paper)
+            frames.insert(frames.end(), t.begin(), t.end());
+        std::vector<body::FitCaseResult> results;
+        body::RegressionSet set = body::fitRegressionSet(frames, cases, setup.sport, QStringLiteral("calibration"), &results);
+        set.note = QStringLiteral("kinegraph-cli eval --cv: the paper's cases fitted on %1 (arms on two-handed frames, legs on all)")
+                       .arg(r.takes.join(", "));
+        QString why;
+        if (!set.save(setup.setOut, &why))
+            throw RunError{why};
+    }
+
+}
+
+// Each estimator's cells per take and its pooled row (every frame of every take).
+void poolCells(const std::vector<std::vector<Measured>>& measured, CvResult& r)
+{
+    for (size_t e = 0; e < measured.size(); ++e) {
+        std::vector<CvCell> row;
+        CvCell pooled{};
+        for (int k = 0; k < capture::kEvalJointCount; ++k) {
+            std::vector<double> all;
+            double jitter = 0.0;
+            int jitterFrames = 0;
+            for (const Measured& m : measured[e]) {
+                all.insert(all.end(), m.errors[size_t(k)].begin(), m.errors[size_t(k)].end());
+                if (m.cell[size_t(k)].frames && std::isfinite(m.cell[size_t(k)].jitterMm)) {
+                    jitter += m.cell[size_t(k)].jitterMm * m.cell[size_t(k)].frames;
+                    jitterFrames += m.cell[size_t(k)].frames;
+                }
+            }
+            CvJoint& p = pooled[size_t(k)];
+            p.frames = int(all.size());
+            double sum = 0.0;
+            for (double v : all)
+                sum += v;
+            p.meanCm = all.empty() ? kNaN : sum / double(all.size());
+            p.p95Cm = p95(all);
+            p.jitterMm = jitterFrames ? jitter / jitterFrames : kNaN;
+        }
+        for (const Measured& m : measured[e])
+            row.push_back(m.cell);
+        r.cells.push_back(row);
+        r.pooled.push_back(pooled);
+    }
+}
+
+} // namespace
+
 CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& setup, const NodeRegistry& registry,
                             const std::function<void(const QString&)>& progress)
 {
@@ -221,59 +290,8 @@ CvResult runCrossValidation(const std::vector<CvTake>& takes, const CvSetup& set
         }
     }
 
-    if (!setup.modelOut.isEmpty()) {
-        if (!wantLearned)
-            throw RunError{QStringLiteral("eval --cv: --model-out needs the learned estimator in --estimators"), RunError::Usage};
-        body::SwivelModel model = body::fitSwivelModel(learned, &r.allTakes, setup.learnedFit);
-        model.note = QStringLiteral("kinegraph-cli eval --cv %1 (effectors %2): %3").arg(setup.graphPath, effectorsName(setup.effectors), model.note);
-        QString why;
-        if (!model.save(setup.modelOut, &why))
-            throw RunError{why};
-    }
-    if (!setup.setOut.isEmpty()) {
-        if (!setup.estimators.contains("paper"))
-            throw RunError{QStringLiteral("eval --cv: --set-out needs the paper estimator in --estimators"), RunError::Usage};
-        std::vector<body::FitFrame> frames;
-        for (const auto& t : paper)
-            frames.insert(frames.end(), t.begin(), t.end());
-        std::vector<body::FitCaseResult> results;
-        body::RegressionSet set = body::fitRegressionSet(frames, cases, setup.sport, QStringLiteral("calibration"), &results);
-        set.note = QStringLiteral("kinegraph-cli eval --cv: the paper's cases fitted on %1 (arms on two-handed frames, legs on all)")
-                       .arg(r.takes.join(", "));
-        QString why;
-        if (!set.save(setup.setOut, &why))
-            throw RunError{why};
-    }
-
-    // Cells and pooled.
-    for (size_t e = 0; e < measured.size(); ++e) {
-        std::vector<CvCell> row;
-        CvCell pooled{};
-        for (int k = 0; k < capture::kEvalJointCount; ++k) {
-            std::vector<double> all;
-            double jitter = 0.0;
-            int jitterFrames = 0;
-            for (const Measured& m : measured[e]) {
-                all.insert(all.end(), m.errors[size_t(k)].begin(), m.errors[size_t(k)].end());
-                if (m.cell[size_t(k)].frames && std::isfinite(m.cell[size_t(k)].jitterMm)) {
-                    jitter += m.cell[size_t(k)].jitterMm * m.cell[size_t(k)].frames;
-                    jitterFrames += m.cell[size_t(k)].frames;
-                }
-            }
-            CvJoint& p = pooled[size_t(k)];
-            p.frames = int(all.size());
-            double sum = 0.0;
-            for (double v : all)
-                sum += v;
-            p.meanCm = all.empty() ? kNaN : sum / double(all.size());
-            p.p95Cm = p95(all);
-            p.jitterMm = jitterFrames ? jitter / jitterFrames : kNaN;
-        }
-        for (const Measured& m : measured[e])
-            row.push_back(m.cell);
-        r.cells.push_back(row);
-        r.pooled.push_back(pooled);
-    }
+    writeCvOutputs(setup, learned, paper, cases, wantLearned, r);
+    poolCells(measured, r);
     return r;
 }
 

@@ -278,6 +278,108 @@ const char* baselineName(Baseline b)
 
 const char* effectorsName(Effectors e) { return e == Effectors::Mocap ? "mocap" : "pipeline"; }
 
+namespace {
+
+// The graph rewired for one evaluation: the truth take (with shoe sensors, a second
+// take source playing the joints feeds the ghost; else the graph's take), the
+// estimator (swapped for setup.estimatorType when asked), the effectors, the limbs'
+// measurement nodes, the baseline, the --set overrides; the variant written when asked.
+struct EvalWiring {
+    NodeId truthTake = kInvalidNode;
+    NodeId estimator = kInvalidNode;
+    std::array<NodeId, body::kLimbCount> measured{};
+};
+
+EvalWiring rewireForEval(GraphDocument& doc, GraphEditor& g, const Pipeline& p, const EvalSetup& setup,
+                         const std::optional<ScopedMemoryResource>& truthInput, const capture::VirtualCapture& capture)
+{
+    EvalWiring w;
+    // With shoe sensors, eval's measurement and the graph's truth (the ghost) read a
+    // second take source playing the joints; the graph's take plays the sensors.
+    NodeId& truthTake = w.truthTake;
+    truthTake = p.take;
+    if (truthInput) {
+        truthTake = g.add("source.take", "eval_truth_take");
+        g.setParam(truthTake, "file", truthInput->name());
+        g.setParam(truthTake, "start", 0.0);
+        g.setParam(truthTake, "loop", false);
+        std::vector<Link> ghost;
+        for (const Link& l : doc.links())
+            if (l.fromNode == p.take && doc.typeOf(l.toNode)->typeName == QLatin1String("body.truth_pose"))
+                ghost.push_back(l);
+        for (const Link& l : ghost) {
+            g.disconnect(l.toNode, l.toPort);
+            g.connect(truthTake, l.fromPort, l.toNode, l.toPort);
+        }
+    }
+    Rewirer rewire(g, p, truthTake);
+    if (!setup.trackers.isEmpty())
+        rewire.restrictTrackers(setup.trackers);
+
+    const bool swapEstimator = !setup.estimatorType.isEmpty();
+    NodeId& est = w.estimator;
+    if (swapEstimator || setup.collectSwivelInputs || setup.baseline == Baseline::None)
+        est = rewire.estimator(/*required=*/swapEstimator || setup.collectSwivelInputs);
+    if (swapEstimator) {
+        QString why;
+        if (doc.typeOf(est)->typeName != setup.estimatorType && !doc.replaceNode(est, setup.estimatorType, &why))
+            throw RunError{QStringLiteral("%1: %2").arg(setup.graphPath, why)};
+        for (auto it = setup.estimatorParams.begin(); it != setup.estimatorParams.end(); ++it)
+            g.setParam(est, it.key(), it.value());
+    }
+    if (setup.effectors == Effectors::Mocap) {
+        rewire.mocapEffectors();
+        if (est != kInvalidNode)
+            rewire.feedEstimator(est);
+    }
+    std::array<NodeId, body::kLimbCount>& measured = w.measured;
+    if (setup.collectSwivelInputs)
+        for (int l = 0; l < body::kLimbCount; ++l)
+            measured[size_t(l)] = rewire.measure(l, QStringLiteral("eval_measure_%1").arg(kLimbNames[l]));
+    switch (setup.baseline) {
+    case Baseline::None: break;
+    case Baseline::Constant: rewire.constant(); break;
+    case Baseline::Oracle: rewire.oracle(); break;
+    case Baseline::Heuristic: rewire.heuristic(); break;
+    }
+    g.applySets(setup.sets);
+    if (!setup.variantPath.isEmpty())
+        writeVariant(doc, g, p, truthTake, capture, setup.variantPath);
+
+    return w;
+}
+
+// What the estimator read on each frame, from the taps on its inputs' drivers;
+// unconnected inputs read their defaults, as the node does.
+std::vector<body::SwivelInputs> swivelInputsFrom(const std::array<std::vector<Transform>, 5>& transforms,
+                                                 const std::array<std::vector<Vec3>, 8>& vecs, const GraphEditor& g,
+                                                 NodeId est, const capture::VirtualCapture& capture, std::int64_t frames)
+{
+    std::vector<body::SwivelInputs> out;
+    auto at = [](const auto& series, size_t f, auto fallback) { return f < series.size() ? series[f] : fallback; };
+    const bool rootInput = g.param(est, "root_from").toString() == QLatin1String("input");
+    const bool footFrames = g.param(est, "foot_heading").toString() == QLatin1String("frame");
+    out.resize(size_t(frames));
+    for (size_t f = 0; f < size_t(frames); ++f) {
+        body::SwivelInputs& in = out[f];
+        in.chest = at(transforms[0], f, Transform{});
+        in.waist = at(transforms[1], f, Transform{});
+        in.tool = at(transforms[2], f, Transform{});
+        in.foot = {at(transforms[3], f, Transform{}), at(transforms[4], f, Transform{})};
+        in.footFrames = footFrames;
+        in.dt = f == 0 ? 0.0 : 1.0 / capture.take.rate;
+        for (int l = 0; l < body::kLimbCount; ++l) {
+            const body::Limb limb = body::Limb(l);
+            in.end[size_t(l)] = at(vecs[size_t(l)], f, Vec3(Vec3::Zero()));
+            in.root[size_t(l)] = rootInput ? at(vecs[size_t(4 + l)], f, Vec3(Vec3::Zero()))
+                                           : (body::isArm(limb) ? in.chest : in.waist).apply(capture.dims.limbRoot_ls(limb));
+        }
+    }
+    return out;
+}
+
+} // namespace
+
 EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& setup, const NodeRegistry& registry)
 {
     if (!setup.allFrames && capture.twoHandedCount == 0)
@@ -311,56 +413,9 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     g.setParam(p.take, "loop", false);
     g.setParam(p.performer, "file", bodyPath);
 
-    // With shoe sensors, eval's measurement and the graph's truth (the ghost) read a
-    // second take source playing the joints; the graph's take plays the sensors.
-    NodeId truthTake = p.take;
-    if (truthInput) {
-        truthTake = g.add("source.take", "eval_truth_take");
-        g.setParam(truthTake, "file", truthInput->name());
-        g.setParam(truthTake, "start", 0.0);
-        g.setParam(truthTake, "loop", false);
-        std::vector<Link> ghost;
-        for (const Link& l : doc.links())
-            if (l.fromNode == p.take && doc.typeOf(l.toNode)->typeName == QLatin1String("body.truth_pose"))
-                ghost.push_back(l);
-        for (const Link& l : ghost) {
-            g.disconnect(l.toNode, l.toPort);
-            g.connect(truthTake, l.fromPort, l.toNode, l.toPort);
-        }
-    }
-    Rewirer rewire(g, p, truthTake);
-    if (!setup.trackers.isEmpty())
-        rewire.restrictTrackers(setup.trackers);
-
-    const bool swapEstimator = !setup.estimatorType.isEmpty();
-    NodeId est = kInvalidNode;
-    if (swapEstimator || setup.collectSwivelInputs || setup.baseline == Baseline::None)
-        est = rewire.estimator(/*required=*/swapEstimator || setup.collectSwivelInputs);
-    if (swapEstimator) {
-        QString why;
-        if (doc.typeOf(est)->typeName != setup.estimatorType && !doc.replaceNode(est, setup.estimatorType, &why))
-            throw RunError{QStringLiteral("%1: %2").arg(setup.graphPath, why)};
-        for (auto it = setup.estimatorParams.begin(); it != setup.estimatorParams.end(); ++it)
-            g.setParam(est, it.key(), it.value());
-    }
-    if (setup.effectors == Effectors::Mocap) {
-        rewire.mocapEffectors();
-        if (est != kInvalidNode)
-            rewire.feedEstimator(est);
-    }
-    std::array<NodeId, body::kLimbCount> measured{};
-    if (setup.collectSwivelInputs)
-        for (int l = 0; l < body::kLimbCount; ++l)
-            measured[size_t(l)] = rewire.measure(l, QStringLiteral("eval_measure_%1").arg(kLimbNames[l]));
-    switch (setup.baseline) {
-    case Baseline::None: break;
-    case Baseline::Constant: rewire.constant(); break;
-    case Baseline::Oracle: rewire.oracle(); break;
-    case Baseline::Heuristic: rewire.heuristic(); break;
-    }
-    g.applySets(setup.sets);
-    if (!setup.variantPath.isEmpty())
-        writeVariant(doc, g, p, truthTake, capture, setup.variantPath);
+    const EvalWiring w = rewireForEval(doc, g, p, setup, truthInput, capture);
+    const NodeId est = w.estimator;
+    const std::array<NodeId, body::kLimbCount>& measured = w.measured;
 
     constexpr std::int64_t kDrainEvery = 256;
     ProbeSet probes;
@@ -421,26 +476,7 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
                            .arg(setup.graphPath).arg(run.poses.size()).arg(frames)};
     run.problems = result.problems;
     if (setup.collectSwivelInputs) {
-        // Unconnected inputs read their defaults, as the node does.
-        auto at = [](const auto& series, size_t f, auto fallback) { return f < series.size() ? series[f] : fallback; };
-        const bool rootInput = g.param(est, "root_from").toString() == QLatin1String("input");
-        const bool footFrames = g.param(est, "foot_heading").toString() == QLatin1String("frame");
-        run.swivelInputs.resize(size_t(frames));
-        for (size_t f = 0; f < size_t(frames); ++f) {
-            body::SwivelInputs& in = run.swivelInputs[f];
-            in.chest = at(transforms[0], f, Transform{});
-            in.waist = at(transforms[1], f, Transform{});
-            in.tool = at(transforms[2], f, Transform{});
-            in.foot = {at(transforms[3], f, Transform{}), at(transforms[4], f, Transform{})};
-            in.footFrames = footFrames;
-            in.dt = f == 0 ? 0.0 : 1.0 / capture.take.rate;
-            for (int l = 0; l < body::kLimbCount; ++l) {
-                const body::Limb limb = body::Limb(l);
-                in.end[size_t(l)] = at(vecs[size_t(l)], f, Vec3(Vec3::Zero()));
-                in.root[size_t(l)] = rootInput ? at(vecs[size_t(4 + l)], f, Vec3(Vec3::Zero()))
-                                               : (body::isArm(limb) ? in.chest : in.waist).apply(capture.dims.limbRoot_ls(limb));
-            }
-        }
+        run.swivelInputs = swivelInputsFrom(transforms, vecs, g, est, capture, frames);
         for (int l = 0; l < body::kLimbCount; ++l)
             if (run.measuredUa[size_t(l)].size() != size_t(frames))
                 throw RunError{QStringLiteral("%1: %2 of %3 measured swivels came back").arg(setup.graphPath)

@@ -59,27 +59,38 @@ TrainingTake trainingTakeFromCapture(const capture::VirtualCapture& c, const QSt
     return t;
 }
 
-TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
-                           const std::function<void(std::int64_t, std::int64_t)>& progress)
+namespace {
+
+// The training pipeline: the take's trunk and tool trackers through body.segment,
+// the state machines (golf: the swing phase), the grip and the foot lock as the
+// effectors, and a body.swivel_measure per limb on the take's elbow / knee tracker.
+struct TrainingGraph {
+    NodeId take = kInvalidNode;
+    NodeId seg[3] = {kInvalidNode, kInvalidNode, kInvalidNode};
+    NodeId upper = kInvalidNode, lower = kInvalidNode;
+    NodeId measure[4] = {kInvalidNode, kInvalidNode, kInvalidNode, kInvalidNode};
+};
+
+const char* const kTrainingLimbs[] = {"left_arm", "right_arm", "left_leg", "right_leg"};
+
+TrainingGraph buildTrainingGraph(GraphDocument& doc, const TrainingTake& t, bool golf)
 {
-    const bool golf = sport == "golf";
-    NodeRegistry registry;
-    nodes::registerBuiltinNodes(registry);   // the training graph uses built-in types only
-    GraphDocument doc(registry);
+    TrainingGraph tg;
     auto absolute = [](const QString& path) { return isMemoryResource(path) ? path : QFileInfo(path).absoluteFilePath(); };
-    const NodeId take = add(doc, "source.take", "take", {{"file", absolute(t.takePath)}});
+    const NodeId take = tg.take = add(doc, "source.take", "take", {{"file", absolute(t.takePath)}});
     QVariantMap bodyParams;
     if (!t.bodyPath.isEmpty())
         bodyParams["file"] = absolute(t.bodyPath);
     const NodeId perf = add(doc, "body.performer", "performer", bodyParams);
-    NodeId seg[3];
+    NodeId* seg = tg.seg;
     const char* segNames[] = {"shoulder", "waist", "tool"};
     for (int i = 0; i < 3; ++i) {
         seg[i] = add(doc, "body.segment", segNames[i], {{"segment", segNames[i]}});
         wire(doc, take, segNames[i], seg[i], "tracker");
         wire(doc, perf, "body", seg[i], "body");
     }
-    NodeId upper, lower;
+    NodeId& upper = tg.upper;
+    NodeId& lower = tg.lower;
     if (golf) {
         upper = lower = add(doc, "body.swing_phase", "phase");
         wire(doc, seg[2], "segment", upper, "tool");
@@ -96,9 +107,9 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
     const NodeId feet = add(doc, "body.foot_lock", "feet");
     wire(doc, seg[1], "segment", feet, "waist");
     wire(doc, perf, "body", feet, "body");
-    const char* limbs[] = {"left_arm", "right_arm", "left_leg", "right_leg"};
+    const char* const* limbs = kTrainingLimbs;
     const char* mids[] = {"left_elbow", "right_elbow", "left_knee", "right_knee"};
-    NodeId measure[4];
+    NodeId* measure = tg.measure;
     for (int l = 0; l < 4; ++l) {
         measure[l] = add(doc, "body.swivel_measure", QStringLiteral("ua_%1").arg(limbs[l]), {{"limb", limbs[l]}});
         const NodeId mid = add(doc, "tracker.split", QStringLiteral("mid_%1").arg(limbs[l]));
@@ -116,6 +127,23 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
         wire(doc, perf, "body", measure[l], "body");
     }
 
+    return tg;
+}
+
+} // namespace
+
+TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
+                           const std::function<void(std::int64_t, std::int64_t)>& progress)
+{
+    const bool golf = sport == "golf";
+    NodeRegistry registry;
+    nodes::registerBuiltinNodes(registry);   // the training graph uses built-in types only
+    GraphDocument doc(registry);
+    const TrainingGraph tg = buildTrainingGraph(doc, t, golf);
+    const NodeId take = tg.take, upper = tg.upper, lower = tg.lower;
+    const NodeId* seg = tg.seg;
+    const NodeId* measure = tg.measure;
+    const char* const* limbs = kTrainingLimbs;
     // Probes on everything the fit needs, drained into vectors as the run goes (so
     // the rings stay small whatever the take's length).
     constexpr std::int64_t kDrainEvery = 256;
