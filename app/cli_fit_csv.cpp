@@ -79,11 +79,10 @@ void writeFigure(const QString& path, const fitting::PlotSpec& spec)
 
 } // namespace
 
-int fitCsvCommand(const QStringList& args)
+namespace {
+
+void addFitCsvOptions(QCommandLineParser& p)
 {
-    QCommandLineParser p;
-    p.setApplicationDescription("Fit a least-squares regression to columns of a CSV (a probe CSV of run, a spreadsheet "
-                                "export: ',', ';' or tab separated, with a header row).");
     p.addHelpOption();
     p.addOption({"csv", "The table to read.", "FILE"});
     p.addOption({"y", "The response column.", "COLUMN"});
@@ -101,33 +100,94 @@ int fitCsvCommand(const QStringList& args)
     p.addOption({"collinear", "|r| from which two predictors count as collinear (default 0.95).", "R", "0.95"});
     p.addOption({"json", "Write the fit as JSON.", "OUT.json"});
     p.addOption({"report", "Write report.md and SVG figures into this folder.", "DIR"});
-    if (!p.parse(args))
-        throw CliError{QStringLiteral("fit: %1").arg(p.errorText()), 2};
-    if (p.isSet("help")) {
-        std::fputs(p.helpText().toLocal8Bit().constData(), stdout);
-        return 0;
-    }
-    for (const char* required : {"csv", "y", "x"})
-        if (!p.isSet(required))
-            throw CliError{QStringLiteral("fit: --csv mode needs --%1 (try fit --csv FILE --help)").arg(required), 2};
-    const int models = int(p.isSet("poly")) + int(p.isSet("linear")) + int(p.isSet("stepwise"));
-    if (models != 1)
-        throw CliError{QStringLiteral("fit: give exactly one of --poly N, --poly auto, --linear, --stepwise"), 2};
-    const bool intercept = !p.isSet("no-intercept");
-    const QString csv = p.value("csv"), yName = p.value("y");
-    const QStringList xNames = p.value("x").split(QLatin1Char(','), Qt::SkipEmptyParts);
-    if (xNames.isEmpty())
-        throw CliError{QStringLiteral("fit: --x names no column"), 2};
-    const bool poly = p.isSet("poly");
-    const bool autoDegree = poly && p.value("poly") == QLatin1String("auto");
-    int degree = 0;
-    if (poly) {
-        if (xNames.size() != 1)
-            throw CliError{QStringLiteral("fit: --poly fits one --x column, not %1").arg(xNames.size()), 2};
-        if (!autoDegree)
-            degree = intOption(p, "poly", 1, 20);
-    }
+}
 
+// --poly auto: the degree chosen by contiguous-block cross-validation (one-SE rule),
+// printed, in the JSON and in the report.
+int selectCsvDegree(const QCommandLineParser& p, const Eigen::MatrixXd& X, const Eigen::VectorXd& y, const QString& csv,
+                    bool intercept, QJsonObject& json, QString& reportBody)
+{
+    int degree = 0;
+    const fitting::DegreeSelection sel = fitting::selectDegree(X.col(0), y, {intOption(p, "max-degree", 1, 20), intOption(p, "folds", 2, 100), intercept});
+    if (!sel.ok)
+        throw CliError{QStringLiteral("fit: %1: %2").arg(csv, sel.error)};
+    degree = sel.chosen;
+    fitting::MarkdownTable t({"degree", "CV RMSE", "CV s.e.", "R²", "adj. R²"}, "rrrrr");
+    QJsonArray scores;
+    std::printf("degree selection (%s-fold contiguous CV, one-SE rule): chosen %d, lowest CV RMSE at %d\n",
+                qPrintable(p.value("folds")), sel.chosen, sel.best);
+    for (const fitting::DegreeScore& s : sel.scores) {
+        t.addRow({QString::number(s.degree), fitting::formatSignificant(s.cvRmse, 5), fitting::formatSignificant(s.cvSe, 3),
+                  fitting::formatFixed(s.r2, 5), fitting::formatFixed(s.adjR2, 5)});
+        scores.append(QJsonObject{{"degree", s.degree}, {"ok", s.ok}, {"cv_rmse", num(s.cvRmse)}, {"cv_se", num(s.cvSe)},
+                                  {"r2", num(s.r2)}, {"adj_r2", num(s.adjR2)}});
+        std::printf("  degree %2d  CV RMSE %-12s  adj R2 %s\n", s.degree, qPrintable(fitting::formatSignificant(s.cvRmse, 5)),
+                    qPrintable(fitting::formatFixed(s.adjR2, 5)));
+    }
+    json["degree_selection"] = QJsonObject{{"chosen", sel.chosen}, {"best", sel.best}, {"folds", intOption(p, "folds", 2, 100)}, {"scores", scores}};
+    reportBody += QStringLiteral("## Degree selection\n\nContiguous-block cross-validation; the lowest degree within one "
+                                 "standard error of the best CV RMSE: **%1** (lowest CV RMSE at %2).\n\n%3\n")
+                      .arg(sel.chosen).arg(sel.best).arg(t.toString());
+    return degree;
+}
+
+// --stepwise: the selection's steps and collinear pairs printed, in the JSON and in
+// the report; the chosen terms in `terms`.
+fitting::LinearFit fitCsvStepwise(const QCommandLineParser& p, const Eigen::MatrixXd& X, const Eigen::VectorXd& y,
+                                  const QStringList& xNames, const QString& yName, const QString& csv, bool intercept,
+                                  QStringList& terms, QJsonObject& json, QString& reportBody)
+{
+    fitting::LinearFit lf;
+    fitting::StepwiseOptions o;
+    o.fEnter = doubleOption(p, "f-enter");
+    o.fRemove = doubleOption(p, "f-remove");
+    o.collinearR = doubleOption(p, "collinear");
+    o.intercept = intercept;
+    const fitting::StepwiseResult sw = fitting::stepwise(X, y, o);
+    if (!sw.ok)
+        throw CliError{QStringLiteral("fit: %1: %2").arg(csv, sw.error)};
+    lf = sw.fit;
+    if (intercept)
+        terms << "intercept";
+    for (int j : sw.chosen)
+        terms << xNames[j];
+    QJsonArray steps;
+    fitting::MarkdownTable t({"step", "action", "variable", "partial F", "R²", "adj. R²"}, "rllrrr");
+    for (size_t k = 0; k < sw.steps.size(); ++k) {
+        const fitting::StepwiseStep& s = sw.steps[k];
+        steps.append(QJsonObject{{"action", s.entered ? "enter" : "remove"}, {"variable", xNames[s.variable]},
+                                 {"f", num(s.f)}, {"r2", num(s.r2)}, {"adj_r2", num(s.adjR2)}});
+        t.addRow({QString::number(k + 1), s.entered ? "enter" : "remove", xNames[s.variable], fitting::formatSignificant(s.f, 5),
+                  fitting::formatFixed(s.r2, 5), fitting::formatFixed(s.adjR2, 5)});
+        std::printf("step %zu: %s %s (F = %s)\n", k + 1, s.entered ? "enter" : "remove", qPrintable(xNames[s.variable]),
+                    qPrintable(fitting::formatSignificant(s.f, 5)));
+    }
+    QStringList flagged;
+    for (const fitting::CollinearPair& c : sw.correlations.collinear)
+        flagged << QStringLiteral("%1 ~ %2 (r = %3)").arg(xNames[c.a], xNames[c.b], fitting::formatFixed(c.r, 3));
+    for (const QString& f : flagged)
+        std::printf("collinear: %s: only the one more correlated with %s is eligible\n", qPrintable(f), qPrintable(yName));
+    if (sw.stoppedByGuard)
+        std::printf("note: the selection stopped at its cycle guard (a model recurred or the step limit was reached)\n");
+    json["model"] = "stepwise";
+    json["steps"] = steps;
+    json["collinear"] = QJsonArray::fromStringList(flagged);
+    reportBody += QStringLiteral("## Stepwise selection\n\nF-to-enter %1, F-to-remove %2; collinear (|r| ≥ %3): %4.\n\n%5\n")
+                      .arg(o.fEnter).arg(o.fRemove).arg(o.collinearR)
+                      .arg(flagged.isEmpty() ? QStringLiteral("none") : flagged.join(QLatin1String("; ")), t.toString());
+    return lf;
+}
+
+// The --csv table's y and x columns, in the rows --where keeps (printed: the rows
+// skipped for a missing value, the rows kept).
+struct CsvRows {
+    Eigen::VectorXd y;
+    Eigen::MatrixXd X;
+    int skippedRows = 0;
+};
+
+CsvRows readCsvRows(const QCommandLineParser& p, const QString& csv, const QString& yName, const QStringList& xNames)
+{
     QStringList whereNames;
     std::vector<double> whereValues;
     for (const QString& w : p.values("where")) {
@@ -162,39 +222,94 @@ int fitCsvCommand(const QStringList& args)
     Eigen::MatrixXd rows(Eigen::Index(kept.size()), table.values.cols());
     for (std::size_t i = 0; i < kept.size(); ++i)
         rows.row(Eigen::Index(i)) = table.values.row(kept[i]);
-    const Eigen::VectorXd y = rows.col(0);
-    const Eigen::MatrixXd X = rows.middleCols(1, xNames.size());
+    return {rows.col(0), rows.middleCols(1, xNames.size()), table.skippedRows};
+}
+
+// What a --csv fit writes with --report: report.md and the SVG figures.
+struct CsvFitReport {
+    QString csv, yName, model;
+    QStringList xNames, terms;
+    bool intercept = true, poly = false;
+    int skippedRows = 0;
+    QString body;
+};
+
+void writeFitCsvReport(const QString& dir, const CsvFitReport& r, const fitting::LinearFit& lf, const fitting::Diagnostics& dg,
+                       const Eigen::MatrixXd& X, const Eigen::VectorXd& y)
+{
+    if (!QDir().mkpath(dir))
+        throw CliError{QStringLiteral("%1: cannot make the folder").arg(dir)};
+    const QString& model = r.model;
+    const QString &yName = r.yName, &csv = r.csv;
+    const QStringList &xNames = r.xNames, &terms = r.terms;
+    const bool poly = r.poly, intercept = r.intercept;
+    if (poly)
+        writeFigure(QDir(dir).filePath("fit.svg"),
+                    fitting::polynomialFigure(X.col(0), y, fitting::fullPolynomial(lf), QStringLiteral("%1 vs %2").arg(yName, xNames[0]), xNames[0], yName));
+    else
+        writeFigure(QDir(dir).filePath("fit.svg"), fitting::observedFigure(lf, y, QStringLiteral("%1: observed vs predicted").arg(yName), yName));
+    writeFigure(QDir(dir).filePath("residuals.svg"), fitting::residualFigure(lf, QStringLiteral("%1: residuals vs predicted").arg(yName), yName));
+    fitting::MarkdownTable stats({"n", "skipped rows", "residual SD", "R²", "adj. R²", "corr(|e|, ŷ)", "Durbin-Watson"}, "rrrrrrr");
+    stats.addRow({QString::number(lf.n), QString::number(r.skippedRows), fitting::formatSignificant(lf.residualSd, 6),
+                  fitting::formatFixed(lf.r2, 6), fitting::formatFixed(lf.adjR2, 6), fitting::formatFixed(dg.spreadCorrelation, 3),
+                  fitting::formatFixed(dg.durbinWatson, 3)});
+    const QString md = QStringLiteral("# Fit of %1\n\nData: `%2`. Model: %3%4.\n\n%5\n## Coefficients\n\n%6\n%7\n"
+                                      "![%1 vs the fit](fit.svg)\n\n![residuals vs predicted](residuals.svg)\n")
+                           .arg(yName, csv, model, intercept ? QString() : QStringLiteral(", no intercept"), r.body,
+                                fitting::coefficientTable(terms, lf), stats.toString());
+    writeText(QDir(dir).filePath("report.md"), md.toUtf8());
+    std::printf("wrote %s\n", qPrintable(QDir(dir).filePath("report.md")));
+}
+
+} // namespace
+
+int fitCsvCommand(const QStringList& args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription("Fit a least-squares regression to columns of a CSV (a probe CSV of run, a spreadsheet "
+                                "export: ',', ';' or tab separated, with a header row).");
+    addFitCsvOptions(p);
+    if (!p.parse(args))
+        throw CliError{QStringLiteral("fit: %1").arg(p.errorText()), 2};
+    if (p.isSet("help")) {
+        std::fputs(p.helpText().toLocal8Bit().constData(), stdout);
+        return 0;
+    }
+    for (const char* required : {"csv", "y", "x"})
+        if (!p.isSet(required))
+            throw CliError{QStringLiteral("fit: --csv mode needs --%1 (try fit --csv FILE --help)").arg(required), 2};
+    const int models = int(p.isSet("poly")) + int(p.isSet("linear")) + int(p.isSet("stepwise"));
+    if (models != 1)
+        throw CliError{QStringLiteral("fit: give exactly one of --poly N, --poly auto, --linear, --stepwise"), 2};
+    const bool intercept = !p.isSet("no-intercept");
+    const QString csv = p.value("csv"), yName = p.value("y");
+    const QStringList xNames = p.value("x").split(QLatin1Char(','), Qt::SkipEmptyParts);
+    if (xNames.isEmpty())
+        throw CliError{QStringLiteral("fit: --x names no column"), 2};
+    const bool poly = p.isSet("poly");
+    const bool autoDegree = poly && p.value("poly") == QLatin1String("auto");
+    int degree = 0;
+    if (poly) {
+        if (xNames.size() != 1)
+            throw CliError{QStringLiteral("fit: --poly fits one --x column, not %1").arg(xNames.size()), 2};
+        if (!autoDegree)
+            degree = intOption(p, "poly", 1, 20);
+    }
+
+    const CsvRows rows = readCsvRows(p, csv, yName, xNames);
+    const Eigen::VectorXd& y = rows.y;
+    const Eigen::MatrixXd& X = rows.X;
 
     QJsonObject json{{"csv", csv}, {"y", yName}, {"x", QJsonArray::fromStringList(xNames)}, {"intercept", intercept},
-                     {"skipped_rows", table.skippedRows}};
-    if (!whereNames.isEmpty())
+                     {"skipped_rows", rows.skippedRows}};
+    if (p.isSet("where"))
         json["where"] = QJsonArray::fromStringList(p.values("where"));
     QString reportBody;
     fitting::LinearFit lf;
     QStringList terms;
     if (poly) {
-        if (autoDegree) {
-            const fitting::DegreeSelection sel = fitting::selectDegree(X.col(0), y, {intOption(p, "max-degree", 1, 20), intOption(p, "folds", 2, 100), intercept});
-            if (!sel.ok)
-                throw CliError{QStringLiteral("fit: %1: %2").arg(csv, sel.error)};
-            degree = sel.chosen;
-            fitting::MarkdownTable t({"degree", "CV RMSE", "CV s.e.", "R²", "adj. R²"}, "rrrrr");
-            QJsonArray scores;
-            std::printf("degree selection (%s-fold contiguous CV, one-SE rule): chosen %d, lowest CV RMSE at %d\n",
-                        qPrintable(p.value("folds")), sel.chosen, sel.best);
-            for (const fitting::DegreeScore& s : sel.scores) {
-                t.addRow({QString::number(s.degree), fitting::formatSignificant(s.cvRmse, 5), fitting::formatSignificant(s.cvSe, 3),
-                          fitting::formatFixed(s.r2, 5), fitting::formatFixed(s.adjR2, 5)});
-                scores.append(QJsonObject{{"degree", s.degree}, {"ok", s.ok}, {"cv_rmse", num(s.cvRmse)}, {"cv_se", num(s.cvSe)},
-                                          {"r2", num(s.r2)}, {"adj_r2", num(s.adjR2)}});
-                std::printf("  degree %2d  CV RMSE %-12s  adj R2 %s\n", s.degree, qPrintable(fitting::formatSignificant(s.cvRmse, 5)),
-                            qPrintable(fitting::formatFixed(s.adjR2, 5)));
-            }
-            json["degree_selection"] = QJsonObject{{"chosen", sel.chosen}, {"best", sel.best}, {"folds", intOption(p, "folds", 2, 100)}, {"scores", scores}};
-            reportBody += QStringLiteral("## Degree selection\n\nContiguous-block cross-validation; the lowest degree within one "
-                                         "standard error of the best CV RMSE: **%1** (lowest CV RMSE at %2).\n\n%3\n")
-                              .arg(sel.chosen).arg(sel.best).arg(t.toString());
-        }
+        if (autoDegree)
+            degree = selectCsvDegree(p, X, y, csv, intercept, json, reportBody);
         lf = fitting::fitPolynomial(X.col(0), y, degree, intercept);
         terms = fitting::polynomialTerms(xNames[0], degree, intercept);
         json["model"] = "poly";
@@ -204,43 +319,7 @@ int fitCsvCommand(const QStringList& args)
         terms = (intercept ? QStringList{"intercept"} : QStringList{}) + xNames;
         json["model"] = "linear";
     } else {
-        fitting::StepwiseOptions o;
-        o.fEnter = doubleOption(p, "f-enter");
-        o.fRemove = doubleOption(p, "f-remove");
-        o.collinearR = doubleOption(p, "collinear");
-        o.intercept = intercept;
-        const fitting::StepwiseResult sw = fitting::stepwise(X, y, o);
-        if (!sw.ok)
-            throw CliError{QStringLiteral("fit: %1: %2").arg(csv, sw.error)};
-        lf = sw.fit;
-        if (intercept)
-            terms << "intercept";
-        for (int j : sw.chosen)
-            terms << xNames[j];
-        QJsonArray steps;
-        fitting::MarkdownTable t({"step", "action", "variable", "partial F", "R²", "adj. R²"}, "rllrrr");
-        for (size_t k = 0; k < sw.steps.size(); ++k) {
-            const fitting::StepwiseStep& s = sw.steps[k];
-            steps.append(QJsonObject{{"action", s.entered ? "enter" : "remove"}, {"variable", xNames[s.variable]},
-                                     {"f", num(s.f)}, {"r2", num(s.r2)}, {"adj_r2", num(s.adjR2)}});
-            t.addRow({QString::number(k + 1), s.entered ? "enter" : "remove", xNames[s.variable], fitting::formatSignificant(s.f, 5),
-                      fitting::formatFixed(s.r2, 5), fitting::formatFixed(s.adjR2, 5)});
-            std::printf("step %zu: %s %s (F = %s)\n", k + 1, s.entered ? "enter" : "remove", qPrintable(xNames[s.variable]),
-                        qPrintable(fitting::formatSignificant(s.f, 5)));
-        }
-        QStringList flagged;
-        for (const fitting::CollinearPair& c : sw.correlations.collinear)
-            flagged << QStringLiteral("%1 ~ %2 (r = %3)").arg(xNames[c.a], xNames[c.b], fitting::formatFixed(c.r, 3));
-        for (const QString& f : flagged)
-            std::printf("collinear: %s: only the one more correlated with %s is eligible\n", qPrintable(f), qPrintable(yName));
-        if (sw.stoppedByGuard)
-            std::printf("note: the selection stopped at its cycle guard (a model recurred or the step limit was reached)\n");
-        json["model"] = "stepwise";
-        json["steps"] = steps;
-        json["collinear"] = QJsonArray::fromStringList(flagged);
-        reportBody += QStringLiteral("## Stepwise selection\n\nF-to-enter %1, F-to-remove %2; collinear (|r| ≥ %3): %4.\n\n%5\n")
-                          .arg(o.fEnter).arg(o.fRemove).arg(o.collinearR)
-                          .arg(flagged.isEmpty() ? QStringLiteral("none") : flagged.join(QLatin1String("; ")), t.toString());
+        lf = fitCsvStepwise(p, X, y, xNames, yName, csv, intercept, terms, json, reportBody);
     }
     if (!lf.ok)
         throw CliError{QStringLiteral("fit: %1: %2").arg(csv, lf.error)};
@@ -276,27 +355,9 @@ int fitCsvCommand(const QStringList& args)
         writeText(p.value("json"), QJsonDocument(json).toJson(QJsonDocument::Indented));
 
     if (p.isSet("report")) {
-        const QString dir = p.value("report");
-        if (!QDir().mkpath(dir))
-            throw CliError{QStringLiteral("%1: cannot make the folder").arg(dir)};
         const QString model = poly ? QStringLiteral("polynomial of degree %1 in %2").arg(degree).arg(xNames[0])
                                    : QStringLiteral("%1 regression on %2").arg(p.isSet("linear") ? "linear" : "stepwise", xNames.join(", "));
-        if (poly)
-            writeFigure(QDir(dir).filePath("fit.svg"),
-                        fitting::polynomialFigure(X.col(0), y, fitting::fullPolynomial(lf), QStringLiteral("%1 vs %2").arg(yName, xNames[0]), xNames[0], yName));
-        else
-            writeFigure(QDir(dir).filePath("fit.svg"), fitting::observedFigure(lf, y, QStringLiteral("%1: observed vs predicted").arg(yName), yName));
-        writeFigure(QDir(dir).filePath("residuals.svg"), fitting::residualFigure(lf, QStringLiteral("%1: residuals vs predicted").arg(yName), yName));
-        fitting::MarkdownTable stats({"n", "skipped rows", "residual SD", "R²", "adj. R²", "corr(|e|, ŷ)", "Durbin-Watson"}, "rrrrrrr");
-        stats.addRow({QString::number(lf.n), QString::number(table.skippedRows), fitting::formatSignificant(lf.residualSd, 6),
-                      fitting::formatFixed(lf.r2, 6), fitting::formatFixed(lf.adjR2, 6), fitting::formatFixed(dg.spreadCorrelation, 3),
-                      fitting::formatFixed(dg.durbinWatson, 3)});
-        const QString md = QStringLiteral("# Fit of %1\n\nData: `%2`. Model: %3%4.\n\n%5\n## Coefficients\n\n%6\n%7\n"
-                                          "![%1 vs the fit](fit.svg)\n\n![residuals vs predicted](residuals.svg)\n")
-                               .arg(yName, csv, model, intercept ? QString() : QStringLiteral(", no intercept"), reportBody,
-                                    fitting::coefficientTable(terms, lf), stats.toString());
-        writeText(QDir(dir).filePath("report.md"), md.toUtf8());
-        std::printf("wrote %s\n", qPrintable(QDir(dir).filePath("report.md")));
+        writeFitCsvReport(p.value("report"), {csv, yName, model, xNames, terms, intercept, poly, rows.skippedRows, reportBody}, lf, dg, X, y);
     }
     return 0;
 }
