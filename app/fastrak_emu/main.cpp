@@ -151,13 +151,23 @@ void pointLink(const std::string& link, const std::string& target)
 enum Fault { Garbage, Truncate, Station, Stall, Disconnect, FaultKinds };
 const char* const kFaultNames[FaultKinds] = {"garbage", "truncate", "station", "stall", "disconnect"};
 
-} // namespace
+// What the command line asks for (the header above), checked.
+struct EmuOptions {
+    take::Take take;
+    double speed = 1, faultEvery = 5, stallSeconds = 0.5, disconnectSeconds = 0.3, height = 2, startAt = 0;
+    std::uint64_t maxRecords = 0;   // 0: no limit
+    double maxDuration = 0;         // device seconds; 0: no limit
+    bool loop = false;
+    std::uint64_t seed = 1;
+    std::vector<Fault> faults;
+    std::array<int, 4> column{};    // station - 1 -> the take's tracker column, -1: no receiver
+    unsigned plugged = 0;           // stations with a receiver
+    std::string link;
+    QString stampsPath;             // empty: no --stamps
+};
 
-int main(int argc, char** argv)
+void addEmuOptions(QCommandLineParser& p)
 {
-    QCoreApplication app(argc, argv);
-    QCoreApplication::setApplicationName("kinegraph-fastrak-emu");
-    QCommandLineParser p;
     p.setApplicationDescription("A Polhemus FASTRAK on a pseudo-terminal, streaming a take or a mocap file.");
     p.addHelpOption();
     p.addOption({"take", "Take CSV to stream (its shoulder, waist, tool trackers).", "FILE.csv"});
@@ -177,15 +187,17 @@ int main(int argc, char** argv)
     p.addOption({"transmitter-height", "Transmitter height above the floor, m (default 2).", "M", "2"});
     p.addOption({"stamps", "Write the steady-clock time (s) each cycle's last record was written, a line each, at exit "
                            "(kinegraph-bench-live's device-to-wire latency).", "FILE"});
-    p.process(app);
+}
 
+EmuOptions emuOptionsFrom(const QCommandLineParser& p)
+{
+    EmuOptions o;
     if (p.isSet("take") == p.isSet("mocap"))
         die(QStringLiteral("give one of --take FILE.csv or --mocap FILE"));
-    take::Take take;
     QString error;
-    if (p.isSet("take") ? !take::loadTake(p.value("take"), &take, &error) : !capture::loadMocapTake(p.value("mocap"), &take, &error))
+    if (p.isSet("take") ? !take::loadTake(p.value("take"), &o.take, &error) : !capture::loadMocapTake(p.value("mocap"), &o.take, &error))
         die(error);
-    if (take.frameCount() == 0)
+    if (o.take.frameCount() == 0)
         die(QStringLiteral("%1: the take has no frames").arg(p.value(p.isSet("take") ? "take" : "mocap")));
     auto number = [&](const char* name, double lo, double hi) {
         bool ok = false;
@@ -194,17 +206,16 @@ int main(int argc, char** argv)
             die(QStringLiteral("--%1 '%2' is not a number from %3 to %4").arg(name, p.value(name)).arg(lo).arg(hi));
         return v;
     };
-    const double speed = number("speed", 0.01, 1000);
-    const double faultEvery = number("fault-every", 0.01, 1e6);
-    const double stallSeconds = number("stall-seconds", 0, 60);
-    const double disconnectSeconds = number("disconnect-seconds", 0, 60);
-    const double height = number("transmitter-height", -100, 100);
-    const std::uint64_t maxRecords = p.isSet("records") ? std::uint64_t(number("records", 1, 1e12)) : 0;
-    const double maxDuration = p.isSet("duration") ? number("duration", 0.001, 1e7) : 0;
-    const bool loop = p.isSet("loop");
-    const double startAt = number("start", 0, 1e7);
-    std::mt19937_64 rng(std::uint64_t(number("seed", 0, 1e18)));
-    std::vector<Fault> faults;
+    o.speed = number("speed", 0.01, 1000);
+    o.faultEvery = number("fault-every", 0.01, 1e6);
+    o.stallSeconds = number("stall-seconds", 0, 60);
+    o.disconnectSeconds = number("disconnect-seconds", 0, 60);
+    o.height = number("transmitter-height", -100, 100);
+    o.maxRecords = p.isSet("records") ? std::uint64_t(number("records", 1, 1e12)) : 0;
+    o.maxDuration = p.isSet("duration") ? number("duration", 0.001, 1e7) : 0;
+    o.loop = p.isSet("loop");
+    o.startAt = number("start", 0, 1e7);
+    o.seed = std::uint64_t(number("seed", 0, 1e18));
     if (p.isSet("faults"))
         for (const QString& f : p.value("faults").split(',', Qt::SkipEmptyParts)) {
             int k = 0;
@@ -212,203 +223,287 @@ int main(int argc, char** argv)
                 ++k;
             if (k == FaultKinds)
                 die(QStringLiteral("--faults: unknown fault '%1' (garbage, truncate, station, stall, disconnect)").arg(f));
-            faults.push_back(Fault(k));
+            o.faults.push_back(Fault(k));
         }
-
-    // Station -> take tracker column.
-    std::array<int, 4> column{take.trackerIndex("shoulder"), take.trackerIndex("waist"), take.trackerIndex("tool"),
-                              p.isSet("station4") ? take.trackerIndex(p.value("station4")) : -1};
-    if (p.isSet("station4") && column[3] < 0)
+    const take::Take& take = o.take;
+    o.column = {take.trackerIndex("shoulder"), take.trackerIndex("waist"), take.trackerIndex("tool"),
+                p.isSet("station4") ? take.trackerIndex(p.value("station4")) : -1};
+    if (p.isSet("station4") && o.column[3] < 0)
         die(QStringLiteral("--station4 %1: the take has no such tracker (it has %2)").arg(p.value("station4"), take.trackers.join(", ")));
-    unsigned plugged = 0;
     for (int s = 0; s < 4; ++s)
-        if (column[size_t(s)] >= 0)
-            plugged |= 1u << s;
-    if (!plugged)
+        if (o.column[size_t(s)] >= 0)
+            o.plugged |= 1u << s;
+    if (!o.plugged)
         die(QStringLiteral("the take has none of shoulder, waist, tool"));
+    o.link = p.isSet("link") ? p.value("link").toStdString() : "/tmp/kinegraph-fastrak-" + std::to_string(::getpid());
+    o.stampsPath = p.value("stamps");
+    return o;
+}
 
-    const std::string link = p.isSet("link") ? p.value("link").toStdString() : "/tmp/kinegraph-fastrak-" + std::to_string(::getpid());
-    Pty pty;
-    if (!pty.open(&error))
-        die(error);
-    pointLink(link, pty.path);
-    std::printf("%s\n", link.c_str());
-    std::fflush(stdout);
-    std::fprintf(stderr, "kinegraph-fastrak-emu: %s -> %s; %d frames at %.0f Hz, speed %g\n", link.c_str(), pty.path.c_str(),
-                 take.frameCount(), take.rate, speed);
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    std::signal(SIGPIPE, SIG_IGN);
+// The device: answers the host's commands and streams the records of the active
+// stations, one per 120 Hz slot (times --speed), with the faults asked for.
+class Emulator {
+public:
+    explicit Emulator(EmuOptions options)
+        : o_(std::move(options)), rng_(o_.seed), model_(o_.plugged), gap_(1.0 / o_.faultEvery)
+    {
+        mount_.position = Vec3(0, o_.height, 0);
+        nextFault_ = o_.faults.empty() ? 1e300 : gap_(rng_);
+        if (!o_.stampsPath.isEmpty())
+            stamps_.reserve(1 << 20);
+        t0_ = o_.take.times.front();
+        span_ = o_.take.times.back() - t0_ + 1.0 / o_.take.rate;
+    }
 
-    fastrak::DeviceModel model(plugged);
-    Transform mount;
-    mount.position = Vec3(0, height, 0);
-    const double slot = 1.0 / fastrak::kSystemRateHz;   // device seconds per record slot
-    double deviceTime = 0;                              // advances one slot per record
-    int nextStation = 0;                                // index into the cycle
-    double nextDue = now();
-    std::exponential_distribution<double> gap(1.0 / faultEvery);
-    double nextFault = faults.empty() ? 1e300 : gap(rng);
-    bool afterFault = false;
-    std::uint64_t sent = 0, good = 0, truncated = 0, wrongStation = 0, garbageBytes = 0, stalls = 0, disconnects = 0;
-    std::string reply;
-    std::array<std::uint8_t, 256> record{};
-    std::vector<double> stamps;   // --stamps: when each cycle's last record was written
-    if (p.isSet("stamps"))
-        stamps.reserve(1 << 20);
-    const double t0 = take.times.front();
-    const double span = take.times.back() - t0 + 1.0 / take.rate;
+    // Opens the pty behind the link and says where it is (the link on stdout).
+    void open()
+    {
+        QString error;
+        if (!pty_.open(&error))
+            die(error);
+        pointLink(o_.link, pty_.path);
+        std::printf("%s\n", o_.link.c_str());
+        std::fflush(stdout);
+        std::fprintf(stderr, "kinegraph-fastrak-emu: %s -> %s; %d frames at %.0f Hz, speed %g\n", o_.link.c_str(),
+                     pty_.path.c_str(), o_.take.frameCount(), o_.take.rate, o_.speed);
+        nextDue_ = now();
+    }
 
-    auto poseAt = [&](int station, double t, Transform* out) {
-        t += startAt;
-        if (loop)
-            t = std::fmod(t, span);
-        auto after = std::upper_bound(take.times.begin(), take.times.end(), t0 + t + 1e-9);
-        const int frame = std::max(0, int(after - take.times.begin()) - 1);
-        const TrackerSample& s = take.samples[size_t(column[size_t(station - 1)])][size_t(frame)];
-        *out = s.pose;
-        return s.valid;
-    };
-    auto finished = [&] {
-        return g_stop || (maxRecords && sent >= maxRecords) || (maxDuration > 0 && deviceTime >= maxDuration)
-               || (!loop && t0 + startAt + deviceTime > take.times.back() + slot);
-    };
+    void run()
+    {
+        while (!finished()) {
+            serveHost();
+            const unsigned active = model_.active();
+            for (int k = model_.takeSingleRequests(); k > 0; --k)
+                for (int s = 1; s <= 4; ++s)
+                    if (active & (1u << (s - 1)))
+                        sendRecord(s, active);
+            if (!model_.continuous() || !active) {
+                nextDue_ = now();
+                continue;
+            }
+            streamDueRecords(active);
+        }
+    }
 
-    while (!finished()) {
-        pollfd pf{pty.master, POLLIN, 0};
-        const double wait = model.continuous() ? std::max(0.0, nextDue - now()) : 0.02;
+    // Lets the driver read the last records, prints what was sent (one JSON line),
+    // writes --stamps and removes the link.
+    void finish()
+    {
+        if (pty_.master >= 0)
+            pty_.drain(2.0);
+        std::printf("{\"sent\": %llu, \"good\": %llu, \"truncated\": %llu, \"station\": %llu, \"garbage_bytes\": %llu, "
+                    "\"stalls\": %llu, \"disconnects\": %llu, \"commands\": %llu, \"unknown_commands\": %llu}\n",
+                    (unsigned long long)sent_, (unsigned long long)good_, (unsigned long long)truncated_,
+                    (unsigned long long)wrongStation_, (unsigned long long)garbageBytes_, (unsigned long long)stalls_,
+                    (unsigned long long)disconnects_, (unsigned long long)model_.commands(),
+                    (unsigned long long)model_.unknownCommands());
+        std::fflush(stdout);
+        if (!o_.stampsPath.isEmpty()) {
+            FILE* f = std::fopen(o_.stampsPath.toLocal8Bit().constData(), "w");
+            if (!f)
+                die(QStringLiteral("--stamps %1: cannot write it").arg(o_.stampsPath));
+            for (double t : stamps_)
+                std::fprintf(f, "%.9f\n", t);
+            std::fclose(f);
+        }
+        pty_.close();
+        ::unlink(o_.link.c_str());
+    }
+
+private:
+    // What a fault did to the record slot: the slot's good record still follows (Retry),
+    // the slot was used (Advance), or the stream stopped for now (Stop: a disconnect).
+    enum class FaultOutcome { Retry, Advance, Stop };
+
+    void poseAt(int station, double t, Transform* out) const
+    {
+        t += o_.startAt;
+        if (o_.loop)
+            t = std::fmod(t, span_);
+        auto after = std::upper_bound(o_.take.times.begin(), o_.take.times.end(), t0_ + t + 1e-9);
+        const int frame = std::max(0, int(after - o_.take.times.begin()) - 1);
+        *out = o_.take.samples[size_t(o_.column[size_t(station - 1)])][size_t(frame)].pose;
+    }
+
+    bool finished() const
+    {
+        return g_stop || (o_.maxRecords && sent_ >= o_.maxRecords) || (o_.maxDuration > 0 && deviceTime_ >= o_.maxDuration)
+               || (!o_.loop && t0_ + o_.startAt + deviceTime_ > o_.take.times.back() + kSlot);
+    }
+
+    // Waits for the host's bytes until the next record is due and answers them.
+    void serveHost()
+    {
+        pollfd pf{pty_.master, POLLIN, 0};
+        const double wait = model_.continuous() ? std::max(0.0, nextDue_ - now()) : 0.02;
         ::poll(&pf, 1, int(std::ceil(wait * 1000)));
         std::uint8_t in[256];
         for (;;) {
-            const ssize_t n = ::read(pty.master, in, sizeof in);
+            const ssize_t n = ::read(pty_.master, in, sizeof in);
             if (n <= 0)
                 break;
-            reply.clear();
-            model.onHostBytes(in, std::size_t(n), &reply);
-            if (!reply.empty())
-                pty.write(reinterpret_cast<const std::uint8_t*>(reply.data()), reply.size());
+            reply_.clear();
+            model_.onHostBytes(in, std::size_t(n), &reply_);
+            if (!reply_.empty())
+                pty_.write(reinterpret_cast<const std::uint8_t*>(reply_.data()), reply_.size());
         }
-        const unsigned active = model.active();
-        auto sendRecord = [&](int station) -> bool {
-            PolhemusRecord r;
-            r.station = station;
-            Transform pose;
-            poseAt(station, deviceTime, &pose);
-            worldToRecord(pose, model.units(), mount, &r);
-            const fastrak::Format format = model.format(station);
-            int n = fastrak::encodeRecord(format, r, record.data(), int(record.size()));
-            if (!pty.write(record.data(), std::size_t(n)))
-                return false;
-            if (p.isSet("stamps") && (active >> station) == 0 && stamps.size() < stamps.capacity())
-                stamps.push_back(now());
-            ++sent;
-            ++good;
-            return true;
-        };
-        for (int k = model.takeSingleRequests(); k > 0; --k)
-            for (int s = 1; s <= 4; ++s)
-                if (active & (1u << (s - 1)))
-                    sendRecord(s);
-        if (!model.continuous() || !active) {
-            nextDue = now();
-            continue;
-        }
-        // Records due: one per slot, stations in turn.
-        int budget = 256;   // do not starve the command side when far behind
-        while (model.continuous() && now() >= nextDue && budget-- > 0 && !finished()) {
+    }
+
+    // The station's record now, encoded in the format the driver configured; its length.
+    int encode(int station)
+    {
+        PolhemusRecord r;
+        r.station = station;
+        Transform pose;
+        poseAt(station, deviceTime_, &pose);
+        worldToRecord(pose, model_.units(), mount_, &r);
+        return fastrak::encodeRecord(model_.format(station), r, record_.data(), int(record_.size()));
+    }
+
+    bool sendRecord(int station, unsigned active)
+    {
+        const int n = encode(station);
+        if (!pty_.write(record_.data(), std::size_t(n)))
+            return false;
+        if (!o_.stampsPath.isEmpty() && (active >> station) == 0 && stamps_.size() < stamps_.capacity())
+            stamps_.push_back(now());
+        ++sent_;
+        ++good_;
+        return true;
+    }
+
+    void nextSlot()
+    {
+        deviceTime_ += kSlot;
+        nextDue_ += kSlot / o_.speed;
+    }
+
+    // Records due: one per slot, stations in turn; at most 256 at a time, so the
+    // command side is not starved when far behind.
+    void streamDueRecords(unsigned active)
+    {
+        int budget = 256;
+        while (model_.continuous() && now() >= nextDue_ && budget-- > 0 && !finished()) {
             int station = 0;
             for (int k = 0; k < 4 && !station; ++k) {
-                const int s = (nextStation + k) % 4 + 1;
+                const int s = (nextStation_ + k) % 4 + 1;
                 if (active & (1u << (s - 1))) {
                     station = s;
-                    nextStation = s % 4;
+                    nextStation_ = s % 4;
                 }
             }
-            if (!afterFault && deviceTime >= nextFault) {
-                const Fault f = faults[std::uniform_int_distribution<std::size_t>(0, faults.size() - 1)(rng)];
-                nextFault = deviceTime + gap(rng);
-                afterFault = true;
-                PolhemusRecord r;
-                r.station = station;
-                Transform pose;
-                poseAt(station, deviceTime, &pose);
-                worldToRecord(pose, model.units(), mount, &r);
-                const int n = fastrak::encodeRecord(model.format(station), r, record.data(), int(record.size()));
-                if (f == Garbage) {
-                    std::uint8_t noise[32];
-                    const int count = std::uniform_int_distribution<int>(1, 32)(rng);
-                    for (int i = 0; i < count; ++i) {
-                        std::uint8_t b;
-                        do
-                            b = std::uint8_t(rng());
-                        while (b == '0' || b == '2');
-                        noise[i] = b;
-                    }
-                    pty.write(noise, std::size_t(count));
-                    garbageBytes += std::uint64_t(count);
-                    continue;   // the record slot itself follows, good
-                }
-                if (f == Truncate) {
-                    const int keep = std::uniform_int_distribution<int>(3, n - 2)(rng);
-                    pty.write(record.data(), std::size_t(keep));
-                    ++sent;
-                    ++truncated;
-                } else if (f == Station) {
-                    // A station the driver did not activate (5..9, or an inactive 1..4).
-                    int bad = 5 + int(rng() % 5);
-                    for (int s = 1; s <= 4; ++s)
-                        if (!(active & (1u << (s - 1))))
-                            bad = s;
-                    record[1] = std::uint8_t('0' + bad);
-                    pty.write(record.data(), std::size_t(n));
-                    ++sent;
-                    ++wrongStation;
-                } else if (f == Stall) {
-                    ++stalls;
-                    std::this_thread::sleep_for(std::chrono::duration<double>(stallSeconds));
-                    nextDue = now();
-                    continue;
-                } else {   // Disconnect
-                    pty.drain(2.0);
-                    pty.close();
-                    ++disconnects;
-                    std::this_thread::sleep_for(std::chrono::duration<double>(disconnectSeconds));
-                    if (!pty.open(&error))
-                        die(error);
-                    pointLink(link, pty.path);
-                    model.powerOn();   // a power cycle: configuration lost, polled mode
-                    nextDue = now();
+            if (!afterFault_ && deviceTime_ >= nextFault_) {
+                const FaultOutcome f = injectFault(station, active);
+                if (f == FaultOutcome::Stop)
                     break;
-                }
-                deviceTime += slot;
-                nextDue += slot / speed;
+                if (f == FaultOutcome::Advance)
+                    nextSlot();
                 continue;
             }
-            if (!sendRecord(station))
+            if (!sendRecord(station, active))
                 break;
-            afterFault = false;
-            deviceTime += slot;
-            nextDue += slot / speed;
+            afterFault_ = false;
+            nextSlot();
         }
     }
-    // Let the driver read the last records before saying what was sent.
-    if (pty.master >= 0)
-        pty.drain(2.0);
-    std::printf("{\"sent\": %llu, \"good\": %llu, \"truncated\": %llu, \"station\": %llu, \"garbage_bytes\": %llu, "
-                "\"stalls\": %llu, \"disconnects\": %llu, \"commands\": %llu, \"unknown_commands\": %llu}\n",
-                (unsigned long long)sent, (unsigned long long)good, (unsigned long long)truncated,
-                (unsigned long long)wrongStation, (unsigned long long)garbageBytes, (unsigned long long)stalls,
-                (unsigned long long)disconnects, (unsigned long long)model.commands(), (unsigned long long)model.unknownCommands());
-    std::fflush(stdout);
-    if (p.isSet("stamps")) {
-        FILE* f = std::fopen(p.value("stamps").toLocal8Bit().constData(), "w");
-        if (!f)
-            die(QStringLiteral("--stamps %1: cannot write it").arg(p.value("stamps")));
-        for (double t : stamps)
-            std::fprintf(f, "%.9f\n", t);
-        std::fclose(f);
+
+    FaultOutcome injectFault(int station, unsigned active)
+    {
+        const Fault f = o_.faults[std::uniform_int_distribution<std::size_t>(0, o_.faults.size() - 1)(rng_)];
+        nextFault_ = deviceTime_ + gap_(rng_);
+        afterFault_ = true;
+        const int n = encode(station);
+        switch (f) {
+        case Garbage: {
+            std::uint8_t noise[32];
+            const int count = std::uniform_int_distribution<int>(1, 32)(rng_);
+            for (int i = 0; i < count; ++i) {
+                std::uint8_t b;
+                do
+                    b = std::uint8_t(rng_());
+                while (b == '0' || b == '2');
+                noise[i] = b;
+            }
+            pty_.write(noise, std::size_t(count));
+            garbageBytes_ += std::uint64_t(count);
+            return FaultOutcome::Retry;   // the record slot itself follows, good
+        }
+        case Truncate: {
+            const int keep = std::uniform_int_distribution<int>(3, n - 2)(rng_);
+            pty_.write(record_.data(), std::size_t(keep));
+            ++sent_;
+            ++truncated_;
+            return FaultOutcome::Advance;
+        }
+        case Station: {
+            // A station the driver did not activate (5..9, or an inactive 1..4).
+            int bad = 5 + int(rng_() % 5);
+            for (int s = 1; s <= 4; ++s)
+                if (!(active & (1u << (s - 1))))
+                    bad = s;
+            record_[1] = std::uint8_t('0' + bad);
+            pty_.write(record_.data(), std::size_t(n));
+            ++sent_;
+            ++wrongStation_;
+            return FaultOutcome::Advance;
+        }
+        case Stall:
+            ++stalls_;
+            std::this_thread::sleep_for(std::chrono::duration<double>(o_.stallSeconds));
+            nextDue_ = now();
+            return FaultOutcome::Retry;
+        default: {   // Disconnect
+            pty_.drain(2.0);
+            pty_.close();
+            ++disconnects_;
+            std::this_thread::sleep_for(std::chrono::duration<double>(o_.disconnectSeconds));
+            QString error;
+            if (!pty_.open(&error))
+                die(error);
+            pointLink(o_.link, pty_.path);
+            model_.powerOn();   // a power cycle: configuration lost, polled mode
+            nextDue_ = now();
+            return FaultOutcome::Stop;
+        }
+        }
     }
-    pty.close();
-    ::unlink(link.c_str());
+
+    static constexpr double kSlot = 1.0 / fastrak::kSystemRateHz;   // device seconds per record slot
+
+    EmuOptions o_;
+    std::mt19937_64 rng_;
+    fastrak::DeviceModel model_;
+    std::exponential_distribution<double> gap_;
+    Pty pty_;
+    Transform mount_;
+    double deviceTime_ = 0;   // advances one slot per record
+    int nextStation_ = 0;     // index into the cycle
+    double nextDue_ = 0;
+    double nextFault_ = 1e300;
+    bool afterFault_ = false;
+    std::uint64_t sent_ = 0, good_ = 0, truncated_ = 0, wrongStation_ = 0, garbageBytes_ = 0, stalls_ = 0, disconnects_ = 0;
+    std::string reply_;
+    std::array<std::uint8_t, 256> record_{};
+    std::vector<double> stamps_;   // --stamps: when each cycle's last record was written
+    double t0_ = 0, span_ = 0;
+};
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+    QCoreApplication app(argc, argv);
+    QCoreApplication::setApplicationName("kinegraph-fastrak-emu");
+    QCommandLineParser p;
+    addEmuOptions(p);
+    p.process(app);
+    Emulator emulator(emuOptionsFrom(p));
+    emulator.open();
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    std::signal(SIGPIPE, SIG_IGN);
+    emulator.run();
+    emulator.finish();
     return 0;
 }
