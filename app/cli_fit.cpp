@@ -94,11 +94,10 @@ int fitCommand(const QStringList& args)
     return fitSportCommand(args);
 }
 
-int fitSportCommand(const QStringList& args)
+namespace {
+
+void addFitSportOptions(QCommandLineParser& p)
 {
-    QCommandLineParser p;
-    p.setApplicationDescription("Fit a sport's swivel regression set from training data with elbow and knee trackers: "
-                                "takes and/or mocap files. (fit --csv FILE ... fits any table: see fit --csv FILE --help.)");
     p.addHelpOption();
     p.addOption({"take", "Training take (CSV) with left/right_elbow and left/right_knee trackers; repeat for several "
                          "(each calibrates on its own first frame).", "TAKE.csv"});
@@ -117,6 +116,73 @@ int fitSportCommand(const QStringList& args)
     p.addOption({"report", "Write the regression analysis (report.md, SVG figures) into this folder.", "DIR"});
     p.addOption({"max-degree", "Highest degree the report's CV degree selection tries (default 5).", "N", "5"});
     p.addOption({"folds", "Folds of the report's CV degree selection (default 5).", "K", "5"});
+}
+
+// --base: the set whose cases of the group not fitted are kept; it must be what fit
+// makes (origin calibration, no mirroring) for the same sport.
+body::RegressionSet baseSetOption(const QCommandLineParser& p, const QString& sport, const QString& group)
+{
+    body::RegressionSet base;
+    if (p.isSet("base")) {
+        if (group == QLatin1String("both"))
+            throw CliError{QStringLiteral("fit: --base needs --group upper or lower (the base gives the other group)"), 2};
+        QString why;
+        if (!body::RegressionSet::load(p.value("base"), &base, &why))
+            throw CliError{QStringLiteral("fit: --base %1").arg(why)};
+        if (base.origin != QLatin1String("calibration") || base.sport != sport || base.mirror)
+            throw CliError{QStringLiteral("fit: --base %1: a %2 set with origin %3; expected a %4 set with origin "
+                                          "calibration and no mirroring (what fit makes)")
+                               .arg(p.value("base"), base.sport, base.origin, sport)};
+    }
+    return base;
+}
+
+// The --take and --mocap files as training takes (a take at --rate, else its own).
+std::vector<TrainingTake> trainingTakes(const QCommandLineParser& p, double rate, bool allFrames)
+{
+    std::vector<TrainingTake> takes;
+    for (const QString& path : p.values("take")) {
+        double takeRate = rate;
+        if (takeRate <= 0) {   // the take's own rate, so every recorded frame is fitted once
+            take::Take t;
+            QString why;
+            if (!take::loadTake(path, &t, &why))
+                throw CliError{QStringLiteral("fit: --take %1").arg(why)};
+            takeRate = t.rate;
+        }
+        TrainingTake t;
+        t.takePath = path;
+        t.bodyPath = p.value("body");
+        t.label = path;
+        t.rate = takeRate;
+        takes.push_back(std::move(t));
+    }
+    for (const QString& path : p.values("mocap"))
+        takes.push_back(mocapTake(path, p, allFrames));
+
+    return takes;
+}
+
+void printFitTable(const std::vector<body::FitCaseResult>& results)
+{
+    std::printf("%-7s %-10s %-13s %-12s %6s %8s %6s %8s\n", "group", "state", "travel", "x", "n(L)", "R2(L)", "n(R)", "R2(R)");
+    for (const body::FitCaseResult& r : results) {
+        auto r2 = [](double v) { return v < 0 ? QStringLiteral("const") : QString::number(v, 'f', 3); };
+        std::printf("%-7s %-10s %-13s %-12s %6d %8s %6d %8s\n", r.spec.group == body::Group::Upper ? "upper" : "lower",
+                    r.spec.state.toLocal8Bit().constData(), body::travelName(r.spec.travel),
+                    r.spec.variable.name().toLocal8Bit().constData(), r.frames[0], r2(r.r2[0]).toLocal8Bit().constData(),
+                    r.frames[1], r2(r.r2[1]).toLocal8Bit().constData());
+    }
+}
+
+} // namespace
+
+int fitSportCommand(const QStringList& args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription("Fit a sport's swivel regression set from training data with elbow and knee trackers: "
+                                "takes and/or mocap files. (fit --csv FILE ... fits any table: see fit --csv FILE --help.)");
+    addFitSportOptions(p);
     if (!p.parse(args))
         throw CliError{QStringLiteral("fit: %1").arg(p.errorText()), 2};
     if (p.isSet("help")) {
@@ -139,18 +205,7 @@ int fitSportCommand(const QStringList& args)
         return group == QLatin1String("both") || (g == body::Group::Upper) == (group == QLatin1String("upper"));
     };
     std::erase_if(cases, [&](const body::CaseSpec& c) { return !fitted(c.group); });
-    body::RegressionSet base;
-    if (p.isSet("base")) {
-        if (group == QLatin1String("both"))
-            throw CliError{QStringLiteral("fit: --base needs --group upper or lower (the base gives the other group)"), 2};
-        QString why;
-        if (!body::RegressionSet::load(p.value("base"), &base, &why))
-            throw CliError{QStringLiteral("fit: --base %1").arg(why)};
-        if (base.origin != QLatin1String("calibration") || base.sport != sport || base.mirror)
-            throw CliError{QStringLiteral("fit: --base %1: a %2 set with origin %3; expected a %4 set with origin "
-                                          "calibration and no mirroring (what fit makes)")
-                               .arg(p.value("base"), base.sport, base.origin, sport)};
-    }
+    const body::RegressionSet base = baseSetOption(p, sport, group);
     const QString framesMode = p.value("frames");
     if (framesMode != QLatin1String("two-handed") && framesMode != QLatin1String("all"))
         throw CliError{QStringLiteral("fit: --frames '%1': expected two-handed or all").arg(framesMode), 2};
@@ -160,25 +215,7 @@ int fitSportCommand(const QStringList& args)
         throw CliError{QStringLiteral("fit: --rate '%1' is not a positive number").arg(p.value("rate")), 2};
     const int minFrames = positiveInt(p, "min-frames");
 
-    std::vector<TrainingTake> takes;
-    for (const QString& path : p.values("take")) {
-        double takeRate = rate;
-        if (takeRate <= 0) {   // the take's own rate, so every recorded frame is fitted once
-            take::Take t;
-            QString why;
-            if (!take::loadTake(path, &t, &why))
-                throw CliError{QStringLiteral("fit: --take %1").arg(why)};
-            takeRate = t.rate;
-        }
-        TrainingTake t;
-        t.takePath = path;
-        t.bodyPath = p.value("body");
-        t.label = path;
-        t.rate = takeRate;
-        takes.push_back(std::move(t));
-    }
-    for (const QString& path : p.values("mocap"))
-        takes.push_back(mocapTake(path, p, framesMode == QLatin1String("all")));
+    const std::vector<TrainingTake> takes = trainingTakes(p, rate, framesMode == QLatin1String("all"));
 
     Progress progress;
     std::vector<body::FitFrame> fitFrames;
@@ -215,14 +252,7 @@ int fitSportCommand(const QStringList& args)
     QString why;
     if (!set.save(p.value("out"), &why))
         throw CliError{QStringLiteral("fit: %1").arg(why)};
-    std::printf("%-7s %-10s %-13s %-12s %6s %8s %6s %8s\n", "group", "state", "travel", "x", "n(L)", "R2(L)", "n(R)", "R2(R)");
-    for (const body::FitCaseResult& r : results) {
-        auto r2 = [](double v) { return v < 0 ? QStringLiteral("const") : QString::number(v, 'f', 3); };
-        std::printf("%-7s %-10s %-13s %-12s %6d %8s %6d %8s\n", r.spec.group == body::Group::Upper ? "upper" : "lower",
-                    r.spec.state.toLocal8Bit().constData(), body::travelName(r.spec.travel),
-                    r.spec.variable.name().toLocal8Bit().constData(), r.frames[0], r2(r.r2[0]).toLocal8Bit().constData(),
-                    r.frames[1], r2(r.r2[1]).toLocal8Bit().constData());
-    }
+    printFitTable(results);
     std::printf("wrote %s (%d cases)\n", p.value("out").toLocal8Bit().constData(), int(set.cases.size()));
 
     if (p.isSet("report")) {
