@@ -29,6 +29,8 @@ add_library(kg_devices STATIC
   device_uri.h device_uri.cpp
   tracker_device.h tracker_device.cpp
   device_hub.h device_hub.cpp
+  live_tracker.h live_tracker.cpp
+  polhemus_tracker.h polhemus_tracker.cpp
   device_list.h device_list.cpp
 )
 target_link_libraries(kg_devices PUBLIC kg_polhemus kg_graph Qt6::Core PRIVATE kg_io Qt6::SerialPort PkgConfig::LIBUSB kg_warnings)

@@ -14,6 +14,8 @@
 // Time: steadySeconds(), a monotonic clock in seconds (std::chrono::steady_clock).
 #pragma once
 
+#include "live_tracker.h"   // steadySeconds
+
 #include "byte_transport.h"
 #include "tracker_feed.h"
 
@@ -34,8 +36,6 @@ class ExternalClock;
 }
 
 namespace kg::devices {
-
-double steadySeconds() noexcept;
 
 // A copy of the device's state, for status lines, node outputs and the UI.
 struct DeviceStatus {

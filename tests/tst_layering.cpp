@@ -71,6 +71,14 @@ private slots:
         QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
     }
 
+    // The nodes know no tracker vendor: a device publishes poses in Kinegraph's axes
+    // and its capabilities (devices/live_tracker.h).
+    void nodesKnowNoTrackerVendor()
+    {
+        const QStringList bad = offending(QStringLiteral("nodes"), {QStringLiteral("devices/polhemus/")});
+        QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+    }
+
     void theEngineIncludesNoHigherLayer()
     {
         const QStringList bad = offending(QStringLiteral("graph"), {QStringLiteral("nodes/"), QStringLiteral("runs/"), QStringLiteral("ui/"),

@@ -1,15 +1,17 @@
 // source.tracker: the trackers from a live device or a recording, chosen by the
-// `source` URI (devices/device_uri.h): fastrak:PORT, liberty:usb, patriot:usb (through
-// the DeviceHub: nodes naming the same URI share one device thread), take:FILE.csv or
+// `source` URI: a live tracker of whichever vendor claims its scheme
+// (devices/live_tracker.h; built in: fastrak:PORT, liberty:usb, patriot:usb, nodes
+// naming the same URI sharing one device thread), or a recording: take:FILE.csv or
 // mocap:FILE.bvh|.amc (played as source.take plays a take; mocap through the virtual
 // capture). The output ports are source.take's, so the pipelines and `calibrate` read
 // either node alike.
 //
 // Live: `stations` maps roles to the device's stations ("shoulder=1,waist=2,tool=3";
 // a connected role port without a station fails the compile). Each frame a port
-// outputs its station's newest record converted to the world frame
-// (devices/polhemus/polhemus_frame.h, with the transmitter placed by
-// transmitter_position and transmitter_yaw); when the device is not streaming or the
+// outputs its station's newest pose, which the device gives in its reference frame in
+// Kinegraph's axes and metres, placed in the world by transmitter_position and
+// transmitter_yaw (where the user put the tracker's reference; the node knows no
+// vendor: its capabilities give the stations and the rate); when the device is not streaming or the
 // station's newest record is older than `timeout`, the port holds the last good pose
 // with valid false (the pipeline's nodes hold on invalid samples) and problem() says
 // why. Records are converted only when a new one arrived. Status outputs: connected,
@@ -17,15 +19,14 @@
 // records so far), age (seconds since the shoulder's newest record).
 // Threads: configure on the compiling thread (graph/node.h: the editor's compile
 // worker; acquires the device, which may open a port); process on the scheduler
-// thread reads the feed lock-free and allocates nothing.
+// thread reads the device lock-free and allocates nothing.
 #include "nodes/body/body_nodes.h"
 #include "graph/live_source.h"
 #include "take_playback.h"
 
 #include "capture/mocap_take.h"
-#include "devices/device_hub.h"
+#include "devices/live_tracker.h"
 #include "devices/device_uri.h"
-#include "devices/polhemus/polhemus_frame.h"
 #include "graph/frame_clock.h"
 #include "graph/node_spec.h"
 #include "graph/resource_cache.h"
@@ -71,8 +72,7 @@ public:
                 reportProblem(warning_.constData());   // lives as long as this instance
             return;
         }
-        const devices::TrackerFeed& feed = device_->feed();
-        const bool streaming = feed.streaming();
+        const bool streaming = device_->streaming();
         const double now = devices::steadySeconds();
         double age = -1;
         for (int i = 0; i < kTrackerPortCount; ++i) {
@@ -82,8 +82,10 @@ public:
                 out = TrackerSample{};
                 continue;
             }
-            devices::StationSample s;
-            feed.read(station, &s);
+            // The device's pose in its reference frame (metres, Kinegraph's axes),
+            // converted only when the record is new.
+            devices::TrackerWorldSample s;
+            device_->readStation(station, &s, state_.sequence[size_t(i)]);
             TrackerSample& last = state_.last[size_t(i)];
             const double sampleAge = s.sequence ? now - s.arrival : 1e9;
             if (i == 0)
@@ -92,13 +94,12 @@ public:
             // dropout holds the last good one exactly.
             bool fresh = s.sequence != 0 && streaming && sampleAge <= timeout_;
             if (fresh && s.sequence != state_.sequence[size_t(i)]) {
-                Transform pose;
-                fresh = devices::polhemus::recordToWorld(s.record, units_, mount_, &pose);
+                fresh = s.converted;
                 if (fresh) {
                     state_.sequence[size_t(i)] = s.sequence;
-                    last.pose = pose;
+                    last.pose = mount_ * s.pose;   // where the user placed the tracker's reference
                     last.timestamp = s.arrival;
-                    last.quality = s.record.status == ' ' ? 1.0f : 0.5f;   // a status letter: a weak or noisy fix
+                    last.quality = s.quality;
                 }
             }
             out = last;
@@ -125,7 +126,7 @@ public:
         if (output >= kTrackerPortCount)
             return {};
         if (!device_)
-            return output < kRequiredTrackerPorts ? playback_.missingTracker(output, uri_.path) : QString();
+            return output < kRequiredTrackerPorts ? playback_.missingTracker(output, recordingPath_) : QString();
         if (station_[size_t(output)] == 0)
             return QStringLiteral("stations '%1' gives no station for '%2'")
                 .arg(io::quoteInput(stations_, 80), QLatin1String(kTrackerPorts[output]));
@@ -147,79 +148,66 @@ public:
         if (device_)
             device_->attachClock(clock);
     }
-    double liveRate() const override
-    {
-        if (!device_)
-            return 0;
-        if (uri_.kind == devices::DeviceUri::Kind::Fastrak)
-            return devices::polhemus::fastrak::stationRate(__builtin_popcount(uri_.session.stations));
-        return devices::polhemus::liberty::modelRateHz(uri_.kind == devices::DeviceUri::Kind::Patriot
-                                                           ? devices::polhemus::liberty::Model::Patriot
-                                                           : devices::polhemus::liberty::Model::Liberty);
-    }
+    double liveRate() const override { return device_ ? caps_.cycleRateHz : 0; }
     QString liveStatus() const override
     {
-        if (!device_)
-            return {};
-        const devices::DeviceStatus s = device_->status();
-        return QStringLiteral("%1: %2, %3, %4 records, %5 dropped, %6 Hz%7")
-            .arg(uri_.kind == devices::DeviceUri::Kind::Fastrak ? QStringLiteral("fastrak:") + uri_.path : QStringLiteral("usb"),
-                 s.connected ? QStringLiteral("connected") : QStringLiteral("not connected"), s.state)
-            .arg(s.delivered)
-            .arg(s.dropped)
-            .arg(s.rateHz, 0, 'f', 1)
-            .arg(s.problem.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(s.problem));
+        return device_ ? QStringLiteral("%1: %2").arg(caps_.label, device_->statusLine()) : QString();
     }
 
 private:
     bool configured(QString* error) override
     {
-        devices::DeviceUri uri;
-        if (!devices::parseDeviceUri(source_, &uri, error)) {
-            *error = QStringLiteral("source: %1").arg(*error);
-            return false;
-        }
-        uri_ = uri;
         if (!(timeout_ > 0)) {
             *error = QStringLiteral("timeout: must be above 0 s");
             return false;
         }
         device_.reset();
-        if (!uri.live()) {
+        // A live tracker of whichever vendor claims the URI's scheme (devices/live_tracker.h).
+        if (const devices::TrackerVendor* vendor = devices::trackerVendorFor(source_)) {
             QString why;
-            std::shared_ptr<const take::Take> take;
-            if (uri.kind == devices::DeviceUri::Kind::Take)
-                take = ResourceCache::global().load<take::Take>(uri.path, take::loadTake, &why);
-            else
-                take = ResourceCache::global().load<take::Take>(uri.path, capture::loadMocapTake, &why);
-            if (!take) {
+            std::shared_ptr<devices::LiveTracker> device = vendor->open(source_, &why);
+            if (!device) {
                 *error = QStringLiteral("source: %1").arg(why);
                 return false;
             }
-            if (take->frameCount() == 0) {
-                *error = QStringLiteral("source: %1: the take has no frames").arg(uri.path);
+            caps_ = device->capabilities();
+            if (!parseStations(error))
                 return false;
-            }
-            warning_ = take->warning.toUtf8();   // a file cut short: played, and said (the problem)
-            playback_.bind(std::move(take));
+            mount_.position = transmitterPosition_;
+            mount_.rotation = Quat(Eigen::AngleAxisd(transmitterYawDeg_ * 3.14159265358979323846 / 180.0, Vec3::UnitY()));
+            device_ = std::move(device);
             return true;
         }
-        if (!parseStations(error))
+        // Else a recording: take:FILE.csv, mocap:FILE (a plain path is a take).
+        devices::DeviceUri uri;
+        if (!devices::parseDeviceUri(source_, &uri, error)) {
+            *error = QStringLiteral("source: %1").arg(*error);
             return false;
-        units_ = uri.session.units;
-        mount_.position = transmitterPosition_;
-        mount_.rotation = Quat(Eigen::AngleAxisd(transmitterYawDeg_ * 3.14159265358979323846 / 180.0, Vec3::UnitY()));
-        device_ = devices::DeviceHub::global().acquire(uri);
+        }
+        QString why;
+        std::shared_ptr<const take::Take> take;
+        if (uri.kind == devices::DeviceUri::Kind::Take)
+            take = ResourceCache::global().load<take::Take>(uri.path, take::loadTake, &why);
+        else
+            take = ResourceCache::global().load<take::Take>(uri.path, capture::loadMocapTake, &why);
+        if (!take) {
+            *error = QStringLiteral("source: %1").arg(why);
+            return false;
+        }
+        if (take->frameCount() == 0) {
+            *error = QStringLiteral("source: %1: the take has no frames").arg(uri.path);
+            return false;
+        }
+        warning_ = take->warning.toUtf8();   // a file cut short: played, and said (the problem)
+        recordingPath_ = uri.path;
+        playback_.bind(std::move(take));
         return true;
     }
 
     bool parseStations(QString* error)
     {
         station_.fill(0);
-        const int maxStation = uri_.kind == devices::DeviceUri::Kind::Fastrak ? devices::polhemus::fastrak::kMaxStations
-                               : uri_.kind == devices::DeviceUri::Kind::Patriot
-                                   ? devices::polhemus::liberty::kMaxStationsPatriot
-                                   : devices::polhemus::liberty::kMaxStationsLiberty;
+        const int maxStation = caps_.maxStations;
         for (const QString& item : stations_.split(QLatin1Char(','), Qt::SkipEmptyParts)) {
             const QString role = item.section(QLatin1Char('='), 0, 0).trimmed();
             bool ok = false;
@@ -234,7 +222,7 @@ private:
                              .arg(maxStation);
                 return false;
             }
-            if (uri_.kind == devices::DeviceUri::Kind::Fastrak && !(uri_.session.stations & (1u << (st - 1)))) {
+            if (caps_.activeStations != 0 && !(caps_.activeStations & (1u << (st - 1)))) {
                 *error = QStringLiteral("stations: %1 is on station %2, which the source does not activate (add it to ?stations=)")
                              .arg(role)
                              .arg(st);
@@ -252,12 +240,12 @@ private:
     bool loop_ = false;
     double start_ = 0;
 
-    devices::DeviceUri uri_;
-    std::shared_ptr<devices::TrackerDevice> device_;   // shared through the DeviceHub
+    devices::TrackerCapabilities caps_;                 // of device_
+    QString recordingPath_;                             // the take or mocap file (not live)
+    std::shared_ptr<devices::LiveTracker> device_;     // the vendor's, shared between nodes naming one URI
     TakePlayback playback_;
     QByteArray warning_;   // a recording's reader warning (set in configure only)
     std::array<int, kTrackerPortCount> station_{};
-    devices::polhemus::Units units_ = devices::polhemus::Units::Centimetres;
     Transform mount_;
 };
 
