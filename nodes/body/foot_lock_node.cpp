@@ -157,13 +157,17 @@ private:
         return true;
     }
 
-    Mode mode_ = Mode::Calibrate;
+    // The parameters: configure() writes each from the spec below (its default when
+    // the graph does not set it), so the defaults live there only; zero until then.
+    Mode mode_{};
     Vec3 leftFoot_ = Vec3::Zero(), rightFoot_ = Vec3::Zero();
-    bool calibrate_ = true, replant_ = true, stanceTurns_ = true;
-    std::array<Vec3, 2> fixed_{};
+    bool replant_ = false, stanceTurns_ = false;
     Vec3 sensorOffset_ = Vec3::Zero();
-    FootSensorCalibration sensorCalibration_ = FootSensorCalibration::None;
-    double floorY_ = 0, reach_ = 0.97, stepTime_ = 0.3, margin_ = 0.03, plantedSpeed_ = 0.3;
+    FootSensorCalibration sensorCalibration_{};
+    double floorY_ = 0, reach_ = 0, stepTime_ = 0, margin_ = 0, plantedSpeed_ = 0;
+    // Derived in configured().
+    bool calibrate_ = false;
+    std::array<Vec3, 2> fixed_{};
 };
 
 NodeSpec<FootLockNode> FootLockNode::spec()
