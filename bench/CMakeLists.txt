@@ -5,19 +5,19 @@
 # the direct baseline is optimised code; the engine it links (kg_graph) keeps the
 # build type's flags, which the bench prints: configure Release for real numbers.
 add_executable(kinegraph-bench-engine engine_bench.cpp bench_kernels.cpp bench_kernels.h)
-target_link_libraries(kinegraph-bench-engine PRIVATE kg_nodes kg_warnings)
+target_link_libraries(kinegraph-bench-engine PRIVATE kg_model kg_nodes kg_warnings)
 target_compile_options(kinegraph-bench-engine PRIVATE -O2)
 target_compile_definitions(kinegraph-bench-engine PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # kinegraph-bench-pipeline: the golf graph per frame and a 1-hour take offline.
 add_executable(kinegraph-bench-pipeline pipeline_bench.cpp)
-target_link_libraries(kinegraph-bench-pipeline PRIVATE kg_nodes kg_warnings)
+target_link_libraries(kinegraph-bench-pipeline PRIVATE kg_model kg_nodes kg_warnings)
 target_compile_definitions(kinegraph-bench-pipeline PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
 # kinegraph-bench-edit: one edit on a 1000-node graph, from the edit to the new plan running.
 add_executable(kinegraph-bench-edit edit_bench.cpp)
-target_link_libraries(kinegraph-bench-edit PRIVATE kg_nodes kg_warnings)
+target_link_libraries(kinegraph-bench-edit PRIVATE kg_model kg_nodes kg_warnings)
 target_compile_definitions(kinegraph-bench-edit PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 
 # kinegraph-bench-editor: the canvas on a generated 500-node graph (offscreen platform).
@@ -54,7 +54,7 @@ target_compile_options(kinegraph-bench-device PRIVATE -O2)
 # kinegraph-bench-live: the live outputs' cost on the frame thread, frame to wire,
 # and device (the FASTRAK emulator over a pty) to wire.
 add_executable(kinegraph-bench-live live_bench.cpp)
-target_link_libraries(kinegraph-bench-live PRIVATE kg_cli kg_nodes kg_warnings)
+target_link_libraries(kinegraph-bench-live PRIVATE kg_cli kg_model kg_nodes kg_warnings)
 target_compile_definitions(kinegraph-bench-live PRIVATE KG_BENCH_BUILD_TYPE="${CMAKE_BUILD_TYPE}"
   KG_SOURCE_DIR="${CMAKE_SOURCE_DIR}" KG_EMU_PATH="$<TARGET_FILE:kinegraph-fastrak-emu>")
 add_dependencies(kinegraph-bench-live kinegraph-fastrak-emu)

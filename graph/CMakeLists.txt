@@ -9,15 +9,6 @@ add_library(kg_graph SHARED
   node_registry.h node_registry.cpp
   plugin_loader.h plugin_loader.cpp
   link_rules.h link_rules.cpp
-  graph_document.h graph_document.cpp document_replace.cpp document_gestures.cpp
-  document_commands.h document_commands.cpp
-  editor_layout.h document_subnetworks.cpp
-  subnetwork_commands.h subnetwork_commands.cpp
-  subnetwork_ports.h subnetwork_ports.cpp
-  subnetwork_file.h subnetwork_file.cpp
-  graph_file.h graph_file.cpp
-  file_paths.h file_paths.cpp
-  graph_fragment.h graph_fragment.cpp
   probe.h probe.cpp
   plan.h plan.cpp
   graph_snapshot.h graph_snapshot.cpp
@@ -36,15 +27,34 @@ add_library(kg_graph SHARED
   scheduler.h scheduler.cpp
   graph_rate.h graph_rate.cpp
   live_source.h live_source.cpp
+)
+target_include_directories(kg_graph PUBLIC ${CMAKE_SOURCE_DIR})
+# QtCore only: a node plugin links this and nothing of QtGui (tst_layering checks
+# the library's NEEDED entries). kg_io privately (the one JSON reader's bounded file).
+target_link_libraries(kg_graph PUBLIC Qt6::Core Eigen3::Eigen PRIVATE kg_io kg_warnings)
+set_target_properties(kg_graph PROPERTIES OUTPUT_NAME kinegraph-graph)
+
+# The edit model over the engine: the document with its undo stack, layout and
+# subnetworks, graph files and fragments, file paths, the runtime that keeps a
+# scheduler in step with a document and its playback, probe CSVs; and the engine's
+# document entry points (document_compile.cpp). What the host links, not a plugin.
+# Qt6::Gui for exactly one thing: QUndoStack/QUndoCommand, which Qt 6 moved from
+# QtWidgets to QtGui; no QGuiApplication is needed (the CLI runs on QCoreApplication).
+# kg_io privately: graph files are read with a fixed cap; the static libraries that
+# read recordings link their own kg_io, whose recording cap main() sets.
+add_library(kg_model STATIC
+  graph_document.h graph_document.cpp document_replace.cpp document_gestures.cpp
+  document_commands.h document_commands.cpp
+  editor_layout.h document_subnetworks.cpp
+  subnetwork_commands.h subnetwork_commands.cpp
+  subnetwork_ports.h subnetwork_ports.cpp
+  subnetwork_file.h subnetwork_file.cpp
+  graph_file.h graph_file.cpp
+  file_paths.h file_paths.cpp
+  graph_fragment.h graph_fragment.cpp
   playback.h playback.cpp
   graph_runtime.h graph_runtime.cpp
   probe_csv.h probe_csv.cpp
+  document_compile.cpp
 )
-target_include_directories(kg_graph PUBLIC ${CMAKE_SOURCE_DIR})
-# Qt6::Gui for exactly one thing: QUndoStack/QUndoCommand, which Qt 6 moved from
-# QtWidgets to QtGui. Nothing else of QtGui is used here and no QGuiApplication is
-# needed (the CLI runs on QCoreApplication).
-# kg_io privately: the shared engine reads graph files only (fixed cap); the static
-# libraries that read recordings link their own kg_io, whose recording cap main() sets.
-target_link_libraries(kg_graph PUBLIC Qt6::Core Qt6::Gui Eigen3::Eigen PRIVATE kg_io kg_warnings)
-set_target_properties(kg_graph PROPERTIES OUTPUT_NAME kinegraph-graph)
+target_link_libraries(kg_model PUBLIC kg_graph Qt6::Core Qt6::Gui PRIVATE kg_io kg_warnings)

@@ -1,6 +1,5 @@
 #include "compiler.h"
 
-#include "graph_document.h"
 
 namespace kg {
 
@@ -51,16 +50,6 @@ CompileResult Compiler::compileIfChanged(const GraphSnapshot& s)
         return r;
     }
     return compile(s);
-}
-
-CompileResult Compiler::compile(const GraphDocument& doc, const ProbeSet* probes, const PrepareContext& prepare)
-{
-    return compile(GraphSnapshot::of(doc, probes, prepare));
-}
-
-CompileResult Compiler::compileIfChanged(const GraphDocument& doc, const ProbeSet* probes, const PrepareContext& prepare)
-{
-    return compileIfChanged(GraphSnapshot::of(doc, probes, prepare));
 }
 
 void Compiler::invalidate()

@@ -1,30 +1,9 @@
 #include "graph_snapshot.h"
 
-#include "graph_document.h"
 
 #include <algorithm>
 
 namespace kg {
-
-GraphSnapshot GraphSnapshot::of(const GraphDocument& doc, const ProbeSet* probes, const PrepareContext& prepare)
-{
-    GraphSnapshot s;
-    s.rate = prepare.rate;
-    s.baseDirectory = doc.baseDirectory();
-    const QList<NodeId> ids = doc.nodeIds();
-    s.nodes.reserve(size_t(ids.size()));
-    for (NodeId id : ids) {
-        const NodeRecord* r = doc.node(id);
-        s.nodes.push_back({id, r->type, r->name, doc.typeOf(id), r->params, r->bypassed});
-    }
-    s.links.reserve(size_t(doc.links().size()));
-    for (const Link& l : doc.links())
-        s.links.push_back({l.fromNode, l.fromPort, l.toNode, l.toPort});
-    if (probes)
-        for (const ProbeEntry& e : probes->entries())
-            s.taps.push_back({e.node, e.port, e.ring});
-    return s;
-}
 
 bool GraphSnapshot::samePlanAs(const GraphSnapshot& o) const
 {

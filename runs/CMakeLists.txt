@@ -14,4 +14,4 @@ add_library(kg_runs STATIC
   fit_training.h fit_training.cpp
   fit_report.h fit_report.cpp
 )
-target_link_libraries(kg_runs PUBLIC kg_nodes kg_capture kg_fitting kg_io kg_devices PRIVATE kg_warnings)
+target_link_libraries(kg_runs PUBLIC kg_model kg_nodes kg_capture kg_fitting kg_io kg_devices PRIVATE kg_warnings)

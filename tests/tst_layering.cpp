@@ -6,6 +6,7 @@
 // through runs/, not app/, except the benchmark of the `fit` command itself. Read
 // from the source tree, so a new include that breaks a rule fails here by name.
 #include <QDirIterator>
+#include <QProcess>
 #include <QFile>
 #include <QRegularExpression>
 #include <QTest>
@@ -77,6 +78,29 @@ private slots:
     {
         const QStringList bad = offending(QStringLiteral("nodes"), {QStringLiteral("devices/polhemus/")});
         QVERIFY2(bad.isEmpty(), qPrintable(bad.join('\n')));
+    }
+
+    // The engine a node plugin links (kg_graph, libkinegraph-graph.so) needs QtCore and
+    // not QtGui: the document and its undo stack are kg_model's, which only the host
+    // links.
+    void thePluginsEngineNeedsNoQtGui()
+    {
+        QProcess readelf;
+        readelf.start(QStringLiteral("readelf"), {QStringLiteral("-d"), QStringLiteral(KG_BINARY_DIR "/graph/libkinegraph-graph.so")});
+        QVERIFY2(readelf.waitForStarted(5000), "readelf (binutils, tools/setup-debian.sh) is not installed");
+        QVERIFY(readelf.waitForFinished(10000));
+        const QString out = QString::fromUtf8(readelf.readAllStandardOutput());
+        QVERIFY2(out.contains(QLatin1String("libQt6Core")), qPrintable(out));
+        QVERIFY2(!out.contains(QLatin1String("libQt6Gui")), qPrintable(out));
+        QVERIFY2(!out.contains(QLatin1String("libQt6Widgets")), qPrintable(out));
+        // And no engine source includes the document's side.
+        const QStringList engine = {QStringLiteral("graph/compiler.cpp"), QStringLiteral("graph/graph_snapshot.cpp"),
+                                    QStringLiteral("graph/node.h"), QStringLiteral("graph/node_spec.h")};
+        for (const QString& f : engine) {
+            QFile file(QStringLiteral(KG_SOURCE_DIR "/") + f);
+            QVERIFY(file.open(QIODevice::ReadOnly));
+            QVERIFY2(!file.readAll().contains("graph_document.h"), qPrintable(f));
+        }
     }
 
     void theEngineIncludesNoHigherLayer()

@@ -7,7 +7,7 @@ set -euo pipefail
 
 PKGS=(
   # toolchain
-  g++ cmake ninja-build pkg-config make git ca-certificates
+  g++ binutils cmake ninja-build pkg-config make git ca-certificates
   # Qt 6.4 (Core/Gui/Widgets/Test, private RHI headers, OpenGL, shader baker, serial port)
   qt6-base-dev qt6-base-private-dev libqt6opengl6-dev qt6-shadertools-dev qt6-serialport-dev
   # the probe scopes' plots (QCustomPlot for Qt 6; chosen over Qt Charts, see README)

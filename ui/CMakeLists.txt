@@ -8,7 +8,7 @@
 find_package(Qt6 REQUIRED COMPONENTS PrintSupport)
 find_package(QCustomPlotQt6 REQUIRED)
 add_library(kg_ui STATIC)
-target_link_libraries(kg_ui PUBLIC kg_nodes kg_runs Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 PRIVATE kg_warnings)
+target_link_libraries(kg_ui PUBLIC kg_model kg_nodes kg_runs Qt6::Widgets QCustomPlotQt6::QCustomPlotQt6 PRIVATE kg_warnings)
 target_include_directories(kg_ui PUBLIC ${CMAKE_SOURCE_DIR})
 add_subdirectory(canvas)
 add_subdirectory(inspector)
