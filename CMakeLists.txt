@@ -41,6 +41,16 @@ elseif(NOT KG_SANITIZE STREQUAL "")
   message(FATAL_ERROR "KG_SANITIZE must be empty, 'address', 'thread' or 'fuzz', not '${KG_SANITIZE}'")
 endif()
 
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+# The node API version (kg::kNodeApiVersion) read from its one definition: the SDK's
+# soname and package carry it.
+file(STRINGS ${CMAKE_SOURCE_DIR}/graph/node_library.h KG_NODE_API_LINE REGEX "kNodeApiVersion = [0-9]+;")
+string(REGEX REPLACE ".*kNodeApiVersion = ([0-9]+).*" "\\1" KG_NODE_API_VERSION "${KG_NODE_API_LINE}")
+if(NOT KG_NODE_API_VERSION MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "cannot read kNodeApiVersion from graph/node_library.h")
+endif()
+
 # Plugins built by this tree land here so tests and the apps find them.
 set(KG_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 

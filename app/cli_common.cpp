@@ -2,8 +2,7 @@
 
 #include "graph/graph_file.h"
 #include "graph/graph_rate.h"
-#include "graph/plugin_loader.h"
-#include "nodes/builtin_library.h"
+#include "runs/node_plugins.h"
 
 #include <QProcessEnvironment>
 
@@ -86,13 +85,9 @@ bool stderrIsTerminal() { return ::isatty(2) == 1; }
 
 void setUpRegistry(NodeRegistry& registry, const QStringList& extraDirs)
 {
-    nodes::registerBuiltinNodes(registry);
-    QStringList dirs = qEnvironmentVariable("KINEGRAPH_PLUGIN_PATH").split(':', Qt::SkipEmptyParts);
-    dirs << extraDirs;
-    for (const QString& dir : dirs)
-        for (const PluginLoadResult& r : loadNodePluginsFrom(dir, registry))
-            if (!r.ok)
-                printErr(QStringLiteral("kinegraph-cli: warning: %1").arg(r.error));
+    for (const PluginLoadResult& r : runs::setUpNodeRegistry(registry, extraDirs))
+        if (!r.ok)
+            printErr(QStringLiteral("kinegraph-cli: warning: %1").arg(r.error));
 }
 
 

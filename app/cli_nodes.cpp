@@ -35,10 +35,16 @@ int nodesCommand(const QStringList& args)
     };
     for (const QString& name : registry.typeNames()) {
         const NodeTypeInfo* t = registry.find(name);
-        std::printf("%-24s %-12s %s\n", name.toLocal8Bit().constData(), t->category.toLocal8Bit().constData(),
-                    t->description.toLocal8Bit().constData());
+        // A plugin's types say so, with the library and its version (its file under --verbose).
+        const NodeLibraryInfo* library = registry.libraryInfoOf(name);
+        const bool plugin = library && library->isPlugin();
+        const QString mark = plugin ? QStringLiteral("  [plugin %1 %2]").arg(library->name, library->version) : QString();
+        std::printf("%-24s %-12s %s%s\n", name.toLocal8Bit().constData(), t->category.toLocal8Bit().constData(),
+                    t->description.toLocal8Bit().constData(), mark.toLocal8Bit().constData());
         if (!p.isSet("verbose"))
             continue;
+        if (plugin)
+            std::printf("    lib %s\n", library->file.toLocal8Bit().constData());
         for (const PortSpec& port : t->inputs)
             std::printf("    in  %-12s %s\n", port.name.toLocal8Bit().constData(), typeName(port.type).toLocal8Bit().constData());
         for (const PortSpec& port : t->outputs)

@@ -13,7 +13,6 @@ add_library(kg_body STATIC
   swivel_features.h swivel_features.cpp
   swivel_model.h swivel_model.cpp
   swivel_model_fit.h swivel_model_fit.cpp
-  one_euro.h
   foot_sensor.h foot_sensor.cpp
   pivot_calibration.h pivot_calibration.cpp
   anthropometry.h anthropometry.cpp

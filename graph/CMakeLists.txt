@@ -27,12 +27,20 @@ add_library(kg_graph SHARED
   scheduler.h scheduler.cpp
   graph_rate.h graph_rate.cpp
   live_source.h live_source.cpp
+  one_euro.h
 )
-target_include_directories(kg_graph PUBLIC ${CMAKE_SOURCE_DIR})
+# In the tree, headers are found as "graph/node.h" from the source root; installed,
+# as the same "graph/node.h" under include/kinegraph (the SDK below).
+target_include_directories(kg_graph PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+                                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/kinegraph>)
+target_compile_features(kg_graph PUBLIC cxx_std_20)
 # QtCore only: a node plugin links this and nothing of QtGui (tst_layering checks
 # the library's NEEDED entries). kg_io privately (the one JSON reader's bounded file).
 target_link_libraries(kg_graph PUBLIC Qt6::Core Eigen3::Eigen PRIVATE kg_io kg_warnings)
-set_target_properties(kg_graph PROPERTIES OUTPUT_NAME kinegraph-graph)
+# The soname carries the node API version: a plugin links libkinegraph-graph.so.N.
+set_target_properties(kg_graph PROPERTIES OUTPUT_NAME kinegraph-graph EXPORT_NAME graph
+                      VERSION ${PROJECT_VERSION} SOVERSION ${KG_NODE_API_VERSION})
+add_library(Kinegraph::graph ALIAS kg_graph)
 
 # The edit model over the engine: the document with its undo stack, layout and
 # subnetworks, graph files and fragments, file paths, the runtime that keeps a
@@ -58,3 +66,25 @@ add_library(kg_model STATIC
   document_compile.cpp
 )
 target_link_libraries(kg_model PUBLIC kg_graph Qt6::Core Qt6::Gui PRIVATE kg_io kg_warnings)
+
+# ---- The SDK: `cmake --install BUILD --component sdk --prefix P` -------------------
+# The headers a node plugin may include (the node API and its declaration helpers, the
+# value types and parameters, the registry and the library interface, the real-time
+# helpers), libkinegraph-graph, and the CMake package (find_package(Kinegraph) gives
+# Kinegraph::graph). Nothing else of the tree is public: tst_plugin_sdk builds
+# examples/plugins against exactly this.
+set(KG_SDK_HEADERS
+  node.h node_spec.h spec_node.h param_binding.h params.h value_types.h
+  node_registry.h node_library.h
+  one_euro.h spsc_queue.h triple_buffer.h
+)
+install(FILES ${KG_SDK_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinegraph/graph COMPONENT sdk)
+install(TARGETS kg_graph EXPORT KinegraphTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT sdk NAMELINK_COMPONENT sdk)
+install(EXPORT KinegraphTargets NAMESPACE Kinegraph:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Kinegraph COMPONENT sdk)
+set(KG_QT_MIN ${Qt6_VERSION_MAJOR}.${Qt6_VERSION_MINOR})
+configure_package_config_file(${CMAKE_SOURCE_DIR}/cmake/KinegraphConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/KinegraphConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Kinegraph)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/KinegraphConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/KinegraphConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/KinegraphConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Kinegraph COMPONENT sdk)

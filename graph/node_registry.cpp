@@ -5,6 +5,7 @@
 #include <QSet>
 
 #include <algorithm>
+#include <exception>
 
 namespace kg {
 
@@ -14,7 +15,7 @@ bool NodeRegistry::add(NodeTypeInfo info, QString* error)
         const QString message = QStringLiteral("node type '%1': %2").arg(info.typeName, why);
         if (error)
             *error = message;
-        if (inLibrary_)
+        if (currentLibrary_)
             libraryErrors_ << message;
         return false;
     };
@@ -53,19 +54,33 @@ bool NodeRegistry::add(NodeTypeInfo info, QString* error)
     return true;
 }
 
-bool NodeRegistry::addLibrary(NodeLibrary& library, QString* error)
+bool NodeRegistry::addLibrary(NodeLibrary& library, QString* error, NodeLibraryInfo origin, Admission admission)
 {
     // A library calls add() for each type; refusals are collected while it runs.
-    currentLibrary_ = library.libraryName();
-    inLibrary_ = true;
+    origin.name = library.libraryName();
+    libraries_.push_back(std::move(origin));
+    currentLibrary_ = &libraries_.back();
+    const std::size_t before = entries_.size();
     libraryErrors_.clear();
-    library.registerNodes(*this);
-    inLibrary_ = false;
-    currentLibrary_.clear();
+    try {
+        library.registerNodes(*this);
+    } catch (const std::exception& e) {
+        libraryErrors_ << QStringLiteral("registerNodes threw: %1").arg(QString::fromLocal8Bit(e.what()));
+    } catch (...) {
+        libraryErrors_ << QStringLiteral("registerNodes threw an exception");
+    }
+    currentLibrary_ = nullptr;
     if (libraryErrors_.isEmpty())
         return true;
     if (error)
         *error = QStringLiteral("library '%1': %2").arg(library.libraryName(), libraryErrors_.join("; "));
+    if (admission == Admission::AllOrNothing) {
+        while (entries_.size() > before) {
+            byName_.remove(entries_.back().info.typeName);
+            entries_.pop_back();
+        }
+        libraries_.pop_back();
+    }
     return false;
 }
 
@@ -83,12 +98,32 @@ QStringList NodeRegistry::typeNames() const
     return out;
 }
 
-QString NodeRegistry::libraryOf(const QString& typeName) const
+const NodeRegistry::Entry* NodeRegistry::entryOf(const QString& typeName) const
 {
     for (const Entry& e : entries_)
         if (e.info.typeName == typeName)
-            return e.library;
-    return {};
+            return &e;
+    return nullptr;
+}
+
+QString NodeRegistry::libraryOf(const QString& typeName) const
+{
+    const NodeLibraryInfo* library = libraryInfoOf(typeName);
+    return library ? library->name : QString();
+}
+
+const NodeLibraryInfo* NodeRegistry::libraryInfoOf(const QString& typeName) const
+{
+    const Entry* e = entryOf(typeName);
+    return e ? e->library : nullptr;
+}
+
+QList<const NodeLibraryInfo*> NodeRegistry::libraries() const
+{
+    QList<const NodeLibraryInfo*> out;
+    for (const NodeLibraryInfo& l : libraries_)
+        out << &l;
+    return out;
 }
 
 } // namespace kg

@@ -44,3 +44,5 @@ add_library(kg_nodes STATIC
   io/recording_nodes.h io/take_recorder_node.cpp
 )
 target_link_libraries(kg_nodes PUBLIC kg_body kg_take kg_capture kg_io kg_devices kg_net PRIVATE kg_warnings)
+# The built-in library reports the program's version (the palette and `kinegraph-cli nodes`).
+set_source_files_properties(builtin_library.cpp PROPERTIES COMPILE_DEFINITIONS KINEGRAPH_VERSION="${PROJECT_VERSION}")

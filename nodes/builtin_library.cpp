@@ -29,7 +29,7 @@ void BuiltinNodeLibrary::registerNodes(NodeRegistry& registry)
 void registerBuiltinNodes(NodeRegistry& registry)
 {
     static BuiltinNodeLibrary library;
-    registry.addLibrary(library);
+    registry.addLibrary(library, nullptr, NodeLibraryInfo{QString(), QStringLiteral(KINEGRAPH_VERSION), QString()});
 }
 
 } // namespace kg::nodes

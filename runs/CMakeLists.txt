@@ -4,6 +4,7 @@
 # runs::RunError out; no command-line parsing and no ui/ here.
 add_library(kg_runs STATIC
   run_error.h
+  node_plugins.h node_plugins.cpp
   offline_run.h offline_run.cpp
   graph_edit.h graph_edit.cpp
   source_capture.h source_capture.cpp

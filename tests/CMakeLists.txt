@@ -33,6 +33,18 @@ endif()
 if(TARGET tst_plugin)
   add_dependencies(tst_plugin kg_test_plugins)
 endif()
+# The SDK test installs this build's SDK and builds examples/plugins against it with
+# the same CMake, generator and compiler.
+if(TARGET tst_plugin_sdk)
+  add_dependencies(tst_plugin_sdk kg_test_plugins kinegraph-cli)
+  target_compile_definitions(tst_plugin_sdk PRIVATE
+    KG_CMAKE_COMMAND="${CMAKE_COMMAND}"
+    KG_CMAKE_GENERATOR="${CMAKE_GENERATOR}"
+    KG_MAKE_PROGRAM="${CMAKE_MAKE_PROGRAM}"
+    KG_CXX_COMPILER="${CMAKE_CXX_COMPILER}"
+    KG_NODE_API_VERSION=${KG_NODE_API_VERSION})
+  set_tests_properties(tst_plugin_sdk PROPERTIES TIMEOUT 600)
+endif()
 # Suites that run kinegraph-cli as a process.
 foreach(cli_suite tst_cli tst_cli_eval tst_cli_fit tst_bounded_file tst_input_json tst_ui_viewport tst_fastrak_live
     tst_examples tst_anthropometry tst_calibration tst_take_recorder tst_live_receivers tst_ui_journeys_files)

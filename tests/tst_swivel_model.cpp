@@ -2,7 +2,7 @@
 // (body/swivel_features.h), the model file (body/swivel_model.h), the
 // leave-one-take-out fit (body/swivel_model_fit.h), the One-Euro filter and the
 // node body.learned_swivel.
-#include "body/one_euro.h"
+#include "graph/one_euro.h"
 #include "body/swivel.h"
 #include "body/swivel_model_fit.h"
 #include "graph/node_registry.h"

@@ -6,10 +6,11 @@
 // show the port in the current scope), --screenshot-dock NAME (with --screenshot: the
 // dock of that object name alone, floated at 1400 x 620, e.g. scopeDock), --viewport-camera
 // front|side|top (the docked viewport's camera once its first pose is framed),
-// --enter NAME (show the subnetwork of that name on the canvas, as I does).
-#include "app/cli_common.h"
+// --enter NAME (show the subnetwork of that name on the canvas, as I does), --plugins DIR
+// (also load the node plugins in DIR, repeatable; $KINEGRAPH_PLUGIN_PATH's come first).
 #include "graph/graph_rate.h"
 #include "graph/node_registry.h"
+#include "runs/node_plugins.h"
 #include "ui/canvas/graph_scene.h"
 #include "ui/canvas/graph_view.h"
 #include "ui/canvas/subnet_item.h"
@@ -63,8 +64,9 @@ struct EditorCommandLine {
     const QCommandLineOption shotDock{QStringLiteral("screenshot-dock"), QStringLiteral("With --screenshot: only this dock (object name), floated."), QStringLiteral("NAME")};
     const QCommandLineOption camera{QStringLiteral("viewport-camera"), QStringLiteral("The viewport's camera: front, side or top."), QStringLiteral("VIEW")};
     const QCommandLineOption enter{QStringLiteral("enter"), QStringLiteral("Show the subnetwork of this name on the canvas."), QStringLiteral("NAME")};
+    const QCommandLineOption plugins{QStringLiteral("plugins"), QStringLiteral("Also load node plugins from this folder (repeatable; after $KINEGRAPH_PLUGIN_PATH's)."), QStringLiteral("DIR")};
 
-    void addTo(QCommandLineParser& parser) const { parser.addOptions({rate, noPlay, shot, after, select, probe, shotDock, camera, enter}); }
+    void addTo(QCommandLineParser& parser) const { parser.addOptions({rate, noPlay, shot, after, select, probe, shotDock, camera, enter, plugins}); }
 };
 
 // --select, --enter and --probe on the graph just opened; a name that is not there is
@@ -140,9 +142,14 @@ int main(int argc, char** argv)
     parser.process(app);
 
     kg::NodeRegistry registry;
-    kg::cli::setUpRegistry(registry, {});
-
     kg::ui::EditorOptions options;
+    // Refusals on stderr and in the log; the plugins loaded in the log only.
+    for (const kg::PluginLoadResult& r : kg::runs::setUpNodeRegistry(registry, parser.values(o.plugins))) {
+        if (!r.ok)
+            std::fprintf(stderr, "kinegraph: warning: %s\n", qPrintable(r.error));
+        options.startupLog << kg::runs::describe(r);
+    }
+
     if (parser.isSet(o.rate)) {
         QString why;
         const std::optional<double> hz = kg::parseGraphRate(parser.value(o.rate), &why);

@@ -30,7 +30,7 @@
 #include "swivel_estimator.h"
 
 #include "body/body_value.h"
-#include "body/one_euro.h"
+#include "graph/one_euro.h"
 #include "body/swivel_model.h"
 #include "graph/node_spec.h"
 #include "graph/resource_cache.h"
@@ -54,7 +54,7 @@ struct LearnedState {
     body::SwivelFeatureExtractor extractor;
     bool started = false;
     std::array<double, 4> output{0, 0, 0, 0};
-    std::array<body::OneEuroFilter, 4> smooth{};
+    std::array<OneEuroFilter, 4> smooth{};
     SwivelHandOver handOver;   // from a replaced estimator's or the last model's outputs
 };
 
@@ -102,7 +102,7 @@ public:
                 finite = false;
             }
             if (smoothing_ == Smoothing::OneEuro) {
-                body::OneEuroFilter& s = state_.smooth[size_t(l)];
+                OneEuroFilter& s = state_.smooth[size_t(l)];
                 s.minCutoff = minCutoff_;
                 s.beta = beta_;
                 ua = s.filter(ua, in.dt);

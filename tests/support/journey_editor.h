@@ -41,9 +41,11 @@ struct Editor {
     QStringList errors;
     std::unique_ptr<MainWindow> window;
 
-    explicit Editor(const NodeRegistry& registry)
+    // `startupLog`: EditorOptions::startupLog (the plugins loaded and refused).
+    explicit Editor(const NodeRegistry& registry, const QStringList& startupLog = {})
     {
         EditorOptions o;
+        o.startupLog = startupLog;
         o.settingsFile = dir.filePath("settings.ini");
         o.recoveryDir = dir.filePath("recovery");
         o.examplesDir = examplesDir();

@@ -27,6 +27,27 @@ bool hasPort(const NodeTypeInfo& t, const PortFilter& f)
 
 } // namespace
 
+QString pluginMark(const NodeRegistry& registry, const QString& typeName)
+{
+    const NodeLibraryInfo* library = registry.libraryInfoOf(typeName);
+    if (!library || !library->isPlugin())
+        return {};
+    return QStringLiteral("plugin %1 %2").arg(library->name, library->version);
+}
+
+QString typeToolTip(const NodeRegistry& registry, const QString& typeName)
+{
+    const NodeTypeInfo* t = registry.find(typeName);
+    if (!t)
+        return {};
+    QString tip = QStringLiteral("<b>%1</b><br>%2").arg(typeName.toHtmlEscaped(), t->description.toHtmlEscaped());
+    const NodeLibraryInfo* library = registry.libraryInfoOf(typeName);
+    if (library && library->isPlugin())
+        tip += QStringLiteral("<br><i>Plugin %1 %2</i><br>%3")
+                   .arg(library->name.toHtmlEscaped(), library->version.toHtmlEscaped(), library->file.toHtmlEscaped());
+    return tip;
+}
+
 QStringList matchNodeTypes(const NodeRegistry& registry, const QString& query, const PortFilter& filter)
 {
     const QStringList words = query.simplified().split(QLatin1Char(' '), Qt::SkipEmptyParts);
@@ -43,7 +64,8 @@ QStringList matchNodeTypes(const NodeRegistry& registry, const QString& query, c
         bool all = true;
         for (const QString& w : words) {
             const bool inName = t->typeName.contains(w, Qt::CaseInsensitive) || t->displayName.contains(w, Qt::CaseInsensitive);
-            const bool inRest = t->category.contains(w, Qt::CaseInsensitive) || t->description.contains(w, Qt::CaseInsensitive);
+            const bool inRest = t->category.contains(w, Qt::CaseInsensitive) || t->description.contains(w, Qt::CaseInsensitive)
+                || pluginMark(registry, name).contains(w, Qt::CaseInsensitive);
             if (!inName && !inRest) {
                 all = false;
                 break;
@@ -119,9 +141,11 @@ void NodePalette::refill()
     list_->clear();
     for (const QString& name : matchNodeTypes(registry_, search_->text(), filter_)) {
         const NodeTypeInfo* t = registry_.find(name);
-        auto* item = new QListWidgetItem(QStringLiteral("%1    %2").arg(t->displayName, t->category), list_);
+        const QString mark = pluginMark(registry_, name);
+        const QString text = QStringLiteral("%1    %2").arg(t->displayName, t->category);
+        auto* item = new QListWidgetItem(mark.isEmpty() ? text : QStringLiteral("%1    (%2)").arg(text, mark), list_);
         item->setData(Qt::UserRole, name);
-        item->setToolTip(QStringLiteral("<b>%1</b><br>%2").arg(name, t->description.toHtmlEscaped()));
+        item->setToolTip(typeToolTip(registry_, name));
         item->setForeground(QColor(0xe0, 0xe2, 0xe6));
         QPixmap swatch(10, 10);
         swatch.fill(categoryColor(t->category));

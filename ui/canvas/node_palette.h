@@ -30,7 +30,16 @@ struct PortFilter {
 };
 
 // The type names matching `query` under `filter`, best first. Pure: what the popup lists.
+// A word matches a type's name, display name, category, description or, for a
+// plugin's type, its library's name or "plugin".
 QStringList matchNodeTypes(const NodeRegistry& registry, const QString& query, const PortFilter& filter = {});
+
+// "plugin LIBRARY VERSION" for a type a plugin registered, else empty: how the palette
+// and the Tab popup mark plugins' types.
+QString pluginMark(const NodeRegistry& registry, const QString& typeName);
+// The rich-text tooltip of a type in the palette and the popup: its name, its
+// description, and for a plugin's type the library, version and file.
+QString typeToolTip(const NodeRegistry& registry, const QString& typeName);
 
 class NodePalette : public QFrame {
     Q_OBJECT

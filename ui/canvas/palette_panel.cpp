@@ -8,6 +8,7 @@
 
 #include <QDrag>
 #include <QGridLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMimeData>
@@ -56,7 +57,12 @@ PalettePanel::PalettePanel(const NodeRegistry& registry, QWidget* parent)
     search_->setPlaceholderText(tr("Filter node types…"));
     search_->setClearButtonEnabled(true);
     layout->addWidget(search_);
+    // Column 1 marks a plugin's types with their library and version.
+    tree_->setColumnCount(2);
     tree_->setHeaderHidden(true);
+    tree_->header()->setStretchLastSection(false);
+    tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
+    tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
     tree_->setDragEnabled(true);
     tree_->setDragDropMode(QAbstractItemView::DragOnly);
     tree_->setRootIsDecorated(true);
@@ -103,9 +109,17 @@ void PalettePanel::refill()
         list.sort();
         for (const QString& t : list) {
             const NodeTypeInfo* info = registry_.find(t);
-            auto* item = new QTreeWidgetItem(group, {info->displayName});
+            const QString mark = pluginMark(registry_, t);
+            auto* item = new QTreeWidgetItem(group, {info->displayName, mark});
             item->setData(0, kTypeRole, t);
-            item->setToolTip(0, QStringLiteral("<b>%1</b><br>%2").arg(t, info->description.toHtmlEscaped()));
+            item->setToolTip(0, typeToolTip(registry_, t));
+            if (!mark.isEmpty()) {
+                item->setToolTip(1, item->toolTip(0));
+                item->setForeground(1, QColor(0xa8, 0xab, 0xb3));
+                QFont italic = item->font(1);
+                italic.setItalic(true);
+                item->setFont(1, italic);
+            }
             item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled);
         }
     }

@@ -197,6 +197,8 @@ void MainWindow::buildDocks()
     problemsDock->raise();
     QObject::connect(scopes_, &ScopePanel::message, problems_, &ProblemsPanel::log);
     QObject::connect(calibration_, &PerformerCalibration::message, problems_, &ProblemsPanel::log);
+    for (const QString& line : options_.startupLog)
+        problems_->log(line);
     QObject::connect(view_, &GraphView::calibrateRequested, this, [this](NodeId node) { calibratePerformer(node); });
     QObject::connect(view_, &GraphView::showInScopeRequested, this, [this](NodeId node, const QString& port) {
         QString why;

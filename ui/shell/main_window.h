@@ -66,6 +66,9 @@ struct EditorOptions {
     // Calibrate Performer's settings (defaults in *settings; `hasBody`: the performer
     // has a body file, so no height is asked); false cancels. Unset: a dialog.
     std::function<bool(CalibrationSettings* settings, bool hasBody)> askCalibration;
+    // Lines put in the log once the window is built: the node plugins loaded and
+    // refused (runs/node_plugins.h), so a refusal is seen in the editor too.
+    QStringList startupLog;
 };
 
 class MainWindow : public QMainWindow {
