@@ -155,7 +155,9 @@ bool readTransform(const QJsonObject& o, const char* key, Transform* out, QStrin
         return true;
     QString why;
     if (!ValueTraits<Transform>::fromJson(o.value(key), *out, &why)) {
-        *error = QStringLiteral("$.%1: %2").arg(key, why);
+        // "rotation: ..." from the reader becomes "$.KEY.rotation: ...".
+        const bool member = why.startsWith(QLatin1String("position: ")) || why.startsWith(QLatin1String("rotation: "));
+        *error = member ? QStringLiteral("$.%1.%2").arg(QLatin1String(key), why) : QStringLiteral("$.%1: %2").arg(QLatin1String(key), why);
         return false;
     }
     return true;

@@ -2,8 +2,9 @@
 // first-order low-pass whose cutoff rises with the signal's speed, so it smooths
 // jitter at rest and follows fast motion with little lag.
 //   alpha(fc) = 1 / (1 + 1 / (2 pi fc dt))
-//   dx = (x - y_prev) / dt (the input's speed against the last output, which at rest
-//   is the input's own), low-passed at derivativeCutoff
+//   dx = (x - y_prev) / dt, low-passed at derivativeCutoff: the input's speed taken
+//   against the last output, not the last input as in the paper (the learned swivel's
+//   smoothing was tuned with it, so it stays)
 //   fc = minCutoff + beta * |dx|,  y = y_prev + alpha(fc) (x - y_prev)
 // Units: cutoffs in Hz, dt in seconds, beta in 1 / (signal unit) (Hz per unit/s).
 // The first sample passes through. A non-finite x or dt <= 0 passes x through and

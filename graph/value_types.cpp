@@ -1,8 +1,11 @@
 #include "value_types.h"
 
+#include "io/input_bounds.h"
+
 #include <QJsonArray>
 #include <QJsonObject>
 
+#include <cmath>
 #include <deque>
 #include <mutex>
 
@@ -123,13 +126,19 @@ bool ValueTraits<Quat>::fromJson(const QJsonValue& j, Quat& q, QString* err)
     double n[4];
     if (!readNumbers(j, 4, n, "a Quat [w, x, y, z]", err))
         return false;
-    q = Quat(n[0], n[1], n[2], n[3]);
-    if (q.norm() < 1e-12) {
+    const Quat read(n[0], n[1], n[2], n[3]);
+    // The unit check comes before any normalisation: [2, 0, 0, 0] is not a rotation the
+    // program may guess at. Within the tolerance (rounding in a written file) the
+    // residual is normalised away; a zero quaternion is refused with the rest.
+    const double norm = read.coeffs().norm();
+    if (!(std::abs(norm - 1.0) <= io::kUnitQuatTolerance)) {
         if (err)
-            *err = QStringLiteral("a Quat of zero length has no rotation");
+            *err = QStringLiteral("not a rotation (a quaternion [w, x, y, z] of unit length, within %1; this one's length is %2)")
+                       .arg(io::kUnitQuatTolerance)
+                       .arg(norm, 0, 'g', 6);
         return false;
     }
-    q.normalize();
+    q = read.normalized();
     return true;
 }
 
@@ -149,11 +158,27 @@ bool ValueTraits<Transform>::fromJson(const QJsonValue& j, Transform& t, QString
         return false;
     }
     const QJsonObject o = j.toObject();
+    // Both keys are required: a missing one would be a value the program invents.
+    // Errors name the member first ("rotation: ..."), so a caller can extend its path.
+    for (const char* key : {"position", "rotation"})
+        if (!o.contains(QLatin1String(key))) {
+            if (err)
+                *err = QStringLiteral("%1: missing (a Transform gives \"position\" [x, y, z] and \"rotation\" [w, x, y, z])")
+                           .arg(QLatin1String(key));
+            return false;
+        }
     Transform out;
-    if (o.contains("position") && !ValueTraits<Vec3>::fromJson(o["position"], out.position, err))
+    QString why;
+    if (!ValueTraits<Vec3>::fromJson(o["position"], out.position, &why)) {
+        if (err)
+            *err = QStringLiteral("position: ") + why;
         return false;
-    if (o.contains("rotation") && !ValueTraits<Quat>::fromJson(o["rotation"], out.rotation, err))
+    }
+    if (!ValueTraits<Quat>::fromJson(o["rotation"], out.rotation, &why)) {
+        if (err)
+            *err = QStringLiteral("rotation: ") + why;
         return false;
+    }
     t = out;
     return true;
 }

@@ -310,7 +310,23 @@ void TestInputJson::bodyFiles_data()
     o["waist_tracker_to_waist"] = QJsonObject{{"position", QJsonArray{0.0, 0.0, 0.1}}, {"rotation", QJsonArray{1e300, 1e300, 0, 0}}};
     QTest::newRow("rotation 1e300") << json(o)
                                     << QString("$.waist_tracker_to_waist.rotation: not a rotation (a quaternion [w, x, y, "
-                                               "z] of unit length)");
+                                               "z] of unit length, within 0.001; this one's length is inf)");
+    // Issue 24: nothing invented. A rotation off unit length is not normalised into one,
+    // an offset without a position is not put at zero, {} is no offset.
+    o["waist_tracker_to_waist"] = QJsonObject{{"position", QJsonArray{0.0, 0.0, 0.1}}, {"rotation", QJsonArray{2, 0, 0, 0}}};
+    QTest::newRow("rotation [2,0,0,0]") << json(o)
+                                        << QString("$.waist_tracker_to_waist.rotation: not a rotation (a quaternion [w, x, y, "
+                                                   "z] of unit length, within 0.001; this one's length is 2)");
+    o["waist_tracker_to_waist"] = QJsonObject{{"rotation", QJsonArray{1, 0, 0, 0}}};
+    QTest::newRow("offset without position")
+        << json(o)
+        << QString("$.waist_tracker_to_waist.position: missing (a Transform gives \"position\" [x, y, z] and \"rotation\" [w, x, y, z])");
+    o["waist_tracker_to_waist"] = QJsonObject{};
+    QTest::newRow("offset {}")
+        << json(o)
+        << QString("$.waist_tracker_to_waist.position: missing (a Transform gives \"position\" [x, y, z] and \"rotation\" [w, x, y, z])");
+    QTest::newRow("key given twice") << QByteArray("{\n  \"thigh\": [0.4, 0.4],\n  \"shin\": [0.4, 0.4],\n  \"thigh\": [0.5, 0.5]\n}")
+                                     << QString("duplicate key \"thigh\" in $: line 2 and line 4 (refused: the last would silently win)");
     QTest::newRow("syntax") << QByteArray("{\n  \"thigh\": [0.4,, 0.4]\n}")
                             << QString("not valid JSON: illegal value at line 2, column 18 (byte 19)");
 }

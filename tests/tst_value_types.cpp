@@ -100,9 +100,18 @@ private slots:
         QVERIFY(err.contains("element 1"));
         Quat q;
         QVERIFY(!ValueTraits<Quat>::fromJson(QJsonArray{0, 0, 0, 0}, q, &err));
-        QVERIFY(err.contains("zero length"));
-        QVERIFY(ValueTraits<Quat>::fromJson(QJsonArray{2, 0, 0, 0}, q, &err));
-        QCOMPARE(q.w(), 1.0);   // normalised
+        QVERIFY2(err.contains("unit length") && err.contains("length is 0"), qPrintable(err));
+        // Not unit: refused before any normalisation (issue 24), naming the tolerance.
+        QVERIFY(!ValueTraits<Quat>::fromJson(QJsonArray{2, 0, 0, 0}, q, &err));
+        QVERIFY2(err.contains("within 0.001") && err.contains("length is 2"), qPrintable(err));
+        // Within the tolerance (a file's rounding): accepted, the residual normalised.
+        QVERIFY2(ValueTraits<Quat>::fromJson(QJsonArray{0.9995, 0, 0, 0}, q, &err), qPrintable(err));
+        QCOMPARE(q.w(), 1.0);
+        // A Transform gives both members; a missing one is not invented.
+        Transform partial;
+        QVERIFY(!ValueTraits<Transform>::fromJson(QJsonObject{{"rotation", QJsonArray{1, 0, 0, 0}}}, partial, &err));
+        QVERIFY2(err.startsWith("position: missing"), qPrintable(err));
+        QVERIFY(!ValueTraits<Transform>::fromJson(QJsonObject{}, partial, &err));
         Transform t{Vec3(1, 2, 3), Quat(Eigen::AngleAxisd(0.3, Vec3::UnitY()))}, t2;
         QVERIFY(ValueTraits<Transform>::fromJson(ValueTraits<Transform>::toJson(t), t2, &err));
         QVERIFY(t2.position.isApprox(t.position) && t2.rotation.isApprox(t.rotation));

@@ -3,6 +3,7 @@
 // plain text (the JSON, so a fragment can be pasted into a text editor or a file).
 #include "graph_view.h"
 
+#include "graph/json_file.h"
 #include "graph/graph_fragment.h"
 
 #include <QApplication>
@@ -64,10 +65,13 @@ QList<NodeId> GraphView::paste()
     QByteArray json = mime->data(kFragmentMimeType);
     if (json.isEmpty() && mime->hasText())
         json = mime->text().toUtf8();   // a fragment or graph file pasted as text
-    QJsonParseError parseError;
-    const QJsonDocument parsed = QJsonDocument::fromJson(json, &parseError);
-    if (!parsed.isObject()) {
-        scene_->showMessage(tr("The clipboard holds no Kinegraph nodes"), mapToScene(cursorViewportPos()));
+    QJsonDocument parsed;
+    QString syntax;
+    if (!parseJson(json, &parsed, &syntax) || !parsed.isObject()) {
+        // Text that is JSON but repeats a key is a damaged fragment, said as such.
+        const bool damaged = !syntax.isEmpty() && !syntax.startsWith(QLatin1String("not valid JSON"));
+        scene_->showMessage(damaged ? tr("The clipboard's nodes: %1").arg(syntax) : tr("The clipboard holds no Kinegraph nodes"),
+                            mapToScene(cursorViewportPos()));
         return {};
     }
     const QJsonObject fragment = parsed.object();
