@@ -55,9 +55,10 @@ QSize parseSize(const QString& text)
 
 } // namespace
 
-int renderCommand(const QStringList& args)
+namespace {
+
+void addRenderOptions(QCommandLineParser& p)
 {
-    QCommandLineParser p;
     p.setApplicationDescription("Run a graph offline and render frames of its skeleton to PNG with the viewport's renderer "
                                 "(OpenGL: needs a display, or xvfb-run).");
     p.addHelpOption();
@@ -73,6 +74,28 @@ int renderCommand(const QStringList& args)
     p.addOption({"no-hud", "Do not draw the HUD."});
     p.addOption({"set", "Override a parameter (repeatable).", "NODE.PARAM=VALUE"});
     p.addOption({"plugins", "Also load node plugins from this folder (repeatable).", "DIR"});
+}
+
+// Ghost, HUD and camera preset as the options say (three-quarter is the camera's own).
+void setUpViewport(ui::OffscreenViewport& viewport, const QCommandLineParser& p, const QString& channel, const QString& view)
+{
+    viewport.options().ghost = !p.isSet("no-ghost");
+    viewport.setHudEnabled(!p.isSet("no-hud"));
+    viewport.setHudChannel(channel);
+    if (view == "front")
+        viewport.camera().setPreset(ui::OrbitCamera::Preset::Front);
+    else if (view == "side")
+        viewport.camera().setPreset(ui::OrbitCamera::Preset::Side);
+    else if (view == "top")
+        viewport.camera().setPreset(ui::OrbitCamera::Preset::Top);
+}
+
+} // namespace
+
+int renderCommand(const QStringList& args)
+{
+    QCommandLineParser p;
+    addRenderOptions(p);
     if (!p.parse(args))
         throw CliError{QStringLiteral("render: %1").arg(p.errorText()), 2};
     if (p.isSet("help")) {
@@ -111,15 +134,7 @@ int renderCommand(const QStringList& args)
     QString why;
     if (!viewport.initialize(ui::OffscreenViewport::Backend::OpenGL, size, 4, &why))
         throw CliError{QStringLiteral("render: %1").arg(why)};
-    viewport.options().ghost = !p.isSet("no-ghost");
-    viewport.setHudEnabled(!p.isSet("no-hud"));
-    viewport.setHudChannel(channel);
-    if (view == "front")
-        viewport.camera().setPreset(ui::OrbitCamera::Preset::Front);
-    else if (view == "side")
-        viewport.camera().setPreset(ui::OrbitCamera::Preset::Side);
-    else if (view == "top")
-        viewport.camera().setPreset(ui::OrbitCamera::Preset::Top);
+    setUpViewport(viewport, p, channel, view);
 
     // Hold the channel before the plan is made, so the render node publishes into it.
     std::shared_ptr<nodes::PoseChannel> poses = nodes::poseChannel(channel);

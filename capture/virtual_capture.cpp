@@ -134,50 +134,43 @@ const QStringList& virtualTrackerNames()
     return names;
 }
 
-bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& binding,
-                        const VirtualOptions& options, VirtualCapture* out, QString* error)
+namespace {
+
+// Why `options` cannot be used on `clip` (frames [first, last]), or empty.
+QString optionsProblem(const mocap::MotionClip& clip, const VirtualOptions& options, int first, int last)
 {
-    auto fail = [&](const QString& why) {
-        if (error)
-            *error = QStringLiteral("%1: %2").arg(clip.sourceFile, why);
-        return false;
-    };
     const int clipFrames = clip.frameCount();
-    if (clipFrames == 0)
-        return fail(QStringLiteral("the clip has no frames"));
-    const int first = options.firstFrame;
-    const int last = options.lastFrame < 0 ? clipFrames - 1 : options.lastFrame;
     if (first < 0 || first >= clipFrames || last < first || last >= clipFrames)
-        return fail(QStringLiteral("frames %1..%2 are not inside the clip's frames 0..%3")
-                        .arg(first).arg(options.lastFrame).arg(clipFrames - 1));
+        return QStringLiteral("frames %1..%2 are not inside the clip's frames 0..%3")
+            .arg(first).arg(options.lastFrame).arg(clipFrames - 1);
     if (!(options.twoHandedThreshold > 0))
-        return fail(QStringLiteral("two-handed threshold %1 m is not positive").arg(options.twoHandedThreshold));
+        return QStringLiteral("two-handed threshold %1 m is not positive").arg(options.twoHandedThreshold);
     if (!(options.gripLeft > 0) || !(options.toolLength > 0))
-        return fail(QStringLiteral("grip and tool length must be positive"));
+        return QStringLiteral("grip and tool length must be positive");
     if (options.calibrationFrame >= 0 && (options.calibrationFrame < first || options.calibrationFrame > last))
-        return fail(QStringLiteral("calibration frame %1 is outside the frames %2..%3")
-                        .arg(options.calibrationFrame).arg(first).arg(last));
+        return QStringLiteral("calibration frame %1 is outside the frames %2..%3")
+            .arg(options.calibrationFrame).arg(first).arg(last);
     if (!(clip.frameTime > 0))
-        return fail(QStringLiteral("frame time %1 s is not positive").arg(clip.frameTime));
+        return QStringLiteral("frame time %1 s is not positive").arg(clip.frameTime);
+    return {};
+}
 
-    const int n = last - first + 1;
-    std::vector<mocap::BodyPose> body(static_cast<size_t>(n));
-    std::vector<Transform> world;
-    for (int i = 0; i < n; ++i) {
-        clip.worldTransforms(clip.frame(first + i), world);
-        body[size_t(i)] = mocap::bodyPoseFrom(world, binding);
-    }
+// The body's segments per frame: the waist and chest frames of every pose.
+struct Segments {
+    std::vector<Transform> waist, chest;
+};
 
-    VirtualCapture c;
-    c.rig = binding.mapping.rig;
-    c.firstFrame = first;
-    c.frameTime = clip.frameTime;
-
-    // Dimensions first: the tool and the trackers depend on them.
+// The body dimensions as medians over the frames (c.dims, the two-handed frames,
+// the lowest toe); fills `seg`.
+void measureDimensions(const std::vector<mocap::BodyPose>& body, const VirtualOptions& options, VirtualCapture& c,
+                       Segments& seg)
+{
+    const int n = int(body.size());
     body::BodyDimensions& d = c.dims;
     std::vector<double> upper[2], lower[2], thigh[2], shank[2], shoulderHalf, hipHalf, wristDist, ankleY;
     std::vector<Vec3> head_cs, chest_ps;
-    std::vector<Transform> waistSeg(static_cast<size_t>(n)), chestSeg(static_cast<size_t>(n));
+    seg.waist.resize(size_t(n));
+    seg.chest.resize(size_t(n));
     c.twoHanded.assign(size_t(n), false);
     double lowestToe = std::numeric_limits<double>::infinity();
     for (int i = 0; i < n; ++i) {
@@ -193,10 +186,10 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
         }
         shoulderHalf.push_back(0.5 * dist(BodyJoint::LeftShoulder, BodyJoint::RightShoulder));
         hipHalf.push_back(0.5 * dist(BodyJoint::LeftHip, BodyJoint::RightHip));
-        waistSeg[size_t(i)] = waistFrame(b);
-        chestSeg[size_t(i)] = chestFrame(b);
-        head_cs.push_back(chestSeg[size_t(i)].inverse().apply(b.position(BodyJoint::Head)));
-        chest_ps.push_back(waistSeg[size_t(i)].inverse().apply(chestSeg[size_t(i)].position));
+        seg.waist[size_t(i)] = waistFrame(b);
+        seg.chest[size_t(i)] = chestFrame(b);
+        head_cs.push_back(seg.chest[size_t(i)].inverse().apply(b.position(BodyJoint::Head)));
+        chest_ps.push_back(seg.waist[size_t(i)].inverse().apply(seg.chest[size_t(i)].position));
         const double wd = dist(BodyJoint::LeftWrist, BodyJoint::RightWrist);
         wristDist.push_back(wd);
         if (wd < options.twoHandedThreshold) {
@@ -224,8 +217,15 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
     d.toolLength = options.toolLength;
     c.lowestToeY = lowestToe;
     d.ankleHeight = std::max(median(ankleY), 1e-3);   // BodyDimensions needs a positive height
+}
 
-    // Trackers and truth.
+// The take of virtual trackers and the true pose of every frame, from the measured
+// dimensions (c.dims) and segments.
+void recordTrackers(const std::vector<mocap::BodyPose>& body, const mocap::MotionClip& clip, const VirtualOptions& options,
+                    const Segments& seg, int first, int last, VirtualCapture& c)
+{
+    const int n = int(body.size());
+    const body::BodyDimensions& d = c.dims;
     take::Take& t = c.take;
     t.rate = 1.0 / clip.frameTime;
     t.source = QStringLiteral("virtual trackers from %1 (rig %2, clip frames %3..%4)")
@@ -241,8 +241,8 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
     for (int i = 0; i < n; ++i) {
         const mocap::BodyPose& b = body[size_t(i)];
         const double time = i * clip.frameTime;
-        const Transform& chest = chestSeg[size_t(i)];
-        const Transform& waist = waistSeg[size_t(i)];
+        const Transform& chest = seg.chest[size_t(i)];
+        const Transform& waist = seg.waist[size_t(i)];
         const Transform tool = toolFrame(b.position(BodyJoint::LeftWrist), b.position(BodyJoint::RightWrist), d.grip[0],
                                          chest.rotation * Vec3::UnitZ(), chest.rotation * -Vec3::UnitY());
         t.addFrame(time);
@@ -259,7 +259,15 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
                 t.samples[size_t(col++)].back() = take::validSample(shoeSensorPose(b, s, *options.shoeSensor), time);
         c.truth[size_t(i)] = truthPose(b, waist, chest, tool, d.toolLength);
     }
+}
 
+// The calibration frame (the option's, else the first two-handed frame), its swivels
+// and the stance, as body.foot_lock reconstructs it: the offset of each true ankle
+// from the point below the model's hip, in the waist's heading frame.
+void measureCalibration(const std::vector<mocap::BodyPose>& body, const VirtualOptions& options, const Segments& seg,
+                        int first, VirtualCapture& c)
+{
+    body::BodyDimensions& d = c.dims;
     if (options.calibrationFrame >= 0) {
         c.calibrationFrame = options.calibrationFrame - first;
     } else {
@@ -268,19 +276,51 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
     }
     for (int l = 0; l < body::kLimbCount; ++l)
         d.calibrationSwivel[size_t(l)] = body::swivelAngle(c.truth[size_t(c.calibrationFrame)], body::Limb(l)) * kDeg;
-    {
-        // The stance, as body.foot_lock reconstructs it: offset of each true ankle
-        // from the point below the model's hip, in the waist's heading frame.
-        const mocap::BodyPose& b = body[size_t(c.calibrationFrame)];
-        const Transform& waist = waistSeg[size_t(c.calibrationFrame)];
-        const Quat heading(Eigen::AngleAxisd(body::eulerYXZFromQuat(waist.rotation).ry, Vec3::UnitY()));
-        for (int s = 0; s < 2; ++s) {
-            const Vec3 hip = waist.apply(d.limbRoot_ls(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
-            const Vec3 below(hip.x(), d.ankleHeight, hip.z());
-            const Vec3 ankle = b.position(s == 0 ? BodyJoint::LeftAnkle : BodyJoint::RightAnkle);
-            d.stanceOffset[size_t(s)] = heading.conjugate() * (ankle - below);
-        }
+    const mocap::BodyPose& b = body[size_t(c.calibrationFrame)];
+    const Transform& waist = seg.waist[size_t(c.calibrationFrame)];
+    const Quat heading(Eigen::AngleAxisd(body::eulerYXZFromQuat(waist.rotation).ry, Vec3::UnitY()));
+    for (int s = 0; s < 2; ++s) {
+        const Vec3 hip = waist.apply(d.limbRoot_ls(s == 0 ? body::Limb::LeftLeg : body::Limb::RightLeg));
+        const Vec3 below(hip.x(), d.ankleHeight, hip.z());
+        const Vec3 ankle = b.position(s == 0 ? BodyJoint::LeftAnkle : BodyJoint::RightAnkle);
+        d.stanceOffset[size_t(s)] = heading.conjugate() * (ankle - below);
     }
+}
+
+} // namespace
+
+bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& binding,
+                        const VirtualOptions& options, VirtualCapture* out, QString* error)
+{
+    auto fail = [&](const QString& why) {
+        if (error)
+            *error = QStringLiteral("%1: %2").arg(clip.sourceFile, why);
+        return false;
+    };
+    const int clipFrames = clip.frameCount();
+    if (clipFrames == 0)
+        return fail(QStringLiteral("the clip has no frames"));
+    const int first = options.firstFrame;
+    const int last = options.lastFrame < 0 ? clipFrames - 1 : options.lastFrame;
+    if (const QString problem = optionsProblem(clip, options, first, last); !problem.isEmpty())
+        return fail(problem);
+
+    const int n = last - first + 1;
+    std::vector<mocap::BodyPose> body(static_cast<size_t>(n));
+    std::vector<Transform> world;
+    for (int i = 0; i < n; ++i) {
+        clip.worldTransforms(clip.frame(first + i), world);
+        body[size_t(i)] = mocap::bodyPoseFrom(world, binding);
+    }
+
+    VirtualCapture c;
+    c.rig = binding.mapping.rig;
+    c.firstFrame = first;
+    c.frameTime = clip.frameTime;
+    Segments seg;
+    measureDimensions(body, options, c, seg);   // first: the tool and the trackers depend on them
+    recordTrackers(body, clip, options, seg, first, last, c);
+    measureCalibration(body, options, seg, first, c);
 
     // Blame the cause: a limb shorter than 1 cm names its mocap joints
     // (capture_check.h); then every dimension within body/body_bounds.h.
@@ -289,7 +329,7 @@ bool makeVirtualCapture(const mocap::MotionClip& clip, const mocap::RigBinding& 
             *error = problem;
         return false;
     }
-    if (QString bounds; !body::checkBodyBounds(d, &bounds))
+    if (QString bounds; !body::checkBodyBounds(c.dims, &bounds))
         return fail(QStringLiteral("body dimensions measured from the skeleton: %1").arg(bounds));
     *out = std::move(c);
     return true;

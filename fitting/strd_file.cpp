@@ -42,6 +42,68 @@ bool number(const QString& text, double* out)
     return ok;
 }
 
+// The B-lines, the residual standard deviation and R-squared of lines [from, to].
+bool readCertifiedValues(const Reader& r, int certFrom, int certTo, StrdDataset& d)
+{
+    QRegularExpressionMatch m;
+    static const QRegularExpression bRe(QStringLiteral("^\\s*B(\\d+)\\s+(\\S+)\\s+(\\S+)\\s*$"));
+    static const QRegularExpression sdRe(QStringLiteral("^\\s*Standard Deviation\\s+(\\S+)\\s*$"));
+    static const QRegularExpression r2Re(QStringLiteral("^\\s*R-Squared\\s+(\\S+)\\s*$"));
+    bool haveSd = false, haveR2 = false;
+    for (int k = certFrom; k <= certTo; ++k) {
+        const QString& line = r.lines[k - 1];
+        double a = 0, b = 0;
+        if ((m = bRe.match(line)).hasMatch()) {
+            if (!number(m.captured(2), &a) || !number(m.captured(3), &b))
+                return r.fail(k, QStringLiteral("B-line estimate '%1' or standard deviation '%2' is not a number")
+                                     .arg(m.captured(2), m.captured(3)));
+            const int index = m.captured(1).toInt();
+            if (!d.parameterIndex.empty() && index != d.parameterIndex.back() + 1)
+                return r.fail(k, QStringLiteral("B%1 follows B%2").arg(index).arg(d.parameterIndex.back()));
+            d.parameterIndex.push_back(index);
+            d.estimates.push_back(a);
+            d.standardDeviations.push_back(b);
+        } else if ((m = sdRe.match(line)).hasMatch()) {
+            if (!number(m.captured(1), &d.residualSd))
+                return r.fail(k, QStringLiteral("residual standard deviation '%1' is not a number").arg(m.captured(1)));
+            haveSd = true;
+        } else if ((m = r2Re.match(line)).hasMatch()) {
+            if (!number(m.captured(1), &d.r2))
+                return r.fail(k, QStringLiteral("R-squared '%1' is not a number").arg(m.captured(1)));
+            haveR2 = true;
+        }
+    }
+    if (d.parameterIndex.empty())
+        return r.fail(certFrom, QStringLiteral("no B-lines (parameter estimates) in lines %1-%2").arg(certFrom).arg(certTo));
+    if (!haveSd || !haveR2)
+        return r.fail(certFrom, QStringLiteral("no residual standard deviation or R-squared in lines %1-%2").arg(certFrom).arg(certTo));
+    return true;
+}
+
+// d.observations rows of y and d.predictors values from line `dataFrom` on.
+bool readDataRows(const Reader& r, int dataFrom, StrdDataset& d)
+{
+    const int rows = d.observations;
+    d.y.resize(rows);
+    d.x.resize(rows, d.predictors);
+    for (int i = 0; i < rows; ++i) {
+        const int k = dataFrom + i;
+        const QStringList cells = r.lines[k - 1].split(QRegularExpression(QStringLiteral("\\s+")), Qt::SkipEmptyParts);
+        if (cells.size() != d.predictors + 1)
+            return r.fail(k, QStringLiteral("%1 values, expected %2 (y and %3 predictors)").arg(cells.size()).arg(d.predictors + 1).arg(d.predictors));
+        for (int j = 0; j <= d.predictors; ++j) {
+            double v = 0;
+            if (!number(cells[j], &v))
+                return r.fail(k, QStringLiteral("value %1 '%2' is not a number").arg(j + 1).arg(cells[j]));
+            if (j == 0)
+                d.y(i) = v;
+            else
+                d.x(i, j - 1) = v;
+        }
+    }
+    return true;
+}
+
 } // namespace
 
 int StrdDataset::polynomialDegree() const
@@ -94,37 +156,8 @@ bool readStrdFile(const QString& path, StrdDataset* out, QString* error)
         return r.fail(0, QStringLiteral("no 'N Parameters' line before the certified values"));
     const int parameters = m.captured(1).toInt();
 
-    static const QRegularExpression bRe(QStringLiteral("^\\s*B(\\d+)\\s+(\\S+)\\s+(\\S+)\\s*$"));
-    static const QRegularExpression sdRe(QStringLiteral("^\\s*Standard Deviation\\s+(\\S+)\\s*$"));
-    static const QRegularExpression r2Re(QStringLiteral("^\\s*R-Squared\\s+(\\S+)\\s*$"));
-    bool haveSd = false, haveR2 = false;
-    for (int k = certFrom; k <= certTo; ++k) {
-        const QString& line = r.lines[k - 1];
-        double a = 0, b = 0;
-        if ((m = bRe.match(line)).hasMatch()) {
-            if (!number(m.captured(2), &a) || !number(m.captured(3), &b))
-                return r.fail(k, QStringLiteral("B-line estimate '%1' or standard deviation '%2' is not a number")
-                                     .arg(m.captured(2), m.captured(3)));
-            const int index = m.captured(1).toInt();
-            if (!d.parameterIndex.empty() && index != d.parameterIndex.back() + 1)
-                return r.fail(k, QStringLiteral("B%1 follows B%2").arg(index).arg(d.parameterIndex.back()));
-            d.parameterIndex.push_back(index);
-            d.estimates.push_back(a);
-            d.standardDeviations.push_back(b);
-        } else if ((m = sdRe.match(line)).hasMatch()) {
-            if (!number(m.captured(1), &d.residualSd))
-                return r.fail(k, QStringLiteral("residual standard deviation '%1' is not a number").arg(m.captured(1)));
-            haveSd = true;
-        } else if ((m = r2Re.match(line)).hasMatch()) {
-            if (!number(m.captured(1), &d.r2))
-                return r.fail(k, QStringLiteral("R-squared '%1' is not a number").arg(m.captured(1)));
-            haveR2 = true;
-        }
-    }
-    if (d.parameterIndex.empty())
-        return r.fail(certFrom, QStringLiteral("no B-lines (parameter estimates) in lines %1-%2").arg(certFrom).arg(certTo));
-    if (!haveSd || !haveR2)
-        return r.fail(certFrom, QStringLiteral("no residual standard deviation or R-squared in lines %1-%2").arg(certFrom).arg(certTo));
+    if (!readCertifiedValues(r, certFrom, certTo, d))
+        return false;
     if (int(d.estimates.size()) != parameters)
         return r.fail(parLine, QStringLiteral("%1 parameters stated, %2 B-lines certified").arg(parameters).arg(d.estimates.size()));
     d.intercept = d.parameterIndex.front() == 0;
@@ -144,23 +177,8 @@ bool readStrdFile(const QString& path, StrdDataset* out, QString* error)
     const int rows = dataTo - dataFrom + 1;
     if (rows != d.observations)
         return r.fail(obsLine, QStringLiteral("%1 observations stated, lines %2-%3 hold %4").arg(d.observations).arg(dataFrom).arg(dataTo).arg(rows));
-    d.y.resize(rows);
-    d.x.resize(rows, d.predictors);
-    for (int i = 0; i < rows; ++i) {
-        const int k = dataFrom + i;
-        const QStringList cells = r.lines[k - 1].split(QRegularExpression(QStringLiteral("\\s+")), Qt::SkipEmptyParts);
-        if (cells.size() != d.predictors + 1)
-            return r.fail(k, QStringLiteral("%1 values, expected %2 (y and %3 predictors)").arg(cells.size()).arg(d.predictors + 1).arg(d.predictors));
-        for (int j = 0; j <= d.predictors; ++j) {
-            double v = 0;
-            if (!number(cells[j], &v))
-                return r.fail(k, QStringLiteral("value %1 '%2' is not a number").arg(j + 1).arg(cells[j]));
-            if (j == 0)
-                d.y(i) = v;
-            else
-                d.x(i, j - 1) = v;
-        }
-    }
+    if (!readDataRows(r, dataFrom, d))
+        return false;
     for (int k = dataTo + 1; k <= last; ++k)
         if (!r.lines[k - 1].trimmed().isEmpty())
             return r.fail(k, QStringLiteral("text after the data rows (lines %1-%2)").arg(dataFrom).arg(dataTo));

@@ -131,96 +131,108 @@ private:
                 error(path, QStringLiteral("expected a node object"));
                 continue;
             }
-            const QJsonObject n = nodes[i].toObject();
-            NodeRecord r;
-            const QJsonValue id = n.value("id");
-            if (!id.isDouble() || id.toDouble() != double(id.toInt()) || id.toInt() < 1) {
-                error(path + ".id", QStringLiteral("expected a positive integer id"));
+            readNode(path, nodes[i].toObject(), explicitNames, names);
+        }
+    }
+
+    // One node of $.nodes at `path`; an error skips it (said with its JSON path).
+    void readNode(const QString& path, const QJsonObject& n, const QSet<QString>& explicitNames, QSet<QString>& names)
+    {
+        NodeRecord r;
+        const QJsonValue id = n.value("id");
+        if (!id.isDouble() || id.toDouble() != double(id.toInt()) || id.toInt() < 1) {
+            error(path + ".id", QStringLiteral("expected a positive integer id"));
+            return;
+        }
+        r.id = id.toInt();
+        if (doc_.node(r.id)) {
+            error(path + ".id", QStringLiteral("id %1 is used by another node").arg(r.id));
+            return;
+        }
+        if (!n.value("type").isString() || n.value("type").toString().isEmpty()) {
+            error(path + ".type", QStringLiteral("expected a node type name"));
+            return;
+        }
+        r.type = n.value("type").toString();
+        const QJsonValue name = n.value("name");
+        if (!name.isUndefined() && !name.isString()) {
+            error(path + ".name", QStringLiteral("expected a node name"));
+            return;
+        }
+        r.name = name.toString();
+        if (r.name.isEmpty()) {
+            r.name = doc_.uniqueName(r.type.section('.', -1), explicitNames);
+        } else if (!GraphDocument::isValidNodeName(r.name)) {
+            error(path + ".name", QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not "
+                                                 "starting with a digit)").arg(io::quoteInput(r.name)));
+            return;
+        }
+        if (names.contains(r.name)) {
+            error(path + ".name", QStringLiteral("name '%1' is used by another node").arg(r.name));
+            return;
+        }
+        names.insert(r.name);
+        const NodeTypeInfo* t = doc_.registry().find(r.type);
+        if (!t && options_.refuseUnknownTypes) {
+            error(path + ".type", QStringLiteral("unknown node type '%1' (is its plugin loaded?)").arg(io::quoteInput(r.type)));
+            return;
+        }
+        if (!t)
+            warning(path + ".type", QStringLiteral("unknown node type '%1' (is its plugin loaded?); node kept, graph "
+                                                   "will not run until the type is available")
+                                        .arg(io::quoteInput(r.type)));
+        const QJsonValue params = n.value("params");
+        if (!params.isUndefined() && !params.isObject()) {
+            error(path + ".params", QStringLiteral("expected an object of parameter values"));
+            return;
+        }
+        const QJsonValue typeVersion = n.value("typeVersion");
+        if (!typeVersion.isUndefined()
+            && (!typeVersion.isDouble() || typeVersion.toDouble() != double(typeVersion.toInt())
+                || typeVersion.toInt() < 1)) {
+            error(path + ".typeVersion", QStringLiteral("expected a positive integer type version"));
+            return;
+        }
+        r.typeVersion = typeVersion.isUndefined() ? 1 : typeVersion.toInt();
+        const QJsonValue bypass = n.value("bypass");
+        if (!bypass.isUndefined() && !bypass.isBool()) {
+            error(path + ".bypass", QStringLiteral("expected true or false"));
+            return;
+        }
+        r.bypassed = bypass.toBool(false);
+        QVariantMap values = params.toObject().toVariantMap();
+        if (t && !upgrade(path, r, *t, values))
+            return;
+        readParams(path, r, t, values);
+        doc_.applyInsertNode(r);
+    }
+
+    // The node's parameter values into r.params: each checked against its ParamSpec
+    // (kept as written for an unknown type); an unknown name is a warning.
+    void readParams(const QString& path, NodeRecord& r, const NodeTypeInfo* t, const QVariantMap& values)
+    {
+        for (auto it = values.cbegin(); it != values.cend(); ++it) {
+            const QString ppath = path + ".params." + io::quoteInput(it.key());
+            const ParamSpec* spec = t ? t->param(it.key()) : nullptr;
+            if (!t) {
+                r.params[it.key()] = it.value();   // kept as written
                 continue;
             }
-            r.id = id.toInt();
-            if (doc_.node(r.id)) {
-                error(path + ".id", QStringLiteral("id %1 is used by another node").arg(r.id));
+            if (!spec) {
+                warning(ppath, QStringLiteral("%1 has no parameter '%2'; ignored").arg(r.type, io::quoteInput(it.key())));
                 continue;
             }
-            if (!n.value("type").isString() || n.value("type").toString().isEmpty()) {
-                error(path + ".type", QStringLiteral("expected a node type name"));
+            QString why;
+            if (!checkParamJsonType(*spec, it.value(), &why)) {
+                error(ppath, why);
                 continue;
             }
-            r.type = n.value("type").toString();
-            const QJsonValue name = n.value("name");
-            if (!name.isUndefined() && !name.isString()) {
-                error(path + ".name", QStringLiteral("expected a node name"));
+            const auto canonical = checkParamValue(*spec, it.value(), &why);
+            if (!canonical) {
+                error(ppath, why);
                 continue;
             }
-            r.name = name.toString();
-            if (r.name.isEmpty()) {
-                r.name = doc_.uniqueName(r.type.section('.', -1), explicitNames);
-            } else if (!GraphDocument::isValidNodeName(r.name)) {
-                error(path + ".name", QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not "
-                                                     "starting with a digit)").arg(io::quoteInput(r.name)));
-                continue;
-            }
-            if (names.contains(r.name)) {
-                error(path + ".name", QStringLiteral("name '%1' is used by another node").arg(r.name));
-                continue;
-            }
-            names.insert(r.name);
-            const NodeTypeInfo* t = doc_.registry().find(r.type);
-            if (!t && options_.refuseUnknownTypes) {
-                error(path + ".type", QStringLiteral("unknown node type '%1' (is its plugin loaded?)").arg(io::quoteInput(r.type)));
-                continue;
-            }
-            if (!t)
-                warning(path + ".type", QStringLiteral("unknown node type '%1' (is its plugin loaded?); node kept, graph "
-                                                       "will not run until the type is available")
-                                            .arg(io::quoteInput(r.type)));
-            const QJsonValue params = n.value("params");
-            if (!params.isUndefined() && !params.isObject()) {
-                error(path + ".params", QStringLiteral("expected an object of parameter values"));
-                continue;
-            }
-            const QJsonValue typeVersion = n.value("typeVersion");
-            if (!typeVersion.isUndefined()
-                && (!typeVersion.isDouble() || typeVersion.toDouble() != double(typeVersion.toInt())
-                    || typeVersion.toInt() < 1)) {
-                error(path + ".typeVersion", QStringLiteral("expected a positive integer type version"));
-                continue;
-            }
-            r.typeVersion = typeVersion.isUndefined() ? 1 : typeVersion.toInt();
-            const QJsonValue bypass = n.value("bypass");
-            if (!bypass.isUndefined() && !bypass.isBool()) {
-                error(path + ".bypass", QStringLiteral("expected true or false"));
-                continue;
-            }
-            r.bypassed = bypass.toBool(false);
-            QVariantMap values = params.toObject().toVariantMap();
-            if (t && !upgrade(path, r, *t, values))
-                continue;
-            for (auto it = values.begin(); it != values.end(); ++it) {
-                const QString ppath = path + ".params." + io::quoteInput(it.key());
-                const ParamSpec* spec = t ? t->param(it.key()) : nullptr;
-                if (!t) {
-                    r.params[it.key()] = it.value();   // kept as written
-                    continue;
-                }
-                if (!spec) {
-                    warning(ppath, QStringLiteral("%1 has no parameter '%2'; ignored").arg(r.type, io::quoteInput(it.key())));
-                    continue;
-                }
-                QString why;
-                if (!checkParamJsonType(*spec, it.value(), &why)) {
-                    error(ppath, why);
-                    continue;
-                }
-                const auto canonical = checkParamValue(*spec, it.value(), &why);
-                if (!canonical) {
-                    error(ppath, why);
-                    continue;
-                }
-                r.params[it.key()] = *canonical;
-            }
-            doc_.applyInsertNode(r);
+            r.params[it.key()] = *canonical;
         }
     }
 

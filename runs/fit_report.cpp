@@ -79,6 +79,82 @@ QString stepwiseSection(const fitting::StepwiseResult& sw)
              sw.stoppedByGuard ? QStringLiteral(" (stopped by the cycle guard)") : QString(), fitting::coefficientTable(terms, sw.fit));
 }
 
+// The report's section on one case and limb fitted from `rows` of `frames`: stepwise
+// and correlations on every channel, the case's polynomial and the CV-selected one,
+// coefficients and figures (written into `dir`); appends the summary's cells to `row`.
+QString fittedLimbSection(const std::vector<body::FitFrame>& frames, const std::vector<int>& rows, const body::CaseSpec& c,
+                          size_t k, const QString& limb, int limbIndex, const SportReportSetup& setup, const QDir& dir,
+                          QStringList& row)
+{
+    const int n = int(rows.size());
+    QString sections;
+    Eigen::MatrixXd X(n, kCandidates);
+    Eigen::VectorXd y(n), x(n);
+    for (int i = 0; i < n; ++i) {
+        const body::FitFrame& f = frames[size_t(rows[size_t(i)])];
+        for (int j = 0; j < kCandidates; ++j)
+            X(i, j) = f.x.get(candidate(j));
+        y(i) = f.ua[size_t(limbIndex)];
+        x(i) = f.x.get(c.variable);
+    }
+    sections += QStringLiteral("%1 frames.\n\n").arg(n);
+
+    // Correlations and stepwise on all 18 channels.
+    const fitting::StepwiseResult sw = fitting::stepwise(X, y);
+    const fitting::CorrelationTable corr = sw.ok ? sw.correlations : fitting::correlate(X, y);
+    sections += correlationSection(corr, sw.ok ? sw.eligible : fitting::eligibleColumns(corr));
+    sections += stepwiseSection(sw);
+
+    // The case's polynomial and the CV choice.
+    const fitting::LinearFit given = fitting::fitPolynomial(x, y, c.degree);
+    const fitting::DegreeSelection sel = fitting::selectDegree(x, y, {setup.maxDegree, setup.folds, true});
+    const fitting::LinearFit chosen = sel.ok ? fitting::fitPolynomial(x, y, sel.chosen) : fitting::LinearFit{};
+    fitting::MarkdownTable formulas({"formula", "degree", "R²", "adj. R²", "residual SD (deg)", "corr(|e|, ŷ)", "Durbin-Watson"},
+                                "lrrrrrr");
+    auto formulaRow = [&](const QString& what, int degree, const fitting::LinearFit& f) {
+        if (!f.ok) {
+            formulas.addRow({what, QString::number(degree), QStringLiteral("not fitted: %1").arg(f.error)});
+            return;
+        }
+        const fitting::Diagnostics d = fitting::diagnose(f);
+        formulas.addRow({what, QString::number(degree), fitting::formatFixed(f.r2, 3), fitting::formatFixed(f.adjR2, 3),
+                         fitting::formatSignificant(f.residualSd, 4), fitting::formatFixed(d.spreadCorrelation, 3),
+                         fitting::formatFixed(d.durbinWatson, 3)});
+    };
+    formulaRow(QStringLiteral("case's degree (in the set)"), c.degree, given);
+    if (sel.ok)
+        formulaRow(QStringLiteral("CV-selected degree"), sel.chosen, chosen);
+    sections += QStringLiteral("Polynomial on %1 (%2):\n\n%3\n").arg(c.variable.name(), unitOf(c.variable), formulas.toString());
+    if (sel.ok) {
+        QStringList cv;
+        for (const fitting::DegreeScore& s : sel.scores)
+            cv << QStringLiteral("%1: %2").arg(s.degree).arg(s.ok ? fitting::formatSignificant(s.cvRmse, 4) : QStringLiteral("-"));
+        sections += QStringLiteral("CV RMSE by degree (%1 contiguous folds; lowest at %2, chosen %3 by the one-SE rule): %4.\n\n")
+                        .arg(setup.folds).arg(sel.best).arg(sel.chosen).arg(cv.join(QLatin1String(", ")));
+    } else {
+        sections += QStringLiteral("CV degree selection: %1.\n\n").arg(sel.error);
+    }
+    if (given.ok) {
+        sections += fitting::coefficientTable(fitting::polynomialTerms(c.variable.name(), c.degree, true), given) + "\n";
+        const QString stem = QStringLiteral("case%1_%2").arg(k + 1).arg(limb);
+        const QString title = QStringLiteral("case %1 %2: UA vs %3, degree %4").arg(k + 1).arg(limb, c.variable.name()).arg(c.degree);
+        figure(dir.filePath(stem + "_fit.svg"),
+               fitting::polynomialFigure(x, y, given.coefficients, title,
+                                     QStringLiteral("%1 (%2)").arg(c.variable.name(), unitOf(c.variable)), "UA (deg)"));
+        figure(dir.filePath(stem + "_residuals.svg"),
+               fitting::residualFigure(given, QStringLiteral("case %1 %2: residuals vs predicted").arg(k + 1).arg(limb), "UA (deg)"));
+        sections += QStringLiteral("![UA vs %1](%2_fit.svg) ![residuals](%2_residuals.svg)\n\n").arg(c.variable.name(), stem);
+    }
+    QStringList swVars;
+    for (int j : sw.chosen)
+        swVars << candidate(j).name();
+    row << (given.ok ? fitting::formatFixed(given.r2, 3) : "-") << (given.ok ? fitting::formatFixed(given.adjR2, 3) : "-")
+        << (given.ok ? fitting::formatSignificant(given.residualSd, 4) : "-") << (sel.ok ? QString::number(sel.chosen) : "-")
+        << (chosen.ok ? fitting::formatFixed(chosen.adjR2, 3) : "-") << (sw.ok ? swVars.join(", ") : "-")
+        << (sw.ok ? fitting::formatFixed(sw.fit.adjR2, 3) : "-");
+    return sections;
+}
+
 } // namespace
 
 void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vector<body::CaseSpec>& cases,
@@ -112,70 +188,7 @@ void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vect
                     progress(++done, total);
                 continue;
             }
-            Eigen::MatrixXd X(n, kCandidates);
-            Eigen::VectorXd y(n), x(n);
-            for (int i = 0; i < n; ++i) {
-                const body::FitFrame& f = frames[size_t(rows[size_t(i)])];
-                for (int j = 0; j < kCandidates; ++j)
-                    X(i, j) = f.x.get(candidate(j));
-                y(i) = f.ua[size_t(limbIndex)];
-                x(i) = f.x.get(c.variable);
-            }
-            sections += QStringLiteral("%1 frames.\n\n").arg(n);
-
-            // Correlations and stepwise on all 18 channels.
-            const fitting::StepwiseResult sw = fitting::stepwise(X, y);
-            const fitting::CorrelationTable corr = sw.ok ? sw.correlations : fitting::correlate(X, y);
-            sections += correlationSection(corr, sw.ok ? sw.eligible : fitting::eligibleColumns(corr));
-            sections += stepwiseSection(sw);
-
-            // The case's polynomial and the CV choice.
-            const fitting::LinearFit given = fitting::fitPolynomial(x, y, c.degree);
-            const fitting::DegreeSelection sel = fitting::selectDegree(x, y, {setup.maxDegree, setup.folds, true});
-            const fitting::LinearFit chosen = sel.ok ? fitting::fitPolynomial(x, y, sel.chosen) : fitting::LinearFit{};
-            fitting::MarkdownTable formulas({"formula", "degree", "R²", "adj. R²", "residual SD (deg)", "corr(|e|, ŷ)", "Durbin-Watson"},
-                                        "lrrrrrr");
-            auto formulaRow = [&](const QString& what, int degree, const fitting::LinearFit& f) {
-                if (!f.ok) {
-                    formulas.addRow({what, QString::number(degree), QStringLiteral("not fitted: %1").arg(f.error)});
-                    return;
-                }
-                const fitting::Diagnostics d = fitting::diagnose(f);
-                formulas.addRow({what, QString::number(degree), fitting::formatFixed(f.r2, 3), fitting::formatFixed(f.adjR2, 3),
-                                 fitting::formatSignificant(f.residualSd, 4), fitting::formatFixed(d.spreadCorrelation, 3),
-                                 fitting::formatFixed(d.durbinWatson, 3)});
-            };
-            formulaRow(QStringLiteral("case's degree (in the set)"), c.degree, given);
-            if (sel.ok)
-                formulaRow(QStringLiteral("CV-selected degree"), sel.chosen, chosen);
-            sections += QStringLiteral("Polynomial on %1 (%2):\n\n%3\n").arg(c.variable.name(), unitOf(c.variable), formulas.toString());
-            if (sel.ok) {
-                QStringList cv;
-                for (const fitting::DegreeScore& s : sel.scores)
-                    cv << QStringLiteral("%1: %2").arg(s.degree).arg(s.ok ? fitting::formatSignificant(s.cvRmse, 4) : QStringLiteral("-"));
-                sections += QStringLiteral("CV RMSE by degree (%1 contiguous folds; lowest at %2, chosen %3 by the one-SE rule): %4.\n\n")
-                                .arg(setup.folds).arg(sel.best).arg(sel.chosen).arg(cv.join(QLatin1String(", ")));
-            } else {
-                sections += QStringLiteral("CV degree selection: %1.\n\n").arg(sel.error);
-            }
-            if (given.ok) {
-                sections += fitting::coefficientTable(fitting::polynomialTerms(c.variable.name(), c.degree, true), given) + "\n";
-                const QString stem = QStringLiteral("case%1_%2").arg(k + 1).arg(limb);
-                const QString title = QStringLiteral("case %1 %2: UA vs %3, degree %4").arg(k + 1).arg(limb, c.variable.name()).arg(c.degree);
-                figure(dir.filePath(stem + "_fit.svg"),
-                       fitting::polynomialFigure(x, y, given.coefficients, title,
-                                             QStringLiteral("%1 (%2)").arg(c.variable.name(), unitOf(c.variable)), "UA (deg)"));
-                figure(dir.filePath(stem + "_residuals.svg"),
-                       fitting::residualFigure(given, QStringLiteral("case %1 %2: residuals vs predicted").arg(k + 1).arg(limb), "UA (deg)"));
-                sections += QStringLiteral("![UA vs %1](%2_fit.svg) ![residuals](%2_residuals.svg)\n\n").arg(c.variable.name(), stem);
-            }
-            QStringList swVars;
-            for (int j : sw.chosen)
-                swVars << candidate(j).name();
-            row << (given.ok ? fitting::formatFixed(given.r2, 3) : "-") << (given.ok ? fitting::formatFixed(given.adjR2, 3) : "-")
-                << (given.ok ? fitting::formatSignificant(given.residualSd, 4) : "-") << (sel.ok ? QString::number(sel.chosen) : "-")
-                << (chosen.ok ? fitting::formatFixed(chosen.adjR2, 3) : "-") << (sw.ok ? swVars.join(", ") : "-")
-                << (sw.ok ? fitting::formatFixed(sw.fit.adjR2, 3) : "-");
+            sections += fittedLimbSection(frames, rows, c, k, limb, limbIndex, setup, dir, row);
             summary.addRow(row);
             if (progress)
                 progress(++done, total);

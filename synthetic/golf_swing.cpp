@@ -132,6 +132,72 @@ double rayToSphere(const Vec3& origin, const Vec3& u, const Vec3& centre, double
     return -b + std::sqrt(std::max(0.0, b * b - c));
 }
 
+// Pelvis height at address: the longer leg spans kLegReach of its reach (bisection).
+double pelvisHeightAtAddress(const body::BodyDimensions& dims, const Stance& stance)
+{
+    const Quat pelvis = rx(kPelvisPitch);
+    double lo = 0.3, hi = 1.5;
+    for (int i = 0; i < 60; ++i) {
+        const double y = 0.5 * (lo + hi);
+        double worst = 0.0;
+        for (body::Limb limb : {body::Limb::LeftLeg, body::Limb::RightLeg}) {
+            const Vec3 hip = Vec3(0.0, y, kPelvisBack) + pelvis * dims.limbRoot_ls(limb);
+            const double reach = dims.upperLength(limb) + dims.lowerLength(limb);
+            worst = std::max(worst, (stance.ankle_ws[size_t(int(body::sideOf(limb)))] - hip).norm() / reach);
+        }
+        (worst > kLegReach ? hi : lo) = y;
+    }
+    return lo;
+}
+
+// The swings' times one after another; *duration: the whole take's length.
+std::vector<SwingTimes> swingTimeline(int swings, const GolfSwingShape& shape, double* duration)
+{
+    std::vector<SwingTimes> times;
+    double t = 0.0;
+    for (int i = 0; i < swings; ++i) {
+        SwingTimes s;
+        s.address = t;
+        s.takeaway = t + kAddressHold;
+        s.top = s.takeaway + shape.backswing + shape.pauseAtTop;
+        s.impact = s.top + shape.downswing;
+        s.pause = shape.pauseAtTop;
+        s.rate = kDownswing / shape.downswing;
+        s.finish = s.impact + kFollowThrough;
+        s.back = s.finish + kFinishHold;
+        s.end = s.back + kReturn;
+        times.push_back(s);
+        t = s.end;
+    }
+    *duration = t + kEndHold;
+    return times;
+}
+
+// The time of the slowest clubhead between mid-backswing and impact: a 1 ms scan,
+// then golden-section refinement.
+template <typename Speed>
+double slowestClubhead(const SwingTimes& s, const GolfSwingShape& shape, Speed speed)
+{
+    double best = s.top, bestSpeed = speed(s.top);
+    for (double x = s.takeaway + 0.5 * shape.backswing; x < s.impact - 0.05; x += 1e-3) {
+        const double v = speed(x);
+        if (v < bestSpeed) {
+            bestSpeed = v;
+            best = x;
+        }
+    }
+    double a = best - 1e-3, b = best + 1e-3;
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    for (int i = 0; i < 40; ++i) {
+        const double c = b - g * (b - a), d = a + g * (b - a);
+        if (speed(c) < speed(d))
+            b = d;
+        else
+            a = c;
+    }
+    return 0.5 * (a + b);
+}
+
 } // namespace
 
 Vec3 GolfSwing::leadHand(double t, const Transform& chest, double gammaDeg) const
@@ -214,41 +280,9 @@ GolfSwing::GolfSwing(const body::BodyDimensions& dims, int swings, const GolfSwi
     stance_.ankle_ws[0] = Vec3(kStanceHalfWidth, dims.ankleHeight, 0.0);
     stance_.ankle_ws[1] = Vec3(-kStanceHalfWidth, dims.ankleHeight, 0.0);
 
-    // Pelvis height at address: the longer leg spans kLegReach of its reach.
-    {
-        const Quat pelvis = rx(kPelvisPitch);
-        double lo = 0.3, hi = 1.5;
-        for (int i = 0; i < 60; ++i) {
-            const double y = 0.5 * (lo + hi);
-            double worst = 0.0;
-            for (body::Limb limb : {body::Limb::LeftLeg, body::Limb::RightLeg}) {
-                const Vec3 hip = Vec3(0.0, y, kPelvisBack) + pelvis * dims.limbRoot_ls(limb);
-                const double reach = dims.upperLength(limb) + dims.lowerLength(limb);
-                worst = std::max(worst, (stance_.ankle_ws[size_t(int(body::sideOf(limb)))] - hip).norm() / reach);
-            }
-            (worst > kLegReach ? hi : lo) = y;
-        }
-        waistBase_ = Vec3(0.0, lo, kPelvisBack);
-    }
+    waistBase_ = Vec3(0.0, pelvisHeightAtAddress(dims, stance_), kPelvisBack);
 
-    // The timeline.
-    std::vector<SwingTimes> times;
-    double t = 0.0;
-    for (int i = 0; i < swings; ++i) {
-        SwingTimes s;
-        s.address = t;
-        s.takeaway = t + kAddressHold;
-        s.top = s.takeaway + shape_.backswing + shape_.pauseAtTop;
-        s.impact = s.top + shape_.downswing;
-        s.pause = shape_.pauseAtTop;
-        s.rate = kDownswing / shape_.downswing;
-        s.finish = s.impact + kFollowThrough;
-        s.back = s.finish + kFinishHold;
-        s.end = s.back + kReturn;
-        times.push_back(s);
-        t = s.end;
-    }
-    duration_ = t + kEndHold;
+    const std::vector<SwingTimes> times = swingTimeline(swings, shape_, &duration_);
 
     auto build = [&](QuinticSpline& c, const Keys& k) {
         c.add(0.0, k.address);
@@ -312,24 +346,7 @@ GolfSwing::GolfSwing(const body::BodyDimensions& dims, int swings, const GolfSwi
     // The measured top: minimum clubhead speed between mid-backswing and impact.
     for (const SwingTimes& s : times) {
         SwingEvents e{s.address, s.takeaway, s.top, s.impact, s.finish, s.back, s.end};
-        double best = s.top, bestSpeed = clubheadSpeed(s.top);
-        for (double x = s.takeaway + 0.5 * shape_.backswing; x < s.impact - 0.05; x += 1e-3) {
-            const double v = clubheadSpeed(x);
-            if (v < bestSpeed) {
-                bestSpeed = v;
-                best = x;
-            }
-        }
-        double a = best - 1e-3, b = best + 1e-3;   // golden-section refinement
-        const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-        for (int i = 0; i < 40; ++i) {
-            const double c = b - g * (b - a), d = a + g * (b - a);
-            if (clubheadSpeed(c) < clubheadSpeed(d))
-                b = d;
-            else
-                a = c;
-        }
-        e.top = 0.5 * (a + b);
+        e.top = slowestClubhead(s, shape_, [this](double t) { return clubheadSpeed(t); });
         swings_.push_back(e);
     }
 }

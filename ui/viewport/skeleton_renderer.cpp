@@ -155,6 +155,132 @@ void SkeletonRenderer::release()
     rhi_ = nullptr;
 }
 
+namespace {
+
+using Resources = SkeletonRenderer::Resources;
+
+QRhiGraphicsPipeline::TargetBlend premultipliedBlend()
+{
+    QRhiGraphicsPipeline::TargetBlend premultiplied;
+    premultiplied.enable = true;
+    premultiplied.srcColor = QRhiGraphicsPipeline::One;
+    premultiplied.dstColor = QRhiGraphicsPipeline::OneMinusSrcAlpha;
+    premultiplied.srcAlpha = QRhiGraphicsPipeline::One;
+    premultiplied.dstAlpha = QRhiGraphicsPipeline::OneMinusSrcAlpha;
+    return premultiplied;
+}
+
+// The meshes', instances', grid's and uniforms' buffers and the three pipelines'
+// bindings; nullptr, or what could not be created.
+const char* createBuffers(Resources& r, QRhi* rhi)
+{
+    for (int mesh = 0; mesh < SkeletonScene::kMeshCount; ++mesh) {
+        const MeshData& d = r.meshes[mesh];
+        r.meshVertices[mesh].reset(rhi->newBuffer(QRhiBuffer::Immutable, QRhiBuffer::VertexBuffer, quint32(d.vertices.size() * sizeof(float))));
+        r.meshIndices[mesh].reset(rhi->newBuffer(QRhiBuffer::Immutable, QRhiBuffer::IndexBuffer, quint32(d.indices.size() * sizeof(quint16))));
+        r.indexCount[mesh] = quint32(d.indices.size());
+        if (!r.meshVertices[mesh]->create() || !r.meshIndices[mesh]->create())
+            return "mesh buffers";
+    }
+    r.instances.reset(rhi->newBuffer(QRhiBuffer::Dynamic, QRhiBuffer::VertexBuffer, kInstanceCapacity * sizeof(MeshInstance)));
+    r.grid.reset(rhi->newBuffer(QRhiBuffer::Immutable, QRhiBuffer::VertexBuffer, quint32(r.gridData.size() * sizeof(float))));
+    r.gridVertices = quint32(r.gridData.size() / 7);
+    r.uniforms.reset(rhi->newBuffer(QRhiBuffer::Dynamic, QRhiBuffer::UniformBuffer, kUniformSize));
+    if (!r.instances->create() || !r.grid->create() || !r.uniforms->create())
+        return "buffers";
+    for (auto* bindings : {&r.solidBindings, &r.ghostBindings, &r.lineBindings}) {
+        bindings->reset(rhi->newShaderResourceBindings());
+        (*bindings)->setBindings({QRhiShaderResourceBinding::uniformBuffer(
+            0, QRhiShaderResourceBinding::VertexStage | QRhiShaderResourceBinding::FragmentStage, r.uniforms.get())});
+        if (!(*bindings)->create())
+            return "shader bindings";
+    }
+    return nullptr;
+}
+
+// The solid, ghost (translucent) and line pipelines; nullptr, or what failed.
+const char* createScenePipelines(Resources& r, QRhi* rhi, const QShader& skelVert, const QShader& skelFrag,
+                                 const QShader& lineVert, const QShader& lineFrag)
+{
+    QRhiVertexInputLayout solidLayout;
+    solidLayout.setBindings({{6 * sizeof(float)}, {sizeof(MeshInstance), QRhiVertexInputBinding::PerInstance}});
+    solidLayout.setAttributes({{0, 0, QRhiVertexInputAttribute::Float3, 0},
+                               {0, 1, QRhiVertexInputAttribute::Float3, 3 * sizeof(float)},
+                               {1, 2, QRhiVertexInputAttribute::Float4, 0},
+                               {1, 3, QRhiVertexInputAttribute::Float4, 16},
+                               {1, 4, QRhiVertexInputAttribute::Float4, 32},
+                               {1, 5, QRhiVertexInputAttribute::Float4, 48},
+                               {1, 6, QRhiVertexInputAttribute::Float4, 64}});
+    auto solidPipeline = [&](bool translucent) {
+        QRhiGraphicsPipeline* p = rhi->newGraphicsPipeline();
+        p->setShaderStages({{QRhiShaderStage::Vertex, skelVert}, {QRhiShaderStage::Fragment, skelFrag}});
+        p->setVertexInputLayout(solidLayout);
+        p->setShaderResourceBindings(translucent ? r.ghostBindings.get() : r.solidBindings.get());
+        p->setRenderPassDescriptor(r.pass);
+        p->setSampleCount(r.sampleCount);
+        p->setDepthTest(true);
+        p->setDepthWrite(!translucent);
+        p->setCullMode(QRhiGraphicsPipeline::Back);
+        if (translucent)
+            p->setTargetBlends({premultipliedBlend()});
+        return p;
+    };
+    r.solid.reset(solidPipeline(false));
+    r.ghost.reset(solidPipeline(true));
+
+    r.lines.reset(rhi->newGraphicsPipeline());
+    QRhiVertexInputLayout lineLayout;
+    lineLayout.setBindings({{7 * sizeof(float)}});
+    lineLayout.setAttributes({{0, 0, QRhiVertexInputAttribute::Float3, 0}, {0, 1, QRhiVertexInputAttribute::Float4, 3 * sizeof(float)}});
+    r.lines->setShaderStages({{QRhiShaderStage::Vertex, lineVert}, {QRhiShaderStage::Fragment, lineFrag}});
+    r.lines->setVertexInputLayout(lineLayout);
+    r.lines->setShaderResourceBindings(r.lineBindings.get());
+    r.lines->setRenderPassDescriptor(r.pass);
+    r.lines->setSampleCount(r.sampleCount);
+    r.lines->setTopology(QRhiGraphicsPipeline::Lines);
+    r.lines->setDepthTest(true);
+    r.lines->setDepthWrite(false);
+    r.lines->setTargetBlends({premultipliedBlend()});
+    if (!r.solid->create() || !r.ghost->create() || !r.lines->create())
+        return "pipelines";
+    return nullptr;
+}
+
+// The HUD's quad, texture (a 1x1 placeholder until the first image arrives),
+// bindings and pipeline; nullptr, or what failed.
+const char* createHud(Resources& r, QRhi* rhi, const QShader& hudVert, const QShader& hudFrag)
+{
+    r.hudQuad.reset(rhi->newBuffer(QRhiBuffer::Dynamic, QRhiBuffer::VertexBuffer, 6 * 4 * sizeof(float)));
+    r.hudUniforms.reset(rhi->newBuffer(QRhiBuffer::Dynamic, QRhiBuffer::UniformBuffer, 64));
+    r.hudSampler.reset(rhi->newSampler(QRhiSampler::Nearest, QRhiSampler::Nearest, QRhiSampler::None,
+                                       QRhiSampler::ClampToEdge, QRhiSampler::ClampToEdge));
+    r.hudTexture.reset(rhi->newTexture(QRhiTexture::RGBA8, QSize(1, 1)));
+    if (!r.hudQuad->create() || !r.hudUniforms->create() || !r.hudSampler->create() || !r.hudTexture->create())
+        return "HUD resources";
+    r.hudBindings.reset(rhi->newShaderResourceBindings());
+    r.hudBindings->setBindings(
+        {QRhiShaderResourceBinding::uniformBuffer(0, QRhiShaderResourceBinding::VertexStage, r.hudUniforms.get()),
+         QRhiShaderResourceBinding::sampledTexture(1, QRhiShaderResourceBinding::FragmentStage, r.hudTexture.get(),
+                                                   r.hudSampler.get())});
+    if (!r.hudBindings->create())
+        return "HUD bindings";
+    r.hud.reset(rhi->newGraphicsPipeline());
+    QRhiVertexInputLayout hudLayout;
+    hudLayout.setBindings({{4 * sizeof(float)}});
+    hudLayout.setAttributes({{0, 0, QRhiVertexInputAttribute::Float4, 0}});
+    r.hud->setShaderStages({{QRhiShaderStage::Vertex, hudVert}, {QRhiShaderStage::Fragment, hudFrag}});
+    r.hud->setVertexInputLayout(hudLayout);
+    r.hud->setShaderResourceBindings(r.hudBindings.get());
+    r.hud->setRenderPassDescriptor(r.pass);
+    r.hud->setSampleCount(r.sampleCount);
+    r.hud->setTargetBlends({premultipliedBlend()});
+    if (!r.hud->create())
+        return "HUD pipeline";
+    return nullptr;
+}
+
+} // namespace
+
 bool SkeletonRenderer::initialize(QRhi* rhi, QRhiRenderPassDescriptor* pass, int sampleCount, QString* error)
 {
     release();
@@ -176,110 +302,15 @@ bool SkeletonRenderer::initialize(QRhi* rhi, QRhiRenderPassDescriptor* pass, int
         *error = e;
         return false;
     }
-    auto fail = [&](const char* what) {
-        *error = QStringLiteral("viewport: could not create the %1").arg(QLatin1String(what));
+    const char* failed = createBuffers(*r, rhi);
+    if (!failed)
+        failed = createScenePipelines(*r, rhi, skelVert, skelFrag, lineVert, lineFrag);
+    if (!failed)
+        failed = createHud(*r, rhi, hudVert, hudFrag);
+    if (failed) {
+        *error = QStringLiteral("viewport: could not create the %1").arg(QLatin1String(failed));
         return false;
-    };
-    for (int mesh = 0; mesh < SkeletonScene::kMeshCount; ++mesh) {
-        const MeshData& d = r->meshes[mesh];
-        r->meshVertices[mesh].reset(rhi->newBuffer(QRhiBuffer::Immutable, QRhiBuffer::VertexBuffer, quint32(d.vertices.size() * sizeof(float))));
-        r->meshIndices[mesh].reset(rhi->newBuffer(QRhiBuffer::Immutable, QRhiBuffer::IndexBuffer, quint32(d.indices.size() * sizeof(quint16))));
-        r->indexCount[mesh] = quint32(d.indices.size());
-        if (!r->meshVertices[mesh]->create() || !r->meshIndices[mesh]->create())
-            return fail("mesh buffers");
     }
-    r->instances.reset(rhi->newBuffer(QRhiBuffer::Dynamic, QRhiBuffer::VertexBuffer, kInstanceCapacity * sizeof(MeshInstance)));
-    r->grid.reset(rhi->newBuffer(QRhiBuffer::Immutable, QRhiBuffer::VertexBuffer, quint32(r->gridData.size() * sizeof(float))));
-    r->gridVertices = quint32(r->gridData.size() / 7);
-    r->uniforms.reset(rhi->newBuffer(QRhiBuffer::Dynamic, QRhiBuffer::UniformBuffer, kUniformSize));
-    if (!r->instances->create() || !r->grid->create() || !r->uniforms->create())
-        return fail("buffers");
-
-    for (auto* bindings : {&r->solidBindings, &r->ghostBindings, &r->lineBindings}) {
-        bindings->reset(rhi->newShaderResourceBindings());
-        (*bindings)->setBindings({QRhiShaderResourceBinding::uniformBuffer(
-            0, QRhiShaderResourceBinding::VertexStage | QRhiShaderResourceBinding::FragmentStage, r->uniforms.get())});
-        if (!(*bindings)->create())
-            return fail("shader bindings");
-    }
-
-    QRhiGraphicsPipeline::TargetBlend premultiplied;
-    premultiplied.enable = true;
-    premultiplied.srcColor = QRhiGraphicsPipeline::One;
-    premultiplied.dstColor = QRhiGraphicsPipeline::OneMinusSrcAlpha;
-    premultiplied.srcAlpha = QRhiGraphicsPipeline::One;
-    premultiplied.dstAlpha = QRhiGraphicsPipeline::OneMinusSrcAlpha;
-
-    QRhiVertexInputLayout solidLayout;
-    solidLayout.setBindings({{6 * sizeof(float)}, {sizeof(MeshInstance), QRhiVertexInputBinding::PerInstance}});
-    solidLayout.setAttributes({{0, 0, QRhiVertexInputAttribute::Float3, 0},
-                               {0, 1, QRhiVertexInputAttribute::Float3, 3 * sizeof(float)},
-                               {1, 2, QRhiVertexInputAttribute::Float4, 0},
-                               {1, 3, QRhiVertexInputAttribute::Float4, 16},
-                               {1, 4, QRhiVertexInputAttribute::Float4, 32},
-                               {1, 5, QRhiVertexInputAttribute::Float4, 48},
-                               {1, 6, QRhiVertexInputAttribute::Float4, 64}});
-    auto solidPipeline = [&](bool translucent) {
-        QRhiGraphicsPipeline* p = rhi->newGraphicsPipeline();
-        p->setShaderStages({{QRhiShaderStage::Vertex, skelVert}, {QRhiShaderStage::Fragment, skelFrag}});
-        p->setVertexInputLayout(solidLayout);
-        p->setShaderResourceBindings(translucent ? r->ghostBindings.get() : r->solidBindings.get());
-        p->setRenderPassDescriptor(pass);
-        p->setSampleCount(sampleCount);
-        p->setDepthTest(true);
-        p->setDepthWrite(!translucent);
-        p->setCullMode(QRhiGraphicsPipeline::Back);
-        if (translucent)
-            p->setTargetBlends({premultiplied});
-        return p;
-    };
-    r->solid.reset(solidPipeline(false));
-    r->ghost.reset(solidPipeline(true));
-
-    r->lines.reset(rhi->newGraphicsPipeline());
-    QRhiVertexInputLayout lineLayout;
-    lineLayout.setBindings({{7 * sizeof(float)}});
-    lineLayout.setAttributes({{0, 0, QRhiVertexInputAttribute::Float3, 0}, {0, 1, QRhiVertexInputAttribute::Float4, 3 * sizeof(float)}});
-    r->lines->setShaderStages({{QRhiShaderStage::Vertex, lineVert}, {QRhiShaderStage::Fragment, lineFrag}});
-    r->lines->setVertexInputLayout(lineLayout);
-    r->lines->setShaderResourceBindings(r->lineBindings.get());
-    r->lines->setRenderPassDescriptor(pass);
-    r->lines->setSampleCount(sampleCount);
-    r->lines->setTopology(QRhiGraphicsPipeline::Lines);
-    r->lines->setDepthTest(true);
-    r->lines->setDepthWrite(false);
-    r->lines->setTargetBlends({premultiplied});
-    if (!r->solid->create() || !r->ghost->create() || !r->lines->create())
-        return fail("pipelines");
-
-    // HUD: a 1x1 placeholder texture until the first image arrives.
-    r->hudQuad.reset(rhi->newBuffer(QRhiBuffer::Dynamic, QRhiBuffer::VertexBuffer, 6 * 4 * sizeof(float)));
-    r->hudUniforms.reset(rhi->newBuffer(QRhiBuffer::Dynamic, QRhiBuffer::UniformBuffer, 64));
-    r->hudSampler.reset(rhi->newSampler(QRhiSampler::Nearest, QRhiSampler::Nearest, QRhiSampler::None,
-                                        QRhiSampler::ClampToEdge, QRhiSampler::ClampToEdge));
-    r->hudTexture.reset(rhi->newTexture(QRhiTexture::RGBA8, QSize(1, 1)));
-    if (!r->hudQuad->create() || !r->hudUniforms->create() || !r->hudSampler->create() || !r->hudTexture->create())
-        return fail("HUD resources");
-    r->hudBindings.reset(rhi->newShaderResourceBindings());
-    r->hudBindings->setBindings(
-        {QRhiShaderResourceBinding::uniformBuffer(0, QRhiShaderResourceBinding::VertexStage, r->hudUniforms.get()),
-         QRhiShaderResourceBinding::sampledTexture(1, QRhiShaderResourceBinding::FragmentStage, r->hudTexture.get(),
-                                                   r->hudSampler.get())});
-    if (!r->hudBindings->create())
-        return fail("HUD bindings");
-    r->hud.reset(rhi->newGraphicsPipeline());
-    QRhiVertexInputLayout hudLayout;
-    hudLayout.setBindings({{4 * sizeof(float)}});
-    hudLayout.setAttributes({{0, 0, QRhiVertexInputAttribute::Float4, 0}});
-    r->hud->setShaderStages({{QRhiShaderStage::Vertex, hudVert}, {QRhiShaderStage::Fragment, hudFrag}});
-    r->hud->setVertexInputLayout(hudLayout);
-    r->hud->setShaderResourceBindings(r->hudBindings.get());
-    r->hud->setRenderPassDescriptor(pass);
-    r->hud->setSampleCount(sampleCount);
-    r->hud->setTargetBlends({premultiplied});
-    if (!r->hud->create())
-        return fail("HUD pipeline");
-
     r_ = std::move(r);
     rhi_ = rhi;
     return true;

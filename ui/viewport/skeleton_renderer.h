@@ -40,8 +40,10 @@ public:
 
     static QColor background() { return QColor(44, 47, 53); }
 
-private:
+    // The RHI resources of one initialize(); opaque (defined in the .cpp).
     struct Resources;
+
+private:
     std::unique_ptr<Resources> r_;
     QRhi* rhi_ = nullptr;
 };
