@@ -16,6 +16,7 @@
 #include "graph/graph_file.h"
 #include "graph/probe_csv.h"
 #include "graph/live_source.h"
+#include "nodes/io/output_files.h"
 #include "nodes/sources/take_playback.h"
 
 #include <QCommandLineParser>
@@ -161,6 +162,8 @@ void addRunOptions(QCommandLineParser& p)
     p.addOption({"record-take", "Record the source node's tracker outputs (every tracker it gives) as a take CSV, "
                                 "written as the run goes (what source.take plays back).", "T.csv"});
     p.addOption({"source", "The source node for --record-take (when the graph has several).", "NODE"});
+    p.addOption({"overwrite", "Let the graph's writers (body.bvh_writer, io.take_recorder) replace existing files that "
+                              "Kinegraph did not write; without it such a file is refused and left as it is."});
     p.addOption({"dump-plan", "Print the compiled plan before running."});
     p.addOption({"offline", "Run as fast as possible even when the graph streams to another program (io.vmc_out, "
                             "io.vrchat_trackers), which otherwise paces the run in real time."});
@@ -216,6 +219,7 @@ RecordingSinks addRecordingSinks(GraphEditor& g, ProbeSet& probes, const Plan& p
     if (poseNode != kInvalidNode) {
         const NodeId writer = g.add("body.bvh_writer", "run_bvh_out");
         g.setParam(writer, "file", QFileInfo(p.value("bvh-out")).absoluteFilePath());
+        nodes::allowOverwriting(p.value("bvh-out"));   // the user's own choice (nodes/io/output_files.h)
         g.connect(poseNode, "pose", writer, "pose");
         if (const std::optional<Link> body = g.driver(poseNode, "body"))
             g.connect(body->fromNode, body->fromPort, writer, "body");
@@ -230,6 +234,7 @@ RecordingSinks addRecordingSinks(GraphEditor& g, ProbeSet& probes, const Plan& p
             throw CliError{QStringLiteral("%1: --record-take: the source %2 does not run (bypassed?)").arg(path, g.name(sourceNode))};
         const NodeId recorder = g.add("io.take_recorder", "run_record_take");
         g.setParam(recorder, "file", QFileInfo(p.value("record-take")).absoluteFilePath());
+        nodes::allowOverwriting(p.value("record-take"));
         int served = 0;
         for (int i = 0; i < nodes::kTrackerPortCount; ++i)
             if (ports->servesOutput(i)) {
@@ -316,6 +321,7 @@ int runCommand(const QStringList& args)
         throw CliError{QStringLiteral("run: expected one GRAPH file (try run --help)"), 2};
     const qint64 frames = frameCountOption(p);
 
+    nodes::allowOverwritingAll(p.isSet("overwrite"));
     NodeRegistry registry;
     setUpRegistry(registry, p.values("plugins"));
     GraphDocument doc(registry);

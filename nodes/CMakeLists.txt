@@ -42,6 +42,7 @@ add_library(kg_nodes STATIC
   io/vmc_out_node.cpp
   io/vrchat_trackers_node.cpp
   io/recording_nodes.h io/take_recorder_node.cpp
+  io/output_files.h io/output_files.cpp
 )
 target_link_libraries(kg_nodes PUBLIC kg_body kg_take kg_capture kg_io kg_devices kg_net PRIVATE kg_warnings)
 # The built-in library reports the program's version (the palette and `kinegraph-cli nodes`).

@@ -62,27 +62,4 @@ std::function<std::unique_ptr<Node>()> factory()
     return [] { return std::make_unique<N>(); };
 }
 
-// A file sink's configure (the compiling thread, graph/node.h): true when `path` can be written; else
-// false with *error "file: PATH: cannot write the WHAT: REASON" (its folder does not
-// exist, is not a folder or is not writable, or the path is a folder), so the compile
-// fails before a frame runs.
-inline bool checkOutputFile(const QString& path, const QString& what, QString* error)
-{
-    const QFileInfo file(path);
-    const QFileInfo folder(file.absolutePath());
-    QString why;
-    if (!folder.exists())
-        why = QStringLiteral("the folder %1 does not exist").arg(folder.filePath());
-    else if (!folder.isDir())
-        why = QStringLiteral("%1 is not a folder").arg(folder.filePath());
-    else if (!folder.isWritable())
-        why = QStringLiteral("the folder %1 is not writable").arg(folder.filePath());
-    else if (file.isDir())
-        why = QStringLiteral("it is a folder");
-    if (why.isEmpty())
-        return true;
-    *error = QStringLiteral("file: %1: cannot write the %2: %3").arg(io::quoteInput(path, 200), what, why);
-    return false;
-}
-
 } // namespace kg::nodes

@@ -1,5 +1,7 @@
 #include "graph_edit.h"
 
+#include "nodes/io/output_files.h"
+
 #include "run_error.h"
 
 namespace kg::runs {
@@ -94,6 +96,11 @@ void GraphEditor::applySets(const QStringList& sets)
         QString why;
         if (!doc_.setParam(id, param, s.mid(eq + 1), &why))
             throw RunError{QStringLiteral("--set '%1': %2").arg(s, why)};
+        // A file named on the command line is the user's own choice: a writer may
+        // replace it (nodes/io/output_files.h).
+        const NodeTypeInfo* t = doc_.typeOf(id);
+        if (const ParamSpec* spec = t ? t->param(param) : nullptr; spec && spec->isFilePath)
+            nodes::allowOverwriting(resolveFilePath(doc_.paramValue(id, param).toString(), doc_.baseDirectory()));
     }
 }
 

@@ -47,7 +47,8 @@ if(TARGET tst_plugin_sdk)
 endif()
 # Suites that run kinegraph-cli as a process.
 foreach(cli_suite tst_cli tst_cli_eval tst_cli_fit tst_bounded_file tst_input_json tst_ui_viewport tst_fastrak_live
-    tst_examples tst_anthropometry tst_calibration tst_take_recorder tst_live_receivers tst_ui_journeys_files)
+    tst_examples tst_anthropometry tst_calibration tst_take_recorder tst_live_receivers tst_ui_journeys_files
+    tst_output_files)
   if(TARGET ${cli_suite})
     add_dependencies(${cli_suite} kinegraph-cli)
   endif()

@@ -21,7 +21,7 @@
 #include "body/body_value.h"
 #include "capture/pose_bvh_recorder.h"
 #include "graph/node_spec.h"
-#include "nodes/node_helpers.h"
+#include "nodes/io/output_files.h"
 #include "io/bounded_file.h"
 
 
@@ -92,7 +92,7 @@ private:
             return false;
         }
         // An enabled writer whose file cannot be made fails here, before a frame runs.
-        if (enabled_ && !checkOutputFile(path_, QStringLiteral("BVH"), error))
+        if (enabled_ && !checkOutputFile(path_, OutputFormat::Bvh, error))
             return false;
         pathKey_ = path_.toStdU16String();
         return true;

@@ -28,7 +28,7 @@
 #include "nodes/sources/take_playback.h"
 
 #include "graph/node_spec.h"
-#include "nodes/node_helpers.h"
+#include "nodes/io/output_files.h"
 #include "io/bounded_file.h"
 #include "take/take_recorder.h"
 
@@ -109,7 +109,7 @@ private:
             *error = QStringLiteral("file: no file to write the take to");
             return false;
         }
-        if (enabled_ && !checkOutputFile(path_, QStringLiteral("take"), error))
+        if (enabled_ && !checkOutputFile(path_, OutputFormat::Take, error))
             return false;
         pathKey_ = path_.toStdU16String();
         return true;

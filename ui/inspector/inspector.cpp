@@ -4,9 +4,11 @@
 #include "param_editors.h"
 
 #include "graph/graph_runtime.h"
+#include "nodes/io/output_files.h"
 
 #include <QApplication>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QGridLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -429,6 +431,9 @@ bool Inspector::browseFile(const QString& param)
     // The dialog ran an event loop: the node may be gone or another one shown.
     if (chosen.isEmpty() || node_ != target)
         return false;
+    // A file picked here is the user's own choice: a writer may replace it
+    // (nodes/io/output_files.h), where a path that came with the graph file may not.
+    nodes::allowOverwriting(QFileInfo(chosen).absoluteFilePath());
     return commitParam(param, storedFilePath(chosen, doc_.baseDirectory()));
 }
 
