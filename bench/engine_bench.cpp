@@ -26,7 +26,7 @@
 #include "graph/node_registry.h"
 #include "graph/plan.h"
 #include "graph/scheduler.h"
-#include "nodes/node_helpers.h"
+#include "tests/support/type_builders.h"
 
 #include <QCoreApplication>
 
@@ -83,7 +83,7 @@ public:
 
 void registerBenchNodes(NodeRegistry& registry)
 {
-    using namespace kg::nodes;
+    using namespace kg::test;
     NodeTypeInfo ma;
     ma.typeName = "bench.muladd";
     ma.category = "Bench";

@@ -1,7 +1,6 @@
 # The node library. Layer rule: graph/ and QtCore only, never QtGui or QtWidgets.
 add_library(kg_nodes STATIC
   builtin_library.h builtin_library.cpp
-  node_helpers.h
   basic/basic_nodes.h
   basic/constant_nodes.cpp
   basic/clock_node.cpp

@@ -3,7 +3,7 @@
 #include "graph/node_library.h"
 #include "graph/node_registry.h"
 #include "nodes/builtin_library.h"
-#include "nodes/node_helpers.h"
+#include "tests/support/type_builders.h"
 
 #include <QTest>
 
@@ -20,10 +20,10 @@ NodeTypeInfo validType(const QString& name)
 {
     NodeTypeInfo t;
     t.typeName = name;
-    t.inputs = {nodes::port("x", typeId<Scalar>())};
-    t.outputs = {nodes::port("y", typeId<Scalar>())};
-    t.params = {nodes::scalarParam("gain", 1.0, 0.0, 10.0, {}, "Gain.")};
-    t.create = nodes::factory<Nop>();
+    t.inputs = {test::port("x", typeId<Scalar>())};
+    t.outputs = {test::port("y", typeId<Scalar>())};
+    t.params = {test::scalarParam("gain", 1.0, 0.0, 10.0, {}, "Gain.")};
+    t.create = test::factory<Nop>();
     return t;
 }
 
@@ -83,10 +83,10 @@ private slots:
         case 0: t.typeName.clear(); break;
         case 1: t.create = nullptr; break;
         case 2: t.outputs[0].type = TypeId(3999); break;
-        case 3: t.inputs.push_back(nodes::port("x", typeId<Vec3>())); break;
+        case 3: t.inputs.push_back(test::port("x", typeId<Vec3>())); break;
         case 4: t.params.push_back(t.params[0]); break;
         case 5: t.params[0].defaultValue = 11.0; break;
-        case 6: t.params.push_back(nodes::enumParam("mode", {"a", "b"}, "c", "Mode.")); break;
+        case 6: t.params.push_back(test::enumParam("mode", {"a", "b"}, "c", "Mode.")); break;
         }
         NodeRegistry r;
         QString why;

@@ -5,7 +5,7 @@
 // cannot take a wire is refused with the port named; the runtime runs the new type.
 #include "graph/graph_file.h"
 #include "graph/graph_runtime.h"
-#include "nodes/node_helpers.h"
+#include "tests/support/type_builders.h"
 #include "support/test_nodes.h"
 
 #include <QSignalSpy>
@@ -61,7 +61,7 @@ class TestReplaceNode : public QObject {
 private slots:
     void initTestCase()
     {
-        using namespace kg::nodes;
+        using namespace kg::test;
         test::registerTestNodes(registry_);
         NodeTypeInfo narrow;
         narrow.typeName = "test.narrow";

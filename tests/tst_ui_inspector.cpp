@@ -8,7 +8,7 @@
 // picker (a choice is one undo step; listing off the GUI thread; Refresh; nothing found).
 #include "graph/graph_file.h"
 #include "graph/graph_runtime.h"
-#include "nodes/node_helpers.h"
+#include "tests/support/type_builders.h"
 #include "support/test_nodes.h"
 #include "ui/inspector/device_picker.h"
 #include "ui/inspector/file_paths.h"
@@ -53,7 +53,7 @@ public:
 
 NodeTypeInfo everyType()
 {
-    using namespace kg::nodes;
+    using namespace kg::test;
     NodeTypeInfo t;
     t.typeName = "test.every";
     t.displayName = "Every Param";

@@ -1,7 +1,7 @@
 #include "test_nodes.h"
 
 #include "nodes/builtin_library.h"
-#include "nodes/node_helpers.h"
+#include "tests/support/type_builders.h"
 
 #include <QTest>
 
@@ -97,7 +97,7 @@ bool upgradeGain(int fromVersion, QVariantMap& params, QString* error)
 
 void registerVersionedTestNodes(NodeRegistry& registry)
 {
-    using namespace kg::nodes;
+    using namespace kg::test;
     NodeTypeInfo gain;
     gain.typeName = "test.gain";
     gain.category = "Test";
@@ -115,8 +115,8 @@ void registerVersionedTestNodes(NodeRegistry& registry)
 
 void registerTestNodes(NodeRegistry& registry)
 {
-    using namespace kg::nodes;
-    registerBuiltinNodes(registry);
+    using namespace kg::test;
+    nodes::registerBuiltinNodes(registry);
     NodeTypeInfo counter;
     counter.typeName = "test.counter";
     counter.category = "Test";

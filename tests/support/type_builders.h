@@ -1,13 +1,16 @@
-// Small builders for node type declarations, so each node file reads as its ports
-// and parameters. Control thread only (registration time).
+// Builders for NodeTypeInfo filled by hand, for the tests and benches that need a
+// type NodeSpec would not build (a refused declaration, an unbound parameter) or a
+// plain Node without SpecNode. The product declares every node with NodeSpec
+// (graph/node_spec.h); this is not a second way for it. Control thread only.
 #pragma once
 
 #include "graph/node.h"
-#include "io/bounded_file.h"
 
-#include <QFileInfo>
+#include <functional>
+#include <limits>
+#include <memory>
 
-namespace kg::nodes {
+namespace kg::test {
 
 inline PortSpec port(const QString& name, TypeId type, const QString& description = {})
 {
@@ -62,4 +65,4 @@ std::function<std::unique_ptr<Node>()> factory()
     return [] { return std::make_unique<N>(); };
 }
 
-} // namespace kg::nodes
+} // namespace kg::test
