@@ -20,6 +20,7 @@
 #include "fitting/fit_figures.h"
 #include "fitting/report.h"
 #include "fitting/stepwise.h"
+#include "io/bounded_file.h"
 
 #include <QCommandLineParser>
 #include <QDir>
@@ -54,12 +55,16 @@ int intOption(const QCommandLineParser& p, const char* name, int lo, int hi)
     return v;
 }
 
-double doubleOption(const QCommandLineParser& p, const char* name)
+// A number within [lo, hi], bounded by its meaning (an F threshold is not negative,
+// a correlation is at most 1).
+double doubleOption(const QCommandLineParser& p, const char* name, double lo, double hi)
 {
     bool ok = false;
     const double v = p.value(name).toDouble(&ok);
     if (!ok || !std::isfinite(v))
         throw CliError{QStringLiteral("fit: --%1 '%2' is not a number").arg(name, p.value(name)), 2};
+    if (v < lo || v > hi)
+        throw CliError{QStringLiteral("fit: --%1 %2 is outside %3 to %4").arg(name, p.value(name)).arg(lo).arg(hi), 2};
     return v;
 }
 
@@ -108,7 +113,10 @@ int selectCsvDegree(const QCommandLineParser& p, const Eigen::MatrixXd& X, const
                     bool intercept, QJsonObject& json, QString& reportBody)
 {
     int degree = 0;
-    const fitting::DegreeSelection sel = fitting::selectDegree(X.col(0), y, {intOption(p, "max-degree", 1, 20), intOption(p, "folds", 2, 100), intercept});
+    const int folds = intOption(p, "folds", 2, 100);
+    if (folds > y.size())
+        throw CliError{QStringLiteral("fit: --folds %1 is more than the %2 rows fitted: each fold needs a row").arg(folds).arg(y.size()), 2};
+    const fitting::DegreeSelection sel = fitting::selectDegree(X.col(0), y, {intOption(p, "max-degree", 1, 20), folds, intercept});
     if (!sel.ok)
         throw CliError{QStringLiteral("fit: %1: %2").arg(csv, sel.error)};
     degree = sel.chosen;
@@ -139,9 +147,9 @@ fitting::LinearFit fitCsvStepwise(const QCommandLineParser& p, const Eigen::Matr
 {
     fitting::LinearFit lf;
     fitting::StepwiseOptions o;
-    o.fEnter = doubleOption(p, "f-enter");
-    o.fRemove = doubleOption(p, "f-remove");
-    o.collinearR = doubleOption(p, "collinear");
+    o.fEnter = doubleOption(p, "f-enter", 0.0, 1e6);
+    o.fRemove = doubleOption(p, "f-remove", 0.0, 1e6);
+    o.collinearR = doubleOption(p, "collinear", 0.5, 1.0);
     o.intercept = intercept;
     const fitting::StepwiseResult sw = fitting::stepwise(X, y, o);
     if (!sw.ok)
@@ -286,6 +294,12 @@ int fitCsvCommand(const QStringList& args)
     const QStringList xNames = p.value("x").split(QLatin1Char(','), Qt::SkipEmptyParts);
     if (xNames.isEmpty())
         throw CliError{QStringLiteral("fit: --x names no column"), 2};
+    // y among its own predictors fits itself (R² = 1), which means nothing.
+    if (xNames.contains(yName))
+        throw CliError{QStringLiteral("fit: --x names the response column '%1' too: a fit of y on itself means nothing").arg(io::quoteInput(yName, 40)), 2};
+    for (const QString& x : xNames)
+        if (xNames.count(x) > 1)
+            throw CliError{QStringLiteral("fit: --x names the column '%1' twice").arg(io::quoteInput(x, 40)), 2};
     const bool poly = p.isSet("poly");
     const bool autoDegree = poly && p.value("poly") == QLatin1String("auto");
     int degree = 0;

@@ -9,6 +9,7 @@
 #include "cli_common.h"
 #include "runs/graph_edit.h"
 #include "runs/offline_run.h"
+#include "runs/tracker_validity.h"
 
 #include "body/body_value.h"
 
@@ -168,6 +169,9 @@ void addRunOptions(QCommandLineParser& p)
     p.addOption({"offline", "Run as fast as possible even when the graph streams to another program (io.vmc_out, "
                             "io.vrchat_trackers), which otherwise paces the run in real time."});
     p.addOption({"quiet", "No summary, no progress bar."});
+    p.addOption({"keep-going", "Exit 0 even when a trunk or tool tracker the graph uses (shoulder, waist, tool) was never "
+                               "valid in the run (the body then "
+                               "rested on nothing there; the outputs are written either way)."});
 }
 
 qint64 frameCountOption(const QCommandLineParser& p)
@@ -261,6 +265,7 @@ struct RunSummary {
     qint64 frames = 0;
     double rate = 0;
     bool live = false, paced = false, writeCsv = false;
+    QString trackersValid;   // runs::TrackerValidity::summary()
 };
 
 void printRunSummary(const QCommandLineParser& p, const RunSummary& r, const OfflineRunResult& run, const SinkTally& t,
@@ -282,6 +287,8 @@ void printRunSummary(const QCommandLineParser& p, const RunSummary& r, const Off
         std::printf("paced: real time at %g Hz (a streaming output; --offline runs as fast as it can)\n", rate);
     for (const QString& stream : run.streams)
         std::printf("stream: %s\n", stream.toLocal8Bit().constData());
+    if (!r.trackersValid.isEmpty())
+        std::printf("trackers valid: %s\n", r.trackersValid.toLocal8Bit().constData());
     if (!run.nodes.empty()) {
         std::printf("cook time per node (sampled mean):\n");
         for (const NodeRunReport& n : run.nodes)
@@ -334,6 +341,7 @@ int runCommand(const QStringList& args)
     // One probe list: the graph's saved probes first, then --probe.
     addProbeOptions(doc, p.values("probe"));
     std::vector<ProbeRequest> requests = makeProbes(doc, probes, 4 * kDrainEvery);
+    runs::TrackerValidity validity(doc, probes, 4 * kDrainEvery);
     checkOutputOptions(p, requests.empty());
     const bool writeBvh = p.isSet("bvh-out");
     const bool recordTake = p.isSet("record-take");
@@ -375,6 +383,7 @@ int runCommand(const QStringList& args)
     options.label = path;
     SinkTally tally;
     options.drain = [&] {
+        validity.drain();
         tally.bvhFrames = lastScalar(sinks.bvhFrames.get(), tally.bvhFrames);
         tally.takeFrames = lastScalar(sinks.takeFrames.get(), tally.takeFrames);
         tally.takeDropped = lastScalar(sinks.takeDropped.get(), tally.takeDropped);
@@ -405,8 +414,16 @@ int runCommand(const QStringList& args)
             throw CliError{why};
     }
 
+    validity.drain();
     if (!quiet)
-        printRunSummary(p, {&doc, path, frames, rate, live != nullptr, paced, writeCsv}, run, tally, requests, lastValues);
+        printRunSummary(p, {&doc, path, frames, rate, live != nullptr, paced, writeCsv, validity.summary()}, run, tally,
+                        requests, lastValues);
+    // A trunk or tool tracker the graph uses that was never valid: the result rests on nothing.
+    if (const runs::ValidityTap* dead = validity.requiredNeverValid(); dead && !p.isSet("keep-going"))
+        throw CliError{QStringLiteral("run: %1: %2 was never valid (0 of %3 frames): the body did not follow it; the outputs "
+                                      "were written, but this run is not a result (--keep-going accepts it)")
+                           .arg(path, dead->label)
+                           .arg(dead->frames)};
     return 0;
 }
 

@@ -262,6 +262,15 @@ bool Formula::fromJson(const QJsonObject& o, Formula* out, QString* error)
                      .arg(f.inputs.size() + 1);
         return false;
     }
+    // R² is bounded by its meaning: absent (unknown), or a number from 0 to 1.
+    if (o.contains("r2")) {
+        const QJsonValue r2 = o.value("r2");
+        if (!r2.isDouble() || !(r2.toDouble() >= 0.0 && r2.toDouble() <= 1.0)) {
+            *error = QStringLiteral(".r2: expected R² as a number from 0 to 1 (or no \"r2\"), not %1")
+                         .arg(r2.isDouble() ? QString::number(r2.toDouble(), 'g', 6) : QStringLiteral("a %1").arg(jsonTypeName(r2)));
+            return false;
+        }
+    }
     f.r2 = o.value("r2").toDouble(-1.0);
     *out = f;
     return true;
@@ -385,6 +394,18 @@ bool RegressionSet::fromJson(const QJsonObject& o, RegressionSet* out, QString* 
         }
         if (!rc.limb[0] && !rc.limb[1])
             return fail(path, "a case needs a \"left\" or \"right\" formula");
+        // A case given twice: which formula runs would be the reader's choice.
+        for (std::size_t j = 0; j < s.cases.size(); ++j) {
+            const RegressionCase& e = s.cases[j];
+            if (e.group != rc.group || e.state != rc.state || e.travel != rc.travel)
+                continue;
+            for (int side = 0; side < 2; ++side)
+                if (e.limb[size_t(side)] && rc.limb[size_t(side)])
+                    return fail(path, QStringLiteral("the %1 formula of this case (%2, %3, travel %4) is already given by "
+                                                     "$.cases[%5]; a set gives each case once")
+                                          .arg(side == 0 ? "left" : "right", group, rc.state, travel)
+                                          .arg(j));
+        }
         s.cases.push_back(rc);
     }
     *out = s;
@@ -406,6 +427,14 @@ bool RegressionSet::load(const QString& path, RegressionSet* out, QString* error
 
 bool RegressionSet::save(const QString& path, QString* error) const
 {
+    // Nothing is written that the reader would refuse (a case twice, an R² out of
+    // bounds): the file stays as it was and the reason names the place.
+    RegressionSet check;
+    QString why;
+    if (!fromJson(toJson(), &check, &why)) {
+        *error = QStringLiteral("%1: not written: the set would not load: %2").arg(path, why);
+        return false;
+    }
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly) || f.write(QJsonDocument(toJson()).toJson()) < 0 || !f.commit()) {
         *error = QStringLiteral("%1: cannot write: %2").arg(path, f.errorString());

@@ -16,6 +16,9 @@ inline constexpr double kMaxFrameTimeS = 1.0 / kMinRateHz;
 
 // Take times, seconds: |t| <= this (115 days).
 inline constexpr double kMaxAbsTimeS = 1e7;
+// Take times increase from frame to frame by more than 0 and at most this (a longer
+// gap is refused with its line: a take is one stretch of frames at its rate).
+inline constexpr double kMaxTakeGapS = 5.0;
 // Take tracker positions, metres: each coordinate |x| <= this (10 km).
 inline constexpr double kMaxAbsPositionM = 1e4;
 // Take quaternions: | |q| - 1 | <= this is accepted and normalised; more is refused.

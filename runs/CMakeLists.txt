@@ -5,6 +5,7 @@
 add_library(kg_runs STATIC
   run_error.h
   node_plugins.h node_plugins.cpp
+  tracker_validity.h tracker_validity.cpp
   offline_run.h offline_run.cpp
   graph_edit.h graph_edit.cpp
   source_capture.h source_capture.cpp

@@ -10,6 +10,7 @@
 
 #include "graph/graph_document.h"
 #include "take/take.h"
+#include "tracker_validity.h"
 
 #include <QFileInfo>
 
@@ -182,6 +183,9 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
     collect(lower, "state", c.lowerState);
     collect(lower, "travel", c.lowerTravel);
 
+    TrackerValidity validity(doc, probes, 4 * kDrainEvery);
+    drains.push_back([&validity] { validity.drain(); });
+
     std::unique_ptr<Plan> plan = compileForRun(doc, &probes, 120.0, QStringLiteral("fit"));
     const double duration = plan->node(std::size_t(plan->opIndexOf(take))).sourceDuration();
     OfflineRunOptions run;
@@ -205,6 +209,12 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
     const std::vector<double>&ut = c.upperTravel, &lt = c.lowerTravel;
     if (segs[0].empty())
         throw RunError{QStringLiteral("fit: %1: no frames").arg(t.label)};
+    // The trunk and tool trackers carry every regression input: one never valid would
+    // give a set fitted from nothing (issue 24).
+    if (const ValidityTap* dead = validity.requiredNeverValid())
+        throw RunError{QStringLiteral("fit: %1: the %2 tracker was never valid (0 of %3 frames): nothing to fit from")
+                           .arg(t.label, dead->label.section(QLatin1Char('.'), -1))
+                           .arg(dead->frames)};
 
     const std::array<Transform, 3> calibration{segs[0][0], segs[1][0], segs[2][0]};
     TrainingFrames out;

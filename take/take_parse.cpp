@@ -182,9 +182,21 @@ private:
         const double time = values_[0];
         if (!std::isfinite(time) || std::abs(time) > io::kMaxAbsTimeS)
             throw TakeError{QStringLiteral("%1: '%2' is not a time within +-%3 s").arg(column(0), q(cells_[0]), num(io::kMaxAbsTimeS))};
-        if (!t_.times.empty() && time < t_.times.back())
-            throw TakeError{QStringLiteral("%1: '%2' goes back from the previous frame's %3 s (times must not decrease)")
-                                .arg(column(0), q(cells_[0]), num(t_.times.back()))};
+        // Times increase, by at most kMaxTakeGapS: a repeated time (a take whose times are
+        // all 0) or a jump (a time of 1e6 s) would freeze the pose, not play it.
+        if (!t_.times.empty()) {
+            const double previous = t_.times.back();
+            if (time < previous)
+                throw TakeError{QStringLiteral("%1: '%2' goes back from the previous frame's %3 s (times must increase)")
+                                    .arg(column(0), q(cells_[0]), num(previous))};
+            if (time == previous)
+                throw TakeError{QStringLiteral("%1: '%2' repeats the previous frame's time (times must increase)")
+                                    .arg(column(0), q(cells_[0]))};
+            if (time - previous > io::kMaxTakeGapS)
+                throw TakeError{QStringLiteral("%1: '%2' is %3 s after the previous frame's %4 s: a gap above %5 s "
+                                               "(a take's frames come at its rate; split the take there)")
+                                    .arg(column(0), q(cells_[0]), num(time - previous), num(previous), num(io::kMaxTakeGapS))};
+        }
         t_.addFrame(time);
         for (int t = 0; t < int(t_.trackers.size()); ++t)
             sample(t, time);

@@ -1,7 +1,7 @@
 # QtTest suites, one per unit: every tests/tst_<unit>.cpp is its own executable and
 # ctest test. GUI-less suites run with QT_QPA_PLATFORM=offscreen.
 add_library(kg_test_support STATIC support/test_nodes.h support/test_nodes.cpp support/node_harness.h
-  support/mocap_data.h support/nist_data.h support/cli_process.h)
+  support/mocap_data.h support/nist_data.h support/cli_process.h support/type_builders.h)
 target_link_libraries(kg_test_support PUBLIC kg_model kg_nodes Qt6::Test PRIVATE kg_warnings)
 
 add_subdirectory(plugins)
@@ -48,7 +48,7 @@ endif()
 # Suites that run kinegraph-cli as a process.
 foreach(cli_suite tst_cli tst_cli_eval tst_cli_fit tst_bounded_file tst_input_json tst_ui_viewport tst_fastrak_live
     tst_examples tst_anthropometry tst_calibration tst_take_recorder tst_live_receivers tst_ui_journeys_files
-    tst_output_files)
+    tst_output_files tst_run_validity)
   if(TARGET ${cli_suite})
     add_dependencies(${cli_suite} kinegraph-cli)
   endif()

@@ -145,6 +145,31 @@ void TestCliFit::csvErrors()
     QVERIFY(r.err.contains("exactly one of"));
     r = cli({"--csv", gaps, "--y", "y", "--x", "x,y", "--poly", "2"});
     QCOMPARE(r.code, 2);
+
+    // Issue 24: inputs that parse but cannot mean anything are refused in one line.
+    // y among its own predictors (R^2 = 1 before: a fit of y on itself).
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x,y", "--linear"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("--x names the response column 'y' too") && r.err.count('\n') == 1, qPrintable(r.err));
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x,x", "--linear"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("names the column 'x' twice"), qPrintable(r.err));
+    // F thresholds are not negative; a correlation is at most 1.
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x", "--stepwise", "--f-enter", "-1", "--f-remove", "-2"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("--f-enter -1 is outside 0 to"), qPrintable(r.err));
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x", "--stepwise", "--collinear", "1.5"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("--collinear 1.5 is outside 0.5 to 1"), qPrintable(r.err));
+    // More folds than rows: a fold with no row.
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x", "--poly", "auto", "--folds", "10"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("--folds 10 is more than the 4 rows fitted"), qPrintable(r.err));
+    // The legitimate neighbours still fit.
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x", "--stepwise", "--f-enter", "0", "--f-remove", "0"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
+    r = cli({"--csv", gaps, "--y", "y", "--x", "x", "--poly", "auto", "--folds", "4", "--max-degree", "1"});
+    QVERIFY2(r.code == 0, qPrintable(r.err));
 }
 
 void TestCliFit::sportReportOnMocap()

@@ -243,6 +243,26 @@ void TestInputJson::regressionSets_data()
     QTest::newRow("coefficients overflow")
         << withCase(0, "left", QJsonArray{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1e306}, "coefficients")
         << QString("$.cases[0].left.coefficients: UA is not finite at tool.ty = -3 (the coefficients overflow)");
+    // Issue 24: every number bounded by its meaning, each case once.
+    QTest::newRow("r2 \"good\"") << withCase(0, "left", "good", "r2")
+                                 << QString("$.cases[0].left.r2: expected R² as a number from 0 to 1 (or no \"r2\"), not a string");
+    QTest::newRow("r2 1e308") << withCase(0, "left", 1e308, "r2")
+                              << QString("$.cases[0].left.r2: expected R² as a number from 0 to 1 (or no \"r2\"), not 1e+308");
+    QTest::newRow("r2 -1") << withCase(0, "left", -1, "r2")
+                           << QString("$.cases[0].left.r2: expected R² as a number from 0 to 1 (or no \"r2\"), not -1");
+    {
+        QJsonObject s = set;
+        QJsonArray cs = s["cases"].toArray();
+        const QJsonObject first = cs[0].toObject();
+        cs.append(first);
+        s["cases"] = cs;
+        QTest::newRow("case twice")
+            << json(s)
+            << QString("$.cases[%1]: the left formula of this case (%2, %3, travel %4) is already given by $.cases[0]; a set "
+                       "gives each case once")
+                   .arg(cs.size() - 1)
+                   .arg(first["group"].toString(), first["state"].toString(), first["travel"].toString("any"));
+    }
 }
 
 void TestInputJson::regressionSets()

@@ -158,6 +158,12 @@ private slots:
         QTest::newRow("valid nan") << head + "0,0,0,0,1,0,0,0,nan\n" << "take.csv:4: column 9 (a.valid): 'nan' is not 0 or 1";
         QTest::newRow("time backwards") << head + "1,0,0,0,1,0,0,0,1\n0.5,0,0,0,1,0,0,0,1\n"
                                         << "take.csv:5: column 1 (time): '0.5' goes back from the previous frame's 1 s";
+        // Issue 24: a take whose times repeat (all 0) or jump plays a frozen pose.
+        QTest::newRow("time repeated") << head + "0,0,0,0,1,0,0,0,1\n0,0,0,0,1,0,0,0,1\n"
+                                       << "take.csv:5: column 1 (time): '0' repeats the previous frame's time (times must increase)";
+        QTest::newRow("time jumps 1e6 s") << head + "0,0,0,0,1,0,0,0,1\n1e6,0,0,0,1,0,0,0,1\n"
+                                          << "take.csv:5: column 1 (time): '1e6' is 1e+06 s after the previous frame's 0 s: a "
+                                             "gap above 5 s";
         QTest::newRow("time -1e308") << head + "-1e308,0,0,0,1,0,0,0,1\n"
                                      << "take.csv:4: column 1 (time): '-1e308' is not a time within +-1e+07 s";
         QTest::newRow("time inf") << head + "inf,0,0,0,1,0,0,0,1\n" << "take.csv:4: column 1 (time): 'inf' is not a time";
