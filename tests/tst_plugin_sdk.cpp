@@ -489,17 +489,21 @@ void TestPluginSdk::editorPaletteMarksPluginsAndTheLogSaysWhatLoaded()
     QVERIFY(palette);
     QList<QTreeWidgetItem*> items = palette->tree()->findItems("One-Euro (Tracker)", Qt::MatchExactly | Qt::MatchRecursive, 0);
     QCOMPARE(items.size(), 1);
-    QCOMPARE(items[0]->text(1), QStringLiteral("plugin kinegraph-one-euro 1.0.0"));
+    QCOMPARE(items[0]->data(0, ui::PalettePanel::kPluginMarkRole).toString(), QStringLiteral("plugin kinegraph-one-euro 1.0.0"));
+    // Drawn on a second line: the plugin's row is taller than a built-in's.
+    palette->tree()->expandAll();
     QVERIFY2(items[0]->toolTip(0).contains(QFileInfo(oneEuroPath()).absoluteFilePath()), qPrintable(items[0]->toolTip(0)));
     QList<QTreeWidgetItem*> builtin = palette->tree()->findItems(registry.find("math.muladd")->displayName, Qt::MatchExactly | Qt::MatchRecursive, 0);
     QVERIFY(!builtin.isEmpty());
-    QVERIFY(builtin[0]->text(1).isEmpty());
+    QVERIFY(builtin[0]->data(0, ui::PalettePanel::kPluginMarkRole).toString().isEmpty());
+    QVERIFY2(palette->tree()->visualItemRect(items[0]).height() > palette->tree()->visualItemRect(builtin[0]).height(),
+             "the plugin mark has its own line");
     // Searching "plugin" finds the plugins' types only.
     palette->searchField()->setText("plugin");
     int listed = 0;
     for (int g = 0; g < palette->tree()->topLevelItemCount(); ++g)
         for (int i = 0; i < palette->tree()->topLevelItem(g)->childCount(); ++i, ++listed)
-            QVERIFY(!palette->tree()->topLevelItem(g)->child(i)->text(1).isEmpty());
+            QVERIFY(!palette->tree()->topLevelItem(g)->child(i)->data(0, ui::PalettePanel::kPluginMarkRole).toString().isEmpty());
     QCOMPARE(listed, 3);
 
     const QString logText = editor.w().problems()->logText();

@@ -6,7 +6,9 @@
 # timelines after 12 s of the take to docs/images/scopes.png, and the editor with the
 # live viewport turned to Top (--viewport-camera top) to docs/images/editor-viewport-top.png, and
 # the canvas inside the sword example's "Truth ghost" subnetwork (--enter) to
-# docs/images/editor-subnetwork.png. Sets up
+# docs/images/editor-subnetwork.png, and the example plugins (examples/plugins, built
+# against the SDK installed to a temporary prefix) in the palette to
+# docs/images/editor-plugins.png. Sets up
 # Debian packages and builds kinegraph and kinegraph-cli (release).
 # Usage: tools/screenshot.sh [OUT.png] [GRAPH]   (KINEGRAPH_PRESET=ci reuses the CI build)
 set -euo pipefail
@@ -44,3 +46,14 @@ QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
   --probe swivel.left_arm --probe swivel.right_arm --probe swivel.left_leg --probe swivel.right_leg \
   --probe upper_state.state --probe lower_state.state \
   --screenshot docs/images/scopes.png --screenshot-dock scopeDock --after-ms 12000
+
+# The example plugins against the installed SDK, in the palette (docs/plugins.md).
+sdk="$(mktemp -d)"
+cmake --install "build/$preset" --component sdk --prefix "$sdk/prefix" >/dev/null
+cmake -S examples/plugins -B "$sdk/build" -G Ninja -DCMAKE_PREFIX_PATH="$sdk/prefix" >/dev/null
+cmake --build "$sdk/build" >/dev/null
+QT_QPA_PLATFORM=xcb xvfb-run -a -s "-screen 0 1680x1050x24" \
+  "build/$preset/app/kinegraph" examples/graphs/sword.kgraph --no-play \
+  --plugins "$sdk/build/one_euro" --plugins "$sdk/build/latency" \
+  --screenshot docs/images/editor-plugins.png --after-ms 2500
+rm -rf "$sdk"

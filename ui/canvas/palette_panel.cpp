@@ -6,12 +6,14 @@
 
 #include "graph/node_registry.h"
 
+#include <QApplication>
 #include <QDrag>
 #include <QGridLayout>
-#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMimeData>
+#include <QPainter>
+#include <QStyledItemDelegate>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -39,6 +41,57 @@ protected:
     }
 };
 
+// Paints an item as the tree does and, when it carries a plugin mark
+// (PalettePanel::kPluginMarkRole), the mark under its name in a smaller, muted italic,
+// elided only when the dock is narrower than the mark.
+class PluginMarkDelegate : public QStyledItemDelegate {
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+
+    QSize sizeHint(const QStyleOptionViewItem& option, const QModelIndex& index) const override
+    {
+        QSize size = QStyledItemDelegate::sizeHint(option, index);
+        if (!index.data(PalettePanel::kPluginMarkRole).toString().isEmpty())
+            size.rheight() += QFontMetrics(markFont(option.font)).height();
+        return size;
+    }
+
+    void paint(QPainter* painter, const QStyleOptionViewItem& option, const QModelIndex& index) const override
+    {
+        const QString mark = index.data(PalettePanel::kPluginMarkRole).toString();
+        if (mark.isEmpty()) {
+            QStyledItemDelegate::paint(painter, option, index);
+            return;
+        }
+        QStyleOptionViewItem o(option);
+        initStyleOption(&o, index);
+        const QWidget* widget = o.widget;
+        QStyle* style = widget ? widget->style() : QApplication::style();
+        style->drawPrimitive(QStyle::PE_PanelItemViewItem, &o, painter, widget);   // the whole row's background
+        const QFont small = markFont(o.font);
+        const int markHeight = QFontMetrics(small).height();
+        QStyleOptionViewItem name(o);
+        name.rect.setBottom(o.rect.bottom() - markHeight);
+        style->drawControl(QStyle::CE_ItemViewItem, &name, painter, widget);
+        const int left = style->subElementRect(QStyle::SE_ItemViewItemText, &name, widget).left();
+        const QRect markRect(left, name.rect.bottom() - 1, o.rect.right() - left - 2, markHeight);
+        painter->save();
+        painter->setFont(small);
+        painter->setPen(o.state & QStyle::State_Selected ? o.palette.color(QPalette::HighlightedText) : QColor(0x9a, 0x9e, 0xa8));
+        painter->drawText(markRect, Qt::AlignLeft | Qt::AlignTop,
+                          QFontMetrics(small).elidedText(mark, Qt::ElideRight, markRect.width()));
+        painter->restore();
+    }
+
+private:
+    static QFont markFont(QFont f)
+    {
+        f.setItalic(true);
+        f.setPointSizeF(f.pointSizeF() * 0.85);
+        return f;
+    }
+};
+
 QPixmap swatch(const QColor& c, int size = 10)
 {
     QPixmap p(size, size);
@@ -57,12 +110,10 @@ PalettePanel::PalettePanel(const NodeRegistry& registry, QWidget* parent)
     search_->setPlaceholderText(tr("Filter node types…"));
     search_->setClearButtonEnabled(true);
     layout->addWidget(search_);
-    // Column 1 marks a plugin's types with their library and version.
-    tree_->setColumnCount(2);
     tree_->setHeaderHidden(true);
-    tree_->header()->setStretchLastSection(false);
-    tree_->header()->setSectionResizeMode(0, QHeaderView::Stretch);
-    tree_->header()->setSectionResizeMode(1, QHeaderView::ResizeToContents);
+    // A plugin's type shows its library and version on a second, muted line.
+    tree_->setUniformRowHeights(false);
+    tree_->setItemDelegate(new PluginMarkDelegate(tree_));
     tree_->setDragEnabled(true);
     tree_->setDragDropMode(QAbstractItemView::DragOnly);
     tree_->setRootIsDecorated(true);
@@ -109,17 +160,10 @@ void PalettePanel::refill()
         list.sort();
         for (const QString& t : list) {
             const NodeTypeInfo* info = registry_.find(t);
-            const QString mark = pluginMark(registry_, t);
-            auto* item = new QTreeWidgetItem(group, {info->displayName, mark});
+            auto* item = new QTreeWidgetItem(group, {info->displayName});
             item->setData(0, kTypeRole, t);
+            item->setData(0, kPluginMarkRole, pluginMark(registry_, t));
             item->setToolTip(0, typeToolTip(registry_, t));
-            if (!mark.isEmpty()) {
-                item->setToolTip(1, item->toolTip(0));
-                item->setForeground(1, QColor(0xa8, 0xab, 0xb3));
-                QFont italic = item->font(1);
-                italic.setItalic(true);
-                item->setFont(1, italic);
-            }
             item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsDragEnabled);
         }
     }

@@ -19,6 +19,10 @@ namespace kg::ui {
 class PalettePanel : public QWidget {
     Q_OBJECT
 public:
+    // A type item's plugin mark, "plugin LIBRARY VERSION" (pluginMark in node_palette.h),
+    // empty for built-in types; drawn as a second, muted line under the name.
+    static constexpr int kPluginMarkRole = Qt::UserRole + 2;
+
     explicit PalettePanel(const NodeRegistry& registry, QWidget* parent = nullptr);
     QTreeWidget* tree() const { return tree_; }
     QLineEdit* searchField() const { return search_; }
