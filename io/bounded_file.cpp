@@ -54,6 +54,31 @@ void setRecordingCap(std::int64_t bytes)
 
 QString capText(FileKind kind) { return QStringLiteral("%1 MiB").arg(capBytes(kind) / kMiB); }
 
+namespace {
+
+// Why `path`, a symbolic link whose target does not resolve, cannot be read: a loop
+// (the chain comes back to a link already seen) or a dangling link (the last target
+// does not exist). Empty when `path` is not a symbolic link.
+QString brokenLinkReason(const QString& path)
+{
+    QFileInfo link(path);
+    if (!link.isSymLink())
+        return {};
+    QStringList chain{link.absoluteFilePath()};
+    for (int hops = 0; hops < 40 && link.isSymLink(); ++hops) {
+        const QString target = link.symLinkTarget();
+        if (chain.contains(target))
+            return QStringLiteral("is a loop of symbolic links (%1 -> %2): refused").arg(chain.join(QLatin1String(" -> ")), target);
+        chain << target;
+        link = QFileInfo(target);
+    }
+    if (link.isSymLink())
+        return QStringLiteral("is a chain of more than 40 symbolic links: refused");
+    return QStringLiteral("is a symbolic link to %1, which does not exist").arg(chain.last());
+}
+
+} // namespace
+
 bool readBoundedFile(const QString& path, FileKind kind, QByteArray* out, QString* error)
 {
     auto fail = [&](const QString& why) {
@@ -64,8 +89,11 @@ bool readBoundedFile(const QString& path, FileKind kind, QByteArray* out, QStrin
     if (path.isEmpty())
         return fail(QStringLiteral("no file name given"));
     const QFileInfo info(path);   // follows symbolic links: a link to /dev/zero is a device
-    if (!info.exists())
+    if (!info.exists()) {
+        if (const QString link = brokenLinkReason(path); !link.isEmpty())
+            return fail(link);
         return fail(QStringLiteral("cannot open: No such file or directory"));
+    }
     if (info.isDir())
         return fail(QStringLiteral("is a folder, not a file"));
     if (!info.isFile())

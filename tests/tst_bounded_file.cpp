@@ -38,17 +38,22 @@ private slots:
         QVERIFY(QFile::link("/dev/zero", link));
         const QString fifo = dir.filePath("pipe.csv");
         QCOMPARE(::mkfifo(QFile::encodeName(fifo).constData(), 0600), 0);
+        // Issue 24: a loop of links is said to be one, a dangling link names its target.
+        const QString loopA = dir.filePath("a.json"), loopB = dir.filePath("b.json"), dangling = dir.filePath("gone.csv");
+        QVERIFY(QFile::link(loopB, loopA) && QFile::link(loopA, loopB));
+        QVERIFY(QFile::link(dir.filePath("nowhere.csv"), dangling));
         struct Case {
             QString path;
-            const char* says;
+            QString says;
         } cases[] = {{"/dev/zero", "not a regular file"}, {"/dev/urandom", "not a regular file"}, {link, "not a regular file"},
                      {fifo, "not a regular file"}, {dir.path(), "is a folder"}, {dir.filePath("missing"), "cannot open"},
-                     {QString(), "no file name given"}};
+                     {QString(), "no file name given"}, {loopA, "is a loop of symbolic links"},
+                     {dangling, "is a symbolic link to " + dir.filePath("nowhere.csv") + ", which does not exist"}};
         for (const Case& c : cases) {
             QByteArray bytes = "untouched";
             QString why;
             QVERIFY(!io::readBoundedFile(c.path, io::FileKind::Recording, &bytes, &why));
-            QVERIFY2(why.startsWith(c.path + ": ") && why.contains(QLatin1String(c.says)), qPrintable(why));
+            QVERIFY2(why.startsWith(c.path + ": ") && why.contains(c.says), qPrintable(why));
             QVERIFY(!why.contains('\n'));
             QCOMPARE(bytes, QByteArray("untouched"));
         }
