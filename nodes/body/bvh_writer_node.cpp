@@ -42,8 +42,8 @@ public:
 
     void prepare(const PrepareContext& c) override
     {
-        // A disabled writer has no recorder (no thread, no file).
-        if (enabled_)
+        // A disabled or not yet armed writer has no recorder (no thread, no file).
+        if (writing_)
             recorder_ = std::make_shared<capture::PoseBvhRecorder>(path_, 1.0 / (c.rate > 0 ? c.rate : 60.0));
     }
     void reset() override
@@ -75,6 +75,8 @@ public:
                 reportProblem("BVH writer fell behind: frames dropped");
             if (recorder_->failed())
                 reportProblem("BVH writer cannot write its file (see the log)");
+        } else if (enabled_) {
+            reportProblem(kOutputsNotArmed);
         }
         io.output<Scalar>(0) = double(state_.frames);
     }
@@ -91,8 +93,11 @@ private:
             *error = QStringLiteral("file: no file to write the BVH to");
             return false;
         }
-        // An enabled writer whose file cannot be made fails here, before a frame runs.
-        if (enabled_ && !checkOutputFile(path_, OutputFormat::Bvh, error))
+        // An enabled writer whose file cannot be made, or would replace a file that is not
+        // its own, fails here, before a frame runs (nodes/io/output_files.h). Not armed:
+        // it writes nothing, so nothing to check yet.
+        writing_ = enabled_ && graphOutputsArmed();
+        if (writing_ && !checkOutputFile(path_, OutputFormat::Bvh, error))
             return false;
         pathKey_ = path_.toStdU16String();
         return true;
@@ -101,6 +106,7 @@ private:
     QString path_;
     std::u16string pathKey_;   // path_ as a std string: adoptState() compares it without Qt
     bool enabled_ = true;
+    bool writing_ = false;     // enabled and armed when configured
     std::shared_ptr<capture::PoseBvhRecorder> recorder_;
 };
 

@@ -8,6 +8,8 @@
 #include <QMutex>
 #include <QSet>
 
+#include <atomic>
+
 namespace kg::nodes {
 namespace {
 
@@ -24,6 +26,8 @@ Consent& consent()
 }
 
 QString key(const QString& path) { return QFileInfo(path).absoluteFilePath(); }
+
+std::atomic<bool> g_armed{true};
 
 // The names after ROOT/JOINT in a BVH's HIERARCHY, up to MOTION (at most 64 KB read).
 QStringList bvhJointNames(QFile& f)
@@ -84,6 +88,24 @@ void clearOverwriteConsent()
     c.all = false;
 }
 
+void setGraphOutputsArmed(bool armed) { g_armed.store(armed); }
+bool graphOutputsArmed() { return g_armed.load(); }
+
+std::optional<OutputFormat> writerFormat(const QString& typeName)
+{
+    if (typeName == QLatin1String("body.bvh_writer"))
+        return OutputFormat::Bvh;
+    if (typeName == QLatin1String("io.take_recorder"))
+        return OutputFormat::Take;
+    return std::nullopt;
+}
+
+bool wouldReplaceForeignFile(const QString& path, OutputFormat format)
+{
+    const QFileInfo file(path);
+    return file.isFile() && file.size() > 0 && !isKinegraphFile(path, format) && !overwriteAllowed(path);
+}
+
 bool isKinegraphFile(const QString& path, OutputFormat format)
 {
     QFile f(path);
@@ -109,7 +131,7 @@ bool checkOutputFile(const QString& path, OutputFormat format, QString* error)
         why = QStringLiteral("cannot write the %1: the folder %2 is not writable").arg(what, folder.filePath());
     else if (file.isDir())
         why = QStringLiteral("cannot write the %1: it is a folder").arg(what);
-    else if (file.exists() && file.size() > 0 && !isKinegraphFile(path, format) && !overwriteAllowed(path))
+    else if (wouldReplaceForeignFile(path, format))
         why = QStringLiteral("exists and is not a %1 file Kinegraph wrote; refused, so it is not replaced (choose another "
                              "file, or allow replacing it: kinegraph-cli --overwrite, or pick it in the editor)")
                   .arg(what);

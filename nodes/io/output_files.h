@@ -12,11 +12,20 @@
 // Anything else is refused in one line naming the file and what to do, so the
 // compile fails naming the node before a frame runs and the file stays byte-identical.
 //
-// Thread: any (a mutex guards the consent list; configure reads it on the compiling
-// thread, the CLI and the GUI write it on the control thread).
+// Armed outputs. A writer writes only while the graph's outputs are armed. The CLI
+// arms them from the start (the default); the editor disarms them when a graph file
+// is opened and arms them when the user presses Play or Record (ui/shell), so opening
+// a file, even one played at once, never starts a write. A writer configured while
+// disarmed writes nothing and says so as its problem.
+//
+// Thread: any (a mutex guards the consent list and the armed flag is atomic;
+// configure reads them on the compiling thread, the CLI and the GUI write them on
+// the control thread).
 #pragma once
 
 #include <QString>
+
+#include <optional>
 
 namespace kg::nodes {
 
@@ -36,6 +45,16 @@ bool overwriteAllowed(const QString& path);
 // Forgets every consent (tests; a new CLI run starts with none).
 void clearOverwriteConsent();
 
+void setGraphOutputsArmed(bool armed);
+bool graphOutputsArmed();
+// A writer's problem while disarmed (a static string, for Node::reportProblem).
+inline constexpr char kOutputsNotArmed[] = "not writing yet: press Play or Record to start this graph's outputs";
+
+// The format a writer node type writes, or nothing for other types: the node types
+// this rule covers (body.bvh_writer, io.take_recorder), each with its "file" and
+// "enabled" parameters.
+std::optional<OutputFormat> writerFormat(const QString& typeName);
+
 // Whether `path` holds a file of `format` that Kinegraph wrote (false when it does
 // not exist or cannot be read).
 bool isKinegraphFile(const QString& path, OutputFormat format);
@@ -45,5 +64,9 @@ bool isKinegraphFile(const QString& path, OutputFormat format);
 // not exist, is not a folder or is not writable, the path is a folder, or the file
 // exists, is not this format's Kinegraph file and the user did not allow replacing it.
 bool checkOutputFile(const QString& path, OutputFormat format, QString* error);
+// Whether writing `path` would replace a file the user did not allow (exists,
+// non-empty, not this format's Kinegraph file, no consent): the question the editor
+// asks before it arms the outputs.
+bool wouldReplaceForeignFile(const QString& path, OutputFormat format);
 
 } // namespace kg::nodes

@@ -52,8 +52,8 @@ public:
 
     void prepare(const PrepareContext& c) override
     {
-        if (!enabled_)
-            return;   // a disabled recorder has no recorder (no thread, no file)
+        if (!writing_)
+            return;   // a disabled or not yet armed recorder has no recorder (no thread, no file)
         QStringList names;
         for (const char* port : kTrackerPorts)
             names << QString::fromLatin1(port);
@@ -95,6 +95,8 @@ public:
                 reportProblem("take recorder cannot write its file (see the log)");
             else if (state_.dropped > 0)
                 reportProblem("take recorder fell behind: frames dropped");
+        } else if (enabled_) {
+            reportProblem(kOutputsNotArmed);
         }
         io.output<Scalar>(kFrames) = double(state_.frames);
         io.output<Scalar>(kDropped) = double(state_.dropped);
@@ -109,7 +111,8 @@ private:
             *error = QStringLiteral("file: no file to write the take to");
             return false;
         }
-        if (enabled_ && !checkOutputFile(path_, OutputFormat::Take, error))
+        writing_ = enabled_ && graphOutputsArmed();   // see body.bvh_writer
+        if (writing_ && !checkOutputFile(path_, OutputFormat::Take, error))
             return false;
         pathKey_ = path_.toStdU16String();
         return true;
@@ -118,6 +121,7 @@ private:
     QString path_;
     std::u16string pathKey_;   // path_ as a std string: adoptState() compares it without Qt
     bool enabled_ = true;
+    bool writing_ = false;     // enabled and armed when configured
     std::shared_ptr<take::TakeRecorder> recorder_;
 };
 

@@ -39,6 +39,9 @@ inline bool haveDisplay() { return !qEnvironmentVariableIsEmpty("DISPLAY") || !q
 struct Editor {
     QTemporaryDir dir;
     QStringList errors;
+    // EditorOptions::askOverwrite: each question asked, and the answer given.
+    QStringList overwriteQuestions;
+    bool overwriteAnswer = false;
     std::unique_ptr<MainWindow> window;
 
     // `startupLog`: EditorOptions::startupLog (the plugins loaded and refused).
@@ -46,6 +49,10 @@ struct Editor {
     {
         EditorOptions o;
         o.startupLog = startupLog;
+        o.askOverwrite = [this](const QString& q) {
+            overwriteQuestions << q;
+            return overwriteAnswer;
+        };
         o.settingsFile = dir.filePath("settings.ini");
         o.recoveryDir = dir.filePath("recovery");
         o.examplesDir = examplesDir();

@@ -70,6 +70,8 @@ MainWindow::MainWindow(const NodeRegistry& registry, EditorOptions options, QWid
     transport_ = new Transport(this);
     // Record writes into "recordings" beside the graph file (Documents/Kinegraph/recordings unsaved).
     transport_->setRecordFolder([this] { return Recording::defaultFolder(path_); });
+    // The user's Play or Record arms the graph's outputs (opening a file disarms them).
+    transport_->setUserStartHook([this] { armOutputs(); });
     QObject::connect(transport_, &Transport::recordingFailed, this,
                      [this](const QString& message) { error(tr("Record"), message); });
     QObject::connect(transport_, &Transport::stateChanged, this, &MainWindow::updateStatusBar);

@@ -66,6 +66,10 @@ struct EditorOptions {
     // Calibrate Performer's settings (defaults in *settings; `hasBody`: the performer
     // has a body file, so no height is asked); false cancels. Unset: a dialog.
     std::function<bool(CalibrationSettings* settings, bool hasBody)> askCalibration;
+    // Before the graph's outputs are armed (the user's Play or Record), for each writer
+    // that would replace a file Kinegraph did not write: true replaces it. Unset: a
+    // dialog naming the file, the node and the graph.
+    std::function<bool(const QString& question)> askOverwrite;
     // Lines put in the log once the window is built: the node plugins loaded and
     // refused (runs/node_plugins.h), so a refusal is seen in the editor too.
     QStringList startupLog;
@@ -141,6 +145,10 @@ private:
     // restored at start (if any) is removed.
     void forgetRecovery();
     bool loadInto(const QString& path, const QString& sourcePath);
+    // The user started the run: the graph's writers may write from now on, each file
+    // that is not Kinegraph's own replaced only if the user says so
+    // (nodes/io/output_files.h). Recompiles when it armed them.
+    void armOutputs();
     void setCurrentFile(const QString& path);
     void addRecent(const QString& path);
     void refillRecentMenu();

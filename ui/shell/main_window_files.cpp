@@ -11,6 +11,7 @@
 #include "graph/graph_file.h"
 #include "graph/graph_runtime.h"
 #include "graph/json_file.h"
+#include "nodes/io/output_files.h"
 
 #include <QDir>
 #include <QFileDialog>
@@ -136,9 +137,46 @@ bool MainWindow::loadInto(const QString& path, const QString& sourcePath)
     problems_->log(tr("opened %1%2").arg(sourcePath.isEmpty() ? path : sourcePath,
                                           wasPlaying ? tr(": playing from the start") : QString()));
     view_->frameAll();
+    // Opening a graph never starts a write: its writers wait for the user's Play or
+    // Record (armOutputs), whether or not it plays at once.
+    nodes::setGraphOutputsArmed(false);
     runtime_->requestCompile();
     documentReplaced(wasPlaying);
     return r.ok;
+}
+
+void MainWindow::armOutputs()
+{
+    const QString graph = path_.isEmpty() ? tr("this graph") : QFileInfo(path_).fileName();
+    bool allowed = false;
+    for (NodeId id : doc_.nodeIds()) {
+        const NodeTypeInfo* t = doc_.typeOf(id);
+        const std::optional<nodes::OutputFormat> format = t ? nodes::writerFormat(t->typeName) : std::nullopt;
+        if (!format || !doc_.paramValue(id, QStringLiteral("enabled")).toBool())
+            continue;
+        const QString file = resolveFilePath(doc_.paramValue(id, QStringLiteral("file")).toString(), doc_.baseDirectory());
+        if (file.isEmpty() || !nodes::wouldReplaceForeignFile(file, *format))
+            continue;
+        const QString question = tr("The node '%1' of %2 would replace %3, which Kinegraph did not write. Replace it?")
+                                     .arg(doc_.node(id)->name, graph, file);
+        const bool replace = options_.askOverwrite
+            ? options_.askOverwrite(question)
+            : QMessageBox::question(this, tr("Replace a file?"), question, QMessageBox::Yes | QMessageBox::No, QMessageBox::No)
+                == QMessageBox::Yes;
+        if (replace) {
+            allowed = true;
+            nodes::allowOverwriting(file);
+            problems_->log(tr("%1 may replace %2 (you allowed it)").arg(doc_.node(id)->name, file));
+        }
+    }
+    const bool wasArmed = nodes::graphOutputsArmed();
+    if (wasArmed && !allowed)
+        return;
+    nodes::setGraphOutputsArmed(true);
+    if (!wasArmed)
+        problems_->log(tr("outputs on: the graph's writers write from this run"));
+    runtime_->reloadAll();   // the writers configure again, armed (and allowed)
+    runtime_->sync();        // so the run's first frame is written
 }
 
 bool MainWindow::openFile(const QString& path)

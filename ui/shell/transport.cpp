@@ -71,7 +71,16 @@ void Transport::pause()
         p->pause();
 }
 
-void Transport::togglePlay() { playing() ? pause() : play(); }
+void Transport::togglePlay()
+{
+    if (playing()) {
+        pause();
+        return;
+    }
+    if (userStart_)
+        userStart_();
+    play();
+}
 
 void Transport::stop()
 {
@@ -107,7 +116,16 @@ void Transport::setLoop(bool loop)
 
 bool Transport::recording() const { return recording_->active(); }
 
-void Transport::toggleRecord() { recording() ? (void)stopRecording() : (void)startRecording(); }
+void Transport::toggleRecord()
+{
+    if (recording()) {
+        stopRecording();
+        return;
+    }
+    if (userStart_)
+        userStart_();
+    startRecording();
+}
 
 bool Transport::startRecording()
 {

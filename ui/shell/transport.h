@@ -43,6 +43,8 @@ public:
 
     void play();
     void pause();
+    // The user's Play / Pause (the toolbar, Run > Play, its shortcut): before it starts
+    // playing it calls the user-start hook; play() from code does not.
     void togglePlay();
     void stop();
     void step();
@@ -54,6 +56,7 @@ public:
     // Record starts a recording into folder() (and plays, when stopped or paused);
     // pressed again, or Stop, or a new runtime, ends it and closes both files. A
     // recording that cannot start or finish says why with recordingFailed().
+    // The user's Record; before it starts recording it calls the user-start hook.
     void toggleRecord();
     bool startRecording();
     bool stopRecording();
@@ -61,6 +64,10 @@ public:
     Recording* recordingInfo() const { return recording_; }
     // Where Record writes (default: Recording::defaultFolder of no graph file).
     void setRecordFolder(std::function<QString()> folder) { recordFolder_ = std::move(folder); }
+    // Called when the user starts the run (togglePlay, toggleRecord): the editor arms
+    // the graph's outputs there (nodes/io/output_files.h), so a graph opened and
+    // played at once by the program writes nothing until the user asks.
+    void setUserStartHook(std::function<void()> hook) { userStart_ = std::move(hook); }
 
     // The runtime's Playback state (playback.h); with no runtime: stopped, speed 1,
     // loop on, time 0, duration -1.
@@ -85,6 +92,7 @@ private:
     std::vector<QMetaObject::Connection> connections_;   // to the runtime's Playback
     Recording* recording_ = nullptr;   // child QObject
     std::function<QString()> recordFolder_;
+    std::function<void()> userStart_;
 };
 
 // The controls: play/pause, stop, step, loop, speed, a time slider that scrubs, and

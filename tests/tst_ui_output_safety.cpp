@@ -1,0 +1,171 @@
+// The editor never writes a file because a graph was opened (issue 24,
+// nodes/io/output_files.h): a graph's writers wait for the user's Play or Record,
+// even when the program plays the graph at once (as `kinegraph FILE` does); a writer
+// aimed at a file Kinegraph did not write asks before it is replaced (the question
+// names the node, the graph and the file), and "no" leaves the file byte-identical.
+// Walked with real clicks on the transport's Play button.
+#include "tests/support/journey_editor.h"
+
+#include "graph/graph_runtime.h"
+#include "graph/node_registry.h"
+#include "nodes/builtin_library.h"
+#include "nodes/io/output_files.h"
+#include "ui/shell/problems_panel.h"
+#include "ui/shell/transport.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace kg;
+using namespace kg::test;
+
+namespace {
+
+const QByteArray kNotes = "my notes: do not lose these\n";
+
+QByteArray readAll(const QString& path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+// The golf example in `dir` (its files by absolute path), its BVH writer enabled on
+// `bvhFile` beside it: a graph as it might come from someone else.
+QString sharedGolfGraph(const QTemporaryDir& dir, const QString& bvhFile)
+{
+    QFile in(example("golf.kgraph"));
+    if (!in.open(QIODevice::ReadOnly))
+        return {};
+    QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();
+    QJsonArray nodes;
+    for (const QJsonValue& v : root["nodes"].toArray()) {
+        QJsonObject n = v.toObject();
+        QJsonObject params = n["params"].toObject();
+        for (const QString& k : params.keys())
+            if (params[k].toString().startsWith("../"))
+                params[k] = examplesDir() + "/" + params[k].toString();
+        if (n["type"] == "body.bvh_writer") {
+            params["enabled"] = true;
+            params["file"] = bvhFile;
+        }
+        n["params"] = params;
+        nodes.append(n);
+    }
+    root["nodes"] = nodes;
+    const QString path = dir.filePath("shared.kgraph");
+    QFile out(path);
+    if (!out.open(QIODevice::WriteOnly))
+        return {};
+    out.write(QJsonDocument(root).toJson());
+    return path;
+}
+
+// Clicks Play, plays for `ms`, then stops.
+void clickPlayFor(Editor& e, int ms)
+{
+    QTest::mouseClick(e.w().findChild<TransportBar*>()->playButton(), Qt::LeftButton);
+    QTest::qWait(ms);
+    e.w().transport()->stop();
+    QTest::qWait(200);
+}
+
+// The editor's writer completes its file (FILE.part renamed to FILE) when its plan is
+// released: here, the window closes.
+void closeTheEditor(Editor& e)
+{
+    e.window.reset();
+}
+
+} // namespace
+
+class TestUiOutputSafety : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { nodes::registerBuiltinNodes(registry_); }
+    void init() { nodes::clearOverwriteConsent(); }
+    void openingAndPlayingAtOnceWritesNothing();
+    void playAsksBeforeReplacingAFileKinegraphDidNotWrite();
+    void sayingYesReplacesIt();
+
+private:
+    NodeRegistry registry_;
+};
+
+void TestUiOutputSafety::openingAndPlayingAtOnceWritesNothing()
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath("swing.bvh");
+    Editor e(registry_);
+    QVERIFY(e.w().openFile(sharedGolfGraph(dir, out)));
+    e.w().transport()->play();   // as `kinegraph FILE` plays a graph at once
+    QTest::qWait(800);
+    QVERIFY(e.w().transport()->playing());
+    // The writer says why it waits.
+    QTRY_VERIFY2(e.w().problems()->lines().join('\n').contains("not writing yet: press Play or Record"),
+                 qPrintable(e.w().problems()->lines().join('\n')));
+    e.w().transport()->stop();
+    QTest::qWait(200);
+    QVERIFY2(!QFile::exists(out), "opening a graph wrote its output");
+
+    QVERIFY(!QFile::exists(out + ".part"));
+
+    // The user's Play: the file is written from this run.
+    clickPlayFor(e, 800);
+    QVERIFY(e.overwriteQuestions.isEmpty());   // nothing to replace
+    QVERIFY(e.w().problems()->logText().contains("outputs on"));
+    closeTheEditor(e);
+    QTRY_VERIFY2(readAll(out).startsWith("HIERARCHY\nROOT waist"), "the user's Play did not write");
+}
+
+void TestUiOutputSafety::playAsksBeforeReplacingAFileKinegraphDidNotWrite()
+{
+    QTemporaryDir dir;
+    const QString notes = dir.filePath("notes.txt");
+    {
+        QFile f(notes);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(kNotes);
+    }
+    Editor e(registry_);
+    QVERIFY(e.w().openFile(sharedGolfGraph(dir, notes)));
+    e.overwriteAnswer = false;
+    clickPlayFor(e, 600);
+    QCOMPARE(e.overwriteQuestions.size(), 1);
+    const QString q = e.overwriteQuestions.first();
+    QVERIFY2(q.contains("'bvh'") && q.contains("shared.kgraph") && q.contains(notes), qPrintable(q));
+    QCOMPARE(readAll(notes), kNotes);
+    // The refusal is on the node, naming the file; the document is kept.
+    QTRY_VERIFY(!e.w().runtime()->lastErrors().isEmpty());
+    QVERIFY2(e.w().runtime()->lastErrors().first().message.contains("is not a BVH file Kinegraph wrote"),
+             qPrintable(e.w().runtime()->lastErrors().first().message));
+    QVERIFY(e.w().document().findNode("bvh") != kInvalidNode);
+}
+
+void TestUiOutputSafety::sayingYesReplacesIt()
+{
+    QTemporaryDir dir;
+    const QString notes = dir.filePath("notes.txt");
+    {
+        QFile f(notes);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(kNotes);
+    }
+    Editor e(registry_);
+    QVERIFY(e.w().openFile(sharedGolfGraph(dir, notes)));
+    e.overwriteAnswer = true;
+    clickPlayFor(e, 800);
+    QCOMPARE(e.overwriteQuestions.size(), 1);
+    // Playing again asks nothing: the user said yes for this file.
+    clickPlayFor(e, 300);
+    QCOMPARE(e.overwriteQuestions.size(), 1);
+    closeTheEditor(e);
+    QTRY_VERIFY2(readAll(notes).startsWith("HIERARCHY"), "the file the user allowed was not written");
+}
+
+QTEST_MAIN(TestUiOutputSafety)
+#include "tst_ui_output_safety.moc"
