@@ -43,7 +43,7 @@ NodeId GraphDocument::addNode(const QString& type, const QString& name, QString*
         r.name = uniqueName(type.section('.', -1));
     } else if (!isValidNodeName(name)) {
         if (error)
-            *error = QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not starting with a digit)").arg(io::quoteInput(name));
+            *error = nodeNameProblem(name);
         return kInvalidNode;
     } else if (findNode(name) != kInvalidNode) {
         if (error)
@@ -120,7 +120,7 @@ bool GraphDocument::renameNode(NodeId id, const QString& name, QString* error)
     }
     if (!isValidNodeName(name)) {
         if (error)
-            *error = QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not starting with a digit)").arg(io::quoteInput(name));
+            *error = nodeNameProblem(name);
         return false;
     }
     const NodeId other = findNode(name);
@@ -294,7 +294,16 @@ QVariant GraphDocument::paramValue(NodeId id, const QString& param) const
 bool GraphDocument::isValidNodeName(const QString& name)
 {
     static const QRegularExpression valid(QStringLiteral("^[A-Za-z_][A-Za-z0-9_]*$"));
-    return valid.match(name).hasMatch();
+    return name.size() <= kMaxNodeNameLength && valid.match(name).hasMatch();
+}
+
+QString GraphDocument::nodeNameProblem(const QString& name)
+{
+    if (isValidNodeName(name))
+        return {};
+    if (name.size() > kMaxNodeNameLength)
+        return QStringLiteral("'%1' is not a valid node name (at most %2 characters)").arg(io::quoteInput(name, 40)).arg(kMaxNodeNameLength);
+    return QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not starting with a digit)").arg(io::quoteInput(name));
 }
 
 QString GraphDocument::uniqueName(const QString& base, const QSet<QString>& reserved) const
@@ -303,6 +312,7 @@ QString GraphDocument::uniqueName(const QString& base, const QSet<QString>& rese
     stem.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9_]")), QStringLiteral("_"));
     if (stem.isEmpty() || stem[0].isDigit())
         stem.prepend('n');
+    stem.truncate(kMaxNodeNameLength - 10);   // room for the number: the name stays valid
     for (int i = 1;; ++i) {
         const QString candidate = stem + QString::number(i);
         if (findNode(candidate) == kInvalidNode && !reserved.contains(candidate))

@@ -152,8 +152,12 @@ public:
     QStringList replacementTypes(NodeId id) const;
     // base + the first number that makes a name no node (and nothing in `reserved`) has.
     QString uniqueName(const QString& base, const QSet<QString>& reserved = {}) const;
-    // Letters, digits and '_', not starting with a digit: what --set/--probe can address.
+    // Letters, digits and '_', not starting with a digit, at most kMaxNodeNameLength
+    // characters: what --set/--probe can address and a summary prints whole.
+    static constexpr int kMaxNodeNameLength = 64;
     static bool isValidNodeName(const QString& name);
+    // Why `name` is not a valid node name, the name quoted short; empty when it is.
+    static QString nodeNameProblem(const QString& name);
     QString describePort(NodeId id, const QString& port) const;   // "name.port"
     NodeId nextId() const { return nextId_; }
     // The graph rate in Hz: the one the file gave or the user set, else

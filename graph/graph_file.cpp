@@ -163,8 +163,7 @@ private:
         if (r.name.isEmpty()) {
             r.name = doc_.uniqueName(r.type.section('.', -1), explicitNames);
         } else if (!GraphDocument::isValidNodeName(r.name)) {
-            error(path + ".name", QStringLiteral("'%1' is not a valid node name (letters, digits, '_'; not "
-                                                 "starting with a digit)").arg(io::quoteInput(r.name)));
+            error(path + ".name", GraphDocument::nodeNameProblem(r.name));
             return;
         }
         if (names.contains(r.name)) {

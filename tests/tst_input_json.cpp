@@ -153,6 +153,21 @@ void TestInputJson::longNamesAreQuoted()
     r = loadGraphFromJson(withLink, "g.kgraph", doc2);
     QVERIFY(!r.ok);
     QVERIFY2(r.errorText().contains(cut) && r.errorText().size() < 300, qPrintable(r.errorText().left(400)));
+
+    // Issue 24: a 100,000-character node name is refused, quoted short; it is never
+    // printed whole (a run's summary prints node names). 64 characters still load.
+    const QByteArray longNode = QByteArray(R"({"format": "kinegraph-graph", "version": 1, "nodes": [{"id": 1, "type": "time.clock", "name": ")")
+        + QByteArray(100000, 'n') + R"("}], "links": []})";
+    GraphDocument doc3(registry_);
+    r = loadGraphFromJson(longNode, "g.kgraph", doc3);
+    QVERIFY(!r.ok);
+    QCOMPARE(r.errorText(), QStringLiteral("g.kgraph: $.nodes[0].name: '%1... (100000 characters)' is not a valid node name (at most 64 characters)")
+                                .arg(QString(40, 'n')));
+    GraphDocument doc4(registry_);
+    r = loadGraphFromJson(QByteArray(R"({"format": "kinegraph-graph", "version": 1, "nodes": [{"id": 1, "type": "time.clock", "name": ")")
+                              + QByteArray(64, 'n') + R"("}], "links": []})",
+                          "g.kgraph", doc4);
+    QVERIFY2(r.ok, qPrintable(r.errorText()));
 }
 
 void TestInputJson::savedGraphsStillLoad()

@@ -189,6 +189,26 @@ class TestInputMutations : public QObject {
                 if (editJson(v, index, false, wrong[i % 6]))
                     variant(QStringLiteral("mistyped-field"), QJsonDocument(v.toObject()).toJson());
             }
+            // A member given twice (issue 24): the last would silently win, so it must
+            // be refused, naming the key. A scalar member line ending in ',' is repeated.
+            static const QRegularExpression member(QStringLiteral("^[ \\t]*\"([^\"\\n]+)\": [^\\[{\\n]*,$"),
+                                                   QRegularExpression::MultilineOption);
+            const QString text = QString::fromUtf8(QJsonDocument(root.isObject() ? QJsonDocument(root.toObject())
+                                                                                  : QJsonDocument(root.toArray())).toJson());
+            int repeated = 0;
+            for (auto it = member.globalMatch(text); it.hasNext() && repeated < 3;) {
+                const QRegularExpressionMatch m = it.next();
+                if (rng() % 3 != 0)
+                    continue;
+                QString twice = text;
+                twice.insert(m.capturedEnd(0), QLatin1Char('\n') + m.captured(0));
+                const QString path = write(QStringLiteral("%1-duplicate-key-%2.%3").arg(format).arg(repeated).arg(ext), twice.toUtf8());
+                check(format, QStringLiteral("duplicate-key"), path, load);
+                const Outcome o = load(path);
+                QVERIFY2(!o.ok && o.error.contains(QStringLiteral("duplicate key \"%1\"").arg(m.captured(1))),
+                         qPrintable(path + ": " + o.error.left(300)));
+                ++repeated;
+            }
         } else {
             const QList<QByteArray> lines = seed.split('\n');
             for (int i = 0; i < 8; ++i) {

@@ -65,7 +65,8 @@ Inspector::Inspector(GraphDocument& doc, QWidget* parent) : QWidget(parent), doc
     v->setContentsMargins(0, 0, 0, 0);
     name_ = new QLineEdit(content_);
     name_->setObjectName(QStringLiteral("name"));
-    name_->setToolTip(tr("Node name: letters, digits and '_', unique in the graph"));
+    name_->setToolTip(tr("Node name: letters, digits and '_', at most %1 characters, unique in the graph")
+                          .arg(GraphDocument::kMaxNodeNameLength));
     QFont bold = name_->font();
     bold.setBold(true);
     name_->setFont(bold);
