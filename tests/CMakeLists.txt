@@ -1,7 +1,7 @@
 # QtTest suites, one per unit: every tests/tst_<unit>.cpp is its own executable and
 # ctest test. GUI-less suites run with QT_QPA_PLATFORM=offscreen.
 add_library(kg_test_support STATIC support/test_nodes.h support/test_nodes.cpp support/node_harness.h
-  support/mocap_data.h support/nist_data.h support/cli_process.h support/type_builders.h)
+  support/mocap_data.h support/nist_data.h support/cli_process.h support/type_builders.h support/example_copy.h)
 target_link_libraries(kg_test_support PUBLIC kg_model kg_nodes Qt6::Test PRIVATE kg_warnings)
 
 add_subdirectory(plugins)

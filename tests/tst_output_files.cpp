@@ -7,6 +7,7 @@
 // and the file.
 #include "nodes/io/output_files.h"
 #include "support/cli_process.h"
+#include "support/example_copy.h"
 #include "support/mocap_data.h"
 
 #include <QDir>
@@ -23,58 +24,32 @@ namespace {
 
 const QByteArray kNotes = "my notes: do not lose these\nline 2\n";
 
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
+QByteArray readAll(const QString& path) { return test::readFileBytes(path); }
 
-void writeFile(const QString& path, const QByteArray& bytes)
-{
-    QFile f(path);
-    QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
-    f.write(bytes);
-}
+void writeFile(const QString& path, const QByteArray& bytes) { QVERIFY(test::writeFileBytes(path, bytes)); }
 
-// The golf example saved into `dir` with its files by absolute path, its BVH writer
-// enabled on `bvhFile` (relative to the graph's folder) and, when `takeFile` is
-// given, an io.take_recorder on the source's trackers writing it.
+// The golf example saved into `dir` with its BVH writer enabled on `bvhFile`
+// (relative to the graph's folder) and, when `takeFile` is given, an
+// io.take_recorder on the source's trackers writing it.
 QString golfGraph(const QTemporaryDir& dir, const QString& bvhFile, const QString& takeFile = {})
 {
-    QFile in(QStringLiteral(KG_SOURCE_DIR "/examples/graphs/golf.kgraph"));
-    if (!in.open(QIODevice::ReadOnly))
-        return {};
-    QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();
-    QJsonArray nodes;
-    for (const QJsonValue& v : root["nodes"].toArray()) {
-        QJsonObject n = v.toObject();
-        QJsonObject params = n["params"].toObject();
-        for (const QString& k : params.keys())   // the example's files, from its folder
-            if (params[k].toString().startsWith("../"))
-                params[k] = QStringLiteral(KG_SOURCE_DIR "/examples/graphs/") + params[k].toString();
-        if (n["type"] == "body.bvh_writer") {
-            params["enabled"] = true;
-            params["file"] = bvhFile;
-        }
-        n["params"] = params;
-        nodes.append(n);
-    }
-    QJsonArray links = root["links"].toArray();
-    if (!takeFile.isEmpty()) {
-        nodes.append(QJsonObject{{"id", 900}, {"name", "recorder"}, {"type", "io.take_recorder"},
-                                 {"params", QJsonObject{{"file", takeFile}}}});
-        for (const char* port : {"shoulder", "waist", "tool"})
-            links.append(QJsonObject{{"from", QJsonObject{{"node", 1}, {"port", port}}},
-                                     {"to", QJsonObject{{"node", 900}, {"port", port}}}});
-    }
-    root["nodes"] = nodes;
-    root["links"] = links;
-    const QString path = dir.filePath("shared.kgraph");
-    QFile out(path);
-    if (!out.open(QIODevice::WriteOnly | QIODevice::Truncate))
-        return {};
-    out.write(QJsonDocument(root).toJson());
-    return path;
+    return test::copyExampleGraph(
+        dir, "golf.kgraph", "shared.kgraph",
+        [&](const QString& type, QJsonObject& params) {
+            if (type == "body.bvh_writer") {
+                params["enabled"] = true;
+                params["file"] = bvhFile;
+            }
+        },
+        [&](QJsonArray& nodes, QJsonArray& links) {
+            if (takeFile.isEmpty())
+                return;
+            nodes.append(QJsonObject{{"id", 900}, {"name", "recorder"}, {"type", "io.take_recorder"},
+                                     {"params", QJsonObject{{"file", takeFile}}}});
+            for (const char* port : {"shoulder", "waist", "tool"})
+                links.append(QJsonObject{{"from", QJsonObject{{"node", 1}, {"port", port}}},
+                                         {"to", QJsonObject{{"node", 900}, {"port", port}}}});
+        });
 }
 
 } // namespace

@@ -5,6 +5,7 @@
 // take and runs as before.
 #include "runs/tracker_validity.h"
 #include "support/cli_process.h"
+#include "support/example_copy.h"
 
 #include <QFile>
 #include <QJsonArray>
@@ -51,32 +52,13 @@ QString takeWithout(const QTemporaryDir& dir, const QString& name, const QByteAr
     return path;
 }
 
-// The golf example in `dir`, its files by absolute path, playing `take`.
+// The golf example in `dir` playing `take`.
 QString golfGraph(const QTemporaryDir& dir, const QString& take)
 {
-    QFile in(QStringLiteral(KG_SOURCE_DIR "/examples/graphs/golf.kgraph"));
-    if (!in.open(QIODevice::ReadOnly))
-        return {};
-    QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();
-    QJsonArray nodes;
-    for (const QJsonValue& v : root["nodes"].toArray()) {
-        QJsonObject n = v.toObject();
-        QJsonObject params = n["params"].toObject();
-        for (const QString& k : params.keys())
-            if (params[k].toString().startsWith("../"))
-                params[k] = QStringLiteral(KG_SOURCE_DIR "/examples/graphs/") + params[k].toString();
-        if (n["type"] == "source.take")
+    return test::copyExampleGraph(dir, "golf.kgraph", "golf.kgraph", [&](const QString& type, QJsonObject& params) {
+        if (type == "source.take")
             params["file"] = take;
-        n["params"] = params;
-        nodes.append(n);
-    }
-    root["nodes"] = nodes;
-    const QString path = dir.filePath("golf.kgraph");
-    QFile out(path);
-    if (!out.open(QIODevice::WriteOnly))
-        return {};
-    out.write(QJsonDocument(root).toJson());
-    return path;
+    });
 }
 
 } // namespace

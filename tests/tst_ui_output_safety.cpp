@@ -4,6 +4,7 @@
 // aimed at a file Kinegraph did not write asks before it is replaced (the question
 // names the node, the graph and the file), and "no" leaves the file byte-identical.
 // Walked with real clicks on the transport's Play button.
+#include "tests/support/example_copy.h"
 #include "tests/support/journey_editor.h"
 
 #include "graph/graph_runtime.h"
@@ -27,41 +28,18 @@ namespace {
 
 const QByteArray kNotes = "my notes: do not lose these\n";
 
-QByteArray readAll(const QString& path)
-{
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
-}
+QByteArray readAll(const QString& path) { return readFileBytes(path); }
 
-// The golf example in `dir` (its files by absolute path), its BVH writer enabled on
-// `bvhFile` beside it: a graph as it might come from someone else.
+// The golf example in `dir`, its BVH writer enabled on `bvhFile` beside it: a graph as
+// it might come from someone else.
 QString sharedGolfGraph(const QTemporaryDir& dir, const QString& bvhFile)
 {
-    QFile in(example("golf.kgraph"));
-    if (!in.open(QIODevice::ReadOnly))
-        return {};
-    QJsonObject root = QJsonDocument::fromJson(in.readAll()).object();
-    QJsonArray nodes;
-    for (const QJsonValue& v : root["nodes"].toArray()) {
-        QJsonObject n = v.toObject();
-        QJsonObject params = n["params"].toObject();
-        for (const QString& k : params.keys())
-            if (params[k].toString().startsWith("../"))
-                params[k] = examplesDir() + "/" + params[k].toString();
-        if (n["type"] == "body.bvh_writer") {
+    return copyExampleGraph(dir, "golf.kgraph", "shared.kgraph", [&](const QString& type, QJsonObject& params) {
+        if (type == "body.bvh_writer") {
             params["enabled"] = true;
             params["file"] = bvhFile;
         }
-        n["params"] = params;
-        nodes.append(n);
-    }
-    root["nodes"] = nodes;
-    const QString path = dir.filePath("shared.kgraph");
-    QFile out(path);
-    if (!out.open(QIODevice::WriteOnly))
-        return {};
-    out.write(QJsonDocument(root).toJson());
-    return path;
+    });
 }
 
 // Clicks Play, plays for `ms`, then stops.
@@ -126,11 +104,7 @@ void TestUiOutputSafety::playAsksBeforeReplacingAFileKinegraphDidNotWrite()
 {
     QTemporaryDir dir;
     const QString notes = dir.filePath("notes.txt");
-    {
-        QFile f(notes);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(kNotes);
-    }
+    QVERIFY(writeFileBytes(notes, kNotes));
     Editor e(registry_);
     QVERIFY(e.w().openFile(sharedGolfGraph(dir, notes)));
     e.overwriteAnswer = false;
@@ -150,11 +124,7 @@ void TestUiOutputSafety::sayingYesReplacesIt()
 {
     QTemporaryDir dir;
     const QString notes = dir.filePath("notes.txt");
-    {
-        QFile f(notes);
-        QVERIFY(f.open(QIODevice::WriteOnly));
-        f.write(kNotes);
-    }
+    QVERIFY(writeFileBytes(notes, kNotes));
     Editor e(registry_);
     QVERIFY(e.w().openFile(sharedGolfGraph(dir, notes)));
     e.overwriteAnswer = true;
