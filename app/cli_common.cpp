@@ -63,9 +63,9 @@ QString graphRateHelp()
         .arg(kDefaultGraphRate);
 }
 
-void loadGraphOrThrow(const QString& path, GraphDocument& doc, const QString& context)
+void loadGraphOrThrow(const QString& path, GraphDocument& doc, const QString& context, UnknownTypes unknown)
 {
-    const GraphLoadResult load = loadGraph(path, doc);
+    const GraphLoadResult load = loadGraph(path, doc, {unknown == UnknownTypes::Refuse});
     for (const GraphFileIssue& w : load.warnings)
         printErr(QStringLiteral("kinegraph-cli: warning: %1").arg(w.text()));
     if (load.ok)

@@ -27,8 +27,12 @@ void printErr(const QString& line);
 
 // Loads a graph file into doc, printing its warnings to stderr; on failure throws
 // CliError with the first error (file and JSON path) and how many more there were,
-// prefixed by `context` when given ("format: ...").
-void loadGraphOrThrow(const QString& path, GraphDocument& doc, const QString& context = {});
+// prefixed by `context` when given ("format: ..."). A node of an unknown type is an
+// error for the commands that run the graph (Refuse: one line naming it, its plugin
+// not loaded) and a warning for `format`, which keeps it (Keep).
+enum class UnknownTypes { Refuse, Keep };
+void loadGraphOrThrow(const QString& path, GraphDocument& doc, const QString& context = {},
+                      UnknownTypes unknown = UnknownTypes::Refuse);
 bool stderrIsTerminal();
 
 // --rate HZ as every command reads it (graph_rate.h): the option's value when given

@@ -54,7 +54,7 @@ int formatCommand(const QStringList& args)
     for (const QString& path : paths) {
         auto doc = std::make_unique<GraphDocument>(registry);
         try {
-            loadGraphOrThrow(path, *doc, QStringLiteral("format: "));
+            loadGraphOrThrow(path, *doc, QStringLiteral("format: "), UnknownTypes::Keep);
         } catch (CliError& e) {
             e.message += QStringLiteral(" (nothing written)");
             throw;

@@ -1,5 +1,7 @@
 #include "compile_steps.h"
 
+#include "io/bounded_file.h"
+
 
 
 #include <algorithm>
@@ -37,7 +39,7 @@ void resolveTypes(const GraphSnapshot& s, Errors& errors)
 {
     for (const NodeSnapshot& n : s.nodes)
         if (!n.typeInfo)
-            errors.append({n.id, {}, QStringLiteral("%1: unknown node type '%2' (is its plugin loaded?)").arg(n.name, n.type),
+            errors.append({n.id, {}, QStringLiteral("%1: unknown node type '%2' (is its plugin loaded?)").arg(n.name, io::quoteInput(n.type)),
                            CompileErrorKind::UnknownType});
 }
 

@@ -413,9 +413,10 @@ private:
 
 } // namespace
 
-GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc)
+GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc,
+                                  const GraphReadOptions& options)
 {
-    return Loader(fileName, doc, {}).run(json);
+    return Loader(fileName, doc, options).run(json);
 }
 
 GraphLoadResult loadGraphFromObject(const QJsonObject& root, const QString& fileName, GraphDocument& doc,
@@ -424,7 +425,7 @@ GraphLoadResult loadGraphFromObject(const QJsonObject& root, const QString& file
     return Loader(fileName, doc, options).run(root);
 }
 
-GraphLoadResult loadGraph(const QString& path, GraphDocument& doc)
+GraphLoadResult loadGraph(const QString& path, GraphDocument& doc, const GraphReadOptions& options)
 {
     QByteArray bytes;
     QString why;
@@ -434,7 +435,7 @@ GraphLoadResult loadGraph(const QString& path, GraphDocument& doc)
         r.errors.append({path, "$", why.mid(path.size() + 2)});   // the error names the file itself
         return r;
     }
-    GraphLoadResult r = loadGraphFromJson(bytes, path, doc);
+    GraphLoadResult r = loadGraphFromJson(bytes, path, doc, options);
     if (r.ok)
         doc.setBaseDirectory(QFileInfo(path).absolutePath());
     return r;

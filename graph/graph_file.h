@@ -63,10 +63,19 @@ struct GraphLoadResult {
     QString errorText() const;
 };
 
+// With refuseUnknownTypes a node of an unregistered type is an error
+// ($.nodes[i].type) instead of a warning: what a runner that must run the graph wants
+// (one line, where a warning and then the compile's error said it twice). The editor
+// keeps such a node (its plugin may come later).
+struct GraphReadOptions {
+    bool refuseUnknownTypes = false;
+};
+
 // Replaces the whole contents of doc (nodes, links, layout, probes). On failure doc is
 // left cleared. Either way its undo stack ends empty and clean (nothing unsaved).
-GraphLoadResult loadGraph(const QString& path, GraphDocument& doc);
-GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc);
+GraphLoadResult loadGraph(const QString& path, GraphDocument& doc, const GraphReadOptions& options = {});
+GraphLoadResult loadGraphFromJson(const QByteArray& json, const QString& fileName, GraphDocument& doc,
+                                  const GraphReadOptions& options = {});
 
 QByteArray graphToJson(const GraphDocument& doc);
 
@@ -78,11 +87,7 @@ QByteArray graphToJson(const GraphDocument& doc);
 enum class GraphParts { WholeDocument, NodesOnly };
 QJsonObject graphToJsonObject(const GraphDocument& doc, const QList<NodeId>& which, GraphParts parts);
 
-// Reading: as loadGraphFromJson, from a parsed object. With refuseUnknownTypes a
-// node of an unregistered type is an error ($.nodes[i].type) instead of a warning.
-struct GraphReadOptions {
-    bool refuseUnknownTypes = false;
-};
+// Reading: as loadGraphFromJson, from a parsed object.
 GraphLoadResult loadGraphFromObject(const QJsonObject& root, const QString& fileName, GraphDocument& doc,
                                     const GraphReadOptions& options = {});
 // Writes atomically; on failure the old file is untouched, doc is unchanged and *error

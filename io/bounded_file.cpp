@@ -161,10 +161,28 @@ QString quoteInput(const QString& text, int maxChars)
 
 QString quoteInput(const QByteArray& bytes, int maxChars)
 {
-    // Decode only what can be shown (plus a little for multi-byte characters).
+    // Decode only what can be shown (plus a little for multi-byte characters); a byte
+    // that is not part of valid UTF-8 is shown as \xNN, never echoed raw or as U+FFFD.
     const QByteArray head = bytes.left(qsizetype(maxChars) * 4);
+    QString text;
+    for (qsizetype i = 0; i < head.size();) {
+        const auto lead = static_cast<unsigned char>(head[i]);
+        const int length = lead < 0x80 ? 1 : (lead >= 0xc2 && lead <= 0xdf) ? 2 : (lead >= 0xe0 && lead <= 0xef) ? 3
+                                                                                 : (lead >= 0xf0 && lead <= 0xf4) ? 4 : 0;
+        bool valid = length > 0 && i + length <= head.size();
+        for (int k = 1; valid && k < length; ++k)
+            valid = (static_cast<unsigned char>(head[i + k]) & 0xc0) == 0x80;
+        const QString decoded = valid ? QString::fromUtf8(head.mid(i, length)) : QString();
+        if (valid && !decoded.contains(QChar::ReplacementCharacter)) {
+            text += decoded;
+            i += length;
+        } else {
+            text += QStringLiteral("\\x%1").arg(lead, 2, 16, QLatin1Char('0'));
+            ++i;
+        }
+    }
     bool cut = false;
-    QString q = quoteShown(QString::fromUtf8(head), maxChars, &cut);
+    QString q = quoteShown(text, maxChars, &cut);
     if (cut || head.size() < bytes.size())
         q += QStringLiteral("... (%1 bytes)").arg(bytes.size());
     return q;

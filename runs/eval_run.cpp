@@ -403,7 +403,7 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
     const QString takePath = takeInput.name(), bodyPath = bodyInput.name();
 
     GraphDocument doc(registry);
-    const GraphLoadResult load = loadGraph(setup.graphPath, doc);
+    const GraphLoadResult load = loadGraph(setup.graphPath, doc, {/*refuseUnknownTypes=*/true});
     if (!load.ok)
         throw RunError{load.errors.first().text()};
     GraphEditor g(doc, setup.graphPath);

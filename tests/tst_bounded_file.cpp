@@ -94,6 +94,11 @@ private slots:
         const QString z = io::quoteInput(QByteArray(300, '\0'));
         QVERIFY2(z.size() < 120 && z.endsWith("... (300 bytes)"), qPrintable(z));
         QCOMPARE(io::quoteInput(QByteArray("ok")), QStringLiteral("ok"));
+        // Issue 24: bytes that are not UTF-8 are shown as \xNN, not raw and not as U+FFFD;
+        // valid multi-byte characters stay.
+        QCOMPARE(io::quoteInput(QByteArray("\xff\xfe" "ab\x01")), QStringLiteral("\\xff\\xfeab\\x01"));
+        QCOMPARE(io::quoteInput(QByteArray("R\xc2\xb2 \xe2\x82\xac")), QStringLiteral("R\u00b2 \u20ac"));
+        QCOMPARE(io::quoteInput(QByteArray("\xc2")), QStringLiteral("\\xc2"));   // a sequence cut short
     }
 
     void everyCommandRefusesDevicesInOneLine()

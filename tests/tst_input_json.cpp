@@ -436,6 +436,19 @@ void TestInputJson::polynomialOverflowIsNotCollinear()
 void TestInputJson::cliRefusals()
 {
     QTemporaryDir dir;
+    // run: a node of an unknown type is one line (it was a warning, then the compile's
+    // error), its name escaped (it held an ESC and a NUL that reached the terminal).
+    const QString unknown = write(dir, "u.kgraph", R"({"format": "kinegraph-graph", "version": 1, "nodes": [{"id": 1, )"
+                                                   R"("type": "x\u001b[31mred\u0000", "name": "t"}], "links": []})");
+    test::CliProcessResult u = test::runCliProcess({"run", unknown, "--frames", "10"});
+    QCOMPARE(u.exitCode, 1);
+    QCOMPARE(QString::fromUtf8(u.err),
+             QStringLiteral("kinegraph-cli: %1: $.nodes[0].type: unknown node type 'x\\x1b[31mred\\x00' (is its plugin loaded?)\n")
+                 .arg(unknown));
+    // format keeps such a node (its plugin may be loaded elsewhere): a warning.
+    u = test::runCliProcess({"format", "--check", unknown});
+    QVERIFY2(QString::fromUtf8(u.err).contains("warning: ") && QString::fromUtf8(u.err).contains("unknown node type"),
+             qPrintable(QString::fromUtf8(u.err)));
     // run: an enabled BVH writer into a folder that does not exist fails, one line.
     const QString missing = dir.filePath("nope/out.bvh");
     const QString graph = write(dir, "w.kgraph",
