@@ -109,7 +109,8 @@ void addFitSportOptions(QCommandLineParser& p)
     p.addOption({"rate", "Rate the --take files are run at (Hz; default: each take's own rate).", "HZ"});
     p.addOption({"sport", "sword, bat or golf: which cases, variables and state machine.", "NAME"});
     p.addOption({"out", "Regression set to write (JSON).", "FILE.json"});
-    p.addOption({"min-frames", "Fewest frames a formula is fitted on (default 20).", "N", "20"});
+    p.addOption({"min-frames", "Fewest frames a formula is fitted on: auto (default) is 10 per coefficient, 10 x (degree + 1); "
+                               "fewer, and the set holds the mean UA there, said on stderr and in the report.", "N", "auto"});
     p.addOption({"group", "Fit only this body group's cases: upper (arms), lower (legs) or both (default).", "G", "both"});
     p.addOption({"base", "Regression set whose cases of the groups not fitted (see --group) are kept in --out: e.g. "
                          "the legs from a squat session, the arms from a sword session.", "SET.json"});
@@ -173,6 +174,13 @@ void printFitTable(const std::vector<body::FitCaseResult>& results)
                     r.spec.variable.name().toLocal8Bit().constData(), r.frames[0], r2(r.r2[0]).toLocal8Bit().constData(),
                     r.frames[1], r2(r.r2[1]).toLocal8Bit().constData());
     }
+    // A formula held constant rests on too few frames to be a fit: said on stderr, each.
+    for (const body::FitCaseResult& r : results)
+        for (int side = 0; side < 2; ++side)
+            if (!r.error[size_t(side)].isEmpty())
+                std::fprintf(stderr, "fit: not fitted: %s %s %s, %s limb: %s (held in the set, not a fit)\n",
+                             r.spec.group == body::Group::Upper ? "upper" : "lower", qPrintable(r.spec.state),
+                             body::travelName(r.spec.travel), side == 0 ? "left" : "right", qPrintable(r.error[size_t(side)]));
 }
 
 } // namespace
@@ -213,7 +221,7 @@ int fitSportCommand(const QStringList& args)
     const double rate = p.isSet("rate") ? p.value("rate").toDouble(&rateOk) : 0.0;   // 0: each take's own
     if (p.isSet("rate") && (!rateOk || !(rate > 0)))
         throw CliError{QStringLiteral("fit: --rate '%1' is not a positive number").arg(p.value("rate")), 2};
-    const int minFrames = positiveInt(p, "min-frames");
+    const int minFrames = p.value("min-frames") == QLatin1String("auto") ? 0 : positiveInt(p, "min-frames");
 
     const std::vector<TrainingTake> takes = trainingTakes(p, rate, framesMode == QLatin1String("all"));
 

@@ -138,7 +138,9 @@ int renderCommand(const QStringList& args)
 
     // Hold the channel before the plan is made, so the render node publishes into it.
     std::shared_ptr<nodes::PoseChannel> poses = nodes::poseChannel(channel);
-    std::unique_ptr<Plan> plan = compileForRun(doc, nullptr, rate, path);
+    std::unique_ptr<Plan> plan = compileForRun(doc, nullptr, rate, path, runs::Mismatches::Keep);
+    for (const QString& m : plan->mismatches())   // a picture, not a result: said, not refused
+        std::fprintf(stderr, "render: %s: %s\n", qPrintable(path), qPrintable(m));
 
     std::int64_t frame = 0, written = 0;
     bool framed = false;

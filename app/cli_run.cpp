@@ -170,8 +170,10 @@ void addRunOptions(QCommandLineParser& p)
                             "io.vrchat_trackers), which otherwise paces the run in real time."});
     p.addOption({"quiet", "No summary, no progress bar."});
     p.addOption({"keep-going", "Exit 0 even when a trunk or tool tracker the graph uses (shoulder, waist, tool) was never "
-                               "valid in the run (the body then "
-                               "rested on nothing there; the outputs are written either way)."});
+                               "valid in the run (the body then rested on nothing there), or a node's file does not fit "
+                               "the graph (a regression set for another sport or without a state its classifier gives, "
+                               "a model without a limb an IK node reads). Either is printed on stderr; the outputs are "
+                               "written either way."});
 }
 
 qint64 frameCountOption(const QCommandLineParser& p)
@@ -349,7 +351,12 @@ int runCommand(const QStringList& args)
     const NodeId poseNode = writeBvh ? g.single("body.pose", p.value("pose"), "--pose NODE") : kInvalidNode;
     const NodeId sourceNode = recordTake ? recordSource(g, p.value("source")) : kInvalidNode;
 
-    std::unique_ptr<Plan> plan = compileForRun(doc, &probes, rate, path);
+    std::unique_ptr<Plan> plan = compileForRun(doc, &probes, rate, path, runs::Mismatches::Keep);
+    // A file that does not fit the graph (graph/graph_context.h): said before the run,
+    // and the exit is 1 after it unless --keep-going.
+    const QStringList mismatches = plan->mismatches();
+    for (const QString& m : mismatches)
+        std::fprintf(stderr, "run: %s: %s\n", qPrintable(path), qPrintable(m));
     // A live source: real time on the device's clock, at its rate (compiled again at
     // that rate while the first plan holds the device, so it is not reopened).
     LiveSource* live = findLiveSource(*plan);
@@ -361,7 +368,7 @@ int runCommand(const QStringList& args)
     const RecordingSinks sinks = addRecordingSinks(g, probes, *plan, p, poseNode, sourceNode, path);
     compileAgain = compileAgain || sinks.added();
     if (compileAgain) {
-        std::unique_ptr<Plan> again = compileForRun(doc, &probes, rate, path);
+        std::unique_ptr<Plan> again = compileForRun(doc, &probes, rate, path, runs::Mismatches::Keep);
         plan = std::move(again);
         live = findLiveSource(*plan);
     }
@@ -424,6 +431,12 @@ int runCommand(const QStringList& args)
                                       "were written, but this run is not a result (--keep-going accepts it)")
                            .arg(path, dead->label)
                            .arg(dead->frames)};
+    if (!mismatches.isEmpty() && !p.isSet("keep-going"))
+        throw CliError{QStringLiteral("run: %1: a node's file does not fit the graph (%2 problem%3 above): the outputs were "
+                                      "written, but this run is not a result (--keep-going accepts it)")
+                           .arg(path)
+                           .arg(mismatches.size())
+                           .arg(mismatches.size() > 1 ? "s" : "")};
     return 0;
 }
 

@@ -126,7 +126,7 @@ void frameToWire(const NodeRegistry& registry)
                                            QStringLiteral("vrchat.port=%1").arg(vrc.port()), "vrchat.max_rate=1000"});
     constexpr int kFrames = 2000, kWarmup = 100;
     constexpr double kRate = 500;
-    std::unique_ptr<Plan> plan = runs::compileForRun(doc, nullptr, kRate, path);
+    std::unique_ptr<Plan> plan = runs::compileForRun(doc, nullptr, kRate, path, runs::Mismatches::Refuse);
     const int vmcOp = opIndex(*plan, "vmc"), vrcOp = opIndex(*plan, "vrchat"), poseOp = opIndex(*plan, "pose");
     Scheduler s;
     s.setProfileInterval(1);
@@ -194,7 +194,7 @@ void deviceToWire(const NodeRegistry& registry)
     Sink vmc;
     runs::GraphEditor(doc, path).applySets({"tracker.source=fastrak:" + link, "vmc.enabled=true",
                                            QStringLiteral("vmc.port=%1").arg(vmc.port()), "vmc.max_rate=1000"});
-    std::unique_ptr<Plan> plan = runs::compileForRun(doc, nullptr, 40.0, path);
+    std::unique_ptr<Plan> plan = runs::compileForRun(doc, nullptr, 40.0, path, runs::Mismatches::Refuse);
     LiveSource* live = findLiveSource(*plan);
     if (!live)
         qFatal("no live source");

@@ -71,7 +71,7 @@ std::vector<nodes::ViewFrame> swordFrames(int count)
         if (channel->readLatest(&v))
             frames.push_back(v);
     };
-    runs::runPlanOffline(runs::compileForRun(doc, nullptr, 60.0, QStringLiteral("sword-fitted")), options);
+    runs::runPlanOffline(runs::compileForRun(doc, nullptr, 60.0, QStringLiteral("sword-fitted"), runs::Mismatches::Refuse), options);
     return frames;
 }
 

@@ -22,6 +22,14 @@ std::vector<int> caseFrameIndices(const std::vector<FitFrame>& frames, const Cas
     return out;
 }
 
+QString minimumFitFramesText(int degree, int minFrames)
+{
+    const int n = minimumFitFrames(degree, minFrames);
+    if (minFrames > 0)
+        return QStringLiteral("%1 (--min-frames)").arg(n);
+    return QStringLiteral("%1 = %2 x %3 coefficients").arg(n).arg(kMinFramesPerCoefficient).arg(degree + 1);
+}
+
 RegressionSet fitRegressionSet(const std::vector<FitFrame>& frames, const std::vector<CaseSpec>& cases,
                                const QString& sport, const QString& origin, std::vector<FitCaseResult>* results,
                                int minFrames)
@@ -47,14 +55,14 @@ RegressionSet fitRegressionSet(const std::vector<FitFrame>& frames, const std::v
                 ys.push_back(frames[size_t(i)].ua[size_t(limb)]);
             }
             res.frames[size_t(side)] = int(xs.size());
-            if (int(xs.size()) < std::max(minFrames, c.degree + 2)) {
+            if (int(xs.size()) < minimumFitFrames(c.degree, minFrames)) {
                 // Too few frames for the polynomial: a constant (their mean UA; 0,
                 // the calibration swivel, when there are none), said in the case.
                 double mean = 0.0;
                 for (double y : ys)
                     mean += y / double(ys.size());
                 res.error[size_t(side)] = QStringLiteral("%1 usable frames (need %2): constant %3 deg")
-                                              .arg(xs.size()).arg(std::max(minFrames, c.degree + 2)).arg(mean, 0, 'g', 4);
+                                              .arg(xs.size()).arg(minimumFitFramesText(c.degree, minFrames)).arg(mean, 0, 'g', 4);
                 Formula f;
                 f.kind = Formula::Kind::Polynomial;
                 f.inputs = {c.variable};

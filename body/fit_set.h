@@ -7,6 +7,7 @@
 
 #include "regression.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace kg::body {
@@ -41,15 +42,27 @@ struct FitCaseResult {
 // fitted on: the case's state (and travel unless Any) and a finite UA for that limb.
 std::vector<int> caseFrameIndices(const std::vector<FitFrame>& frames, const CaseSpec& spec, int side);
 
+// The fewest usable frames a polynomial of `degree` is fitted from: with
+// minFrames 0 (the default, kMinFramesPerCoefficient) 10 per coefficient,
+// 10 x (degree + 1), the rule of thumb for a regression's events per variable; else
+// minFrames, but never fewer than degree + 2 (one residual degree of freedom).
+inline constexpr int kMinFramesPerCoefficient = 10;
+inline int minimumFitFrames(int degree, int minFrames)
+{
+    return minFrames > 0 ? std::max(minFrames, degree + 2) : kMinFramesPerCoefficient * (degree + 1);
+}
+// What a reader is told of that minimum: "30 (10 x 3 coefficients)" or "25 (--min-frames)".
+QString minimumFitFramesText(int degree, int minFrames);
+
 // Fits every case for both limbs of its group (mirror = false: each side its own
-// formula). A case/limb with fewer than minFrames usable frames (or fewer than
-// degree + 2) gets a constant instead: the mean UA of its frames, 0 (the
-// calibration swivel) when it has none; FitCaseResult::error and the case's
-// motion text say so, so a set covers every state its state machine produces. The
-// set's origin must match how FitFrame::x was computed.
+// formula). A case/limb with fewer than minimumFitFrames(degree, minFrames) usable
+// frames gets a constant instead: the mean UA of its frames, 0 (the calibration
+// swivel) when it has none; FitCaseResult::error and the case's motion text say
+// so, so a set covers every state its state machine produces. The set's origin must
+// match how FitFrame::x was computed.
 RegressionSet fitRegressionSet(const std::vector<FitFrame>& frames, const std::vector<CaseSpec>& cases,
                                const QString& sport, const QString& origin, std::vector<FitCaseResult>* results,
-                               int minFrames = 20);
+                               int minFrames = 0);
 
 // The case lists of the built-in sports ("sword", "bat", "golf") after METHOD.md
 // section 4: the paper's variables and degrees.

@@ -463,7 +463,7 @@ RegressionSet paperTable3()
         return c;
     };
     RegressionSet s;
-    s.sport = "paper";
+    s.sport = "sword";   // chudan-jodan, chudan-waki: kendo
     s.origin = "calibration";
     s.mirror = true;
     s.note = "Kawasaki, Kitamura, Kishino (IPSJ 2004) Table 3, left-limb UA in degrees, one subject and rig. The paper "

@@ -39,6 +39,8 @@ QJsonObject SwivelModel::toJson() const
 {
     QJsonObject limbs;
     for (int l = 0; l < kLimbCount; ++l) {
+        if (!given[size_t(l)])
+            continue;   // as read: a limb the file left out stays out
         const LimbSwivelModel& m = limb[size_t(l)];
         QJsonObject weights, square;
         for (int k = 0; k < kSwivelFeatureCount; ++k) {
@@ -78,6 +80,7 @@ bool SwivelModel::fromJson(const QJsonObject& o, SwivelModel* out, QString* erro
     if (!o.value("limbs").isObject())
         return fail("$.limbs", QStringLiteral("expected an object with left_arm, right_arm, left_leg, right_leg"));
     SwivelModel m;
+    m.given.fill(false);
     m.note = o.value("note").toString();
     const QJsonObject limbs = o.value("limbs").toObject();
     for (auto it = limbs.begin(); it != limbs.end(); ++it) {
@@ -91,6 +94,7 @@ bool SwivelModel::fromJson(const QJsonObject& o, SwivelModel* out, QString* erro
             return fail(path, QStringLiteral("expected an object"));
         const QJsonObject lo = it.value().toObject();
         LimbSwivelModel& lm = m.limb[size_t(l)];
+        m.given[size_t(l)] = true;
         lm.kind = lo.value("kind").toString();
         if (!kKinds.contains(lm.kind))
             return fail(path + ".kind", QStringLiteral("expected one of %1").arg(kKinds.join(", ")));

@@ -61,6 +61,10 @@ struct LimbSwivelModel {
 struct SwivelModel {
     QString note;
     std::array<LimbSwivelModel, kLimbCount> limb{};
+    // Whether the file gave each limb (a limb it leaves out reads as "zero"): a graph
+    // whose IK node reads a limb the model does not give is told so
+    // (body.learned_swivel's graph check). Models made in memory give every limb.
+    std::array<bool, kLimbCount> given{true, true, true, true};
 
     QJsonObject toJson() const;
     static bool fromJson(const QJsonObject& o, SwivelModel* out, QString* error);

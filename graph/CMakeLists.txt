@@ -12,7 +12,8 @@ add_library(kg_graph SHARED
   probe.h probe.cpp
   plan.h plan.cpp
   graph_snapshot.h graph_snapshot.cpp
-  compile_steps.h compile_steps.cpp
+  compile_steps.h compile_steps.cpp compile_context.cpp
+  graph_context.h graph_context.cpp
   compiler.h compiler.cpp
   resource_cache.h resource_cache.cpp
   compile_worker.h compile_worker.cpp
@@ -75,7 +76,7 @@ target_link_libraries(kg_model PUBLIC kg_graph Qt6::Core Qt6::Gui PRIVATE kg_io 
 # examples/plugins against exactly this.
 set(KG_SDK_HEADERS
   node.h node_spec.h spec_node.h param_binding.h params.h value_types.h
-  node_registry.h node_library.h
+  node_registry.h node_library.h graph_context.h
   one_euro.h spsc_queue.h triple_buffer.h
 )
 install(FILES ${KG_SDK_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/kinegraph/graph COMPONENT sdk)

@@ -241,6 +241,7 @@ PlanBuilder::PlanBuilder(const GraphSnapshot& s, const LinkTable& links, const s
         info.name = n.name;
         info.type = n.type;
         info.typeInfo = n.typeInfo;
+        info.mismatches = instances_[i].mismatches;
         plan_->info_.push_back(std::move(info));
         plan_->nodes_.push_back(instances_[i].node);
         if (instances_[i].reused)

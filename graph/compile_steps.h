@@ -8,6 +8,7 @@
 //                  parameter values, rate and folder are unchanged, else a new one,
 //                  configured and prepared
 //   checkUsedOutputs every connected output can be served (Node::unservedOutput)
+//   checkGraphContext what a node says of its place in the graph (graph_context.h)
 //   PlanBuilder    slots in one arena, constants of unconnected inputs, port tables,
 //                  probe taps
 //
@@ -82,6 +83,7 @@ struct Instance {
     ParamValues params;    // every declared parameter, file paths resolved
     bool reused = false;   // taken from `previous` without configure/prepare
     bool bypassed = false; // no instance: the node's outputs pass through (PlanBuilder)
+    QStringList mismatches; // checkGraphContext's findings (not errors: the plan is built)
 };
 
 // The values a node is configured with: every declared parameter (set value, or the
@@ -96,6 +98,12 @@ std::vector<Instance> configureNodes(const GraphSnapshot& s, const std::vector<i
 // Node::unservedOutput; a reason becomes an error on that node and port.
 void checkUsedOutputs(const GraphSnapshot& s, const LinkTable& links, const std::vector<int>& order,
                       const std::vector<Instance>& instances, Errors& errors);
+// Step 4c. Each configured instance that implements GraphContextCheck
+// (graph_context.h) is told what drives its inputs (State labels from a
+// StateLabelSource), what its outputs feed and the graph's sport; its answer goes
+// to Instance::mismatches and from there to the plan's OpInfo. Never an error.
+void checkGraphContext(const GraphSnapshot& s, const LinkTable& links, const std::vector<int>& order,
+                       std::vector<Instance>& instances);
 // The cache a later compile reuses from.
 InstanceCache recordInstances(const GraphSnapshot& s, const std::vector<int>& order,
                               const std::vector<Instance>& instances);

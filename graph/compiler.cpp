@@ -27,6 +27,7 @@ CompileResult Compiler::compile(const GraphSnapshot& s)
     compile::checkUsedOutputs(s, links, order, instances, result.errors);
     if (!result.ok())
         return result;
+    compile::checkGraphContext(s, links, order, instances);
     for (const compile::Instance& i : instances)
         if (!i.bypassed)
             ++(i.reused ? result.reused : result.configured);

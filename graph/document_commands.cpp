@@ -181,6 +181,11 @@ SetRateCommand::SetRateCommand(GraphDocument& doc, double hz) : doc_(doc), old_(
     setText(QStringLiteral("Graph rate %1 Hz").arg(hz, 0, 'g', 6));
 }
 
+SetSportCommand::SetSportCommand(GraphDocument& doc, QString sport) : doc_(doc), old_(doc.sport()), new_(std::move(sport))
+{
+    setText(new_.isEmpty() ? QStringLiteral("Graph sport none") : QStringLiteral("Graph sport %1").arg(new_));
+}
+
 MoveNodesCommand::MoveNodesCommand(GraphDocument& doc, QHash<NodeId, QPointF> positions)
     : doc_(doc), new_(std::move(positions))
 {

@@ -157,6 +157,17 @@ private:
     double old_, new_;   // 0: none given
 };
 
+class SetSportCommand : public QUndoCommand {
+public:
+    SetSportCommand(GraphDocument& doc, QString sport);
+    void redo() override { doc_.applySetSport(new_); }
+    void undo() override { doc_.applySetSport(old_); }
+
+private:
+    GraphDocument& doc_;
+    QString old_, new_;   // empty: none declared
+};
+
 // New positions for a set of nodes (one drag, committed on release).
 class MoveNodesCommand : public QUndoCommand {
 public:

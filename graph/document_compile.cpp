@@ -14,6 +14,7 @@ GraphSnapshot GraphSnapshot::of(const GraphDocument& doc, const ProbeSet* probes
     GraphSnapshot s;
     s.rate = prepare.rate;
     s.baseDirectory = doc.baseDirectory();
+    s.sport = doc.sport();
     const QList<NodeId> ids = doc.nodeIds();
     s.nodes.reserve(size_t(ids.size()));
     for (NodeId id : ids) {

@@ -407,6 +407,40 @@ void GraphDocument::applySetRate(double hzOrZero)
     }
 }
 
+QString GraphDocument::sportNameProblem(const QString& sport)
+{
+    if (sport.isEmpty() || sport.size() > 32)
+        return QStringLiteral("a sport is 1 to 32 characters");
+    for (QChar c : sport)
+        if (!((c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_'))
+            return QStringLiteral("a sport is lower-case letters, digits, '-' and '_' (sword, bat, golf)");
+    return {};
+}
+
+bool GraphDocument::setSport(const QString& sport, QString* error)
+{
+    if (!sport.isEmpty()) {
+        if (const QString why = sportNameProblem(sport); !why.isEmpty()) {
+            if (error)
+                *error = why;
+            return false;
+        }
+    }
+    if (sport == sport_)
+        return false;
+    pushCommand(new SetSportCommand(*this, sport));
+    return true;
+}
+
+void GraphDocument::applySetSport(const QString& sportOrEmpty)
+{
+    if (sport_ == sportOrEmpty)
+        return;
+    sport_ = sportOrEmpty;
+    emit sportChanged();
+    emit changed();
+}
+
 void GraphDocument::applySetBypassed(NodeId id, bool bypassed)
 {
     auto it = nodes_.find(id);
@@ -492,6 +526,7 @@ void GraphDocument::clear()
     }
     undo_.clear();
     applySetRate(0);
+    applySetSport({});
     while (!probes_.isEmpty())
         applyRemoveProbe(probes_.last());
     while (!layout_.comments.isEmpty())

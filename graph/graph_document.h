@@ -105,6 +105,14 @@ public:
     // Hz"). False (nothing pushed) when it is not a graph rate (*error says so) or
     // is the rate already in effect.
     bool setRate(double hz, QString* error = nullptr);
+    // The sport the graph declares it is for (the file's "sport": nodes check their
+    // files against it, graph_context.h), one undo step ("Graph sport golf"); empty
+    // declares none. False (nothing pushed) when it is not a sport name
+    // (sportNameProblem) or is the sport already declared.
+    bool setSport(const QString& sport, QString* error = nullptr);
+    // Empty when `sport` can be a graph's sport: 1 to 32 lower-case ASCII letters,
+    // digits, '-' or '_' (the names fit's sports use: sword, bat, golf).
+    static QString sportNameProblem(const QString& sport);
     // Swaps the node's type in one undo step ("Replace <name> with <type>"). The node
     // keeps its id, name, position, bypass flag and every link; it gets newType at
     // its registered version; it keeps each parameter the new type declares whose
@@ -165,6 +173,7 @@ public:
     // "rate" reads and writes as before).
     double rate() const;
     bool hasRate() const { return rate_ > 0; }
+    const QString& sport() const { return sport_; }
     // Folder that relative file parameters are resolved against: the graph file's
     // folder once loaded or saved; empty (the working directory) for a new graph.
     QString baseDirectory() const { return baseDirectory_; }
@@ -195,6 +204,7 @@ public:
     void applyRename(NodeId id, const QString& name);
     void applySetBypassed(NodeId id, bool bypassed);
     void applySetRate(double hzOrZero);   // 0: none given (the default applies)
+    void applySetSport(const QString& sportOrEmpty);
     // nullopt removes the position. The node must exist when pos is set.
     void applySetPosition(NodeId id, std::optional<QPointF> pos);
     void applyInsertComment(int index, const LayoutComment& comment);   // 0 <= index <= size
@@ -233,6 +243,7 @@ signals:
     void probeAdded(kg::NodeId node, const QString& port);
     void probeRemoved(kg::NodeId node, const QString& port);
     void rateChanged();                        // rate() changed (changed() follows)
+    void sportChanged();                       // sport() changed (changed() follows)
     void documentReset();                      // clear(): the graph is another one now
     void changed();                            // the plan may need recompiling
 
@@ -247,6 +258,7 @@ private:
     NodeId nextId_ = 1;
     QString baseDirectory_;
     double rate_ = 0;   // 0: none given
+    QString sport_;     // empty: none declared
     EditorLayout layout_;
     QList<ProbeRef> probes_;
     QUndoStack undo_;

@@ -88,6 +88,16 @@ public:
             }
             doc_.applySetRate(rate.toDouble());
         }
+        if (root.contains("sport")) {
+            const QJsonValue sport = root.value("sport");
+            const QString why = sport.isString() ? GraphDocument::sportNameProblem(sport.toString())
+                                                 : QStringLiteral("expected a string");
+            if (!why.isEmpty()) {
+                error("$.sport", QStringLiteral("%1 (%2)").arg(why, io::quoteInput(sport.toVariant().toString())));
+                return finish();
+            }
+            doc_.applySetSport(sport.toString());
+        }
         readNodes(root.value("nodes"));
         if (result_.errors.isEmpty())
             readLinks(root.value("links"));
@@ -504,6 +514,8 @@ QJsonObject graphToJsonObject(const GraphDocument& doc, const QList<NodeId>& whi
                      {"layout", layoutJson}};
     if (parts == GraphParts::WholeDocument && doc.hasRate())
         root["rate"] = doc.rate();
+    if (parts == GraphParts::WholeDocument && !doc.sport().isEmpty())
+        root["sport"] = doc.sport();
     return root;
 }
 

@@ -7,7 +7,7 @@ namespace kg {
 
 bool GraphSnapshot::samePlanAs(const GraphSnapshot& o) const
 {
-    if (rate != o.rate || baseDirectory != o.baseDirectory || nodes.size() != o.nodes.size() || links != o.links
+    if (rate != o.rate || sport != o.sport || baseDirectory != o.baseDirectory || nodes.size() != o.nodes.size() || links != o.links
         || taps != o.taps)
         return false;
     for (std::size_t i = 0; i < nodes.size(); ++i)

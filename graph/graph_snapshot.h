@@ -4,7 +4,7 @@
 //
 // It is also the change signature: two snapshots describe the same plan when
 // samePlanAs() says so, comparing field by field (node ids, types, parameter values,
-// links, taps, rate, the folder file parameters resolve against; not names, not
+// links, taps, rate, sport, the folder file parameters resolve against; not names, not
 // layout). Copies are cheap: parameter maps are Qt's implicitly shared maps, so a
 // snapshot of a 1000-node graph copies no parameter value and an unchanged node
 // compares by pointer.
@@ -69,6 +69,7 @@ struct GraphSnapshot {
     std::vector<TapSnapshot> taps;     // in the order the probes were added
     double rate = 60.0;
     QString baseDirectory;             // file parameters resolve against it
+    QString sport;                     // what the graph declares it is for (graph_context.h); empty: none
 
     // Control thread: reads the document (and the probe set, which may be null).
     static GraphSnapshot of(const GraphDocument& doc, const ProbeSet* probes, const PrepareContext& prepare);

@@ -89,6 +89,15 @@ int Plan::opIndexOf(NodeId id) const
     return (it != byId_.end() && it->first == id) ? it->second : -1;
 }
 
+QStringList Plan::mismatches() const
+{
+    QStringList out;
+    for (const OpInfo& op : info_)
+        for (const QString& m : op.mismatches)
+            out << QStringLiteral("%1: %2").arg(op.name, m);
+    return out;
+}
+
 QString Plan::dump() const
 {
     QString out;

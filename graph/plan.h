@@ -17,6 +17,8 @@
 #include "node.h"
 #include "probe.h"
 
+#include <QStringList>
+
 #include <atomic>
 #include <memory>
 #include <span>
@@ -45,6 +47,9 @@ public:
         std::span<const int> inputSlots;    // slot index per input port
         std::span<const int> outputSlots;   // slot index per output port
         std::span<const char> inputLinked;  // 0: a constant slot (parameter or type default)
+        // What the node said of its place in the graph (graph_context.h), one line
+        // each, without the node's name; empty when it fits.
+        QStringList mismatches;
     };
     struct SlotInfo {
         TypeId type = kInvalidType;
@@ -81,6 +86,9 @@ public:
     const void* slotValue(std::size_t i) const { return arena_ + slots_[i].offset; }
     std::size_t tapCount() const { return taps_.size(); }
     double rate() const { return rate_; }
+
+    // Every op's graph mismatches (graph_context.h), "name: mismatch", in op order.
+    QStringList mismatches() const;
 
     // A stable text rendering of order, slots and taps, for golden tests and --dump.
     QString dump() const;

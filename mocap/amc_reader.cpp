@@ -4,6 +4,7 @@
 
 #include "io/input_bounds.h"
 
+#include <QFileInfo>
 #include <QHash>
 
 #include <climits>
@@ -103,10 +104,11 @@ void parseAmc(const std::vector<std::string_view>& lines, const AsfSkeleton& ske
             throw ScanError{line, QStringLiteral("second line for bone %1 in frame %2").arg(quoted(tok[0])).arg(expectedNumber - 1)};
         seenInFrame[std::size_t(j)] = frames - 1;
         if (tok.size() - 1 != joint.channels.size())
-            throw ScanError{line, QStringLiteral("bone %1 has %2 value(s), expected %3 (its dof)")
+            throw ScanError{line, QStringLiteral("bone %1 has %2 value(s), expected %3 (its dof in %4)")
                                       .arg(quoted(tok[0]))
                                       .arg(tok.size() - 1)
-                                      .arg(joint.channels.size())};
+                                      .arg(joint.channels.size())
+                                      .arg(QFileInfo(skeleton.sourceFile).fileName())};
         double* row = clip.values.data() + std::size_t(frames - 1) * channels;
         for (std::size_t c = 0; c < joint.channels.size(); ++c) {
             const std::optional<double> v = scan::parseDouble(tok[c + 1]);

@@ -232,15 +232,30 @@ private:
         }
     }
 
+    // The root's AMC values are its position and rotation: an order that leaves one
+    // out (or no order) is this file's fault, said here, not blamed on every AMC line.
     void parseRoot()
     {
+        const int start = line_;
+        int orderLine = -1;
+        auto checkOrder = [&] {
+            if (orderLine < 0)
+                fail(QStringLiteral(":root has no order line (TX TY TZ RX RY RZ, the AMC root values)"), start);
+            if (s_.rootOrder.size() != 6)
+                fail(QStringLiteral("the root order lists %1 of TX TY TZ RX RY RZ: the root needs its position and "
+                                    "rotation, each channel once")
+                         .arg(s_.rootOrder.size()),
+                     orderLine);
+        };
         while (nextLine()) {
             if (atSection()) {
                 unread();
+                checkOrder();
                 return;
             }
             const QByteArray key = lower(tok_[0]);
             if (key == "order") {
+                orderLine = line_;
                 s_.rootOrder.clear();
                 for (std::size_t i = 1; i < tok_.size(); ++i) {
                     const std::optional<Channel> c = dofChannel(tok_[i]);
@@ -262,6 +277,7 @@ private:
                 fail(QStringLiteral("expected order, axis, position or orientation in :root, found %1").arg(quoted(tok_[0])));
             }
         }
+        checkOrder();
     }
 
     void parseBones()

@@ -470,7 +470,7 @@ EvalRun runEvaluation(const capture::VirtualCapture& capture, const EvalSetup& s
             drainInto(uaRings[size_t(l)], run.measuredUa[size_t(l)]);
     };
     const OfflineRunResult result =
-        runPlanOffline(compileForRun(doc, &probes, options.rate, setup.graphPath), options);
+        runPlanOffline(compileForRun(doc, &probes, options.rate, setup.graphPath, Mismatches::Refuse), options);
     if (std::int64_t(run.poses.size()) != frames)
         throw RunError{QStringLiteral("%1: %2 of %3 poses came back from the run")
                            .arg(setup.graphPath).arg(run.poses.size()).arg(frames)};

@@ -179,10 +179,10 @@ void writeSportReport(const std::vector<body::FitFrame>& frames, const std::vect
             const std::vector<int> rows = body::caseFrameIndices(frames, c, side);
             const int n = int(rows.size());
             QStringList row{QString::number(k + 1), limb, QString::number(n), c.variable.name(), QString::number(c.degree)};
-            if (n < std::max(setup.minFrames, c.degree + 2)) {
+            if (n < body::minimumFitFrames(c.degree, setup.minFrames)) {
                 sections += QStringLiteral("Not fitted: %1 usable frames (need %2); the set holds a constant there "
                                            "(their mean UA, or the calibration swivel when there are none).\n\n")
-                                .arg(n).arg(std::max(setup.minFrames, c.degree + 2));
+                                .arg(n).arg(body::minimumFitFramesText(c.degree, setup.minFrames));
                 summary.addRow(row << "-" << "-" << "-" << "-" << "-" << "-" << "-");
                 if (progress)
                     progress(++done, total);

@@ -27,7 +27,7 @@ struct SportReportSetup {
     QString dir;
     QString sport;
     QStringList sources;              // the takes / mocap files, for the heading
-    int minFrames = 20;
+    int minFrames = 0;   // body::minimumFitFrames: 0 is 10 per coefficient
     int maxDegree = 5;                // for the CV degree selection
     int folds = 5;
 };

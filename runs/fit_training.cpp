@@ -186,7 +186,7 @@ TrainingFrames runTraining(const TrainingTake& t, const QString& sport,
     TrackerValidity validity(doc, probes, 4 * kDrainEvery);
     drains.push_back([&validity] { validity.drain(); });
 
-    std::unique_ptr<Plan> plan = compileForRun(doc, &probes, 120.0, QStringLiteral("fit"));
+    std::unique_ptr<Plan> plan = compileForRun(doc, &probes, 120.0, QStringLiteral("fit"), Mismatches::Refuse);
     const double duration = plan->node(std::size_t(plan->opIndexOf(take))).sourceDuration();
     OfflineRunOptions run;
     run.rate = t.rate;

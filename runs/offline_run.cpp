@@ -13,7 +13,8 @@
 
 namespace kg::runs {
 
-std::unique_ptr<Plan> compileForRun(const GraphDocument& doc, const ProbeSet* probes, double rate, const QString& label)
+std::unique_ptr<Plan> compileForRun(const GraphDocument& doc, const ProbeSet* probes, double rate, const QString& label,
+                                    Mismatches mismatches)
 {
     Compiler compiler;
     CompileResult compiled = compiler.compile(doc, probes, PrepareContext{rate});
@@ -21,6 +22,13 @@ std::unique_ptr<Plan> compileForRun(const GraphDocument& doc, const ProbeSet* pr
         QString msg = QStringLiteral("%1: %2").arg(label, compiled.errors.first().message);
         if (compiled.errors.size() > 1)
             msg += QStringLiteral(" (and %1 more errors)").arg(compiled.errors.size() - 1);
+        throw RunError{msg};
+    }
+    const QStringList found = compiled.plan->mismatches();
+    if (mismatches == Mismatches::Refuse && !found.isEmpty()) {
+        QString msg = QStringLiteral("%1: %2").arg(label, found.first());
+        if (found.size() > 1)
+            msg += QStringLiteral(" (and %1 more)").arg(found.size() - 1);
         throw RunError{msg};
     }
     return std::move(compiled.plan);

@@ -27,9 +27,17 @@ class LiveOutput;
 
 namespace kg::runs {
 
+// What a runner does with the plan's graph mismatches (graph/graph_context.h: a set
+// for another sport, a state the set has no formula for, a limb the model lacks).
+enum class Mismatches {
+    Refuse,   // eval, fit: throw "LABEL: node: mismatch (and N more)"
+    Keep,     // run, render, calibrate: the caller reports Plan::mismatches()
+};
+
 // Compiles `doc` with `probes` tapped, at `rate`. Throws "LABEL: first error" (and
 // "(and N more errors)").
-std::unique_ptr<Plan> compileForRun(const GraphDocument& doc, const ProbeSet* probes, double rate, const QString& label);
+std::unique_ptr<Plan> compileForRun(const GraphDocument& doc, const ProbeSet* probes, double rate, const QString& label,
+                                    Mismatches mismatches);
 
 struct OfflineRunOptions {
     std::int64_t frames = 0;

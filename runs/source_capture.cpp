@@ -108,13 +108,13 @@ SourceCapture captureSource(GraphDocument& doc, NodeId source, const SourceCaptu
     TrackerCollector collector(doc, source, probes, 4 * kDrainEvery);
     if (collector.taps().empty())
         throw RunError{QStringLiteral("%1: %2 has no tracker outputs").arg(label, out.sourceName)};
-    std::unique_ptr<Plan> plan = compileForRun(doc, &probes, o.rate, label);
+    std::unique_ptr<Plan> plan = compileForRun(doc, &probes, o.rate, label, Mismatches::Keep);
     // A live source runs in real time at the device's rate (compiled again at it while
     // the first plan holds the device); frame times are then the device's clock.
     LiveSource* live = findLiveSource(*plan);
     if (live && live->liveRate() != o.rate) {
         o.rate = live->liveRate();
-        std::unique_ptr<Plan> again = compileForRun(doc, &probes, o.rate, label);
+        std::unique_ptr<Plan> again = compileForRun(doc, &probes, o.rate, label, Mismatches::Keep);
         plan = std::move(again);
         live = findLiveSource(*plan);
     }

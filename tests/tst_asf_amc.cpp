@@ -233,7 +233,14 @@ private slots:
         auto row = [](const char* name, const QByteArray& text, int line, const QString& what) {
             QTest::newRow(name) << text << line << what;
         };
-        QByteArray t = replaced(kAsf, "direction 1 0 0", "direction 1 zero 0");
+        // A root order that leaves a channel out is the ASF's fault (issue 24: it was
+        // blamed on the AMC's first line), and so is a :root with no order.
+        QByteArray t = replaced(kAsf, "order TX TY TZ RX RY RZ", "order TX TY RX RY RZ");
+        row("root order without TZ", t, lineOf(t, "order TX"),
+            "the root order lists 5 of TX TY TZ RX RY RZ: the root needs its position and rotation, each channel once");
+        t = replaced(kAsf, "   order TX TY TZ RX RY RZ\n", "");
+        row("root without order", t, lineOf(t, ":root"), ":root has no order line");
+        t = replaced(kAsf, "direction 1 0 0", "direction 1 zero 0");
         row("non-numeric direction", t, lineOf(t, "direction 1 zero"), "expected 3 numbers after direction, found 'zero'");
         t = replaced(kAsf, "length 2\n", "length\n");
         row("missing length value", t, lineOf(t, "     length"), "expected the bone length, found end of line");
@@ -315,7 +322,7 @@ private slots:
             QTest::newRow(name) << text << line << what;
         };
         QByteArray t = replaced(kAmc, "arm 90", "arm 90 1");
-        row("too many values", t, lineOf(t, "arm 90 1"), "bone 'arm' has 2 value(s), expected 1 (its dof)");
+        row("too many values", t, lineOf(t, "arm 90 1"), "bone 'arm' has 2 value(s), expected 1 (its dof in test.asf)");
         t = replaced(kAmc, "root 1 2 3 0 0 0", "root 1 2 3 0 0");
         row("too few values", t, lineOf(t, "root 1"), "bone 'root' has 5 value(s), expected 6");
         t = replaced(kAmc, "hand 10 20 30", "hand 10 x 30");

@@ -159,7 +159,7 @@ private slots:
         ProbeSet probes;
         const NodeId tracker = doc.findNode("tracker");
         auto shoulder = probes.add(tracker, "shoulder", typeId<TrackerSample>(), 1 << 14);
-        std::unique_ptr<Plan> plan = runs::compileForRun(doc, &probes, 40.0, graph);
+        std::unique_ptr<Plan> plan = runs::compileForRun(doc, &probes, 40.0, graph, runs::Mismatches::Refuse);
         LiveSource* live = findLiveSource(*plan);
         QVERIFY(live);
         DeviceUri uri;

@@ -217,6 +217,7 @@ private slots:
             layout.remove("subnetworks");   // layout of the whole graph, as comments are
             QJsonObject expected = file;
             expected["layout"] = layout;
+            expected.remove("sport");   // the graph's own, as its rate: not a fragment's
             QCOMPARE(fragment, expected);
         }
     }

@@ -305,7 +305,7 @@ private slots:
         QVERIFY2(loaded.ok, qPrintable(loaded.errorText()));
         ProbeSet probes;
         auto ring = probes.add(doc.findNode("pose"), "pose", typeId<Pose>(), 4 * 256);
-        std::unique_ptr<Plan> plan = runs::compileForRun(doc, &probes, rate, livePath);
+        std::unique_ptr<Plan> plan = runs::compileForRun(doc, &probes, rate, livePath, runs::Mismatches::Refuse);
         LiveSource* live = findLiveSource(*plan);
         QVERIFY(live);
         QProcess sender;

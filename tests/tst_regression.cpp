@@ -200,7 +200,16 @@ private slots:
                  qPrintable(set.cases[1].motion));
         QVERIFY(set.cases[0].motion.contains("right: 0 training frames"));
         QCOMPARE(results[1].frames[0], 5);
-        QVERIFY2(results[1].error[0].contains("5 usable frames (need 20): constant 7"), qPrintable(results[1].error[0]));
+        QVERIFY2(results[1].error[0].contains("5 usable frames (need 20 (--min-frames)): constant 7"), qPrintable(results[1].error[0]));
+        // The default rule: 10 frames per coefficient, said with its reason.
+        QCOMPARE(body::minimumFitFrames(1, 0), 20);
+        QCOMPARE(body::minimumFitFrames(3, 0), 40);
+        QCOMPARE(body::minimumFitFrames(3, 5), 5);
+        QCOMPARE(body::minimumFitFrames(3, 2), 5);   // never fewer than degree + 2
+        QCOMPARE(body::minimumFitFramesText(2, 0), QStringLiteral("30 = 10 x 3 coefficients"));
+        std::vector<body::FitCaseResult> byRule;
+        body::fitRegressionSet(frames, cases, "sword", "calibration", &byRule);
+        QVERIFY2(byRule[1].error[0].contains("5 usable frames (need 30 = 10 x 3 coefficients)"), qPrintable(byRule[1].error[0]));
         QVERIFY(results[0].error[0].isEmpty());
         // The constant evaluates as such for any input.
         body::ChannelValues x;

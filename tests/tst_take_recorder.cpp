@@ -68,7 +68,7 @@ std::vector<Pose> runPoses(const QString& graph, const QStringList& sets, int fr
     ProbeSet probes;
     auto ring = probes.add(doc.findNode("pose"), "pose", typeId<Pose>(), std::size_t(frames) + 16);
     Scheduler s;
-    s.submit(runs::compileForRun(doc, &probes, 60.0, graph));
+    s.submit(runs::compileForRun(doc, &probes, 60.0, graph, runs::Mismatches::Refuse));
     s.runOffline(frames, 60.0);
     std::vector<Pose> poses;
     ring->drain([&](std::int64_t, double, const void* v) { poses.push_back(*static_cast<const Pose*>(v)); });
@@ -223,7 +223,7 @@ private slots:
             frames->drain([&](std::int64_t, double, const void* v) { lastFrames = *static_cast<const double*>(v); });
             dropped->drain([&](std::int64_t, double, const void* v) { lastDropped = *static_cast<const double*>(v); });
         };
-        const runs::OfflineRunResult result = runs::runPlanOffline(runs::compileForRun(doc, &probes, 60.0, "test"), o);
+        const runs::OfflineRunResult result = runs::runPlanOffline(runs::compileForRun(doc, &probes, 60.0, "test", runs::Mismatches::Refuse), o);
         QVERIFY2(result.problems.isEmpty(), qPrintable(result.problems.join("; ")));
         QCOMPARE(lastFrames, 300.0);
         QCOMPARE(lastDropped, 0.0);

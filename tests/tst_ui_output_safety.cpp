@@ -7,13 +7,18 @@
 #include "tests/support/example_copy.h"
 #include "tests/support/journey_editor.h"
 
+#include "graph/graph_file.h"
+#include "graph/graph_fragment.h"
 #include "graph/graph_runtime.h"
 #include "graph/node_registry.h"
 #include "nodes/builtin_library.h"
 #include "nodes/io/output_files.h"
+#include "ui/canvas/graph_view.h"
 #include "ui/shell/problems_panel.h"
 #include "ui/shell/transport.h"
 
+#include <QApplication>
+#include <QClipboard>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -69,6 +74,7 @@ private slots:
     void openingAndPlayingAtOnceWritesNothing();
     void playAsksBeforeReplacingAFileKinegraphDidNotWrite();
     void sayingYesReplacesIt();
+    void aPastedWriterWaitsForPlay();
 
 private:
     NodeRegistry registry_;
@@ -135,6 +141,40 @@ void TestUiOutputSafety::sayingYesReplacesIt()
     QCOMPARE(e.overwriteQuestions.size(), 1);
     closeTheEditor(e);
     QTRY_VERIFY2(readAll(notes).startsWith("HIERARCHY"), "the file the user allowed was not written");
+}
+
+// A writer pasted from the clipboard (text from a colleague or a web page) is a graph
+// from elsewhere: with the outputs already on, it still waits for the user's next
+// Play, and the log says so.
+void TestUiOutputSafety::aPastedWriterWaitsForPlay()
+{
+    QTemporaryDir dir;
+    const QString out = dir.filePath("pasted.bvh");
+    GraphDocument shared(registry_);
+    QVERIFY(loadGraph(sharedGolfGraph(dir, out), shared).ok);
+    const QByteArray fragment =
+        QJsonDocument(graphFragmentToJson(shared, {shared.findNode("pose"), shared.findNode("bvh")})).toJson();
+
+    Editor e(registry_);
+    QVERIFY(e.w().openFile(QStringLiteral(KG_SOURCE_DIR "/examples/graphs/golf.kgraph")));
+    clickPlayFor(e, 300);   // the user's Play: outputs on
+    QVERIFY(nodes::graphOutputsArmed());
+    QApplication::clipboard()->setText(QString::fromUtf8(fragment));
+    GraphView* view = e.w().view();
+    view->setFocus();
+    QTest::keyClick(view, Qt::Key_V, Qt::ControlModifier);
+    QTRY_VERIFY(e.w().document().nodeIds().size() == shared.nodeIds().size() + 2);
+    QVERIFY2(e.w().problems()->logText().contains("not writing until you press Play or Record"),
+             qPrintable(e.w().problems()->logText()));
+    e.w().transport()->play();   // a run the user did not start from the transport
+    QTest::qWait(500);
+    e.w().transport()->stop();
+    QTest::qWait(200);
+    QVERIFY2(!QFile::exists(out) && !QFile::exists(out + ".part"), "a pasted writer wrote before the user's Play");
+
+    clickPlayFor(e, 600);
+    closeTheEditor(e);
+    QTRY_VERIFY2(readAll(out).startsWith("HIERARCHY\nROOT waist"), "the user's Play did not start the pasted writer");
 }
 
 QTEST_MAIN(TestUiOutputSafety)

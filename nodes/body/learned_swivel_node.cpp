@@ -32,11 +32,13 @@
 #include "body/body_value.h"
 #include "graph/one_euro.h"
 #include "body/swivel_model.h"
+#include "graph/graph_context.h"
 #include "graph/node_spec.h"
 #include "graph/resource_cache.h"
 #include "root_from.h"
 
 #include <QCryptographicHash>
+#include <QFileInfo>
 #include <QJsonDocument>
 
 #include <cmath>
@@ -58,7 +60,9 @@ struct LearnedState {
     SwivelHandOver handOver;   // from a replaced estimator's or the last model's outputs
 };
 
-class LearnedSwivelNode final : public SpecNode<LearnedSwivelNode, LearnedState>, public SwivelEstimator {
+class LearnedSwivelNode final : public SpecNode<LearnedSwivelNode, LearnedState>,
+                                public SwivelEstimator,
+                                public GraphContextCheck {
 public:
     using In = SwivelIn;
     using Out = SwivelOut;
@@ -73,6 +77,24 @@ public:
     void adoptForeignState(Node& previous) override { state_.handOver.adopt(previous); }
     std::array<double, 4> lastSwivels() const noexcept override { return state_.output; }
     bool hasSwivels() const noexcept override { return state_.started; }
+
+    // A limb the model file leaves out ("zero") whose output feeds another node (an
+    // IK node's swivel): that limb would hold the calibration swivel, unfitted.
+    QStringList graphMismatches(const NodeGraphContext& c) const override
+    {
+        QStringList out;
+        if (emptyModel_)
+            return out;   // no file: the node's problem already says it holds
+        for (int l = 0; l < body::kLimbCount; ++l) {
+            const QStringList& feeds = c.outputFeeds[size_t(Out::leftArm + l)];
+            if (model_.given[size_t(l)] || feeds.isEmpty())
+                continue;
+            out << QStringLiteral("model %1 has no %2, which feeds %3: that limb would hold the calibration swivel "
+                                  "(fit a model with it, or wire another estimator there)")
+                       .arg(QFileInfo(path_).fileName(), QLatin1String(body::limbName(body::Limb(l))), feeds.join(", "));
+        }
+        return out;
+    }
 
     void process(const FrameContext& f, const PortIO& io) override
     {

@@ -33,10 +33,12 @@
 #include "swivel_estimator.h"
 
 #include "body/regression.h"
+#include "graph/graph_context.h"
 #include "graph/node_spec.h"
 #include "graph/resource_cache.h"
 
 #include <QCryptographicHash>
+#include <QFileInfo>
 #include <QJsonDocument>
 
 #include <cmath>
@@ -61,7 +63,9 @@ struct RegressionState {
     std::array<LimbState, body::kLimbCount> limbs{};
 };
 
-class RegressionSwivelNode final : public SpecNode<RegressionSwivelNode, RegressionState>, public SwivelEstimator {
+class RegressionSwivelNode final : public SpecNode<RegressionSwivelNode, RegressionState>,
+                                   public SwivelEstimator,
+                                   public GraphContextCheck {
 public:
     using In = SwivelIn;
     using Out = SwivelOut;
@@ -97,6 +101,8 @@ public:
         return out;
     }
     bool hasSwivels() const noexcept override { return state_.limbs[0].started; }
+
+    QStringList graphMismatches(const NodeGraphContext& c) const override;
 
     void process(const FrameContext& f, const PortIO& io) override
     {
@@ -172,6 +178,7 @@ private:
             }
             set = *file;
         }
+        set_ = set;
         relative_ = set.origin == QLatin1String("calibration");
         byTime_ = blendUnit_ == BlendUnit::Ms;
         blendFrames_ = double(blendFramesParam_);
@@ -215,6 +222,24 @@ private:
         return true;
     }
 
+    QString setName() const
+    {
+        return source_ == Source::Paper ? QStringLiteral("the paper's set (Table 3)")
+                                        : QStringLiteral("set %1").arg(QFileInfo(path_).fileName());
+    }
+    // Whether the set has a formula for `limb` in any of its states (mirrors included).
+    bool anyFormula(body::Limb limb) const
+    {
+        bool mirrored = false;
+        for (const body::RegressionCase& rc : set_.cases)
+            for (const QString& state : {rc.state, rc.state == "left" ? QString("right") : rc.state == "right" ? QString("left") : rc.state})
+                for (int t = 0; t < 3; ++t)
+                    if (set_.find(limb, state, body::Travel(t), &mirrored))
+                        return true;
+        return false;
+    }
+    QStringList groupMismatches(const NodeGraphContext& c, bool upper) const;
+
     int labelIndex(const State& s) const
     {
         for (int i = 0; i < labelCount_; ++i)
@@ -225,6 +250,7 @@ private:
 
     Source source_ = Source::Paper;
     QString path_;
+    body::RegressionSet set_;   // as configured, for the graph checks (compiling thread only)
     BlendUnit blendUnit_ = BlendUnit::Frames;
     int blendFramesParam_ = 5;
     double blendMs_ = 100;
@@ -236,6 +262,61 @@ private:
     double blendFrames_ = 5, blendSeconds_ = 0.1;
     std::array<char, 16> signature_{};   // MD5 of the set, to tell a new set on adoption
 };
+
+// Checked against the graph: the set's sport against the graph's, and for each body
+// group whose limbs feed a node, every label its state input can carry (a
+// StateLabelSource's) against the set's formulas at the travels that can arrive
+// (toward side and toward front when the travel is wired, else any).
+QStringList RegressionSwivelNode::graphMismatches(const NodeGraphContext& c) const
+{
+    QStringList out;
+    if (!c.sport.isEmpty() && !set_.sport.isEmpty() && set_.sport != c.sport)
+        out << QStringLiteral("%1 is for %2 and this graph is for %3: its states and formulas do not describe this motion "
+                              "(fit a %3 set, or change the graph's sport)")
+                   .arg(setName(), set_.sport, c.sport);
+    out << groupMismatches(c, true) << groupMismatches(c, false);
+    return out;
+}
+
+QStringList RegressionSwivelNode::groupMismatches(const NodeGraphContext& c, bool upper) const
+{
+    const char* group = upper ? "arms" : "legs";
+    std::vector<body::Limb> used;
+    for (body::Limb limb : upper ? std::array{body::Limb::LeftArm, body::Limb::RightArm}
+                                 : std::array{body::Limb::LeftLeg, body::Limb::RightLeg})
+        if (!c.outputFeeds[size_t(Out::leftArm + int(limb))].isEmpty())
+            used.push_back(limb);
+    if (used.empty())
+        return {};
+    for (body::Limb limb : used)
+        if (!anyFormula(limb))
+            return {QStringLiteral("%1 has no formula for the %2 (%3 is wired): they would hold the calibration swivel")
+                        .arg(setName(), QLatin1String(group), QLatin1String(body::limbName(limb)))};
+    const InputContext& state = c.inputs[size_t(upper ? In::upperState : In::lowerState)];
+    if (!state.labelsKnown)
+        return {};
+    const bool travelWired = c.inputs[size_t(upper ? In::upperTravel : In::lowerTravel)].linked;
+    const std::vector<body::Travel> travels = travelWired ? std::vector{body::Travel::TowardSide, body::Travel::TowardFront}
+                                                          : std::vector{body::Travel::Any};
+    QStringList missing;
+    for (const QString& label : state.labels) {
+        bool mirrored = false;
+        bool covered = true;
+        for (body::Limb limb : used)
+            for (body::Travel t : travels)
+                covered = covered && set_.find(limb, label, t, &mirrored) != nullptr;
+        if (!covered)
+            missing << label;
+    }
+    if (missing.isEmpty())
+        return {};
+    QString line = QStringLiteral("%1 has no formula for the %2 in state %3, which %4 gives: they would hold the "
+                                  "calibration swivel there")
+                       .arg(setName(), QLatin1String(group), missing.join(", "), state.from);
+    if (!travelWired)
+        line += QStringLiteral(" (%1 is not wired, so only travel-any formulas are chosen)").arg(upper ? "upper_travel" : "lower_travel");
+    return {line};
+}
 
 NodeSpec<RegressionSwivelNode> RegressionSwivelNode::spec()
 {

@@ -11,6 +11,7 @@
 
 #include "body/body_value.h"
 #include "body/swing_phase.h"
+#include "graph/graph_context.h"
 #include "graph/node_spec.h"
 
 namespace kg::nodes {
@@ -35,11 +36,18 @@ struct SwingState {
     bool configured = false;
 };
 
-class SwingPhaseNode final : public SpecNode<SwingPhaseNode, SwingState> {
+class SwingPhaseNode final : public SpecNode<SwingPhaseNode, SwingState>, public StateLabelSource {
 public:
     struct In { enum { tool, body }; };
     struct Out { enum { state, travel, forwardAcceleration, forwardVelocity }; };
     static NodeSpec<SwingPhaseNode> spec();
+
+    QStringList stateLabels(int output) const override
+    {
+        if (output != Out::state)
+            return {};
+        return {body::swingPhaseName(body::SwingPhase::Backswing), body::swingPhaseName(body::SwingPhase::Downswing)};
+    }
 
     void adoptState(Node& previous) override
     {

@@ -12,6 +12,7 @@
 #include "body_nodes.h"
 
 #include "body/euler.h"
+#include "graph/graph_context.h"
 #include "graph/node_spec.h"
 
 #include <cmath>
@@ -32,10 +33,15 @@ struct YawState {
     int state = 0, travel = 0;
 };
 
-class YawStateNode final : public SpecNode<YawStateNode, YawState> {
+class YawStateNode final : public SpecNode<YawStateNode, YawState>, public StateLabelSource {
 public:
     struct Out { enum { state, yaw, travel, yawRate }; };
     static NodeSpec<YawStateNode> spec();
+
+    QStringList stateLabels(int output) const override
+    {
+        return output == Out::state ? QStringList{kLabels[0], kLabels[1], kLabels[2]} : QStringList{};
+    }
 
     void process(const FrameContext& f, const PortIO& io) override
     {

@@ -50,7 +50,7 @@ bool graphOutputsArmed();
 // A writer's problem while disarmed (a static string, for Node::reportProblem).
 // Seen while the graph plays by itself (opened and played at once), so it says how.
 inline constexpr char kOutputsNotArmed[] =
-    "not writing yet: press Play or Record to start this graph's outputs (it was only opened: Stop, then Play)";
+    "not writing yet: press Play or Record to start this graph's outputs (it was opened or pasted: Stop, then Play)";
 
 // The format a writer node type writes, or nothing for other types: the node types
 // this rule covers (body.bvh_writer, io.take_recorder), each with its "file" and

@@ -91,6 +91,7 @@ QList<NodeId> GraphView::paste()
         return {};
     }
     scene_->selectNodes(ids);
+    emit fragmentPasted(ids);
     return ids;
 }
 

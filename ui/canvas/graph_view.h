@@ -84,6 +84,10 @@ signals:
     void showInScopeRequested(kg::NodeId node, const QString& port);
     // "Calibrate Performer..." on a tracker source or a body.performer node.
     void calibrateRequested(kg::NodeId node);
+    // Paste (Ctrl+V) made these nodes from the clipboard (which may come from another
+    // program or another graph): the shell keeps their writers from writing until the
+    // user's next Play or Record, as for an opened graph.
+    void fragmentPasted(const QList<kg::NodeId>& ids);
 
 protected:
     bool event(QEvent* event) override;

@@ -202,6 +202,7 @@ void MainWindow::buildDocks()
     for (const QString& line : options_.startupLog)
         problems_->log(line);
     QObject::connect(view_, &GraphView::calibrateRequested, this, [this](NodeId node) { calibratePerformer(node); });
+    QObject::connect(view_, &GraphView::fragmentPasted, this, &MainWindow::disarmPastedWriters);
     QObject::connect(view_, &GraphView::showInScopeRequested, this, [this](NodeId node, const QString& port) {
         QString why;
         if (scopes_->showInScope(node, port, &why))
@@ -356,6 +357,18 @@ void MainWindow::buildMenus()
         QAction* a = rates->addAction(QStringLiteral("%1 Hz").arg(r), this, [this, r] { setRate(r); });
         a->setCheckable(true);
         QObject::connect(rates, &QMenu::aboutToShow, a, [this, a, r] { a->setChecked(runtime_ && runtime_->rate() == r); });
+    }
+    // What the graph is for: its regression and model nodes are checked against it
+    // (graph/graph_context.h). Saved in the file as "sport"; one undo step.
+    QMenu* sports = run->addMenu(tr("Graph S&port"));
+    sports->setObjectName(QStringLiteral("sportMenu"));
+    sports->setToolTipsVisible(true);
+    for (const QString& sport : {QString(), QStringLiteral("sword"), QStringLiteral("bat"), QStringLiteral("golf")}) {
+        QAction* a = sports->addAction(sport.isEmpty() ? tr("None declared") : sport, this, [this, sport] { doc_.setSport(sport); });
+        a->setCheckable(true);
+        a->setToolTip(sport.isEmpty() ? tr("Regression sets of any sport are accepted")
+                                      : tr("A regression set for another sport is a problem on its node"));
+        QObject::connect(sports, &QMenu::aboutToShow, a, [this, a, sport] { a->setChecked(doc_.sport() == sport); });
     }
 }
 

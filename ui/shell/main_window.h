@@ -149,6 +149,9 @@ private:
     // that is not Kinegraph's own replaced only if the user says so
     // (nodes/io/output_files.h). Recompiles when it armed them.
     void armOutputs();
+    // Pasted nodes include an enabled writer: the outputs wait for the next Play or
+    // Record (before the paste's queued compile configures it).
+    void disarmPastedWriters(const QList<NodeId>& ids);
     void setCurrentFile(const QString& path);
     void addRecent(const QString& path);
     void refillRecentMenu();

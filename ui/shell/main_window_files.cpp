@@ -145,6 +145,21 @@ bool MainWindow::loadInto(const QString& path, const QString& sourcePath)
     return r.ok;
 }
 
+void MainWindow::disarmPastedWriters(const QList<NodeId>& ids)
+{
+    QStringList writers;
+    for (NodeId id : ids) {
+        const NodeTypeInfo* t = doc_.typeOf(id);
+        if (t && nodes::writerFormat(t->typeName) && doc_.paramValue(id, QStringLiteral("enabled")).toBool())
+            writers << doc_.node(id)->name;
+    }
+    if (writers.isEmpty())
+        return;
+    // Disarmed before the paste's compile configures them (the compile is queued).
+    nodes::setGraphOutputsArmed(false);
+    problems_->log(tr("pasted %1: not writing until you press Play or Record").arg(writers.join(QStringLiteral(", "))));
+}
+
 void MainWindow::armOutputs()
 {
     const QString graph = path_.isEmpty() ? tr("this graph") : QFileInfo(path_).fileName();
