@@ -312,6 +312,36 @@ void printRunSummary(const QCommandLineParser& p, const RunSummary& r, const Off
                         lastValues[i].toLocal8Bit().constData());
 }
 
+// A file that does not fit the graph (graph/graph_context.h): said before the run.
+QStringList printMismatches(const Plan& plan, const QString& path)
+{
+    const QStringList mismatches = plan.mismatches();
+    for (const QString& m : mismatches)
+        std::fprintf(stderr, "run: %s: %s\n", qPrintable(path), qPrintable(m));
+    return mismatches;
+}
+
+// After the run: a result that rests on nothing fails it, unless --keep-going. The
+// outputs were written either way.
+void refuseUnfoundedRun(const QCommandLineParser& p, const QString& path, const runs::TrackerValidity& validity,
+                        const QStringList& mismatches)
+{
+    if (p.isSet("keep-going"))
+        return;
+    // A trunk or tool tracker the graph uses that was never valid: the body rested on nothing.
+    if (const runs::ValidityTap* dead = validity.requiredNeverValid())
+        throw CliError{QStringLiteral("run: %1: %2 was never valid (0 of %3 frames): the body did not follow it; the outputs "
+                                      "were written, but this run is not a result (--keep-going accepts it)")
+                           .arg(path, dead->label)
+                           .arg(dead->frames)};
+    if (!mismatches.isEmpty())
+        throw CliError{QStringLiteral("run: %1: a node's file does not fit the graph (%2 problem%3 above): the outputs were "
+                                      "written, but this run is not a result (--keep-going accepts it)")
+                           .arg(path)
+                           .arg(mismatches.size())
+                           .arg(mismatches.size() > 1 ? "s" : "")};
+}
+
 } // namespace
 
 int runCommand(const QStringList& args)
@@ -352,11 +382,7 @@ int runCommand(const QStringList& args)
     const NodeId sourceNode = recordTake ? recordSource(g, p.value("source")) : kInvalidNode;
 
     std::unique_ptr<Plan> plan = compileForRun(doc, &probes, rate, path, runs::Mismatches::Keep);
-    // A file that does not fit the graph (graph/graph_context.h): said before the run,
-    // and the exit is 1 after it unless --keep-going.
-    const QStringList mismatches = plan->mismatches();
-    for (const QString& m : mismatches)
-        std::fprintf(stderr, "run: %s: %s\n", qPrintable(path), qPrintable(m));
+    const QStringList mismatches = printMismatches(*plan, path);
     // A live source: real time on the device's clock, at its rate (compiled again at
     // that rate while the first plan holds the device, so it is not reopened).
     LiveSource* live = findLiveSource(*plan);
@@ -425,18 +451,7 @@ int runCommand(const QStringList& args)
     if (!quiet)
         printRunSummary(p, {&doc, path, frames, rate, live != nullptr, paced, writeCsv, validity.summary()}, run, tally,
                         requests, lastValues);
-    // A trunk or tool tracker the graph uses that was never valid: the result rests on nothing.
-    if (const runs::ValidityTap* dead = validity.requiredNeverValid(); dead && !p.isSet("keep-going"))
-        throw CliError{QStringLiteral("run: %1: %2 was never valid (0 of %3 frames): the body did not follow it; the outputs "
-                                      "were written, but this run is not a result (--keep-going accepts it)")
-                           .arg(path, dead->label)
-                           .arg(dead->frames)};
-    if (!mismatches.isEmpty() && !p.isSet("keep-going"))
-        throw CliError{QStringLiteral("run: %1: a node's file does not fit the graph (%2 problem%3 above): the outputs were "
-                                      "written, but this run is not a result (--keep-going accepts it)")
-                           .arg(path)
-                           .arg(mismatches.size())
-                           .arg(mismatches.size() > 1 ? "s" : "")};
+    refuseUnfoundedRun(p, path, validity, mismatches);
     return 0;
 }
 
