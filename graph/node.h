@@ -141,10 +141,13 @@ public:
     // Runners use it as the default run length.
     virtual double sourceDuration() const { return -1.0; }
 
-    // Control thread, after an offline run has ended (no frame runs any more): a node
-    // that writes a file completes it here and returns false with *error (one line
-    // naming the file and the reason) when it could not be written, so the run fails.
-    // Default: nothing written, true.
+    // Control thread, after a run has ended (no frame runs any more): an offline run's
+    // last frame, or the editor's Stop (graph/playback.h). A node that writes a file
+    // completes it here and returns false with *error (one line naming the file and
+    // the reason) when it could not be written, so the run fails (the editor logs it).
+    // The same instance may run again afterwards (Play after Stop: reset(), then
+    // frames), so a writer readies itself here for a new output, allocating what it
+    // needs (process() must not). Default: nothing written, true.
     virtual bool finishOutput(QString* error)
     {
         (void)error;

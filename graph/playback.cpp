@@ -184,16 +184,33 @@ void Playback::togglePlay() { playing() ? pause() : play(); }
 
 void Playback::stop()
 {
-    if (running())
+    const bool ran = running();
+    if (ran)
         emit runEnding();
     detachLive();
     if (runtime_.scheduler().running())
         runtime_.scheduler().stop();
+    if (ran)
+        finishOutputs();
     clock_ = nullptr;
     if (liveClock_)
         pastClocks_.push_back(std::move(liveClock_));
     liveClock_.reset();
     emit stateChanged();
+}
+
+void Playback::finishOutputs()
+{
+    const Plan* plan = runtime_.scheduler().currentPlan();
+    if (!plan)
+        return;
+    QStringList errors;
+    for (std::size_t i = 0; i < plan->opCount(); ++i) {
+        QString why;
+        if (!plan->node(i).finishOutput(&why))
+            errors << QStringLiteral("%1: %2").arg(plan->opInfo(i).name, why);
+    }
+    emit outputsFinished(errors);
 }
 
 void Playback::step()

@@ -6,8 +6,10 @@
 // A run on the transport's clock: Playback starts the scheduler's real-time thread
 // with a TransportClock and then only talks to that clock (atomics: it never blocks
 // the scheduler and never waits for it). Graph time advances exactly 1/rate per
-// frame; speed scales the wall-clock pacing only. Stop ends the run (the next play
-// starts at time 0 with every node reset, as a fresh run); pause keeps the run and
+// frame; speed scales the wall-clock pacing only. Stop ends the run: every node
+// completes its output (Node::finishOutput, so a BVH writer's file is whole on Stop,
+// not when the window closes), and the next play starts at time 0 with every node
+// reset, as a fresh run. Pause keeps the run and
 // its node state. A seek is taken at the next frame boundary (source.take follows the
 // frame time), and while paused one frame is cooked at the new time so views update.
 // Loop wraps at the running plan's source length (NodeStatusSnapshot::sourceDuration),
@@ -82,6 +84,10 @@ signals:
     // The run is about to end (Stop, a switch of clocks, the runtime going): whatever
     // records the run (ui/shell/recording.h) closes its files now.
     void runEnding();
+    // The run has ended and every node of the running plan completed its output
+    // (Node::finishOutput: a BVH writer's FILE.part renamed to FILE): `errors` holds
+    // "node: reason" for each that could not; empty when all were written.
+    void outputsFinished(const QStringList& errors);
 
 private:
     bool ensureRunning(bool startPaused);
@@ -92,6 +98,7 @@ private:
     LiveSource* currentLiveSource() const;
     bool startLive(LiveSource* source);
     void detachLive();
+    void finishOutputs();
 
     GraphRuntime& runtime_;
     TransportClock* clock_ = nullptr;   // owned by the running scheduler

@@ -56,8 +56,7 @@ void clickPlayFor(Editor& e, int ms)
     QTest::qWait(200);
 }
 
-// The editor's writer completes its file (FILE.part renamed to FILE) when its plan is
-// released: here, the window closes.
+// Closing the window releases the plan: whatever a writer holds is completed then too.
 void closeTheEditor(Editor& e)
 {
     e.window.reset();
@@ -98,12 +97,22 @@ void TestUiOutputSafety::openingAndPlayingAtOnceWritesNothing()
 
     QVERIFY(!QFile::exists(out + ".part"));
 
-    // The user's Play: the file is written from this run.
+    // The user's Play: the file is written from this run, and whole on Stop (FILE.part
+    // renamed to FILE), with the window still open.
     clickPlayFor(e, 800);
     QVERIFY(e.overwriteQuestions.isEmpty());   // nothing to replace
     QVERIFY(e.w().problems()->logText().contains("outputs on"));
-    closeTheEditor(e);
-    QTRY_VERIFY2(readAll(out).startsWith("HIERARCHY\nROOT waist"), "the user's Play did not write");
+    QVERIFY2(readAll(out).startsWith("HIERARCHY\nROOT waist"), "Stop did not complete the user's recording");
+    QVERIFY(!QFile::exists(out + ".part"));
+    const QByteArray first = readAll(out);
+    QVERIFY2(first.contains("MOTION\nFrames:"), first.left(200).constData());
+
+    // Play again from the start: the same node writes the take again, whole on Stop.
+    QVERIFY(QFile::remove(out));
+    clickPlayFor(e, 500);
+    QVERIFY2(readAll(out).startsWith("HIERARCHY\nROOT waist"), "a second run after Stop wrote nothing");
+    QVERIFY(!QFile::exists(out + ".part"));
+    QVERIFY2(!e.w().problems()->logText().contains("output not written"), qPrintable(e.w().problems()->logText()));
 }
 
 void TestUiOutputSafety::playAsksBeforeReplacingAFileKinegraphDidNotWrite()

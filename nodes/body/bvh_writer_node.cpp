@@ -7,8 +7,9 @@
 // created in prepare() (the compiling thread, graph/node.h) and opens the file only when frames come,
 // so a recompile does not truncate a recording: adoptState() keeps the previous
 // plan's recorder when the file and rate are the same. The file is complete when
-// the recorder is released (the run ends, or the node leaves the graph): FILE.part
-// is renamed to FILE then. reset() (a new run from frame 0) writes the take again.
+// the run ends (finishOutput: an offline run's end, the editor's Stop) or the
+// recorder is released (the node leaves the graph): FILE.part is renamed to FILE
+// then. reset() (a new run from frame 0) writes the take again.
 //
 // Full queue: a real-time run drops the frame (counted; problem "frames dropped");
 // an offline run waits for the writer, so an offline export is never short.
@@ -81,9 +82,15 @@ public:
         io.output<Scalar>(0) = double(state_.frames);
     }
 
+    // The run ended (graph/node.h): the file is completed, and a fresh recorder (which
+    // opens nothing until frames come) waits for the next run of this instance.
     bool finishOutput(QString* error) override
     {
-        return !recorder_ || recorder_->finish(error);
+        if (!recorder_)
+            return true;
+        const bool ok = recorder_->finish(error);
+        recorder_ = std::make_shared<capture::PoseBvhRecorder>(path_, recorder_->frameTime());
+        return ok;
     }
 
 private:

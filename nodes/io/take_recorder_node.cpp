@@ -54,11 +54,7 @@ public:
     {
         if (!writing_)
             return;   // a disabled or not yet armed recorder has no recorder (no thread, no file)
-        QStringList names;
-        for (const char* port : kTrackerPorts)
-            names << QString::fromLatin1(port);
-        recorder_ = std::make_shared<take::TakeRecorder>(path_, names, c.rate > 0 ? c.rate : 60.0,
-                                                         QStringLiteral("kinegraph io.take_recorder"));
+        recorder_ = makeRecorder(c.rate > 0 ? c.rate : 60.0);
     }
     void reset() override
     {
@@ -102,9 +98,26 @@ public:
         io.output<Scalar>(kDropped) = double(state_.dropped);
     }
 
-    bool finishOutput(QString* error) override { return !recorder_ || recorder_->finish(error); }
+    // The run ended (graph/node.h): the take is completed, and a fresh recorder (which
+    // opens nothing until frames come) waits for the next run of this instance.
+    bool finishOutput(QString* error) override
+    {
+        if (!recorder_)
+            return true;
+        const bool ok = recorder_->finish(error);
+        recorder_ = makeRecorder(recorder_->rate());
+        return ok;
+    }
 
 private:
+    std::shared_ptr<take::TakeRecorder> makeRecorder(double rate) const
+    {
+        QStringList names;
+        for (const char* port : kTrackerPorts)
+            names << QString::fromLatin1(port);
+        return std::make_shared<take::TakeRecorder>(path_, names, rate, QStringLiteral("kinegraph io.take_recorder"));
+    }
+
     bool configured(QString* error) override
     {
         if (path_.isEmpty()) {

@@ -11,6 +11,7 @@
 
 #include "graph/graph_file.h"
 #include "graph/graph_runtime.h"
+#include "graph/playback.h"
 #include "graph/node_registry.h"
 #include "ui/canvas/graph_scene.h"
 #include "ui/canvas/graph_view.h"
@@ -257,6 +258,11 @@ void MainWindow::makeRuntime()
     QObject::connect(runtime_.get(), &GraphRuntime::rateChanged, this, [this](double hz) {
         problems_->log(tr("graph rate %1 Hz").arg(hz, 0, 'g', 6));
         updateStatusBar();
+    });
+    // Stop completed the writers' files; one that could not be written is said here.
+    QObject::connect(&runtime_->playback(), &Playback::outputsFinished, this, [this](const QStringList& errors) {
+        for (const QString& e : errors)
+            problems_->log(tr("output not written: %1").arg(e));
     });
     transport_->setRuntime(runtime_.get());
     runtime_->requestCompile();
