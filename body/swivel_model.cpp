@@ -131,6 +131,14 @@ bool SwivelModel::fromJson(const QJsonObject& o, SwivelModel* out, QString* erro
                 lm.members << ma[i].toString();
             }
         }
+        // A limb that is not "zero" is its intercept and weights: left out, they would be
+        // invented as 0 (issue 24's rule), so they are required (Kinegraph writes both).
+        if (lm.kind != QLatin1String("zero"))
+            for (const char* key : {"intercept", "weights"})
+                if (!lo.contains(key))
+                    return fail(path + "." + key, QStringLiteral("missing (a %1 limb gives its intercept and weights; "
+                                                                 "only a \"zero\" limb may leave them out)")
+                                                      .arg(lm.kind));
     }
     *out = m;
     return true;

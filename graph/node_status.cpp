@@ -27,7 +27,7 @@ void readPlanStatus(const Plan& plan, NodeStatusSnapshot& out)
         // What the compile found wrong with the node's place in the graph stays on it
         // while the plan runs (graph_context.h), after its run-time problem.
         for (const QString& m : plan.opInfo(i).mismatches)
-            s.problem += (s.problem.isEmpty() ? QString() : QStringLiteral("; ")) + m;
+            s.problem += (s.problem.isEmpty() ? QString() : QStringLiteral("\n")) + m;
         const OpStats& st = plan.opStats(i);
         s.lastCookNs = st.lastNs.load(std::memory_order_relaxed);
         s.meanCookNs = st.meanNs.load(std::memory_order_relaxed);

@@ -30,8 +30,8 @@ struct NodeStatus {
     NodeId id = kInvalidNode;
     bool inPlan = false;                // false: not in the running plan (new, refused or bypassed)
     bool bypassed = false;              // in the graph that runs, and bypassed there
-    // The node's run-time problem, then its graph mismatches (graph_context.h), "; "
-    // between; empty when none.
+    // The node's run-time problem, then its graph mismatches (graph_context.h), one
+    // per line ('\n' between); empty when none.
     QString problem;
     std::uint32_t lastCookNs = 0;       // sampled (every 64th frame by default)
     std::uint32_t meanCookNs = 0;

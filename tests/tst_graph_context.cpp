@@ -286,8 +286,11 @@ void TestGraphContext::theEditorShowsItOnTheNode()
     rt.refreshStatus();
     const NodeStatus* s = rt.status()->find(doc.findNode("swivel"));
     QVERIFY(s);
-    QVERIFY2(s->problem.contains("is for sword and this graph is for golf") && s->problem.contains("backswing"),
-             qPrintable(s->problem));
+    // One line each: the run-time problem, then the three mismatches.
+    const QStringList lines = s->problem.split('\n');
+    QCOMPARE(lines.size(), 4);
+    QVERIFY2(lines[1].startsWith("set sword.json is for sword and this graph is for golf"), qPrintable(s->problem));
+    QVERIFY2(lines[2].contains("for the arms in state backswing") && lines[3].contains("for the legs"), qPrintable(s->problem));
     // Declaring no sport and the golf set: the problem goes with the next compile.
     QVERIFY(doc.setSport({}));
     QVERIFY(doc.setParam(doc.findNode("swivel"), "file", kRegressions + "golf.json"));

@@ -176,7 +176,13 @@ private slots:
         QVERIFY(error(head + R"({"left_leg": {"kind": "ridge", "intercept": null}}})").startsWith("$.limbs.left_leg.intercept"));
         QVERIFY(error(head + R"({"left_leg": {"kind": "poly", "square": {"hand_y": 1}}}})")
                     .startsWith("$.limbs.left_leg.square.hand_y: not a feature of the legs"));
-        QCOMPARE(error(head + R"({"left_leg": {"kind": "ridge", "weights": {"ankle_x": 1}}}})"), QString("ok"));
+        QCOMPARE(error(head + R"({"left_leg": {"kind": "ridge", "intercept": 0, "weights": {"ankle_x": 1}}}})"), QString("ok"));
+        // A fitted limb without its intercept or weights would be invented as 0 (issue
+        // 24): refused; a "zero" limb needs neither.
+        QVERIFY(error(head + R"({"left_leg": {"kind": "ridge", "weights": {"ankle_x": 1}}}})")
+                    .startsWith("$.limbs.left_leg.intercept: missing (a ridge limb gives its intercept and weights"));
+        QVERIFY(error(head + R"({"left_leg": {"kind": "cue", "intercept": 0}}})").startsWith("$.limbs.left_leg.weights: missing"));
+        QCOMPARE(error(head + R"({"left_leg": {"kind": "zero"}}})"), QString("ok"));
 
         QTemporaryDir dir;
         const QString path = dir.filePath("m.json");

@@ -388,7 +388,7 @@ QString MainWindow::statusText() const
     int problems = 0;
     if (status)
         for (const NodeStatus& s : status->nodes)
-            problems += s.problem.isEmpty() ? 0 : 1;
+            problems += s.problem.isEmpty() ? 0 : int(s.problem.count(QLatin1Char('\n'))) + 1;   // one per line
     problems += int(runtime_->lastErrors().size());
     const double lastMs = status ? status->lastFrameNs / 1e6 : 0.0;
     const double maxMs = status ? status->maxFrameNs / 1e6 : 0.0;

@@ -96,8 +96,9 @@ void ProblemsPanel::refill()
         for (const NodeStatus& s : status_->nodes)
             if (!s.problem.isEmpty()) {
                 const NodeRecord* r = doc_.node(s.id);
-                add(tr("problem"), QStringLiteral("%1: %2").arg(r ? r->name : QString::number(s.id), s.problem), s.id,
-                    QColor(0xe8, 0x8a, 0x39));
+                for (const QString& line : s.problem.split(QLatin1Char('\n')))   // one row per problem
+                    add(tr("problem"), QStringLiteral("%1: %2").arg(r ? r->name : QString::number(s.id), line), s.id,
+                        QColor(0xe8, 0x8a, 0x39));
             }
     for (NodeId id : doc_.nodeIds())
         if (!doc_.typeOf(id))
