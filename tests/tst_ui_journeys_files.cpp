@@ -13,6 +13,7 @@
 #include "ui/shell/problems_panel.h"
 #include "ui/shell/transport.h"
 #include "support/cli_process.h"
+#include "support/example_copy.h"
 #include "support/journey_editor.h"
 #include "support/mocap_data.h"
 
@@ -79,6 +80,7 @@ class TestUiJourneysFiles : public QObject {
 
 private slots:
     void initTestCase() { nodes::registerBuiltinNodes(registry_); }
+    void aSetForAnotherSportShowsOnItsNode();
 
     void saveAsThroughTheDialogThenReopenAndRun()
     {
@@ -196,6 +198,52 @@ private slots:
         }
     }
 };
+
+// A set from another sport, as a user tries one (issue 24): the graph runs, and the
+// problems list names each state the set lacks, one row each. Declaring the graph's
+// sport (Run > Graph Sport > golf) adds the sport's row; Ctrl+Z takes it back; the
+// sport is saved with the graph and read again.
+void TestUiJourneysFiles::aSetForAnotherSportShowsOnItsNode()
+{
+    QTemporaryDir dir;
+    const QString path = copyExampleGraph(dir, "golf.kgraph", "mine.kgraph", [](const QString& type, QJsonObject& params) {
+        if (type == "body.regression_swivel")
+            params["file"] = QStringLiteral(KG_SOURCE_DIR "/examples/regressions/sword.json");
+    });
+    QJsonObject root = QJsonDocument::fromJson(readFileBytes(path)).object();
+    root.remove("sport");
+    QVERIFY(writeFileBytes(path, QJsonDocument(root).toJson()));
+
+    Editor e(registry_);
+    QVERIFY(e.w().openFile(path));
+    const auto rows = [&](const char* text) {
+        int n = 0;
+        for (const QString& l : e.w().problems()->lines())
+            n += l.contains(QLatin1String(text)) ? 1 : 0;
+        return n;
+    };
+    QTRY_COMPARE(rows("swivel: set sword.json has no formula for the"), 2);   // arms, legs
+    QCOMPARE(rows("is for sword and this graph is for golf"), 0);             // no sport declared
+
+    QAction* golf = menuAction(e.w().menuBar(), "Run", "golf");
+    QVERIFY(golf);
+    golf->trigger();
+    QTRY_COMPARE(rows("swivel: set sword.json is for sword and this graph is for golf"), 1);
+    QCOMPARE(rows("swivel: set sword.json has no formula for the"), 2);
+    QVERIFY(e.w().isWindowModified());
+    e.w().view()->setFocus();
+    QTest::keyClick(e.w().view(), Qt::Key_Z, Qt::ControlModifier);
+    QTRY_COMPARE(rows("is for sword and this graph is for golf"), 0);
+    QCOMPARE(e.w().document().sport(), QString());
+
+    golf->trigger();
+    QVERIFY(e.w().save());
+    QCOMPARE(QJsonDocument::fromJson(readFileBytes(path)).object().value("sport").toString(), QStringLiteral("golf"));
+    Editor again(registry_);
+    QVERIFY(again.w().openFile(path));
+    QCOMPARE(again.w().document().sport(), QStringLiteral("golf"));
+    QTRY_VERIFY(!again.w().problems()->lines().filter("is for sword and this graph is for golf").isEmpty());
+}
 
 QTEST_MAIN(TestUiJourneysFiles)
 #include "tst_ui_journeys_files.moc"
