@@ -20,6 +20,7 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QFile>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -102,6 +103,9 @@ void TestUiOutputSafety::openingAndPlayingAtOnceWritesNothing()
     clickPlayFor(e, 800);
     QVERIFY(e.overwriteQuestions.isEmpty());   // nothing to replace
     QVERIFY(e.w().problems()->logText().contains("outputs on"));
+    // The run's write is said with the file's full path, before its first frame.
+    QVERIFY2(e.w().problems()->logText().contains("bvh writes " + QFileInfo(out).absoluteFilePath()),
+             qPrintable(e.w().problems()->logText()));
     QVERIFY2(readAll(out).startsWith("HIERARCHY\nROOT waist"), "Stop did not complete the user's recording");
     QVERIFY(!QFile::exists(out + ".part"));
     const QByteArray first = readAll(out);

@@ -10,6 +10,7 @@
 
 #include "graph/graph_file.h"
 #include "graph/graph_runtime.h"
+#include "graph/playback.h"
 #include "graph/json_file.h"
 #include "nodes/io/output_files.h"
 
@@ -22,6 +23,8 @@
 #include <QMenu>
 #include <QSettings>
 #include <QStandardPaths>
+
+#include <algorithm>
 
 namespace kg::ui {
 namespace {
@@ -163,13 +166,17 @@ void MainWindow::disarmPastedWriters(const QList<NodeId>& ids)
 void MainWindow::armOutputs()
 {
     const QString graph = path_.isEmpty() ? tr("this graph") : QFileInfo(path_).fileName();
+    const bool newRun = !runtime_->playback().running();   // from stopped, not a resume from pause
     bool allowed = false;
+    QList<QPair<NodeId, QString>> writers;   // enabled writers and their files, for the run's log
     for (NodeId id : doc_.nodeIds()) {
         const NodeTypeInfo* t = doc_.typeOf(id);
         const std::optional<nodes::OutputFormat> format = t ? nodes::writerFormat(t->typeName) : std::nullopt;
         if (!format || !doc_.paramValue(id, QStringLiteral("enabled")).toBool())
             continue;
         const QString file = resolveFilePath(doc_.paramValue(id, QStringLiteral("file")).toString(), doc_.baseDirectory());
+        if (!file.isEmpty())
+            writers.append({id, file});
         if (file.isEmpty() || !nodes::wouldReplaceForeignFile(file, *format))
             continue;
         const QString question = tr("The node '%1' of %2 would replace %3, which Kinegraph did not write. Replace it?")
@@ -185,13 +192,23 @@ void MainWindow::armOutputs()
         }
     }
     const bool wasArmed = nodes::graphOutputsArmed();
-    if (wasArmed && !allowed)
+    if (!wasArmed || allowed) {
+        nodes::setGraphOutputsArmed(true);
+        if (!wasArmed)
+            problems_->log(tr("outputs on: the graph's writers write from this run"));
+        runtime_->reloadAll();   // the writers configure again, armed (and allowed)
+        runtime_->sync();        // so the run's first frame is written
+    }
+    // Each run's writes are said with their full paths before its first frame, except
+    // a writer the compile refused (its error says why instead).
+    if (!newRun)
         return;
-    nodes::setGraphOutputsArmed(true);
-    if (!wasArmed)
-        problems_->log(tr("outputs on: the graph's writers write from this run"));
-    runtime_->reloadAll();   // the writers configure again, armed (and allowed)
-    runtime_->sync();        // so the run's first frame is written
+    for (const auto& [id, file] : writers) {
+        const bool refused = std::any_of(runtime_->lastErrors().begin(), runtime_->lastErrors().end(),
+                                         [id = id](const CompileError& e) { return e.node == id; });
+        if (!refused)
+            problems_->log(tr("%1 writes %2").arg(doc_.node(id)->name, QFileInfo(file).absoluteFilePath()));
+    }
 }
 
 bool MainWindow::openFile(const QString& path)
