@@ -6,9 +6,12 @@
 // the wrong type, and special files (/dev/zero, /dev/urandom, a link to /dev/zero, a
 // FIFO, a folder, an empty file). Every case must be either refused -- one line that
 // names the file, under 600 characters, within 2 s -- or accepted with finite
-// contents. Counts per class and outcome are printed (qInfo) for the record.
+// contents. Counts per class and outcome are printed (qInfo) for the record. Issue
+// 24 added the duplicate-key class on every JSON format and the well-formed files
+// that mean nothing (meaninglessButWellFormed), each beside a neighbour that loads.
 #include "body/body_file.h"
 #include "body/regression.h"
+#include "body/swivel_model.h"
 #include "fitting/delimited_table.h"
 #include "graph/graph_document.h"
 #include "graph/graph_file.h"
@@ -101,6 +104,74 @@ bool editJson(QJsonValue& v, int& index, bool remove, const QJsonValue& replacem
         }
     }
     return false;
+}
+
+Outcome takeOutcome(const QString& path)
+{
+    take::Take t;
+    Outcome o;
+    o.ok = take::loadTake(path, &t, &o.error);
+    if (o.ok) {
+        o.finite = std::isfinite(t.rate) && t.rate > 0;
+        for (double time : t.times)
+            o.finite = o.finite && std::isfinite(time);
+        for (const auto& tracker : t.samples)
+            for (const TrackerSample& s : tracker)
+                if (s.valid)
+                    o.finite = o.finite && s.pose.position.allFinite() && s.pose.rotation.coeffs().allFinite();
+    }
+    return o;
+}
+
+Outcome regressionOutcome(const QString& path)
+{
+    body::RegressionSet set;
+    Outcome o;
+    o.ok = body::RegressionSet::load(path, &set, &o.error);
+    if (o.ok)
+        for (const auto& c : set.cases)
+            for (const auto& f : c.limb)
+                if (f)
+                    for (double k : f->coefficients)
+                        o.finite = o.finite && std::isfinite(k);
+    return o;
+}
+
+Outcome bodyOutcome(const QString& path)
+{
+    body::BodyDimensions d;
+    Outcome o;
+    o.ok = body::loadBodyFile(path, &d, &o.error);
+    if (o.ok) {
+        const QJsonObject j = d.toJson();
+        for (const QString& k : j.keys()) {
+            const QJsonValue v = j[k];
+            if (v.isDouble())
+                o.finite = o.finite && std::isfinite(v.toDouble());
+            for (const QJsonValue& e : v.toArray())
+                o.finite = o.finite && (!e.isDouble() || std::isfinite(e.toDouble()));
+        }
+    }
+    return o;
+}
+
+Outcome asfOutcome(const QString& path)
+{
+    Outcome o;
+    const auto s = mocap::readAsfFile(path, &o.error);
+    o.ok = bool(s);
+    if (s)
+        for (const auto& b : s->bones)
+            o.finite = o.finite && b.direction.allFinite() && std::isfinite(b.length) && b.axisDegrees.allFinite();
+    return o;
+}
+
+Outcome modelOutcome(const QString& path)
+{
+    body::SwivelModel m;
+    Outcome o;
+    o.ok = body::SwivelModel::load(path, &m, &o.error);
+    return o;
 }
 
 } // namespace
@@ -272,21 +343,7 @@ private slots:
 
     void takes()
     {
-        const Loader load = [](const QString& path) {
-            take::Take t;
-            Outcome o;
-            o.ok = take::loadTake(path, &t, &o.error);
-            if (o.ok) {
-                o.finite = std::isfinite(t.rate) && t.rate > 0;
-                for (double time : t.times)
-                    o.finite = o.finite && std::isfinite(time);
-                for (const auto& tracker : t.samples)
-                    for (const TrackerSample& s : tracker)
-                        if (s.valid)
-                            o.finite = o.finite && s.pose.position.allFinite() && s.pose.rotation.coeffs().allFinite();
-            }
-            return o;
-        };
+        const Loader load = takeOutcome;
         // The sword take cut to 300 lines keeps each case fast.
         const QList<QByteArray> lines = readAll(QStringLiteral(KG_SOURCE_DIR "/examples/takes/sword-02_07.csv")).split('\n');
         const QString sword = write(QStringLiteral("sword-300.csv"), lines.mid(0, 300).join('\n') + '\n');
@@ -317,15 +374,7 @@ private slots:
     void asfAndAmcFiles()
     {
         const QString asfSeed = QStringLiteral(KG_SOURCE_DIR "/fuzz/corpus/asf/two-bones.asf");
-        const Loader asf = [](const QString& path) {
-            Outcome o;
-            const auto s = mocap::readAsfFile(path, &o.error);
-            o.ok = bool(s);
-            if (s)
-                for (const auto& b : s->bones)
-                    o.finite = o.finite && b.direction.allFinite() && std::isfinite(b.length) && b.axisDegrees.allFinite();
-            return o;
-        };
+        const Loader asf = asfOutcome;
         mutateFile(QStringLiteral("asf"), QStringLiteral("asf"), asfSeed, false, asf);
         specialFiles(QStringLiteral("asf"), QStringLiteral("asf"), asf);
         QString why;
@@ -346,18 +395,7 @@ private slots:
 
     void regressionSets()
     {
-        const Loader load = [](const QString& path) {
-            body::RegressionSet set;
-            Outcome o;
-            o.ok = body::RegressionSet::load(path, &set, &o.error);
-            if (o.ok)
-                for (const auto& c : set.cases)
-                    for (const auto& f : c.limb)
-                        if (f)
-                            for (double k : f->coefficients)
-                                o.finite = o.finite && std::isfinite(k);
-            return o;
-        };
+        const Loader load = regressionOutcome;
         for (const char* name : {"sword.json", "golf.json"})
             mutateFile(QStringLiteral("regression"), QStringLiteral("json"), QStringLiteral(KG_SOURCE_DIR "/examples/regressions/") + name, true, load);
         specialFiles(QStringLiteral("regression"), QStringLiteral("json"), load);
@@ -365,22 +403,7 @@ private slots:
 
     void bodyFiles()
     {
-        const Loader load = [](const QString& path) {
-            body::BodyDimensions d;
-            Outcome o;
-            o.ok = body::loadBodyFile(path, &d, &o.error);
-            if (o.ok) {
-                const QJsonObject j = d.toJson();
-                for (const QString& k : j.keys()) {
-                    const QJsonValue v = j[k];
-                    if (v.isDouble())
-                        o.finite = o.finite && std::isfinite(v.toDouble());
-                    for (const QJsonValue& e : v.toArray())
-                        o.finite = o.finite && (!e.isDouble() || std::isfinite(e.toDouble()));
-                }
-            }
-            return o;
-        };
+        const Loader load = bodyOutcome;
         for (const char* name : {"sword-02_07.body.json", "bat-124_08.body.json"})
             mutateFile(QStringLiteral("body"), QStringLiteral("json"), QStringLiteral(KG_SOURCE_DIR "/examples/takes/") + name, true, load);
         specialFiles(QStringLiteral("body"), QStringLiteral("json"), load);
@@ -401,6 +424,90 @@ private slots:
             csv += QByteArray::number(i) + ',' + QByteArray::number(0.5 * i * i) + ',' + QByteArray::number(-i) + '\n';
         mutateFile(QStringLiteral("csv"), QStringLiteral("csv"), write(QStringLiteral("table.csv"), csv), false, load);
         specialFiles(QStringLiteral("csv"), QStringLiteral("csv"), load);
+    }
+
+    // Issue 24's classes: files that parse but mean nothing. Each is refused with its
+    // reason (one line naming the file, as every refusal here), beside a legitimate
+    // neighbour that must still load. Made from the same seeds as the mutations.
+    void meaninglessButWellFormed()
+    {
+        struct Case {
+            const char* name;
+            const char* format;
+            const char* ext;
+            QByteArray bad, good;
+            const char* why;   // in the refusal
+            Loader load;
+        };
+        const auto replaced = [](QByteArray text, const QByteArray& from, const QByteArray& to) {
+            const qsizetype at = text.indexOf(from);
+            return at < 0 ? QByteArray() : text.replace(at, from.size(), to);
+        };
+        const QByteArray take = readAll(QStringLiteral(KG_SOURCE_DIR "/fuzz/corpus/take/minimal.csv"));
+        const QByteArray body = readAll(QStringLiteral(KG_SOURCE_DIR "/examples/takes/sword-02_07.body.json"));
+        const QByteArray set = readAll(QStringLiteral(KG_SOURCE_DIR "/examples/regressions/golf.json"));
+        const QByteArray asf = readAll(QStringLiteral(KG_SOURCE_DIR "/fuzz/corpus/asf/two-bones.asf"));
+        const QByteArray graph = readAll(QStringLiteral(KG_SOURCE_DIR "/examples/graphs/golf.kgraph"));
+        // A body rotation: the first transform's, made [2, 0, 0, 0] / [0.9995, 0, 0, 0].
+        QJsonObject b = QJsonDocument::fromJson(body).object();
+        QString transform;
+        for (const QString& k : b.keys())
+            if (b[k].isObject() && b[k].toObject().contains("rotation") && transform.isEmpty())
+                transform = k;
+        QVERIFY(!transform.isEmpty());
+        const auto withRotation = [&](double w) {
+            QJsonObject o = b;
+            QJsonObject t = o[transform].toObject();
+            t["rotation"] = QJsonArray{w, 0, 0, 0};
+            o[transform] = t;
+            return QJsonDocument(o).toJson();
+        };
+        QJsonObject noPosition = b;
+        noPosition[transform] = QJsonObject{{"rotation", QJsonArray{1, 0, 0, 0}}};
+        // A set's r2 and its cases.
+        QJsonObject r = QJsonDocument::fromJson(set).object();
+        const auto withR2 = [&](double r2) {
+            QJsonObject o = r;
+            QJsonArray cases = o["cases"].toArray();
+            QJsonObject c = cases[0].toObject();
+            QJsonObject left = c["left"].toObject();
+            left["r2"] = r2;
+            c["left"] = left;
+            cases[0] = c;
+            o["cases"] = cases;
+            return QJsonDocument(o).toJson();
+        };
+        QJsonObject twice = r;
+        QJsonArray cases = twice["cases"].toArray();
+        cases.append(cases[0]);
+        twice["cases"] = cases;
+        const QByteArray model = R"({"format": "kinegraph-swivel-model", "version": 1, "limbs": {"left_leg": )";
+        const std::vector<Case> all{
+            {"non-unit-rotation", "body", "json", withRotation(2.0), withRotation(0.9995), "not a rotation", bodyOutcome},
+            {"transform-without-position", "body", "json", QJsonDocument(noPosition).toJson(), body, ".position: missing", bodyOutcome},
+            {"repeated-time", "take", "csv", replaced(take, "0.0166,", "0,"), take, "repeats the previous frame's time", takeOutcome},
+            {"time-gap", "take", "csv", replaced(take, "0.0333,", "1000000,"), replaced(take, "0.0333,", "4.0166,"), "a gap above 5 s",
+             takeOutcome},
+            {"r2-out-of-range", "regression", "json", withR2(9e18), withR2(0.5), "expected R² as a number from 0 to 1", regressionOutcome},
+            {"duplicate-case", "regression", "json", QJsonDocument(twice).toJson(), set, "a set gives each case once", regressionOutcome},
+            {"model-without-intercept", "model", "json", model + R"({"kind": "ridge", "weights": {"ankle_x": 1}}}})",
+             model + R"({"kind": "zero"}}})", "intercept: missing", modelOutcome},
+            {"asf-root-order", "asf", "asf", replaced(asf, "TX TY TZ RX RY RZ", "TX TY RX RY RZ"), asf, "the root order lists 5", asfOutcome},
+            {"graph-sport", "graph", "kgraph", replaced(graph, "\"sport\": \"golf\"", "\"sport\": \"Golf!\""), graph, "$.sport",
+             graphLoader()},
+        };
+        for (const Case& c : all) {
+            QVERIFY2(!c.bad.isEmpty() && !c.good.isEmpty(), c.name);
+            const QString kind = QStringLiteral("meaningless-%1").arg(QLatin1String(c.name));
+            const QString bad = write(QStringLiteral("%1-%2-bad.%3").arg(c.format, kind, c.ext), c.bad);
+            const QString good = write(QStringLiteral("%1-%2-good.%3").arg(c.format, kind, c.ext), c.good);
+            check(QString::fromLatin1(c.format), kind, bad, c.load);
+            const Outcome refused = c.load(bad);
+            QVERIFY2(!refused.ok && refused.error.contains(QString::fromUtf8(c.why)),
+                     qPrintable(QStringLiteral("%1: %2").arg(bad, refused.ok ? QStringLiteral("accepted") : refused.error)));
+            const Outcome accepted = c.load(good);
+            QVERIFY2(accepted.ok && accepted.finite, qPrintable(QStringLiteral("%1: %2").arg(good, accepted.error)));
+        }
     }
 
     void cleanupTestCase()
