@@ -96,14 +96,6 @@ const char* jsonTypeName(const QJsonValue& v)
     return "undefined";
 }
 
-QString mirrorState(const QString& s)
-{
-    if (s == QLatin1String("left"))
-        return QStringLiteral("right");
-    if (s == QLatin1String("right"))
-        return QStringLiteral("left");
-    return s;
-}
 } // namespace
 
 const char* travelName(Travel t) { return kTravel[int(t)]; }
@@ -274,6 +266,25 @@ bool Formula::fromJson(const QJsonObject& o, Formula* out, QString* error)
     f.r2 = o.value("r2").toDouble(-1.0);
     *out = f;
     return true;
+}
+
+QString mirrorState(const QString& s)
+{
+    if (s == QLatin1String("left"))
+        return QStringLiteral("right");
+    if (s == QLatin1String("right"))
+        return QStringLiteral("left");
+    return s;
+}
+
+bool RegressionSet::hasFormula(Limb limb) const
+{
+    const Group group = isArm(limb) ? Group::Upper : Group::Lower;
+    const int side = int(sideOf(limb));
+    for (const RegressionCase& c : cases)
+        if (c.group == group && (c.limb[size_t(side)] || (mirror && side == int(Side::Right) && c.limb[size_t(Side::Left)])))
+            return true;
+    return false;
 }
 
 const Formula* RegressionSet::find(Limb limb, const QString& state, Travel travel, bool* mirrored) const

@@ -86,6 +86,9 @@ struct RegressionSet {
     // The formula for `limb` in `state` moving `travel`; falls back to Travel::Any,
     // then to the mirrored left formula. *mirrored says whether to mirror the inputs.
     const Formula* find(Limb limb, const QString& state, Travel travel, bool* mirrored) const;
+    // Whether find() gives `limb` a formula in any state and travel (its own side's,
+    // or with mirror the left formula for a right limb).
+    bool hasFormula(Limb limb) const;
 
     QJsonObject toJson() const;
     // Errors name the JSON path ("$.cases[3].left.coefficients").
@@ -93,6 +96,9 @@ struct RegressionSet {
     static bool load(const QString& path, RegressionSet* out, QString* error);   // error starts with the path
     bool save(const QString& path, QString* error) const;                        // atomic
 };
+
+// "left" <-> "right"; any other state label as it is (the mirror of a case's state).
+QString mirrorState(const QString& state);
 
 // The paper's Table 3 as a set (see its note for the unit assumption).
 RegressionSet paperTable3();

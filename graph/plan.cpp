@@ -98,6 +98,17 @@ QStringList Plan::mismatches() const
     return out;
 }
 
+QStringList Plan::finishOutputs() const
+{
+    QStringList errors;
+    for (std::size_t i = 0; i < nodes_.size(); ++i) {
+        QString why;
+        if (!nodes_[i]->finishOutput(&why))
+            errors << QStringLiteral("%1: %2").arg(info_[i].name, why);
+    }
+    return errors;
+}
+
 QString Plan::dump() const
 {
     QString out;

@@ -90,6 +90,12 @@ public:
     // Every op's graph mismatches (graph_context.h), "name: mismatch", in op order.
     QStringList mismatches() const;
 
+    // ---- control thread, no frame running (the run has ended) ---------------------
+    // Every node's Node::finishOutput, in op order: "name: reason" for each output
+    // that could not be written. The one way a run's end completes its files (batch
+    // runners, the editor's Stop).
+    QStringList finishOutputs() const;
+
     // A stable text rendering of order, slots and taps, for golden tests and --dump.
     QString dump() const;
 

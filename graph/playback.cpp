@@ -201,16 +201,8 @@ void Playback::stop()
 
 void Playback::finishOutputs()
 {
-    const Plan* plan = runtime_.scheduler().currentPlan();
-    if (!plan)
-        return;
-    QStringList errors;
-    for (std::size_t i = 0; i < plan->opCount(); ++i) {
-        QString why;
-        if (!plan->node(i).finishOutput(&why))
-            errors << QStringLiteral("%1: %2").arg(plan->opInfo(i).name, why);
-    }
-    emit outputsFinished(errors);
+    if (const Plan* plan = runtime_.scheduler().currentPlan())
+        emit outputsFinished(plan->finishOutputs());
 }
 
 void Playback::step()

@@ -40,13 +40,11 @@ namespace {
 void finishRun(Scheduler& scheduler, const OfflineRunOptions& o, OfflineRunResult* resultOut)
 {
     OfflineRunResult& result = *resultOut;
-    QStringList outputErrors;
-    if (const Plan* p = scheduler.currentPlan())
+    const Plan* p = scheduler.currentPlan();
+    const QStringList outputErrors = p ? p->finishOutputs() : QStringList{};
+    if (p)
         for (std::size_t i = 0; i < p->opCount(); ++i) {
             NodeRunReport r{p->opInfo(i).name, p->opInfo(i).type, p->opStats(i).meanNs.load(), {}};
-            QString why;
-            if (!p->node(i).finishOutput(&why))
-                outputErrors << QStringLiteral("%1: %2").arg(r.name, why);
             if (const char* problem = p->node(i).problem()) {
                 r.problem = QString::fromUtf8(problem);
                 result.problems << QStringLiteral("%1: %2").arg(r.name, r.problem);

@@ -188,7 +188,7 @@ private:
         // Labels the set knows (and their mirrors).
         QStringList labels;
         for (const body::RegressionCase& c : set.cases)
-            for (const QString& l : {c.state, c.state == "left" ? QString("right") : c.state == "right" ? QString("left") : c.state})
+            for (const QString& l : {c.state, body::mirrorState(c.state)})
                 if (!labels.contains(l))
                     labels << l;
         if (labels.size() > kMaxLabels) {
@@ -226,17 +226,6 @@ private:
     {
         return source_ == Source::Paper ? QStringLiteral("the paper's set (Table 3)")
                                         : QStringLiteral("set %1").arg(QFileInfo(path_).fileName());
-    }
-    // Whether the set has a formula for `limb` in any of its states (mirrors included).
-    bool anyFormula(body::Limb limb) const
-    {
-        bool mirrored = false;
-        for (const body::RegressionCase& rc : set_.cases)
-            for (const QString& state : {rc.state, rc.state == "left" ? QString("right") : rc.state == "right" ? QString("left") : rc.state})
-                for (int t = 0; t < 3; ++t)
-                    if (set_.find(limb, state, body::Travel(t), &mirrored))
-                        return true;
-        return false;
     }
     QStringList groupMismatches(const NodeGraphContext& c, bool upper) const;
 
@@ -289,7 +278,7 @@ QStringList RegressionSwivelNode::groupMismatches(const NodeGraphContext& c, boo
     if (used.empty())
         return {};
     for (body::Limb limb : used)
-        if (!anyFormula(limb))
+        if (!set_.hasFormula(limb))
             return {QStringLiteral("%1 has no formula for the %2 (%3 is wired): they would hold the calibration swivel")
                         .arg(setName(), QLatin1String(group), QLatin1String(body::limbName(limb)))};
     const InputContext& state = c.inputs[size_t(upper ? In::upperState : In::lowerState)];

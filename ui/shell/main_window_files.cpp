@@ -148,14 +148,26 @@ bool MainWindow::loadInto(const QString& path, const QString& sourcePath)
     return r.ok;
 }
 
+namespace {
+
+// The format node `id` writes when it is an enabled writer (nodes/io/output_files.h).
+std::optional<nodes::OutputFormat> enabledWriterFormat(const GraphDocument& doc, NodeId id)
+{
+    const NodeTypeInfo* t = doc.typeOf(id);
+    const std::optional<nodes::OutputFormat> format = t ? nodes::writerFormat(t->typeName) : std::nullopt;
+    if (!format || !doc.paramValue(id, QStringLiteral("enabled")).toBool())
+        return std::nullopt;
+    return format;
+}
+
+} // namespace
+
 void MainWindow::disarmPastedWriters(const QList<NodeId>& ids)
 {
     QStringList writers;
-    for (NodeId id : ids) {
-        const NodeTypeInfo* t = doc_.typeOf(id);
-        if (t && nodes::writerFormat(t->typeName) && doc_.paramValue(id, QStringLiteral("enabled")).toBool())
+    for (NodeId id : ids)
+        if (enabledWriterFormat(doc_, id))
             writers << doc_.node(id)->name;
-    }
     if (writers.isEmpty())
         return;
     // Disarmed before the paste's compile configures them (the compile is queued).
@@ -170,9 +182,8 @@ void MainWindow::armOutputs()
     bool allowed = false;
     QList<QPair<NodeId, QString>> writers;   // enabled writers and their files, for the run's log
     for (NodeId id : doc_.nodeIds()) {
-        const NodeTypeInfo* t = doc_.typeOf(id);
-        const std::optional<nodes::OutputFormat> format = t ? nodes::writerFormat(t->typeName) : std::nullopt;
-        if (!format || !doc_.paramValue(id, QStringLiteral("enabled")).toBool())
+        const std::optional<nodes::OutputFormat> format = enabledWriterFormat(doc_, id);
+        if (!format)
             continue;
         const QString file = resolveFilePath(doc_.paramValue(id, QStringLiteral("file")).toString(), doc_.baseDirectory());
         if (!file.isEmpty())
